@@ -1,0 +1,23 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>sd2_bringup</name>
+  <version>0.1.0</version>
+  <description>Launch-style stack runner, MCAP recorder in the rosbag2 layout, bag analysis and replay for the SD-2 graph.</description>
+  <maintainer email="dev@example.com">sd2 developers</maintainer>
+  <license>Apache-2.0</license>
+
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>sd2_msgs</exec_depend>
+  <exec_depend>sd2_sim</exec_depend>
+  <exec_depend>sd2_control</exec_depend>
+  <exec_depend>sd2_learning</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+
+  <test_depend>python3-pytest</test_depend>
+
+  <export>
+    <build_type>ament_python</build_type>
+  </export>
+</package>
