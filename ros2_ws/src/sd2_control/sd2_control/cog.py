@@ -1,0 +1,93 @@
+"""COG projection from the foot gauges (paper eqs. 1-3) and df (eq. 4).
+
+Forces are always ``[left_toe, left_heel, right_toe, right_heel]`` in N.
+Coordinates are along the walking direction in foot lengths L, origin at the
+right heel: the left foot spans 0.5L-1.5L; the right foot spans 0-L during
+phases 8, 1, 2, 3 (equation A) and L-2L during phases 4-7 (equation B, the
+right foot has stepped forward). Each gauge stands for a point load at its
+foot end, which is what the paper assumes for a static gait.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Sequence, Union
+
+import numpy as np
+
+ForceLike = Union[Sequence[float], np.ndarray]
+
+# Position (in L) of each gauge, order [lt, lh, rt, rh].
+_POSITIONS = {
+    "A": np.array([1.5, 0.5, 1.0, 0.0]),  # eq. (1): phases 8, 1, 2, 3
+    "B": np.array([1.5, 0.5, 2.0, 1.0]),  # eq. (2): phases 4, 5, 6, 7
+}
+
+DEFAULT_MIN_TOTAL_FORCE = 1.0  # N; below this the feet carry nothing: robot in the air
+
+
+def _check_phase(phase: int) -> int:
+    if isinstance(phase, bool) or not isinstance(phase, (int, np.integer)) or not 1 <= phase <= 8:
+        raise ValueError(f"phase must be an int in 1..8, got {phase!r}")
+    return int(phase)
+
+
+def _check_forces(forces: ForceLike) -> np.ndarray:
+    f = np.asarray(forces, dtype=float)
+    if f.shape != (4,):
+        raise ValueError(f"forces must be [left_toe, left_heel, right_toe, right_heel], got shape {f.shape}")
+    if not np.all(np.isfinite(f)):
+        raise ValueError(f"forces must be finite, got {f.tolist()}")
+    return f
+
+
+def pp_to_phase(pp: int) -> int:
+    """Phase that ends at PP ``pp``: PP k ends phase k, PP0 ends phase 8."""
+    if isinstance(pp, bool) or not isinstance(pp, (int, np.integer)) or not 0 <= pp <= 7:
+        raise ValueError(f"pp must be an int in 0..7, got {pp!r}")
+    return 8 if pp == 0 else int(pp)
+
+
+def phase_to_pp(phase: int) -> int:
+    """PP that phase ``phase`` moves towards (phase mod 8)."""
+    return _check_phase(phase) % 8
+
+
+def equation_for_phase(phase: int) -> str:
+    """'A' (eq. 1) for phases 8, 1, 2, 3; 'B' (eq. 2) for phases 4-7."""
+    return "B" if 4 <= _check_phase(phase) <= 7 else "A"
+
+
+@dataclass(frozen=True)
+class CogEstimate:
+    x_over_l: float  # NaN when airborne
+    f_total: float  # N, eq. (3)
+    equation: str  # 'A' or 'B'
+    airborne: bool  # f_total < min_total_force: no support, X/L undefined
+
+
+def cog_projection(
+    forces: ForceLike, phase: int, min_total_force: float = DEFAULT_MIN_TOTAL_FORCE
+) -> CogEstimate:
+    """Eqs. (1)-(3) with the diagnosis; X/L is NaN when the feet carry < min_total_force."""
+    f = _check_forces(forces)
+    if not math.isfinite(min_total_force) or min_total_force <= 0.0:
+        raise ValueError(f"min_total_force must be finite and > 0, got {min_total_force}")
+    eq = equation_for_phase(phase)
+    total = float(f.sum())
+    if total < min_total_force:
+        return CogEstimate(math.nan, total, eq, True)
+    return CogEstimate(float(_POSITIONS[eq] @ f) / total, total, eq, False)
+
+
+def cog_x_over_l(
+    forces: ForceLike, phase: int, min_total_force: float = DEFAULT_MIN_TOTAL_FORCE
+) -> float:
+    """COG projection X/L (foot lengths from the right heel); NaN if the robot is in the air."""
+    return cog_projection(forces, phase, min_total_force).x_over_l
+
+
+def force_difference(forces: ForceLike) -> float:
+    """df = (F_lh + F_rh) - (F_lt + F_rt), eq. (4): heels minus toes over both feet, N."""
+    f = _check_forces(forces)
+    return float((f[1] + f[3]) - (f[0] + f[2]))

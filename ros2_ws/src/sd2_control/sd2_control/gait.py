@@ -1,0 +1,540 @@
+"""The static gait of 8 primitive points (paper section 2.2) and the gait memory.
+
+A step has 8 phases; phase k (1..8) moves linearly in joint space from
+PP(k-1) to PP(k mod 8); ``pps[k]`` is PP k, PP0 ends phase 8. Joint order and
+signs are those of docs/conventions.md. No ROS here: the batch runner and the
+gait-memory node share this code.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable, Optional, Sequence, Union
+
+import numpy as np
+import yaml
+
+from .cog import pp_to_phase
+
+JOINT_NAMES: tuple[str, ...] = (
+    "left_hip_pitch", "left_hip_roll", "left_ankle_pitch", "left_ankle_roll",
+    "right_hip_pitch", "right_hip_roll", "right_ankle_pitch", "right_ankle_roll",
+)
+N_JOINTS = 8
+N_PPS = 8
+ROLL_JOINTS = (1, 3, 5, 7)
+SWING_LEGS = ("none", "left", "right")
+# Phases 1..8: the right leg swings in phases 2-3, the left in 6-7 (Fig. 4).
+DEFAULT_SWING_LEG: tuple[str, ...] = ("none", "right", "right", "none", "none", "left", "left", "none")
+CORRECTION_MODES = ("static", "pseudo_dynamic")
+
+ArrayLike = Union[Sequence[float], np.ndarray]
+
+
+def _check_int(value: Any, lo: int, hi: int, name: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not lo <= value <= hi:
+        raise ValueError(f"{name} must be an int in {lo}..{hi}, got {value!r}")
+    return int(value)
+
+
+def _vector(value: ArrayLike, shape: tuple[int, ...], name: str, allow_nan: bool = False) -> np.ndarray:
+    arr = np.array(value, dtype=float)  # always a copy
+    if arr.shape != shape:
+        raise ValueError(f"{name} must have shape {shape}, got {arr.shape}")
+    bad = np.isinf(arr) if allow_nan else ~np.isfinite(arr)
+    if np.any(bad):
+        raise ValueError(f"{name} must be finite{' (NaN allowed)' if allow_nan else ''}, got {arr.tolist()}")
+    return arr
+
+
+def mirror_pp(q: ArrayLike) -> np.ndarray:
+    """Mirror a posture left<->right: swap the leg 4-vectors, keep pitch, negate roll."""
+    q = _vector(q, (N_JOINTS,), "q")
+    m = np.concatenate([q[4:], q[:4]])
+    m[list(ROLL_JOINTS)] *= -1.0
+    return m
+
+
+def interpolate(start: np.ndarray, target: np.ndarray, index: int, n: int) -> np.ndarray:
+    """Setpoint ``index`` (0..n-1) of a phase: start + (index+1)/n * (target - start).
+
+    Written as (1-w)*start + w*target so that index n-1 (w = 1) lands exactly
+    on ``target``, bit for bit.
+    """
+    w = (index + 1) / n
+    return (1.0 - w) * start + w * target
+
+
+def _nan_to_none(arr: Optional[np.ndarray]) -> Optional[list]:
+    if arr is None:
+        return None
+    return [None if math.isnan(x) else float(x) for x in arr.tolist()]
+
+
+def _none_to_nan(values: Optional[Sequence[Optional[float]]]) -> Optional[np.ndarray]:
+    if values is None:
+        return None
+    return np.array([math.nan if x is None else float(x) for x in values], dtype=float)
+
+
+@dataclass(eq=False)
+class Gait:
+    """One gait: 8 PPs plus what is known about it.
+
+    ``df_bal`` (N, per PP) and ``x_over_l_design`` may hold NaN for PPs not
+    recorded yet. ``slope_deg`` is NaN when unknown (the designed level gait
+    uses 0.0 or NaN as its designer sees fit).
+    """
+
+    name: str
+    pps: np.ndarray
+    setpoints_per_phase: int = 250
+    slope_deg: float = math.nan
+    learned: bool = False
+    df_bal: Optional[np.ndarray] = None
+    x_over_l_design: Optional[np.ndarray] = None
+    swing_leg: tuple[str, ...] = DEFAULT_SWING_LEG
+    notes: str = ""
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str) or not self.name:
+            raise ValueError(f"gait name must be a non-empty string, got {self.name!r}")
+        self.pps = _vector(self.pps, (N_PPS, N_JOINTS), f"gait {self.name!r} pps")
+        # Two halves are needed for the pseudo-dynamic fade.
+        self.setpoints_per_phase = _check_int(self.setpoints_per_phase, 2, 65535, "setpoints_per_phase")
+        self.slope_deg = float(self.slope_deg)
+        if math.isinf(self.slope_deg):
+            raise ValueError(f"slope_deg must be finite or NaN, got {self.slope_deg}")
+        if not isinstance(self.learned, (bool, np.bool_)):
+            raise ValueError(f"learned must be a bool, got {self.learned!r}")
+        self.learned = bool(self.learned)
+        if self.df_bal is not None:
+            self.df_bal = _vector(self.df_bal, (N_PPS,), "df_bal", allow_nan=True)
+        if self.x_over_l_design is not None:
+            self.x_over_l_design = _vector(self.x_over_l_design, (N_PPS,), "x_over_l_design", allow_nan=True)
+        legs = tuple(self.swing_leg)
+        if len(legs) != 8 or any(leg not in SWING_LEGS for leg in legs):
+            raise ValueError(f"swing_leg must be 8 entries from {SWING_LEGS}, got {self.swing_leg!r}")
+        self.swing_leg = legs
+        if not isinstance(self.notes, str):
+            raise ValueError("notes must be a string")
+
+    @classmethod
+    def from_half(cls, name: str, first_half: ArrayLike, **kwargs: Any) -> "Gait":
+        """Build PP4-7 as the mirror images of PP0-3 (the second half-step)."""
+        half = _vector(first_half, (4, N_JOINTS), "first_half")
+        pps = np.vstack([half, np.array([mirror_pp(q) for q in half])])
+        return cls(name=name, pps=pps, **kwargs)
+
+    def setpoint(self, phase: int, index: int) -> np.ndarray:
+        """Setpoint ``index`` (0..n-1) of ``phase`` (1..8), linear from PP(phase-1) to PP(phase)."""
+        phase = _check_int(phase, 1, 8, "phase")
+        index = _check_int(index, 0, self.setpoints_per_phase - 1, "index")
+        return interpolate(self.pps[phase - 1], self.pps[phase % 8], index, self.setpoints_per_phase)
+
+    def copy(self) -> "Gait":
+        return Gait.from_dict(self.to_dict())
+
+    def equals(self, other: "Gait") -> bool:
+        """Exact equality, NaN == NaN."""
+        return self.to_dict() == other.to_dict()
+
+    def to_dict(self) -> dict[str, Any]:
+        """YAML/JSON-friendly dict; radians are authoritative, ``pps_deg`` is a view."""
+        return {
+            "name": self.name,
+            "joint_names": list(JOINT_NAMES),
+            "pps_rad": self.pps.tolist(),
+            "pps_deg": np.degrees(self.pps).tolist(),
+            "setpoints_per_phase": self.setpoints_per_phase,
+            "slope_deg": None if math.isnan(self.slope_deg) else self.slope_deg,
+            "learned": self.learned,
+            "df_bal_n": _nan_to_none(self.df_bal),
+            "x_over_l_design": _nan_to_none(self.x_over_l_design),
+            "swing_leg": list(self.swing_leg),
+            "notes": self.notes,
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "Gait":
+        """Inverse of to_dict. Accepts ``pps_deg`` alone (hand-written files);
+        if both are given they must agree, so an edit to one is never silently lost."""
+        names = d.get("joint_names")
+        if names is not None and tuple(names) != JOINT_NAMES:
+            raise ValueError(f"joint_names {names} differ from the project order {JOINT_NAMES}")
+        if "pps_rad" in d:
+            pps = _vector(d["pps_rad"], (N_PPS, N_JOINTS), "pps_rad")
+            if d.get("pps_deg") is not None:
+                deg = _vector(d["pps_deg"], (N_PPS, N_JOINTS), "pps_deg")
+                if not np.allclose(np.radians(deg), pps, rtol=0.0, atol=1e-9):
+                    raise ValueError("pps_rad and pps_deg disagree: edit one and delete the other")
+        elif "pps_deg" in d:
+            pps = np.radians(_vector(d["pps_deg"], (N_PPS, N_JOINTS), "pps_deg"))
+        else:
+            raise ValueError("gait dict needs pps_rad or pps_deg")
+        slope = d.get("slope_deg")
+        return cls(
+            name=d["name"],
+            pps=pps,
+            setpoints_per_phase=d.get("setpoints_per_phase", 250),
+            slope_deg=math.nan if slope is None else slope,
+            learned=d.get("learned", False),
+            df_bal=_none_to_nan(d.get("df_bal_n")),
+            x_over_l_design=_none_to_nan(d.get("x_over_l_design")),
+            swing_leg=tuple(d.get("swing_leg", DEFAULT_SWING_LEG)),
+            notes=d.get("notes", ""),
+        )
+
+
+@dataclass(frozen=True)
+class GaitStateData:
+    """Where the emitted setpoint sits in the gait (fields of sd2_msgs/GaitState)."""
+
+    pp: int  # 0..7, the PP the phase moves towards (= phase mod 8); the held PP when holding
+    phase: int  # 1..8
+    setpoint_index: int  # 0..setpoints_per_phase-1
+    setpoints_per_phase: int
+    step_count: int  # complete steps including this setpoint (increments at the last setpoint of phase 8)
+    gait_id: str
+    learned: bool
+    gait_slope_deg: float
+    holding: bool
+
+
+@dataclass
+class GaitMemoryConfig:
+    slope_tol_deg: float = 0.5  # select_for_slope: a learned gait within this of the slope is used
+
+
+@dataclass
+class _CorrectionCounts:
+    accepted: int = 0
+    rejected: dict[str, int] = field(default_factory=dict)
+
+    def reject(self, reason: str) -> bool:
+        self.rejected[reason] = self.rejected.get(reason, 0) + 1
+        return False
+
+
+class GaitMemory:
+    """Stored gaits (one designed level gait, learned gaits keyed by slope), a
+    working copy being walked and corrected, and the position in the walk.
+
+    Position semantics: ``advance()`` emits the setpoint at the current
+    position and then moves on. A correction applies from the next emitted
+    setpoint (lockstep order: force reading at t -> correction for t ->
+    setpoint for t).
+
+    Each phase starts from the posture actually reached at the end of the
+    previous phase. Without corrections that is PP(k-1) exactly; with a
+    pseudo-dynamic correction stored into PP k at the end of phase k, phase
+    k+1 still starts from the old PP k (reached because the offset faded to
+    zero), so the joint trajectory never jumps; the stored PP takes effect
+    from the next round on.
+    """
+
+    def __init__(
+        self,
+        level_gait: Gait,
+        learned_gaits: Iterable[Gait] = (),
+        config: Optional[GaitMemoryConfig] = None,
+    ) -> None:
+        self.config = config or GaitMemoryConfig()
+        if not math.isfinite(self.config.slope_tol_deg) or self.config.slope_tol_deg < 0.0:
+            raise ValueError(f"slope_tol_deg must be finite and >= 0, got {self.config.slope_tol_deg}")
+        if level_gait.learned:
+            raise ValueError(f"level gait {level_gait.name!r} is marked learned; it must be the designed gait")
+        self._n = level_gait.setpoints_per_phase
+        self._gaits: dict[str, Gait] = {}
+        self.level_name = level_gait.name
+        self._put(level_gait)
+        for g in learned_gaits:
+            if not g.learned or math.isnan(g.slope_deg):
+                raise ValueError(f"gait {g.name!r}: learned gaits need learned=True and a slope_deg")
+            if g.name in self._gaits:
+                raise ValueError(f"duplicate gait name {g.name!r}")
+            self._put(g)
+        self._current = self._gaits[self.level_name].copy()
+        self._current_source = self.level_name
+        self.counts = _CorrectionCounts()
+        self.reset_walk()
+
+    # -- stored gaits -------------------------------------------------------
+    def _put(self, gait: Gait) -> None:
+        if gait.setpoints_per_phase != self._n:
+            raise ValueError(
+                f"gait {gait.name!r} has {gait.setpoints_per_phase} setpoints per phase, memory uses {self._n}"
+            )
+        self._gaits[gait.name] = gait.copy()
+
+    @property
+    def gait_names(self) -> list[str]:
+        return list(self._gaits)
+
+    def get(self, name: str) -> Gait:
+        """A copy of a stored gait."""
+        if name not in self._gaits:
+            raise ValueError(f"no gait named {name!r}; have {self.gait_names}")
+        return self._gaits[name].copy()
+
+    @property
+    def level_gait(self) -> Gait:
+        return self.get(self.level_name)
+
+    @property
+    def current_gait(self) -> Gait:
+        """A copy of the working gait (with the corrections stored so far)."""
+        return self._current.copy()
+
+    @property
+    def df_bal(self) -> Optional[np.ndarray]:
+        """Level-ground df per PP (N), NaN where not recorded; None if never recorded."""
+        d = self._gaits[self.level_name].df_bal
+        return None if d is None else d.copy()
+
+    def select(self, name: str, reset_walk: bool = False) -> None:
+        """Walk with a copy of stored gait ``name``. The current phase continues
+        from the posture reached; a pending pseudo-dynamic offset is dropped."""
+        self._current = self.get(name)
+        self._current_source = name
+        self._offset[:] = 0.0
+        if reset_walk:
+            self.reset_walk()
+
+    def select_for_slope(self, slope_deg: float, tol_deg: Optional[float] = None) -> str:
+        """Use the learned gait nearest to ``slope_deg`` if within tol, else the
+        level gait (paper end of section 3.3). Returns the selected name."""
+        if not math.isfinite(slope_deg):
+            raise ValueError(f"slope_deg must be finite, got {slope_deg}")
+        tol = self.config.slope_tol_deg if tol_deg is None else tol_deg
+        if not math.isfinite(tol) or tol < 0.0:
+            raise ValueError(f"tol_deg must be finite and >= 0, got {tol}")
+        best, best_err = self.level_name, math.inf
+        for g in self._gaits.values():
+            if g.learned and abs(g.slope_deg - slope_deg) <= tol and abs(g.slope_deg - slope_deg) < best_err:
+                best, best_err = g.name, abs(g.slope_deg - slope_deg)
+        self.select(best)
+        return best
+
+    def store_learned(self, slope_deg: float, name: Optional[str] = None) -> str:
+        """Save the working gait (stored corrections; not a pending offset) as a
+        learned gait for ``slope_deg``; the walk goes on with it. Returns its name."""
+        if not math.isfinite(slope_deg):
+            raise ValueError(f"slope_deg must be finite, got {slope_deg}")
+        name = name or f"slope_{slope_deg:+.1f}deg"
+        if name == self.level_name:
+            raise ValueError("a learned gait cannot replace the level gait")
+        self._current.name = name
+        self._current.learned = True
+        self._current.slope_deg = float(slope_deg)
+        self._put(self._current)
+        self._current_source = name
+        return name
+
+    def record_df_bal(self, pp: int, df: Union[float, ArrayLike]) -> float:
+        """Store the mean of the level-ground df samples for ``pp`` into the
+        level gait (and the working copy if it is the level gait). Returns it."""
+        pp = _check_int(pp, 0, 7, "pp")
+        samples = np.atleast_1d(np.asarray(df, dtype=float))
+        if samples.ndim != 1 or samples.size == 0 or not np.all(np.isfinite(samples)):
+            raise ValueError(f"df must be a finite number or a non-empty 1-D list of them, got {df!r}")
+        mean = float(samples.mean())
+        targets = [self._gaits[self.level_name]]
+        if self._current_source == self.level_name:
+            targets.append(self._current)
+        for g in targets:
+            if g.df_bal is None:
+                g.df_bal = np.full(N_PPS, math.nan)
+            g.df_bal[pp] = mean
+        return mean
+
+    # -- the walk -----------------------------------------------------------
+    @property
+    def setpoints_per_phase(self) -> int:
+        return self._n
+
+    @property
+    def phase(self) -> int:
+        return self._phase
+
+    @property
+    def setpoint_index(self) -> int:
+        return self._index
+
+    @property
+    def step_count(self) -> int:
+        return self._step_count
+
+    @property
+    def holding(self) -> Optional[int]:
+        """The held PP, or None while walking."""
+        return self._hold_pp
+
+    @property
+    def offset(self) -> np.ndarray:
+        """The pseudo-dynamic offset D of the current phase (rad)."""
+        return self._offset.copy()
+
+    def reset_walk(self) -> None:
+        """Back to the home posture PP0: phase 1, index 0, no steps, walking."""
+        self._phase = 1
+        self._index = 0
+        self._step_count = 0
+        self._hold_pp: Optional[int] = None
+        self._phase_start = self._current.pps[0].copy()
+        self._offset = np.zeros(N_JOINTS)
+
+    def hold(self, pp: int) -> None:
+        """Static learning: every advance() emits PP ``pp`` (with its static
+        corrections). The setpoint jumps if the robot is not at PP pp; call it
+        when PP pp has just been reached. A pending offset is dropped."""
+        self._hold_pp = _check_int(pp, 0, 7, "pp")
+        self._offset[:] = 0.0
+
+    def release(self) -> None:
+        """Resume walking with the phase after the held PP, from the held posture."""
+        if self._hold_pp is None:
+            return
+        pp = self._hold_pp
+        self._phase_start = self._current.pps[pp].copy()
+        self._phase = pp_to_phase(pp) % 8 + 1
+        self._index = 0
+        self._hold_pp = None
+
+    def apply_correction(self, pp: int, delta: ArrayLike, mode: str = "static") -> bool:
+        """Add an adaptive-unit joint change ``delta`` (8,) rad to PP ``pp``.
+
+        static: accepted only while holding PP pp; the PP (and so the held
+        setpoint) moves by delta at once.
+        pseudo_dynamic: accepted only while walking, for the PP the current
+        phase moves towards, during the first half of the phase (next setpoint
+        index < n//2); accumulated into the offset D (see advance()).
+        Returns False for a rejected correction and counts it in ``counts``.
+        """
+        pp = _check_int(pp, 0, 7, "pp")
+        d = _vector(delta, (N_JOINTS,), "delta")
+        if mode not in CORRECTION_MODES:
+            raise ValueError(f"mode must be one of {CORRECTION_MODES}, got {mode!r}")
+        if mode == "static":
+            if self._hold_pp != pp:
+                return self.counts.reject("static_not_holding_this_pp")
+            self._current.pps[pp] += d
+        else:
+            if self._hold_pp is not None:
+                return self.counts.reject("pseudo_dynamic_while_holding")
+            if pp != self._phase % 8:
+                return self.counts.reject("pseudo_dynamic_wrong_pp")
+            if self._index >= self._n // 2:
+                return self.counts.reject("pseudo_dynamic_second_half")
+            self._offset += d
+        self.counts.accepted += 1
+        return True
+
+    def _state(self, pp: int, phase: int, index: int, holding: bool) -> GaitStateData:
+        return GaitStateData(
+            pp=pp, phase=phase, setpoint_index=index, setpoints_per_phase=self._n,
+            step_count=self._step_count, gait_id=self._current.name, learned=self._current.learned,
+            gait_slope_deg=self._current.slope_deg, holding=holding,
+        )
+
+    def advance(self) -> tuple[np.ndarray, GaitStateData]:
+        """Emit the next setpoint (8,) rad and its state, then move on.
+
+        Walking, phase k, index i, n setpoints, h = n // 2::
+
+            base = interpolate(start_k, PP_k, i, n)
+            q    = base + D                                  i <  h
+            q    = base + D * (1 - (i - h + 1) / (n - h))    i >= h  (exactly base at i = n-1)
+
+        After index n-1, D is added to PP k of the working gait and cleared;
+        after phase 8 the step count goes up by one.
+        """
+        n = self._n
+        if self._hold_pp is not None:
+            pp = self._hold_pp
+            return self._current.pps[pp].copy(), self._state(pp, pp_to_phase(pp), n - 1, True)
+        phase, i = self._phase, self._index
+        target_pp = phase % 8
+        base = interpolate(self._phase_start, self._current.pps[target_pp], i, n)
+        h = n // 2
+        if i < h:
+            q = base + self._offset
+        elif i < n - 1:
+            q = base + self._offset * (1.0 - (i - h + 1) / (n - h))
+        else:
+            q = base.copy()
+        if i == n - 1:
+            if np.any(self._offset != 0.0):
+                self._current.pps[target_pp] += self._offset
+                self._offset[:] = 0.0
+            self._phase_start = base
+            self._index = 0
+            self._phase = phase % 8 + 1
+            if phase == 8:
+                self._step_count += 1
+        else:
+            self._index = i + 1
+        return q, self._state(target_pp, phase, i, False)
+
+    # -- persistence ----------------------------------------------------------
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "format": "sd2_gait_memory",
+            "version": 1,
+            "level_gait": self.level_name,
+            "slope_tol_deg": self.config.slope_tol_deg,
+            "gaits": [g.to_dict() for g in self._gaits.values()],
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "GaitMemory":
+        if d.get("format") != "sd2_gait_memory" or d.get("version") != 1:
+            raise ValueError(f"not an sd2_gait_memory version 1 document: {d.get('format')!r} {d.get('version')!r}")
+        gaits = [Gait.from_dict(g) for g in d["gaits"]]
+        level = [g for g in gaits if g.name == d["level_gait"]]
+        if len(level) != 1:
+            raise ValueError(f"level gait {d['level_gait']!r} not found exactly once")
+        others = [g for g in gaits if g.name != d["level_gait"]]
+        return cls(level[0], others, GaitMemoryConfig(slope_tol_deg=float(d.get("slope_tol_deg", 0.5))))
+
+    def save(self, path: Union[str, Path]) -> None:
+        """Write YAML (.yaml/.yml) or JSON (.json) atomically (temp file + os.replace)."""
+        path = Path(path)
+        text = _dump(self.to_dict(), path)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                f.write(text)
+                f.flush()
+                os.fsync(f.fileno())
+            os.replace(tmp, path)
+        except BaseException:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+            raise
+
+    @classmethod
+    def load(cls, path: Union[str, Path]) -> "GaitMemory":
+        path = Path(path)
+        text = path.read_text(encoding="utf-8")
+        data = json.loads(text) if _fmt(path) == "json" else yaml.safe_load(text)
+        return cls.from_dict(data)
+
+
+def _fmt(path: Path) -> str:
+    suffix = path.suffix.lower()
+    if suffix == ".json":
+        return "json"
+    if suffix in (".yaml", ".yml"):
+        return "yaml"
+    raise ValueError(f"gait memory file must end in .yaml, .yml or .json, got {path.name!r}")
+
+
+def _dump(data: dict[str, Any], path: Path) -> str:
+    if _fmt(path) == "json":
+        return json.dumps(data, indent=1, allow_nan=False) + "\n"
+    return yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=120)

@@ -1,0 +1,161 @@
+"""PIController and InputWatchdog on a toy integrator plant qdot = K*(u - u_load)."""
+import math
+
+import numpy as np
+import pytest
+
+from sd2_control.pi_controller import InputWatchdog, PIController
+
+DT = 0.028  # the paper's setpoint period
+
+
+def simulate(ctrl: PIController, r: np.ndarray, steps: int, K: float = 1.0, load: float = 3.0):
+    """Integrator plant with a constant load bias (volts needed just to hold still)."""
+    q = np.zeros(ctrl.n_joints)
+    qs, us, its = [], [], []
+    for _ in range(steps):
+        u = ctrl.compute(r, q, DT)
+        q = q + DT * K * (u - load)
+        qs.append(q.copy())
+        us.append(u)
+        its.append(ctrl.i_term)
+    return np.array(qs), np.array(us), np.array(its)
+
+
+def test_step_response_zero_steady_state_error_thanks_to_integral():
+    r = np.linspace(0.2, 1.0, 8)
+    pi = PIController(p=20.0, i=10.0)
+    qs, us, _ = simulate(pi, r, 2000)
+    np.testing.assert_allclose(qs[-1], r, atol=1e-9)
+    # The integral carries the whole load: 3 V.
+    np.testing.assert_allclose(pi.i_term, 3.0, atol=1e-9)
+    # Without the integral the load leaves error load/p = 0.15 rad.
+    p_only = PIController(p=20.0, i=0.0)
+    qs_p, _, _ = simulate(p_only, r, 2000)
+    np.testing.assert_allclose(r - qs_p[-1], 3.0 / 20.0, atol=1e-9)
+
+
+def test_output_never_exceeds_clamp():
+    pi = PIController(p=200.0, i=50.0, u_min=-5.0, u_max=7.0, antiwindup_strategy="none")
+    rng = np.random.Generator(np.random.PCG64(3))
+    for _ in range(500):
+        u = pi.compute(rng.uniform(-10, 10, 8), rng.uniform(-10, 10, 8), DT)
+        assert u.max() <= 7.0 and u.min() >= -5.0
+    # and it does reach both limits
+    assert pi.compute(np.full(8, 10.0), np.zeros(8), DT).max() == 7.0
+
+
+def _big_step(strategy: str):
+    pi = PIController(n_joints=1, p=20.0, i=10.0, u_min=-4.0, u_max=4.0, antiwindup_strategy=strategy)
+    qs, us, its = simulate(pi, np.array([10.0]), 4000)
+    return qs[:, 0], us[:, 0], its[:, 0]
+
+
+def test_back_calculation_limits_overshoot_after_long_saturation():
+    q_bc, u_bc, _ = _big_step("back_calculation")
+    q_none, u_none, _ = _big_step("none")
+    # Both saturate for a long time (>= 350 steps = 9.8 s).
+    assert np.sum(u_bc == 4.0) > 350 and np.sum(u_none == 4.0) > 350
+    over_bc = q_bc.max() - 10.0
+    over_none = q_none.max() - 10.0
+    # Measured: 0.047 rad vs 8.2 rad.
+    assert over_none > 8.0
+    assert over_bc < 0.06
+    assert over_bc < over_none / 100.0
+    assert abs(q_bc[-1] - 10.0) < 1e-9 and abs(q_none[-1] - 10.0) < 1e-6
+
+
+def test_conditional_integration_freezes_integral_while_saturated():
+    q, u, its = _big_step("conditional_integration")
+    sat = np.flatnonzero(u == 4.0)
+    assert len(sat) > 300
+    # While saturated with e*v > 0 the integral must not move at all.
+    first = sat[0]
+    assert np.all(its[first : sat[-1]] == its[first])
+    assert np.all(its[sat] == 0.0)
+    assert q.max() - 10.0 < 1e-9  # no overshoot on this plant
+    assert abs(q[-1] - 10.0) < 1e-9
+
+
+def test_exact_law_one_step_back_calculation():
+    pi = PIController(n_joints=2, p=[10.0, 2.0], i=[5.0, 1.0], u_min=-12, u_max=12, tracking_time_constant=0.5)
+    u = pi.compute([2.0, 0.5], [0.0, 0.0], 0.01)
+    v = np.array([20.0, 1.0])
+    np.testing.assert_array_equal(u, [12.0, 1.0])
+    e = np.array([2.0, 0.5])
+    expected_i = 0.01 * (np.array([5.0, 1.0]) * e + (u - v) / 0.5)
+    np.testing.assert_allclose(pi.i_term, expected_i, rtol=0, atol=1e-15)
+
+
+def test_integral_clamp_limits_contribution():
+    pi = PIController(n_joints=1, p=1.0, i=100.0, i_clamp_min=-0.5, i_clamp_max=0.5, antiwindup_strategy="none")
+    for _ in range(100):
+        pi.compute([1.0], [0.0], DT)
+    assert pi.i_term[0] == 0.5
+
+
+def test_per_joint_gains():
+    p = np.arange(1.0, 9.0)
+    pi = PIController(p=p, i=0.0)
+    u = pi.compute(np.full(8, 0.5), np.zeros(8), DT)
+    np.testing.assert_array_equal(u, 0.5 * p)
+    assert pi.tracking_time_constant.shape == (8,)
+
+
+def test_nan_error_and_bad_dt_raise_and_leave_state_untouched():
+    pi = PIController(p=20.0, i=10.0)
+    pi.compute(np.ones(8), np.zeros(8), DT)
+    before = pi.i_term
+    bad = np.zeros(8)
+    bad[3] = math.nan
+    with pytest.raises(ValueError, match="non-finite"):
+        pi.compute(np.ones(8), bad, DT)
+    with pytest.raises(ValueError, match="dt"):
+        pi.compute(np.ones(8), np.zeros(8), 0.0)
+    with pytest.raises(ValueError, match="dt"):
+        pi.compute(np.ones(8), np.zeros(8), -DT)
+    np.testing.assert_array_equal(pi.i_term, before)
+    pi.reset()
+    np.testing.assert_array_equal(pi.i_term, np.zeros(8))
+
+
+@pytest.mark.parametrize(
+    "kwargs",
+    [
+        {"p": -1.0},
+        {"i": -0.1},
+        {"p": math.nan},
+        {"p": [1.0, 2.0]},
+        {"u_min": 5.0, "u_max": 5.0},
+        {"u_max": math.inf},
+        {"antiwindup_strategy": "clamp"},
+        {"p": 0.0, "i": 1.0},
+        {"i": 1.0, "p": 1.0, "n_joints": 0},
+        {"tracking_time_constant": 0.0},
+        {"i_clamp_min": 1.0, "i_clamp_max": 0.0},
+    ],
+)
+def test_constructor_validation(kwargs):
+    args = {"p": 20.0, "i": 10.0}
+    args.update(kwargs)
+    with pytest.raises(ValueError):
+        PIController(**args)
+
+
+def test_watchdog_decisions():
+    wd = InputWatchdog(timeout=0.1)
+    d = wd.check(1.0, None, None)
+    assert d.action == "zero" and "joint state" in d.reason and d.changed
+    assert wd.check(1.0, None, 0.99).action == "zero"  # no setpoint yet
+    d = wd.check(1.0, 0.98, 0.99)
+    assert d.action == "run" and d.changed
+    assert not wd.check(1.01, 0.99, 1.0).changed
+    d = wd.check(2.0, 1.0, 1.99)
+    assert d.action == "hold_setpoint" and "holding" in d.reason and d.changed
+    d = wd.check(2.0, 1.99, 1.5)
+    assert d.action == "zero" and "stale" in d.reason
+    assert wd.check(0.5, 1.99, 1.5).action == "zero"  # clock went backwards (sim reset)
+    with pytest.raises(ValueError):
+        InputWatchdog(timeout=0.0)
+    with pytest.raises(ValueError):
+        wd.check(math.nan, 0.0, 0.0)
