@@ -1,0 +1,42 @@
+#!/usr/bin/env python3
+"""Figures and summary.txt for a recorded sd2 run.
+
+usage: analyze_bag.py RUN_DIR [--out DIR] [--reference RUN_DIR_OR_BAG]
+
+RUN_DIR is a run folder holding bag/ or a bag folder itself (or an .mcap file).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "ros2_ws" / "src" / "sd2_bringup"))
+
+from sd2_bringup.bag_analysis import analyze, find_bag  # noqa: E402
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("run_dir", help="run folder (with bag/), bag folder or .mcap file")
+    ap.add_argument("--out", help="output folder (default RUN_DIR/figures)")
+    ap.add_argument("--reference", help="run or bag to compare with (e.g. level walking)")
+    a = ap.parse_args(argv)
+    for p, what in ((a.run_dir, "run"), (a.reference, "reference")):
+        if p is None:
+            continue
+        try:
+            find_bag(p)
+        except FileNotFoundError as e:
+            print(f"analyze_bag: {what}: {e}", file=sys.stderr)
+            return 1
+    res = analyze(a.run_dir, a.out, a.reference)
+    print(f"bag: {res.bag}")
+    for f in res.figures:
+        print(f"figure: {f}")
+    print(f"summary: {res.summary_path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,130 @@
+#!/usr/bin/env python3
+"""Republish a rosbag2 MCAP bag's messages on their topics (raw CDR bytes).
+
+usage: replay_bag.py BAG [--rate R | --max-speed] [--topics T ...] [--clock]
+
+Messages go out in log-time order at the recorded pace scaled by --rate, or as
+fast as possible with --max-speed. --clock also publishes /clock from the log
+times (skip a recorded /clock then, or it is published twice). Each topic's
+publisher offers the reliability/durability recorded in the bag.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import math
+import os
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "ros2_ws" / "src" / "sd2_bringup"))
+
+import yaml  # noqa: E402
+
+from sd2_bringup.bag_analysis import find_bag  # noqa: E402
+from sd2_bringup.mcap_bag import find_mcap_files, iter_records_tolerant  # noqa: E402
+
+
+def message_class(type_name: str):
+    pkg, ns, name = type_name.split("/")
+    return getattr(importlib.import_module(f"{pkg}.{ns}"), name)
+
+
+def read_raw(bag: Path, topics):
+    """(log_time, topic, bytes) of every readable message; {topic: (type, qos yaml)}."""
+    from mcap.records import Channel, Message, Schema
+    files = [bag] if bag.is_file() else find_mcap_files(bag)
+    schemas, channels, out, info = {}, {}, [], {}
+    for f in files:
+        it, _ = iter_records_tolerant(f)
+        for rec in it:
+            if isinstance(rec, Schema):
+                schemas[rec.id] = rec
+            elif isinstance(rec, Channel):
+                channels[rec.id] = rec
+            elif isinstance(rec, Message):
+                ch = channels.get(rec.channel_id)
+                if ch is None or ch.schema_id not in schemas or (topics and ch.topic not in topics):
+                    continue
+                info[ch.topic] = (schemas[ch.schema_id].name,
+                                  ch.metadata.get("offered_qos_profiles", ""))
+                out.append((rec.log_time, len(out), ch.topic, rec.data))
+    out.sort()  # log time, then file order
+    return out, info
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("bag")
+    g = ap.add_mutually_exclusive_group()
+    g.add_argument("--rate", type=float, default=1.0, help="playback speed factor (default 1)")
+    g.add_argument("--max-speed", action="store_true", help="publish as fast as possible")
+    ap.add_argument("--topics", nargs="+", help="only these topics")
+    ap.add_argument("--clock", action="store_true", help="publish /clock from the log times")
+    ap.add_argument("--wait", type=float, default=1.0,
+                    help="s to wait after creating publishers, for discovery (default 1)")
+    a = ap.parse_args(argv)
+    if not (math.isfinite(a.rate) and a.rate > 0):
+        print("replay_bag: --rate must be finite and > 0", file=sys.stderr)
+        return 2
+    try:
+        bag = find_bag(a.bag)
+    except FileNotFoundError as e:
+        print(f"replay_bag: {e}", file=sys.stderr)
+        return 1
+    msgs, info = read_raw(bag, set(a.topics or []))
+    if not msgs:
+        print(f"replay_bag: no messages to play in {bag}", file=sys.stderr)
+        return 1
+
+    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    import rclpy
+    from rclpy.executors import ExternalShutdownException
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from rosgraph_msgs.msg import Clock
+
+    rclpy.init()
+    node = rclpy.create_node("replay_bag")
+    pubs = {}
+    for topic, (type_name, qos_yaml) in info.items():
+        offered = yaml.safe_load(qos_yaml) if qos_yaml else None
+        qos = QoSProfile(depth=1000)
+        if isinstance(offered, list) and offered:
+            if offered[0].get("reliability") == "best_effort":
+                qos.reliability = ReliabilityPolicy.BEST_EFFORT
+            if offered[0].get("durability") == "transient_local":
+                qos.durability = DurabilityPolicy.TRANSIENT_LOCAL
+        try:
+            pubs[topic] = node.create_publisher(message_class(type_name), topic, qos)
+        except (ImportError, AttributeError) as e:
+            node.get_logger().warn(f"skipping {topic}: no message class for {type_name} ({e})")
+    clock_pub = node.create_publisher(Clock, "/clock", 10) if a.clock else None
+    sent = 0
+    try:
+        time.sleep(a.wait)
+        t_bag0, t_wall0 = msgs[0][0], time.monotonic()
+        for log_time, _, topic, data in msgs:
+            if not a.max_speed:
+                due = t_wall0 + (log_time - t_bag0) * 1e-9 / a.rate
+                delay = due - time.monotonic()
+                if delay > 0:
+                    time.sleep(delay)
+            if clock_pub is not None:
+                c = Clock()
+                c.clock.sec, c.clock.nanosec = divmod(log_time, 1_000_000_000)
+                clock_pub.publish(c)
+            if topic in pubs:
+                pubs[topic].publish(bytes(data))
+                sent += 1
+        node.get_logger().info(f"replayed {sent} messages on {len(pubs)} topics")
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
