@@ -1,0 +1,361 @@
+"""Every physical parameter of the simulated SD-2, in one place, with reasons.
+
+SD-2's real dimensions, masses, motors and gear ratios are not public. The
+paper (Salatian, Yi & Zheng 1997, section 2) gives only the topology (9 links,
+8 hinge joints, no knees, front/back symmetric, three contact points per foot
+with strain gauges at toe and heel), the amplifier limits (12 V, 2 A per
+joint) and potentiometers for the joint angles. Everything else below is
+chosen; the reason is next to each value. `mjcf(params)` renders the
+parameters as the MuJoCo model, so the XML can never disagree with them.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields, replace
+
+import numpy as np
+
+# Conventions order (docs/conventions.md); every 8-vector uses it.
+JOINT_NAMES: tuple[str, ...] = (
+    "left_hip_pitch", "left_hip_roll", "left_ankle_pitch", "left_ankle_roll",
+    "right_hip_pitch", "right_hip_roll", "right_ankle_pitch", "right_ankle_roll",
+)
+# Contact spheres, in the order of GroundTruth.contact_forces.
+CONTACT_NAMES: tuple[str, ...] = (
+    "left_toe", "left_heel", "left_third", "right_toe", "right_heel", "right_third",
+)
+ACTUATOR_MODES = ("voltage", "torque")
+
+
+@dataclass(frozen=True)
+class RobotParams:
+    # ---- geometry (m). Sole = bottom of the contact spheres, home posture.
+    foot_length: float = 0.16
+    """L, toe-to-heel contact distance. With the COG 0.652 m up it gives
+    h/L = 4.07, inside the 4.0-4.3 band: the PP2 posture shifts from X/L 1.1
+    to 0.89 on 3 deg and is 0.6 (inside the heel edge 0.5) on 7 deg."""
+    contact_radius: float = 0.004
+    """Small spheres approximate the paper's point contacts (Fig. 3)."""
+    third_point_medial: float = 0.07
+    """Lateral offset of the unsensed third point toward the other foot, at
+    mid-length so f_heel - f_toe depends only on the COG's x offset (eqs. 1-3).
+    Wide, because the single-support triangle narrows to nothing at the heel."""
+    third_point_raise: float = 0.0001
+    """The third sphere sits 0.1 mm above the toe-heel sole plane. Under load
+    the stiff contacts sink 0.025 mm at 30 N, 0.07 mm at 87 N, so while the toe-heel lines carry the
+    robot (double support) it is unloaded and F_tot of the four gauges is the
+    whole weight, as the paper's eqs. (1)-(3) assume; in single support it
+    catches the foot after 0.13 deg of inward roll and gives lateral support."""
+    foot_width: float = 0.085
+    foot_thickness: float = 0.02
+    ankle_pitch_height: float = 0.05
+    """Ankle pitch axis above the sole (foot body origin)."""
+    ankle_link_length: float = 0.03
+    """Ankle roll axis above the ankle pitch axis (chain leg-roll-link-pitch-foot)."""
+    leg_length: float = 0.52
+    """Ankle roll axis to hip roll axis; sets the ~1 m total height."""
+    hip_link_length: float = 0.03
+    """Hip roll axis to the (collinear) hip pitch axis."""
+    hip_half_width: float = 0.085
+    """Lateral distance of each leg from the midline; the COG moves this far
+    to reach single support; leaves 2 cm between the sole plates."""
+    torso_size: tuple[float, float, float] = (0.16, 0.26, 0.36)
+    """Torso box (x, y, z); its bottom sits 0.02 m above the hip pitch axis."""
+    torso_com_height: float = 0.22
+    """Torso COM above the hip pitch axis: puts the whole COG at 0.652 m and
+    makes a hip-pitch pair change move the COG by ~0.13 m/rad (torso bending)."""
+    leg_com_from_top: float = 0.18
+    """Leg COM below the hip roll axis (motor masses near the top)."""
+
+    # ---- masses (kg). Total 12.3 kg, inside the 10-15 kg brief.
+    torso_mass: float = 7.5
+    """Torso carries the 4 hip motors and the frame: 61 % of the mass, so
+    bending the torso moves the COG noticeably."""
+    hip_link_mass: float = 0.4
+    leg_mass: float = 1.3
+    """Includes the two ankle motors and gearboxes."""
+    ankle_link_mass: float = 0.3
+    foot_mass: float = 0.4
+
+    # ---- joints
+    hip_pitch_range_deg: float = 45.0
+    hip_roll_range_deg: float = 30.0
+    ankle_pitch_range_deg: float = 45.0
+    ankle_roll_range_deg: float = 30.0
+    """Symmetric limits; wide enough for 20 deg slopes, inside the 300 deg pot."""
+    joint_damping: float = 0.5
+    """N m s/rad, gearbox viscous loss (back-EMF damping is in the actuator)."""
+    joint_frictionloss: float = 0.2
+    """N m, gearbox dry friction; small against the ~5-10 N m holding torques."""
+
+    # ---- DC motor + gearbox, command = amplifier voltage (paper: 12 V, 2 A)
+    actuator_mode: str = "voltage"
+    """'voltage' (command in V) or 'torque' (command in N m, same clamp)."""
+    gear_ratio: float = 350.0
+    """N: max torque 17.5 N m against the largest holding torque measured,
+    12.5 N m (stance hip roll in single support); no-load speed 1.37 rad/s."""
+    motor_kt: float = 0.025
+    """N m/A torque constant (small 12 V DC motor)."""
+    motor_ke: float = 0.025
+    """V s/rad back-EMF constant (= kt in SI)."""
+    motor_resistance: float = 2.0
+    """Ohm armature resistance: stall current 6 A at 12 V, clamped to 2 A."""
+    max_voltage: float = 12.0
+    max_current: float = 2.0
+    rotor_inertia: float = 1.0e-6
+    """kg m^2; reflected through the gearbox as armature = J N^2 = 0.09."""
+
+    # ---- sensors
+    pot_range_deg: float = 300.0
+    pot_bits: int = 12
+    """12-bit ADC over a 300 deg pot: 0.073 deg (1.28 mrad) per count."""
+    pot_noise_std: float = 0.0006
+    """rad, about half a count of electrical noise."""
+    gauge_noise_std: float = 0.3
+    """N per gauge; the paper set eps = 1 N from the noise level."""
+    gauge_resolution: float = 0.1
+    """N, the paper's force unit."""
+    gauge_bias: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    """N per gauge [l_toe, l_heel, r_toe, r_heel], added to every reading."""
+
+    # ---- contact (soft-contact parameters of MuJoCo)
+    friction: float = 1.0
+    """Sliding friction; > tan(20 deg) = 0.36 with margin (brief asks >= 0.8)."""
+    solref: tuple[float, float] = (0.005, 1.0)
+    """Time constant 5 ms (>= 2 timesteps, stable) and critical damping: stiff
+    enough that the feet sink < 1 mm under the robot's weight."""
+    solimp: tuple[float, float, float] = (0.95, 0.99, 0.001)
+    """High impedance reached within 1 mm penetration."""
+    contact_load_threshold: float = 0.5
+    """N; a contact carrying more counts as loaded (contact flags, polygon)."""
+
+    # ---- simulation
+    timestep: float = 0.001
+    control_period: float = 0.028
+    """One Simulator.step = one setpoint period of the paper (28 ms)."""
+    fall_tilt_deg: float = 30.0
+    """Torso tilt from the ground normal that counts as a fall."""
+    gravity: float = 9.81
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            v = getattr(self, f.name)
+            vals = v if isinstance(v, tuple) else (v,)
+            for x in vals:
+                if isinstance(x, (int, float)) and not math.isfinite(x):
+                    raise ValueError(f"RobotParams.{f.name} must be finite, got {v!r}")
+        positive = ("foot_length", "contact_radius", "foot_width", "foot_thickness",
+                    "ankle_pitch_height", "ankle_link_length", "leg_length",
+                    "hip_link_length", "hip_half_width", "torso_mass", "hip_link_mass",
+                    "leg_mass", "ankle_link_mass", "foot_mass", "gear_ratio", "motor_kt",
+                    "motor_ke", "motor_resistance", "max_voltage", "max_current",
+                    "rotor_inertia", "pot_range_deg", "timestep", "control_period",
+                    "fall_tilt_deg", "friction", "gravity")
+        for name in positive:
+            if getattr(self, name) <= 0:
+                raise ValueError(f"RobotParams.{name} must be > 0, got {getattr(self, name)}")
+        for name in ("pot_noise_std", "gauge_noise_std", "gauge_resolution",
+                     "joint_damping", "joint_frictionloss", "third_point_medial", "third_point_raise",
+                     "contact_load_threshold"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"RobotParams.{name} must be >= 0, got {getattr(self, name)}")
+        if self.actuator_mode not in ACTUATOR_MODES:
+            raise ValueError(f"actuator_mode must be one of {ACTUATOR_MODES}, got {self.actuator_mode!r}")
+        if self.pot_bits < 0:
+            raise ValueError(f"pot_bits must be >= 0 (0 = no quantisation), got {self.pot_bits}")
+        if len(self.gauge_bias) != 4:
+            raise ValueError(f"gauge_bias needs 4 values, got {len(self.gauge_bias)}")
+        if len(self.torso_size) != 3 or min(self.torso_size) <= 0:
+            raise ValueError(f"torso_size needs 3 positive values, got {self.torso_size}")
+        ratio = self.control_period / self.timestep
+        if round(ratio) < 1 or abs(ratio - round(ratio)) > 1e-6:
+            raise ValueError(f"control_period ({self.control_period}) must be a whole "
+                             f"multiple of timestep ({self.timestep})")
+        if self.ankle_pitch_height <= self.contact_radius + self.foot_thickness / 2:
+            raise ValueError("ankle_pitch_height must clear the foot plate and spheres")
+
+    # ---- derived quantities
+    @property
+    def substeps(self) -> int:
+        return int(round(self.control_period / self.timestep))
+
+    @property
+    def max_torque(self) -> float:
+        """N m at the joint: the 2 A current limit through kt and the gearbox."""
+        return self.gear_ratio * self.motor_kt * self.max_current
+
+    @property
+    def volt_gain(self) -> float:
+        """N m per V at zero speed: N kt / R."""
+        return self.gear_ratio * self.motor_kt / self.motor_resistance
+
+    @property
+    def emf_damping(self) -> float:
+        """N m s/rad of back-EMF damping: N^2 kt ke / R."""
+        return self.gear_ratio ** 2 * self.motor_kt * self.motor_ke / self.motor_resistance
+
+    @property
+    def no_load_speed(self) -> float:
+        """rad/s at the joint with 12 V and no load."""
+        return self.max_voltage / (self.motor_ke * self.gear_ratio)
+
+    @property
+    def armature(self) -> float:
+        return self.rotor_inertia * self.gear_ratio ** 2
+
+    @property
+    def pot_resolution(self) -> float:
+        """rad per ADC count (0 = no quantisation)."""
+        return 0.0 if self.pot_bits == 0 else math.radians(self.pot_range_deg) / 2 ** self.pot_bits
+
+    @property
+    def hip_pitch_height(self) -> float:
+        return (self.ankle_pitch_height + self.ankle_link_length + self.leg_length
+                + self.hip_link_length)
+
+    @property
+    def total_mass(self) -> float:
+        return self.torso_mass + 2 * (self.hip_link_mass + self.leg_mass
+                                      + self.ankle_link_mass + self.foot_mass)
+
+    def voltage_for(self, torque: np.ndarray, qvel: np.ndarray) -> np.ndarray:
+        """Voltage that makes the motor model produce `torque` at `qvel` (no clamp)."""
+        return (np.asarray(torque, float) + self.emf_damping * np.asarray(qvel, float)) / self.volt_gain
+
+    def noise_free(self) -> "RobotParams":
+        """Same robot with ideal sensors (no noise, no bias, no quantisation)."""
+        return replace(self, pot_noise_std=0.0, pot_bits=0, gauge_noise_std=0.0,
+                       gauge_resolution=0.0, gauge_bias=(0.0, 0.0, 0.0, 0.0))
+
+
+def _box_inertia(mass: float, sx: float, sy: float, sz: float) -> str:
+    """Diagonal inertia of a solid box with full sizes sx, sy, sz."""
+    ix = mass * (sy ** 2 + sz ** 2) / 12
+    iy = mass * (sx ** 2 + sz ** 2) / 12
+    iz = mass * (sx ** 2 + sy ** 2) / 12
+    return f"{ix:.6g} {iy:.6g} {iz:.6g}"
+
+
+def _leg_xml(p: RobotParams, side: str) -> str:
+    s = 1.0 if side == "left" else -1.0
+    r = p.contact_radius
+    hp, hr = math.radians(p.hip_pitch_range_deg), math.radians(p.hip_roll_range_deg)
+    ap, ar = math.radians(p.ankle_pitch_range_deg), math.radians(p.ankle_roll_range_deg)
+    sole = -p.ankle_pitch_height                      # sole z in the foot frame
+    cz = sole + r                                     # sphere centres
+    plate_z = cz + p.foot_thickness / 2 + 0.001       # plate bottom 1 mm above sphere centres
+    medial = -s * p.third_point_medial                # toward the other foot
+    plate_y = -s * (p.third_point_medial - p.foot_width / 2 + 0.005)
+    plate_len = p.foot_length + 2 * r
+    return f"""
+      <body name="{side}_hip_link" pos="0 {s * p.hip_half_width:.6g} 0">
+        <joint name="{side}_hip_pitch" class="pitch" range="{-hp:.6g} {hp:.6g}"/>
+        <inertial pos="0 0 {-p.hip_link_length / 2:.6g}" mass="{p.hip_link_mass:.6g}"
+                  diaginertia="{_box_inertia(p.hip_link_mass, 0.06, 0.06, 0.06)}"/>
+        <geom class="link" type="cylinder" size="0.03 0.03" euler="0 90 0" rgba="0.3 0.3 0.35 1"/>
+        <body name="{side}_leg" pos="0 0 {-p.hip_link_length:.6g}">
+          <joint name="{side}_hip_roll" class="roll" range="{-hr:.6g} {hr:.6g}"/>
+          <inertial pos="0 0 {-p.leg_com_from_top:.6g}" mass="{p.leg_mass:.6g}"
+                    diaginertia="{_box_inertia(p.leg_mass, 0.05, 0.05, p.leg_length)}"/>
+          <geom class="link" type="capsule" size="0.022" fromto="0 0 -0.03 0 0 {-p.leg_length + 0.03:.6g}"/>
+          <geom class="link" type="cylinder" size="0.03 0.03" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
+          <body name="{side}_ankle_link" pos="0 0 {-p.leg_length:.6g}">
+            <joint name="{side}_ankle_roll" class="roll" range="{-ar:.6g} {ar:.6g}"/>
+            <inertial pos="0 0 {-p.ankle_link_length / 2:.6g}" mass="{p.ankle_link_mass:.6g}"
+                      diaginertia="{_box_inertia(p.ankle_link_mass, 0.05, 0.05, 0.05)}"/>
+            <geom class="link" type="cylinder" size="0.025 0.025" euler="0 90 0" rgba="0.3 0.3 0.35 1"/>
+            <body name="{side}_foot" pos="0 0 {-p.ankle_link_length:.6g}">
+              <joint name="{side}_ankle_pitch" class="pitch" range="{-ap:.6g} {ap:.6g}"/>
+              <inertial pos="0 0 {plate_z + p.foot_thickness / 2:.6g}" mass="{p.foot_mass:.6g}"
+                        diaginertia="{_box_inertia(p.foot_mass, plate_len, p.foot_width, p.foot_thickness)}"/>
+              <geom class="link" type="cylinder" size="0.025 0.025" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
+              <geom name="{side}_sole_plate" class="plate" type="box"
+                    size="{plate_len / 2:.6g} {p.foot_width / 2:.6g} {p.foot_thickness / 2:.6g}"
+                    pos="0 {plate_y:.6g} {plate_z + p.foot_thickness / 2:.6g}"/>
+              <geom name="{side}_toe" class="contact" pos="{p.foot_length / 2:.6g} 0 {cz:.6g}" rgba="0.9 0.2 0.2 1"/>
+              <geom name="{side}_heel" class="contact" pos="{-p.foot_length / 2:.6g} 0 {cz:.6g}" rgba="0.2 0.2 0.9 1"/>
+              <geom name="{side}_third" class="contact" pos="0 {medial:.6g} {cz + p.third_point_raise:.6g}" rgba="0.2 0.8 0.2 1"/>
+            </body>
+          </body>
+        </body>
+      </body>"""
+
+
+def mjcf(p: RobotParams | None = None) -> str:
+    """MJCF text of SD-2 for these parameters (ground geoms included, level)."""
+    p = p or RobotParams()
+    if p.actuator_mode == "voltage":
+        # force = (N kt / R) V - (N^2 kt ke / R) qvel, clamped to N kt 2 A.
+        act_default = (f'<general ctrllimited="true" ctrlrange="{-p.max_voltage:.6g} {p.max_voltage:.6g}" '
+                       f'forcelimited="true" forcerange="{-p.max_torque:.6g} {p.max_torque:.6g}" '
+                       f'gainprm="{p.volt_gain:.9g}" biastype="affine" '
+                       f'biasprm="0 0 {-p.emf_damping:.9g}"/>')
+    else:
+        act_default = (f'<general ctrllimited="true" ctrlrange="{-p.max_torque:.6g} {p.max_torque:.6g}" '
+                       f'forcelimited="true" forcerange="{-p.max_torque:.6g} {p.max_torque:.6g}" '
+                       f'gainprm="1" biastype="none"/>')
+    tx, ty, tz = p.torso_size
+    torso_bottom = 0.02
+    actuators = "\n    ".join(f'<general name="{n}" joint="{n}"/>' for n in JOINT_NAMES)
+    sol = f'solref="{p.solref[0]:.6g} {p.solref[1]:.6g}" solimp="{p.solimp[0]:.6g} {p.solimp[1]:.6g} {p.solimp[2]:.6g}"'
+    return f"""<mujoco model="sd2">
+  <!-- Generated by sd2_sim.robot_params.mjcf(); edit RobotParams, not this file. -->
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="{p.timestep:.6g}" integrator="implicitfast" gravity="0 0 {-p.gravity:.6g}">
+    <!-- The ground boxes move at run time; the midphase BVH of the world body
+         would keep their compile-time boxes, so it is off (few geoms anyway). -->
+    <flag midphase="disable"/>
+  </option>
+  <!-- Fixed extent: the 200 m ground boxes would otherwise push the near clip plane out. -->
+  <statistic extent="1.5" center="0 0 0.5"/>
+  <visual><global offwidth="1280" offheight="960"/><quality shadowsize="4096"/></visual>
+  <default>
+    <joint type="hinge" damping="{p.joint_damping:.6g}" frictionloss="{p.joint_frictionloss:.6g}"
+           armature="{p.armature:.6g}" limited="true"/>
+    <default class="pitch"><joint axis="0 1 0"/></default>
+    <default class="roll"><joint axis="1 0 0"/></default>
+    <!-- Bit 1: robot, bit 2: ground, bit 4: foot-vs-foot. Links touch only the
+         ground (fall detection); the sole plates only the other foot. -->
+    <default class="link"><geom contype="1" conaffinity="2" density="0" rgba="0.75 0.75 0.8 1"
+                                friction="{p.friction:.6g} 0.005 0.0001" {sol}/></default>
+    <default class="plate"><geom contype="4" conaffinity="4" density="0" rgba="0.55 0.55 0.6 1"/></default>
+    <default class="contact"><geom type="sphere" size="{p.contact_radius:.6g}" contype="5" conaffinity="6"
+                                   density="0" condim="3" friction="{p.friction:.6g} 0.005 0.0001" {sol}/></default>
+    <default class="ground"><geom type="box" contype="2" conaffinity="1" condim="3"
+                                  friction="{p.friction:.6g} 0.005 0.0001" {sol} material="grid"/></default>
+    {act_default}
+  </default>
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" rgb1="0.25 0.3 0.35" rgb2="0.35 0.4 0.45" width="512" height="512"/>
+    <material name="grid" texture="grid" texrepeat="1 1" texuniform="true" reflectance="0.1"/>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.6 0.75 0.9" rgb2="0.1 0.15 0.2" width="256" height="256"/>
+  </asset>
+  <worldbody>
+    <light name="sun" pos="1 -1 3" dir="-0.3 0.3 -1" directional="true" diffuse="0.8 0.8 0.8"/>
+    <!-- Ground pieces; Simulator.set_terrain moves/enables them at run time. Both
+         must collide at compile time, or MuJoCo leaves them out of the BVH. -->
+    <geom name="ground_level" class="ground" size="100 10 0.5" pos="0 0 -0.5"/>
+    <geom name="ground_slope" class="ground" size="100 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
+    <body name="torso" pos="0 0 {p.hip_pitch_height:.6g}">
+      <freejoint name="root"/>
+      <inertial pos="0 0 {p.torso_com_height:.6g}" mass="{p.torso_mass:.6g}"
+                diaginertia="{_box_inertia(p.torso_mass, tx, ty, tz)}"/>
+      <geom name="torso" class="link" type="box" size="{tx / 2:.6g} {ty / 2:.6g} {tz / 2:.6g}"
+            pos="0 0 {torso_bottom + tz / 2:.6g}" rgba="0.8 0.55 0.2 1"/>
+      <geom name="hip_bar" class="link" type="capsule" size="0.02"
+            fromto="0 {-p.hip_half_width:.6g} 0 0 {p.hip_half_width:.6g} 0"/>
+      <site name="front_mark" pos="{tx / 2:.6g} 0 {torso_bottom + 0.7 * tz:.6g}" size="0.02" rgba="1 1 1 1"/>
+      <camera name="three_quarter" pos="1.6 -1.3 0.55" xyaxes="0.63 0.78 0 -0.2 0.16 0.97" mode="trackcom"/>
+{_leg_xml(p, "left")}
+{_leg_xml(p, "right")}
+    </body>
+  </worldbody>
+  <actuator>
+    {actuators}
+  </actuator>
+</mujoco>
+"""
+
+
+if __name__ == "__main__":  # python -m sd2_sim.robot_params > model/sd2.xml
+    print(mjcf(), end="")

@@ -1,0 +1,386 @@
+"""The SD-2 simulator core: MuJoCo physics, sensors, terrain, ground truth. No ROS.
+
+One `step` advances one control period (28 ms by default) holding the
+command, as `control_period / timestep` MuJoCo steps done inside C.
+"""
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+
+os.environ.setdefault("MUJOCO_GL", "egl")   # headless rendering; read when mujoco loads
+import mujoco  # noqa: E402
+import numpy as np
+
+from .robot_params import CONTACT_NAMES, JOINT_NAMES, RobotParams, mjcf
+from .sensors import Potentiometers, StrainGauges
+from .terrain import Terrain
+
+STANCES = ("auto", "left", "right")
+
+
+@dataclass(frozen=True)
+class Observation:
+    """What the robot's own sensors and drivers report after a step."""
+    t: float
+    q: np.ndarray          # rad (8), potentiometer readings
+    qd: np.ndarray         # rad/s (8)
+    effort: np.ndarray     # N m (8), actuator torque at the joint
+    gauges: np.ndarray     # N (4): [left_toe, left_heel, right_toe, right_heel]
+    fell: bool
+    fall_reason: str
+
+
+@dataclass(frozen=True)
+class GroundTruth:
+    """Simulator-only truth for analysis (mirrors sd2_msgs/GroundTruth.msg)."""
+    t: float
+    slope_deg: float
+    com: np.ndarray                 # (3,) world
+    cog_x_slope: float              # m along the ground, COG projected along gravity
+    cog_y: float
+    left_heel_x_slope: float
+    right_heel_x_slope: float
+    foot_length: float
+    torso_roll: float
+    torso_pitch: float
+    left_contact: bool
+    right_contact: bool
+    contact_forces: np.ndarray      # (6,) N [l_toe, l_heel, l_third, r_toe, r_heel, r_third]
+    support_polygon: np.ndarray     # (N, 3) world points, convex hull of loaded contacts
+    support_margin: float           # m, > 0 inside; -inf without loaded contacts
+    fell: bool
+    fall_reason: str
+
+
+@dataclass(frozen=True)
+class PostureKinematics:
+    """Result of `Simulator.com_and_feet` (kinematics only, no physics)."""
+    stance: str                     # foot placed flat: 'left' or 'right'
+    com: np.ndarray                 # (3,) world
+    cog_x_slope: float
+    cog_y: float
+    contact_points: np.ndarray      # (6, 3) world sphere bottoms, CONTACT_NAMES order
+    contact_along: np.ndarray       # (6, 2) (along, y) of the sphere bottoms
+    clearance: np.ndarray           # (6,) m, height of each sphere bottom above the ground
+    left_heel_x_slope: float
+    right_heel_x_slope: float
+    support_polygon: np.ndarray     # (N, 3) hull of the touching spheres (clearance < self.params.third_point_raise + 1e-5)
+    support_margin: float
+
+
+def _convex_hull(points: np.ndarray) -> np.ndarray:
+    """Counter-clockwise 2D hull (monotone chain); collinear points dropped."""
+    pts = sorted(set(map(tuple, np.round(points, 12))))
+    if len(pts) <= 2:
+        return np.array(pts, float).reshape(-1, 2)
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower: list = []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 1e-15:
+            lower.pop()
+        lower.append(p)
+    upper: list = []
+    for p in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 1e-15:
+            upper.pop()
+        upper.append(p)
+    return np.array(lower[:-1] + upper[:-1], float)
+
+
+def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
+    ab = b - a
+    t = 0.0 if not ab.any() else float(np.clip(np.dot(p - a, ab) / np.dot(ab, ab), 0.0, 1.0))
+    return float(np.linalg.norm(p - (a + t * ab)))
+
+
+def support_margin(hull: np.ndarray, p: np.ndarray) -> float:
+    """Signed distance of 2D point p inside the CCW hull (negative outside)."""
+    n = len(hull)
+    if n == 0:
+        return -math.inf
+    if n == 1:
+        return -float(np.linalg.norm(p - hull[0]))
+    if n == 2:
+        return -_segment_distance(p, hull[0], hull[1])
+    dists = [_segment_distance(p, hull[i], hull[(i + 1) % n]) for i in range(n)]
+    inside = all((hull[(i + 1) % n][0] - hull[i][0]) * (p[1] - hull[i][1])
+                 - (hull[(i + 1) % n][1] - hull[i][1]) * (p[0] - hull[i][0]) >= 0 for i in range(n))
+    return min(dists) if inside else -min(dists)
+
+
+def _rot_y(angle: float) -> np.ndarray:
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+class Simulator:
+    """SD-2 in MuJoCo. Commands are volts (default) or N m (torque mode)."""
+
+    def __init__(self, params: RobotParams | None = None, seed: int = 0) -> None:
+        self.params = params or RobotParams()
+        p = self.params
+        self.model = mujoco.MjModel.from_xml_string(mjcf(p))
+        self.data = mujoco.MjData(self.model)
+        self._kin = mujoco.MjData(self.model)   # scratch data for com_and_feet
+        m = self.model
+        jid = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, n) for n in JOINT_NAMES]
+        self._qadr = np.array([m.jnt_qposadr[j] for j in jid])
+        self._dadr = np.array([m.jnt_dofadr[j] for j in jid])
+        self._act = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, n) for n in JOINT_NAMES])
+        self._sphere = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n) for n in CONTACT_NAMES])
+        self._slot = {int(g): i for i, g in enumerate(self._sphere)}
+        self._ground = {mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n): n
+                        for n in ("ground_level", "ground_slope")}
+        self._torso = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "torso")
+        self._foot = {s: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"{s}_foot") for s in ("left", "right")}
+        self._ground_rgba = m.geom_rgba[min(self._ground)].copy()
+        for gid in self._ground:   # the compiler marks static geoms "same frame as the
+            m.geom_sameframe[gid] = 0  # body" and would ignore the new geom_quat
+        self._pots = Potentiometers(p.pot_noise_std, p.pot_resolution)
+        self._gauges = StrainGauges(p.gauge_bias, p.gauge_noise_std, p.gauge_resolution)
+        self._rng = np.random.Generator(np.random.PCG64(seed))
+        self._renderer: mujoco.Renderer | None = None
+        self._fell, self._fall_reason = False, ""
+        self._forces = np.zeros(6)
+        self.terrain = Terrain.level()
+        self.reset(Terrain.level())
+
+    # ---- basic properties
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        return JOINT_NAMES
+
+    @property
+    def time(self) -> float:
+        return float(self.data.time)
+
+    @property
+    def control_period(self) -> float:
+        return self.params.control_period
+
+    def joint_positions(self) -> np.ndarray:
+        """True joint angles (rad, conventions order); ground truth, not a sensor."""
+        return self.data.qpos[self._qadr].copy()
+
+    # ---- terrain
+    def set_terrain(self, terrain: Terrain) -> None:
+        """Move the ground boxes to `terrain` now. The robot's state (pose,
+        velocities, time, commands) is left untouched: if the new ground cuts
+        through the feet, the contact solver pushes them out on the next step;
+        call reset() to place the robot on the new ground instead."""
+        if not isinstance(terrain, Terrain):
+            raise ValueError(f"terrain must be a Terrain, got {type(terrain).__name__}")
+        m = self.model
+        for gid, name in self._ground.items():
+            pos, quat, enabled = terrain.geoms()[name]
+            m.geom_pos[gid], m.geom_quat[gid] = pos, quat
+            m.geom_contype[gid], m.geom_conaffinity[gid] = (2, 1) if enabled else (0, 0)
+            m.geom_rgba[gid] = self._ground_rgba if enabled else (0, 0, 0, 0)
+        self.terrain = terrain
+        mujoco.mj_forward(m, self.data)
+
+    # ---- placement
+    def _place(self, d: mujoco.MjData, q: np.ndarray, terrain: Terrain, x: float, stance: str) -> str:
+        """Pose d with joints q, the stance foot flat on the ground at `x`."""
+        m = self.model
+        d.qpos[:] = m.qpos0
+        d.qpos[0:7] = (0, 0, 0, 1, 0, 0, 0)
+        d.qpos[self._qadr] = q
+        mujoco.mj_kinematics(m, d)
+        theta = terrain.slope_at_x(terrain.x_of_along(x))
+        feet_rot = {s: d.xmat[self._foot[s]].reshape(3, 3).copy() for s in ("left", "right")}
+
+        def pose(side: str) -> float:
+            """Flat-foot placement for `side`; returns the other foot's lowest height above it."""
+            rot = _rot_y(-theta) @ feet_rot[side].T   # root rotation making this foot flat
+            quat = np.zeros(4)
+            mujoco.mju_mat2Quat(quat, rot.flatten())
+            d.qpos[0:3], d.qpos[3:7] = 0.0, quat
+            mujoco.mj_kinematics(m, d)
+            c = d.geom_xpos[self._sphere]
+            mid = c[[0, 1, 3, 4]].mean(axis=0)
+            target = terrain.surface_point(x, 0.0)
+            d.qpos[0:3] += target - mid
+            mujoco.mj_kinematics(m, d)
+            c = d.geom_xpos[self._sphere]
+            idx = slice(0, 3) if side == "left" else slice(3, 6)
+            h = np.array([terrain.height_above(ci) for ci in c]) - self.params.contact_radius
+            normal = terrain.normal_at_along(x)
+            d.qpos[0:3] -= h[idx].min() * normal
+            mujoco.mj_kinematics(m, d)
+            other = slice(3, 6) if side == "left" else slice(0, 3)
+            return float((h[other] - h[idx].min()).min())
+
+        if stance == "auto":
+            stance = "left" if pose("left") >= -1e-6 else "right"
+        pose(stance)
+        d.qvel[:] = 0.0
+        mujoco.mj_comPos(m, d)
+        return stance
+
+    def reset(self, terrain: Terrain, q: np.ndarray | None = None, x: float = 0.0,
+              seed: int | None = None, stance: str = "auto") -> Observation:
+        """Place the robot at rest on `terrain` with joint angles q (None = home,
+        all zeros: straight legs, feet flat). The whole body is rotated with the
+        slope so the stance foot lies flat on the surface (body perpendicular to
+        it); the lowest sphere touches it; the midpoint of the two feet is at
+        ground distance x, y = 0. stance 'auto' flattens the left foot unless
+        the right foot would then sink into the ground. Commands are zeroed
+        (holding the posture is the controller's job). seed restarts the
+        sensor-noise generator; None continues the current stream."""
+        q = np.zeros(8) if q is None else self._check_vec(q, "q")
+        if not isinstance(terrain, Terrain):
+            raise ValueError(f"terrain must be a Terrain, got {type(terrain).__name__}")
+        if not math.isfinite(x):
+            raise ValueError(f"x must be finite, got {x}")
+        if stance not in STANCES:
+            raise ValueError(f"stance must be one of {STANCES}, got {stance!r}")
+        if seed is not None:
+            self._rng = np.random.Generator(np.random.PCG64(seed))
+        mujoco.mj_resetData(self.model, self.data)
+        self.set_terrain(terrain)
+        self._place(self.data, q, terrain, float(x), stance)
+        self.data.ctrl[:] = 0.0
+        mujoco.mj_forward(self.model, self.data)
+        self._fell, self._fall_reason = False, ""
+        return self._observe()
+
+    # ---- stepping
+    @staticmethod
+    def _check_vec(v: np.ndarray, name: str) -> np.ndarray:
+        a = np.asarray(v, dtype=float)
+        if a.shape != (8,):
+            raise ValueError(f"{name} must have 8 values (conventions joint order), got shape {a.shape}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"{name} must be finite, got {a.tolist()}")
+        return a
+
+    def step(self, command: np.ndarray) -> Observation:
+        """Hold `command` (V, or N m in torque mode) for one control period.
+        Out-of-range commands are clipped to the actuator range by MuJoCo."""
+        cmd = self._check_vec(command, "command")
+        self.data.ctrl[self._act] = cmd
+        mujoco.mj_step(self.model, self.data, nstep=self.params.substeps)
+        # mj_step leaves derived quantities (contacts, forces, poses) one substep
+        # behind qpos; recompute them so the observation is consistent.
+        mujoco.mj_forward(self.model, self.data)
+        return self._observe()
+
+    def _update_contacts(self) -> None:
+        """True normal force per contact sphere, and the non-foot ground-contact check."""
+        m, d = self.model, self.data
+        forces = np.zeros(6)
+        f6 = np.zeros(6)
+        bad = ""
+        for i in range(d.ncon):
+            g1, g2 = int(d.contact.geom1[i]), int(d.contact.geom2[i])
+            mujoco.mj_contactForce(m, d, i, f6)
+            for g, other in ((g1, g2), (g2, g1)):
+                if g in self._slot:
+                    forces[self._slot[g]] += f6[0]
+                elif other in self._ground and g not in self._ground and not bad:
+                    bad = f"ground contact with {mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or g}"
+        self._forces = forces
+        if not self._fell:
+            tilt = self._torso_tilt()
+            if bad:
+                self._fell, self._fall_reason = True, bad
+            elif tilt > math.radians(self.params.fall_tilt_deg):
+                self._fell = True
+                self._fall_reason = f"torso tilt {math.degrees(tilt):.1f} deg from the ground normal"
+
+    def _torso_tilt(self) -> float:
+        z_axis = self.data.xmat[self._torso].reshape(3, 3)[:, 2]
+        normal = self.terrain.frame_at_x(float(self.data.subtree_com[self._torso][0]))[2]
+        return math.acos(float(np.clip(np.dot(z_axis, normal), -1.0, 1.0)))
+
+    def _observe(self) -> Observation:
+        self._update_contacts()
+        d = self.data
+        q = self._pots.measure(d.qpos[self._qadr], self._rng)
+        gauges = self._gauges.measure(self._forces[[0, 1, 3, 4]], self._rng)
+        return Observation(t=float(d.time), q=q, qd=d.qvel[self._dadr].copy(),
+                           effort=d.actuator_force[self._act].copy(), gauges=gauges,
+                           fell=self._fell, fall_reason=self._fall_reason)
+
+    # ---- ground truth
+    def _polygon(self, along: np.ndarray, cog2: np.ndarray, use: np.ndarray) -> tuple[np.ndarray, float]:
+        hull = _convex_hull(along[use]) if use.any() else np.zeros((0, 2))
+        world = np.array([self.terrain.surface_point(a, y) for a, y in hull]).reshape(-1, 3)
+        return world, support_margin(hull, cog2)
+
+    def _sphere_bottoms(self, d: mujoco.MjData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        c = d.geom_xpos[self._sphere]
+        h = np.array([self.terrain.height_above(ci) for ci in c])
+        normals = np.array([self.terrain.frame_at_x(float(ci[0]))[2] for ci in c])
+        bottoms = c - self.params.contact_radius * normals
+        along = np.array([self.terrain.project_normal(b) for b in bottoms])
+        return bottoms, along, h - self.params.contact_radius
+
+    def ground_truth(self) -> GroundTruth:
+        d = self.data
+        com = d.subtree_com[self._torso].copy()
+        cog_s, cog_y = self.terrain.project_vertical(com)
+        _, along, _ = self._sphere_bottoms(d)
+        loaded = self._forces > self.params.contact_load_threshold
+        poly, margin = self._polygon(along, np.array([cog_s, cog_y]), loaded)
+        rot = d.xmat[self._torso].reshape(3, 3)
+        return GroundTruth(
+            t=float(d.time), slope_deg=math.degrees(self.terrain.slope_at_x(float(com[0]))),
+            com=com, cog_x_slope=cog_s, cog_y=cog_y,
+            left_heel_x_slope=float(along[1, 0]), right_heel_x_slope=float(along[4, 0]),
+            foot_length=self.params.foot_length,
+            torso_roll=math.atan2(rot[2, 1], rot[2, 2]),
+            torso_pitch=math.asin(float(np.clip(-rot[2, 0], -1.0, 1.0))),
+            left_contact=bool(loaded[:3].any()), right_contact=bool(loaded[3:].any()),
+            contact_forces=self._forces.copy(), support_polygon=poly, support_margin=margin,
+            fell=self._fell, fall_reason=self._fall_reason)
+
+    # ---- kinematics helper for gait design
+    def com_and_feet(self, q: np.ndarray, stance: str = "auto", terrain: Terrain | None = None,
+                     x: float = 0.0) -> PostureKinematics:
+        """COG and foot contact points of posture q with the stance foot flat on
+        `terrain` (default: the current one) at ground distance x, placed as
+        reset() would. Kinematics only; the simulation state is not touched.
+        For X/L per the paper's eqs. (1)-(2): (cog_x_slope - right_heel_x_slope) / L."""
+        q = self._check_vec(q, "q")
+        if stance not in STANCES:
+            raise ValueError(f"stance must be one of {STANCES}, got {stance!r}")
+        terrain = self.terrain if terrain is None else terrain
+        saved, self.terrain = self.terrain, terrain   # _sphere_bottoms reads self.terrain
+        try:
+            used = self._place(self._kin, q, terrain, float(x), stance)
+            com = self._kin.subtree_com[self._torso].copy()
+            cog_s, cog_y = terrain.project_vertical(com)
+            bottoms, along, clearance = self._sphere_bottoms(self._kin)
+            poly, margin = self._polygon(along, np.array([cog_s, cog_y]), clearance < self.params.third_point_raise + 1e-5)
+        finally:
+            self.terrain = saved
+        return PostureKinematics(stance=used, com=com, cog_x_slope=cog_s, cog_y=cog_y,
+                                 contact_points=bottoms, contact_along=along, clearance=clearance,
+                                 left_heel_x_slope=float(along[1, 0]),
+                                 right_heel_x_slope=float(along[4, 0]),
+                                 support_polygon=poly, support_margin=margin)
+
+    # ---- rendering
+    def render(self, width: int = 640, height: int = 480, camera: str | None = None,
+               azimuth: float = 145.0, elevation: float = -12.0, distance: float = 2.4) -> np.ndarray:
+        """RGB image (height, width, 3). camera: a model camera name, or None
+        for a free camera looking at the COG from azimuth/elevation/distance."""
+        if self._renderer is None or (self._renderer.width, self._renderer.height) != (width, height):
+            if self._renderer is not None:
+                self._renderer.close()
+            self._renderer = mujoco.Renderer(self.model, height, width)
+        if camera is None:
+            cam = mujoco.MjvCamera()
+            cam.lookat[:] = self.data.subtree_com[self._torso] - np.array([0, 0, 0.15])
+            cam.azimuth, cam.elevation, cam.distance = azimuth, elevation, distance
+            self._renderer.update_scene(self.data, camera=cam)
+        else:
+            self._renderer.update_scene(self.data, camera=camera)
+        return self._renderer.render().copy()

@@ -1,0 +1,130 @@
+"""Ground shapes: level, a uniform slope, or a level-to-slope course.
+
+The slope is a rotation of the ground about the world y axis, uphill positive
+(walking +x climbs). Positions on the ground are given as `along`: the
+distance measured on the surface from the world origin in the walking
+direction (for the course: x on the level part, then course_start plus the
+distance up/down the slope).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+MAX_SLOPE_DEG = 20.0
+KINDS = ("level", "slope", "course")
+
+
+@dataclass(frozen=True)
+class Terrain:
+    kind: str = "level"
+    slope_deg: float = 0.0
+    course_start: float = 0.0
+    """x (m) where the course turns from level into the slope (course only)."""
+
+    def __post_init__(self) -> None:
+        if self.kind not in KINDS:
+            raise ValueError(f"terrain kind must be one of {KINDS}, got {self.kind!r}")
+        for name in ("slope_deg", "course_start"):
+            if not math.isfinite(getattr(self, name)):
+                raise ValueError(f"Terrain.{name} must be finite, got {getattr(self, name)}")
+        if abs(self.slope_deg) > MAX_SLOPE_DEG:
+            raise ValueError(f"slope_deg must be within +-{MAX_SLOPE_DEG}, got {self.slope_deg}")
+        if self.kind == "level" and self.slope_deg != 0.0:
+            raise ValueError("a level terrain has slope_deg 0; use Terrain.slope()")
+
+    @staticmethod
+    def level() -> "Terrain":
+        return Terrain("level")
+
+    @staticmethod
+    def slope(slope_deg: float) -> "Terrain":
+        return Terrain("slope", float(slope_deg))
+
+    @staticmethod
+    def course(slope_deg: float, course_start: float) -> "Terrain":
+        return Terrain("course", float(slope_deg), float(course_start))
+
+    # ---- the plane pieces
+    @property
+    def theta(self) -> float:
+        return math.radians(self.slope_deg)
+
+    def _on_slope_piece(self, x: float) -> bool:
+        if self.kind == "level":
+            return False
+        return self.kind == "slope" or x >= self.course_start
+
+    def _x0(self) -> float:
+        return self.course_start if self.kind == "course" else 0.0
+
+    def slope_at_x(self, x: float) -> float:
+        """Slope (rad) of the piece under world x."""
+        return self.theta if self._on_slope_piece(x) else 0.0
+
+    def frame_at_x(self, x: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+        """(origin, along unit vector, normal, along of origin) of the piece under world x."""
+        th = self.slope_at_x(x)
+        x0 = self._x0() if self._on_slope_piece(x) else 0.0
+        origin = np.array([x0, 0.0, 0.0])
+        along = np.array([math.cos(th), 0.0, math.sin(th)])
+        normal = np.array([-math.sin(th), 0.0, math.cos(th)])
+        return origin, along, normal, x0
+
+    def x_of_along(self, s: float) -> float:
+        """World x of the surface point at ground distance s."""
+        if self.kind == "level":
+            return s
+        x0 = self._x0()
+        if self.kind == "course" and s < x0:
+            return s
+        return x0 + (s - x0) * math.cos(self.theta)
+
+    def surface_point(self, s: float, y: float = 0.0) -> np.ndarray:
+        x = self.x_of_along(s)
+        origin, along, _, s0 = self.frame_at_x(x)
+        return origin + (s - s0) * along + np.array([0.0, y, 0.0])
+
+    def normal_at_along(self, s: float) -> np.ndarray:
+        return self.frame_at_x(self.x_of_along(s))[2]
+
+    def height_above(self, p: np.ndarray) -> float:
+        """Signed distance of point p from the plane of the piece under it."""
+        origin, _, normal, _ = self.frame_at_x(float(p[0]))
+        return float(np.dot(np.asarray(p) - origin, normal))
+
+    def project_vertical(self, p: np.ndarray) -> tuple[float, float]:
+        """(along, y) of the point where the vertical through p meets the ground."""
+        origin, along, _, s0 = self.frame_at_x(float(p[0]))
+        th = self.slope_at_x(float(p[0]))
+        return s0 + (float(p[0]) - origin[0]) / math.cos(th), float(p[1])
+
+    def project_normal(self, p: np.ndarray) -> tuple[float, float]:
+        """(along, y) of the foot of the perpendicular from p to the ground."""
+        origin, along, _, s0 = self.frame_at_x(float(p[0]))
+        return s0 + float(np.dot(np.asarray(p) - origin, along)), float(p[1])
+
+    def geoms(self, half_length: float = 100.0, half_thickness: float = 0.5) -> dict[str, tuple]:
+        """Pose of the two ground boxes: name -> (pos, quat, enabled).
+
+        Each box's top face is the surface; the unused box is disabled.
+        """
+        def box(theta: float, x_start: float | None) -> tuple[np.ndarray, np.ndarray]:
+            along = np.array([math.cos(theta), 0.0, math.sin(theta)])
+            normal = np.array([-math.sin(theta), 0.0, math.cos(theta)])
+            top_centre = np.zeros(3) if x_start is None else np.array([x_start, 0, 0]) + half_length * along
+            pos = top_centre - half_thickness * normal
+            # Rotation about +y by -theta maps z onto the normal.
+            quat = np.array([math.cos(-theta / 2), 0.0, math.sin(-theta / 2), 0.0])
+            return pos, quat
+
+        off = (np.array([0.0, 0.0, -100.0]), np.array([1.0, 0, 0, 0]), False)
+        if self.kind == "level":
+            return {"ground_level": (*box(0.0, None), True), "ground_slope": off}
+        if self.kind == "slope":
+            return {"ground_level": off, "ground_slope": (*box(self.theta, None), True)}
+        lvl_pos = np.array([self.course_start - half_length, 0.0, -half_thickness])
+        return {"ground_level": (lvl_pos, np.array([1.0, 0, 0, 0]), True),
+                "ground_slope": (*box(self.theta, self.course_start), True)}

@@ -1,0 +1,218 @@
+"""Simulator core: physics numbers that the gait and the learning rely on."""
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sd2_sim import JOINT_NAMES, RobotParams, Simulator, Terrain, mjcf
+
+G = 9.81
+L = RobotParams().foot_length
+MODEL_XML = Path(__file__).resolve().parents[1] / "ros2_ws/src/sd2_sim/sd2_sim/model/sd2.xml"
+
+
+def hold(sim: Simulator, q: np.ndarray, steps: int, kp: float = 300.0, ki: float = 50.0):
+    """Voltage-mode PI on the true joint angles (a test stand-in for the PI controller)."""
+    integ = np.zeros(8)
+    obs = None
+    for _ in range(steps):
+        e = q - sim.joint_positions()
+        integ += e * sim.control_period
+        obs = sim.step(np.clip(kp * e + ki * integ, -12.0, 12.0))
+    return obs
+
+
+@pytest.fixture(scope="module")
+def sim() -> Simulator:
+    return Simulator(RobotParams().noise_free())
+
+
+def terrain(deg: float) -> Terrain:
+    return Terrain.level() if deg == 0 else Terrain.slope(deg)
+
+
+def foot_centre_offset(gt) -> float:
+    """COG along-slope offset from the mean of the two foot centres."""
+    centres = 0.5 * (gt.left_heel_x_slope + gt.right_heel_x_slope) + L / 2
+    return gt.cog_x_slope - centres
+
+
+def test_joint_names_and_model_file(sim):
+    assert sim.joint_names == JOINT_NAMES and len(JOINT_NAMES) == 8
+    assert MODEL_XML.read_text() == mjcf(RobotParams()), "regenerate model/sd2.xml"
+    assert math.isclose(sim.model.body_mass.sum(), 12.3, rel_tol=1e-9)
+
+
+def test_home_posture_geometry(sim):
+    k = sim.com_and_feet(np.zeros(8), terrain=Terrain.level())
+    assert 4.0 <= k.com[2] / L <= 4.3                       # h/L band from paper-targets
+    assert np.allclose(k.clearance[[0, 1, 3, 4]], 0.0, atol=1e-9)
+    assert np.allclose(k.clearance[[2, 5]], sim.params.third_point_raise, atol=1e-9)
+    assert abs(k.contact_along[0, 0] - k.contact_along[1, 0] - L) < 1e-9  # toe-heel = L
+    assert abs(k.cog_x_slope) < 1e-9 and abs(k.cog_y) < 1e-9
+
+
+def test_level_stand_weight_and_gauges(sim):
+    sim.reset(Terrain.level())
+    obs = hold(sim, np.zeros(8), 60)
+    gt = sim.ground_truth()
+    mg = sim.model.body_mass.sum() * G
+    assert not obs.fell
+    assert abs(gt.contact_forces.sum() - mg) < 0.02 * mg
+    np.testing.assert_allclose(obs.gauges, gt.contact_forces[[0, 1, 3, 4]], atol=1e-9)
+    # Double support: the raised third points carry nothing, so F_tot of the
+    # four gauges is the whole weight, as eqs. (1)-(3) assume.
+    assert gt.contact_forces[[2, 5]].max() < 0.01 * mg
+    assert abs(obs.gauges.sum() - mg) < 0.02 * mg
+    assert gt.left_contact and gt.right_contact and gt.support_margin > 0.07
+
+
+def test_toe_heel_split_follows_cog(sim):
+    dfs, offsets = [], []
+    for lean in (0.03, 0.015, 0.0, -0.015, -0.03):   # negative ankle pitch leans forward
+        q = np.zeros(8)
+        q[[2, 6]] = lean
+        sim.reset(Terrain.level(), q=q)
+        obs = hold(sim, q, 60)
+        assert not obs.fell
+        g = obs.gauges
+        f_toe, f_heel = g[0] + g[2], g[1] + g[3]
+        est = (f_toe - f_heel) / (f_toe + f_heel) * L / 2
+        true = foot_centre_offset(sim.ground_truth())
+        assert abs(est - true) < 0.002, (lean, est, true)
+        dfs.append(f_heel - f_toe)
+        offsets.append(true)
+    assert np.all(np.diff(offsets) > 0.005)    # the COG really moved toward the toes
+    assert np.all(np.diff(dfs) < -5.0)          # and df fell monotonically with it
+
+
+def test_slope_shifts_load_to_heels_uphill_and_toes_downhill(sim):
+    h = sim.com_and_feet(np.zeros(8), terrain=Terrain.level()).com[2]
+    heel_share = {}
+    for deg in (-5, -3, 0, 1, 2, 3, 4, 5):
+        sim.reset(terrain(deg))
+        obs = hold(sim, np.zeros(8), 60)
+        gt = sim.ground_truth()
+        assert not obs.fell, deg
+        g = obs.gauges
+        heel_share[deg] = (g[1] + g[3]) / g.sum()
+        mg_n = sim.model.body_mass.sum() * G * math.cos(math.radians(deg))
+        assert abs(gt.contact_forces.sum() - mg_n) < 0.02 * mg_n
+        # Body perpendicular to the surface: the COG projection moves h tan(theta) heel-ward
+        assert abs(foot_centre_offset(gt) + h * math.tan(math.radians(deg))) < 0.004, deg
+    ups = [heel_share[d] for d in (0, 1, 2, 3, 4, 5)]
+    assert np.all(np.diff(ups) > 0.02)
+    assert heel_share[-3] < heel_share[0] - 0.1 and heel_share[-5] < heel_share[-3]
+
+
+def test_home_posture_tips_over_on_steep_slope(sim):
+    sim.reset(Terrain.slope(8.0))
+    obs = hold(sim, np.zeros(8), 80)
+    assert obs.fell and "tilt" in obs.fall_reason
+    assert sim.ground_truth().fell
+
+
+def test_same_seed_bit_identical_and_seed_matters():
+    def run(seed: int) -> np.ndarray:
+        s = Simulator(RobotParams(), seed=seed)   # default sensor noise on
+        s.reset(Terrain.slope(3.0))
+        rows = []
+        for _ in range(25):
+            e = -s.joint_positions()
+            o = s.step(np.clip(300 * e, -12, 12))
+            rows.append(np.concatenate([[o.t], o.q, o.qd, o.effort, o.gauges, s.data.qpos]))
+        return np.array(rows)
+
+    a, b, c = run(7), run(7), run(8)
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a, c)
+
+
+def test_sensor_noise_and_quantisation():
+    p = RobotParams()
+    s = Simulator(p, seed=1)
+    s.reset(Terrain.level())
+    gauges = np.array([hold(s, np.zeros(8), 1).gauges for _ in range(200)])
+    q = s.step(np.zeros(8)).q
+    assert np.allclose(np.round(q / p.pot_resolution) * p.pot_resolution, q)
+    assert np.allclose(np.round(gauges / p.gauge_resolution) * p.gauge_resolution, gauges)
+    sd = gauges[100:].std(axis=0)       # robot is still: spread is the noise
+    assert np.all((sd > 0.2) & (sd < 0.45)), sd
+
+
+def test_bad_commands_rejected_and_sim_continues(sim):
+    sim.reset(Terrain.level())
+    t0 = sim.time
+    for bad in (np.zeros(7), np.zeros(9), [0, 0, 0, np.nan, 0, 0, 0, 0], [np.inf] + [0] * 7):
+        with pytest.raises(ValueError):
+            sim.step(bad)
+    assert sim.time == t0
+    obs = sim.step(np.zeros(8))
+    assert math.isclose(obs.t - t0, sim.control_period, abs_tol=1e-12)
+    assert np.all(np.isfinite(obs.q)) and not obs.fell
+
+
+def test_push_over_is_detected_and_latched(sim):
+    sim.reset(Terrain.level())
+    hold(sim, np.zeros(8), 10)
+    sim.data.xfrc_applied[sim._torso, 1] = 150.0     # sideways shove on the torso
+    obs = hold(sim, np.zeros(8), 8)
+    sim.data.xfrc_applied[:] = 0.0
+    obs = hold(sim, np.zeros(8), 60)
+    assert obs.fell and obs.fall_reason
+    assert sim.ground_truth().fell
+    sim.reset(Terrain.level())
+    assert not sim.ground_truth().fell
+
+
+def test_torque_mode_clamps_to_current_limit():
+    p = RobotParams(actuator_mode="torque").noise_free()
+    s = Simulator(p)
+    s.reset(Terrain.level())
+    cmd = np.zeros(8)
+    cmd[1] = 100.0
+    obs = s.step(cmd)
+    assert math.isclose(obs.effort[1], p.max_torque, rel_tol=1e-9)
+    assert math.isclose(p.max_torque, p.gear_ratio * p.motor_kt * p.max_current)
+
+
+def test_voltage_mode_motor_law(sim):
+    sim.reset(Terrain.level())
+    cmd = np.zeros(8)
+    cmd[0] = 2.0
+    obs = sim.step(cmd)
+    p = sim.params
+    expect = p.volt_gain * 2.0 - p.emf_damping * sim.data.qvel[sim._dadr[0]]
+    assert math.isclose(obs.effort[0], expect, rel_tol=1e-9)
+
+
+def test_course_terrain_and_set_terrain(sim):
+    course = Terrain.course(5.0, course_start=0.5)
+    sim.reset(course, x=-0.5)
+    hold(sim, np.zeros(8), 30)
+    gt = sim.ground_truth()
+    assert gt.slope_deg == 0.0 and abs(gt.torso_pitch) < 0.01
+    sim.reset(course, x=1.5)
+    obs = hold(sim, np.zeros(8), 30)
+    gt = sim.ground_truth()
+    assert not obs.fell and gt.slope_deg == 5.0
+    assert abs(gt.cog_x_slope - 1.5 + 0.652 * math.tan(math.radians(5))) < 0.01
+    assert abs(gt.torso_pitch + math.radians(5)) < 0.01   # body perpendicular to the slope
+    # Switching terrain under the robot keeps its state; it then stands on the new ground.
+    sim.reset(Terrain.level())
+    hold(sim, np.zeros(8), 10)
+    qpos = sim.data.qpos.copy()
+    sim.set_terrain(Terrain.slope(-2.0))
+    assert np.array_equal(sim.data.qpos, qpos) and sim.terrain.slope_deg == -2.0
+    with pytest.raises(ValueError):
+        Terrain.slope(25.0)
+
+
+def test_render_returns_image(sim):
+    sim.reset(Terrain.level())
+    img = sim.render(64, 48)
+    assert img.shape == (48, 64, 3) and img.dtype == np.uint8 and img.std() > 5
