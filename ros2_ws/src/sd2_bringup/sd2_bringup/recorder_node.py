@@ -21,6 +21,7 @@ from typing import Dict, List, Optional
 
 import rclpy
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType
+from rclpy.exceptions import ParameterUninitializedException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -103,7 +104,11 @@ class RecorderNode(Node):
         bag_dir = self.get_parameter("bag_dir").value
         if not bag_dir:
             raise ValueError("parameter bag_dir is required")
-        self._topics = [t for t in (self.get_parameter("topics").value or []) if t]
+        try:
+            topics = self.get_parameter("topics").value or []
+        except ParameterUninitializedException:   # declared by type only: not given
+            topics = []
+        self._topics = [t for t in topics if t]
         self._exclude = [re.compile(p) for p in (self.get_parameter("exclude").value or []) if p]
         self._depth = int(self.get_parameter("queue_depth").value)
         if self._depth < 1:

@@ -1,0 +1,93 @@
+"""The graph's cores in one loop, for fast sweeps and the paper's experiments.
+No ROS here.
+
+Per tick k, in the order the lockstep graph runs them:
+    sim publishes the observation of t_k
+    adaptive unit: on_tick(gauges(t_k), gait state of t_{k-1}) -> correction
+    gait memory:   tick(correction) -> setpoint(t_k), gait state(t_k)
+    PI:            compute(setpoint(t_k), q(t_k), dt) -> command(t_k)
+    sim:           step(command) -> observation of t_{k+1}
+The nodes call these same functions with the same float64 values (CDR
+carries them exactly), so a lockstep graph run makes the same decisions.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Callable, Mapping, Optional
+
+import numpy as np
+
+from sd2_control.config import gait_from_params, pi_from_params
+from sd2_learning.config import au_from_params
+from sd2_sim.config import sim_setup
+from sd2_sim.simulator import Simulator
+
+from .monitor import RunMonitor
+
+
+@dataclass
+class EpisodeResult:
+    summary: dict
+    monitor: RunMonitor
+    driver: Any
+    memory: Any
+    trace: dict = field(default_factory=dict)
+
+
+def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
+                stop_steps: Optional[int] = None, record: bool = False,
+                progress: Optional[Callable[[int, RunMonitor], None]] = None,
+                round_number: int = 1) -> EpisodeResult:
+    """One episode (a walk, or one static-learning round) of the cores.
+
+    params: {'sim_node': {...}, 'pi_controller': {...}, 'gait_memory': {...},
+    'adaptive_unit': {...}} exactly as in the nodes' YAML files.
+    Stops on a fall, after stop_steps complete steps, when a static round
+    is over, or after max_ticks. record=True keeps per-tick arrays."""
+    gm_p, seq = gait_from_params(params.get("gait_memory"))
+    setup = sim_setup(params.get("sim_node"), q0_default=seq.memory.current_gait.pps[0])
+    sim = Simulator(setup.robot, seed=setup.seed)
+    obs = sim.reset(setup.terrain, setup.q0, setup.x0, seed=setup.seed)
+    pi_p, pi, _ = pi_from_params(params.get("pi_controller"))
+    _, driver = au_from_params(params.get("adaptive_unit"))
+    dt = float(pi_p["control_period"])
+    t0 = float(setup.params["time_offset"])
+    n = seq.memory.setpoints_per_phase
+    monitor = RunMonitor(n)
+    if driver.config.mode == "static":
+        monitor.start_round(round_number, driver.config.pp, t0)
+    elif driver.config.mode == "pseudo_dynamic":
+        monitor.start_round(round_number, -1, t0)
+    rec: dict[str, list] = {k: [] for k in ("t", "gauges", "q", "setpoint", "phase", "index", "joint", "z")}
+    gs_prev = None
+    for k in range(max_ticks):
+        t = t0 + obs.t
+        monitor.on_tick(t, obs.gauges, gs_prev, obs.fell, obs.fall_reason)
+        if obs.fell or driver.done or (stop_steps is not None and monitor.steps_completed >= stop_steps):
+            break
+        res = driver.on_tick(obs.gauges, gs_prev)
+        dec = res.decision
+        if dec is not None:
+            monitor.on_training_step(t, obs.gauges, gs_prev.phase, dec)
+        q_sp, gs = seq.tick(res.correction_pp, dec.delta if dec is not None else None,
+                            res.correction_mode or "static")
+        cmd = pi.compute(q_sp, obs.q, dt)
+        if record:
+            rec["t"].append(t)
+            rec["gauges"].append(obs.gauges.copy())
+            rec["q"].append(obs.q.copy())
+            rec["setpoint"].append(q_sp.copy())
+            rec["phase"].append(gs.phase)
+            rec["index"].append(gs.setpoint_index)
+            rec["joint"].append(dec.joint if dec is not None else 0)
+            rec["z"].append(dec.z if dec is not None else math.nan)
+        obs = sim.step(cmd)
+        gs_prev = gs
+        if progress is not None and k % 250 == 0:
+            progress(k, monitor)
+    summary = monitor.summary()
+    summary["slope_deg"] = setup.terrain.slope_deg
+    trace = {k: np.asarray(v) for k, v in rec.items()} if record else {}
+    return EpisodeResult(summary, monitor, driver, seq.memory, trace)

@@ -1,0 +1,395 @@
+"""The stack launcher behind scripts/run_stack.py: starts every node as its
+own process (as `ros2 launch` would: the executable from the ament index, a
+merged parameter file), waits until the graph is connected, runs a scenario,
+watches it, stops everything, and writes the run folder.
+
+The watching node (`stack_monitor`) feeds the same RunMonitor the batch
+runner uses, so summary.json means the same thing for both.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Optional
+
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from std_srvs.srv import Trigger
+
+from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, GroundTruth
+from sd2_sim.ros_utils import LOCKSTEP_QOS, stamp_ns
+
+from .mcap_bag import needs_recovery, recover_bag
+from .monitor import RunMonitor
+from .stack_params import write_params_file
+
+EXECUTABLES = {"sim_node": ("sd2_sim", "sim_node"), "pi_controller": ("sd2_control", "pi_controller"),
+               "gait_memory": ("sd2_control", "gait_memory"),
+               "adaptive_unit": ("sd2_learning", "adaptive_unit"), "recorder": ("sd2_bringup", "recorder")}
+
+
+class LaunchError(RuntimeError):
+    pass
+
+
+def executable(package: str, name: str) -> str:
+    """What `ros2 run package name` runs: <prefix>/lib/<package>/<name>."""
+    from ament_index_python.packages import PackageNotFoundError, get_package_prefix
+    try:
+        prefix = get_package_prefix(package)
+    except PackageNotFoundError:
+        raise LaunchError(f"package {package} not found: did you `source scripts/env.sh`?") from None
+    path = os.path.join(prefix, "lib", package, name)
+    if not os.access(path, os.X_OK):
+        raise LaunchError(f"{path} is not an executable")
+    return path
+
+
+def child_env() -> dict[str, str]:
+    env = dict(os.environ)
+    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    env["PYTHONUNBUFFERED"] = "1"
+    return env
+
+
+@dataclass
+class Proc:
+    name: str
+    popen: subprocess.Popen
+    log: Any
+
+    def alive(self) -> bool:
+        return self.popen.poll() is None
+
+
+class ProcessGroup:
+    """Node processes, started and stopped as a launch file would."""
+
+    def __init__(self, log_dir: Path) -> None:
+        self.log_dir = log_dir
+        self.procs: list[Proc] = []
+
+    def start(self, name: str, params_file: Path, extra: tuple[str, ...] = ()) -> Proc:
+        pkg, exe = EXECUTABLES[name]
+        cmd = [executable(pkg, exe), "--ros-args", "--params-file", str(params_file), *extra]
+        log = open(self.log_dir / f"{name}.log", "ab")
+        p = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=child_env(),
+                             stdin=subprocess.DEVNULL, start_new_session=True)
+        proc = Proc(name, p, log)
+        self.procs.append(proc)
+        return proc
+
+    def dead(self) -> list[Proc]:
+        return [p for p in self.procs if not p.alive()]
+
+    def stop(self, names: Optional[set[str]] = None, timeout: float = 10.0) -> dict[str, int]:
+        """SIGINT (what Ctrl-C sends a launch file's children), then SIGTERM,
+        then SIGKILL for anything still there. Returns exit codes."""
+        sel = [p for p in self.procs if names is None or p.name in names]
+        for p in sel:
+            if p.alive():
+                p.popen.send_signal(signal.SIGINT)
+        codes = {}
+        deadline = time.monotonic() + timeout
+        for p in sel:
+            try:
+                codes[p.name] = p.popen.wait(max(0.1, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                p.popen.terminate()
+                try:
+                    codes[p.name] = p.popen.wait(3.0)
+                except subprocess.TimeoutExpired:
+                    p.popen.kill()
+                    codes[p.name] = p.popen.wait()
+            p.log.close()
+        self.procs = [p for p in self.procs if p not in sel]
+        return codes
+
+
+class StackMonitor(Node):
+    """Watches the graph for the launcher: pairs the forces of t with the gait
+    state of t - period (as the adaptive unit does) and feeds RunMonitor."""
+
+    def __init__(self, monitor: RunMonitor) -> None:
+        super().__init__("stack_monitor")
+        self.monitor = monitor
+        self.gait: dict[int, GaitState] = {}
+        self.forces: dict[int, FootForces] = {}
+        self.forces_by_ns: dict[int, tuple] = {}
+        self.first_ns: Optional[int] = None
+        self.last_ns = -1
+        self.fell, self.fall_reason = False, ""
+        self.margin: Optional[float] = None
+        self.au_last: Optional[AdaptiveUnitState] = None
+        self.au_done = False
+        self.df = math.nan
+        self.create_subscription(GaitState, "/gait_state", self.on_gait, LOCKSTEP_QOS)
+        self.create_subscription(FootForces, "/foot_forces", self.on_forces, LOCKSTEP_QOS)
+        self.create_subscription(GroundTruth, "/ground_truth", self.on_gt, LOCKSTEP_QOS)
+        self.create_subscription(AdaptiveUnitState, "/adaptive_unit/state", self.on_au, LOCKSTEP_QOS)
+        self.start_client = self.create_client(Trigger, "/sim_node/start")
+
+    def on_gt(self, m: GroundTruth) -> None:
+        if m.fell and not self.fell:
+            self.fell, self.fall_reason = True, m.fall_reason
+        self.margin = m.support_margin
+
+    def on_gait(self, m: GaitState) -> None:
+        self.gait[stamp_ns(m.header.stamp)] = m
+        self._drain()
+
+    def on_forces(self, m: FootForces) -> None:
+        ns = stamp_ns(m.header.stamp)
+        if ns <= self.last_ns:
+            return
+        if self.first_ns is None:
+            self.first_ns = ns
+        self.forces[ns] = m
+        self._drain()
+
+    def _gs_before(self, ns: int):
+        prev = [k for k in self.gait if k < ns]
+        return self.gait[max(prev)] if prev else None
+
+    def _drain(self) -> None:
+        for ns in sorted(self.forces):
+            gs = None
+            if ns != self.first_ns:
+                gs = self._gs_before(ns)
+                if gs is None:
+                    return
+                period = int(round(gs.setpoint_period * 1e9))
+                if stamp_ns(gs.header.stamp) + period < ns:
+                    return
+            m = self.forces.pop(ns)
+            g = (m.left_toe, m.left_heel, m.right_toe, m.right_heel)
+            self.df = (g[1] + g[3]) - (g[0] + g[2])
+            self.monitor.on_tick(ns * 1e-9, g, gs, self.fell, self.fall_reason, self.margin)
+            self.forces_by_ns[ns] = (g, gs.phase if gs is not None else 8)
+            self.last_ns = ns
+            for k in [k for k in self.gait if k < ns - 10**9]:
+                del self.gait[k]
+        for k in [k for k in self.forces_by_ns if k < self.last_ns - 10**9]:
+            del self.forces_by_ns[k]
+
+    def on_au(self, m: AdaptiveUnitState) -> None:
+        ns = stamp_ns(m.header.stamp)
+        g, phase = self.forces_by_ns.get(ns, ((math.nan,) * 4, 2))
+        self.monitor.on_training_step(ns * 1e-9, g, phase, m)
+        self.au_last = m
+        if not m.active:
+            self.au_done = True
+
+
+@dataclass
+class Episode:
+    """One start-to-stop of the robot's nodes (the recorder keeps running)."""
+    params: dict
+    stop_steps: Optional[int] = None     # complete steps
+    stop_on_au_done: bool = False
+    max_sim_time: float = 3600.0
+    label: str = ""
+    round_number: int = 0
+    learning: bool = False
+    pp: int = -1
+
+
+@dataclass
+class Progress:
+    tty: bool
+    last: float = 0.0
+    wall0: float = field(default_factory=time.monotonic)
+
+    def show(self, text: str, force: bool = False) -> None:
+        if not self.tty:
+            return
+        now = time.monotonic()
+        if force or now - self.last > 0.25:
+            self.last = now
+            sys.stderr.write("\r\033[K" + text)
+            sys.stderr.flush()
+
+    def done(self) -> None:
+        if self.tty:
+            sys.stderr.write("\n")
+
+
+class Stack:
+    """Runs episodes on one DDS graph, with one recorder for the whole run."""
+
+    NODES = ("sim_node", "pi_controller", "gait_memory", "adaptive_unit")
+
+    def __init__(self, out: Path, record: bool = True, wall_timeout: float = 3000.0) -> None:
+        self.out = out
+        self.log_dir = out / "logs"
+        self.log_dir.mkdir(parents=True, exist_ok=True)
+        self.group = ProcessGroup(self.log_dir)
+        self.record = record
+        self.wall_timeout = wall_timeout
+        self.progress = Progress(sys.stderr.isatty())
+        rclpy.init(args=["--ros-args", "-p", "use_sim_time:=true"])
+        self.monitor = RunMonitor()
+        self.node = StackMonitor(self.monitor)
+        self.executor = SingleThreadedExecutor()
+        self.executor.add_node(self.node)
+        self.recorder: Optional[Proc] = None
+        self.wall0 = time.monotonic()
+        self.interrupted = False
+
+    # ---- graph plumbing
+    def spin_for(self, seconds: float) -> None:
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            self.executor.spin_once(timeout_sec=min(0.05, max(0.0, end - time.monotonic())))
+
+    def _check_children(self) -> None:
+        dead = self.group.dead()
+        if dead:
+            p = dead[0]
+            tail = (self.log_dir / f"{p.name}.log").read_text(errors="replace").strip().splitlines()[-5:]
+            raise LaunchError(f"{p.name} exited with code {p.popen.returncode}:\n  " + "\n  ".join(tail))
+
+    def wait_connected(self, topics_subs: dict[str, int], timeout: float = 60.0) -> None:
+        """Until every topic has at least the given number of subscribers and
+        the sim's start service answers."""
+        end = time.monotonic() + timeout
+        while True:
+            self._check_children()
+            missing = {t: (self.node.count_subscribers(t), n) for t, n in topics_subs.items()
+                       if self.node.count_subscribers(t) < n}
+            if not missing and self.node.start_client.service_is_ready():
+                break
+            if time.monotonic() > end:
+                raise LaunchError(f"graph not connected after {timeout:.0f} s: subscribers (have, want) {missing}")
+            self.spin_for(0.1)
+        self.spin_for(0.5)   # let the publishers' side of the matching settle
+
+    def start_recorder(self, params_file: Path) -> None:
+        self.recorder = self.group.start("recorder", params_file, (
+            "-p", f"bag_dir:={self.out / 'bag'}", "-p", "use_sim_time:=true"))
+
+    # ---- one episode
+    def run_episode(self, ep: Episode) -> dict:
+        pfile = self.out / f"params{('_' + ep.label) if ep.label else ''}.yaml"
+        write_params_file(ep.params, pfile)
+        if self.record and self.recorder is None:
+            self.start_recorder(pfile)
+        for name in self.NODES:
+            extra = () if name == "sim_node" else ("-p", "use_sim_time:=true")
+            self.group.start(name, pfile, extra)
+        learning = ep.params["adaptive_unit"].get("mode", "off") != "off"
+        want = {"/joint_states": 2, "/foot_forces": 2 if learning else 1, "/joint_commands": 1,
+                "/joint_setpoints": 1, "/gait_state": 2 if learning else 1}
+        if learning:
+            want["/pp_corrections"] = 1
+        if self.record:
+            want = {t: n + 1 for t, n in want.items()}
+            want["/ground_truth"] = 2
+        self.wait_connected(want)
+        if self.record:
+            self._wait_recorder_topics(want)
+        if ep.learning:
+            self.monitor.start_round(ep.round_number, ep.pp, self.monitor.sim_time)
+        self.node.au_done = False
+        self.node.first_ns = None      # a new sim: its first tick has no gait state before it
+        self.node.gait.clear()
+        fut = self.node.start_client.call_async(Trigger.Request())
+        t_start = time.monotonic()
+        while not fut.done():
+            self.spin_for(0.05)
+            if time.monotonic() - t_start > 10:
+                raise LaunchError("sim_node did not answer ~/start")
+        reason = self._watch(ep)
+        codes = self.group.stop(set(self.NODES))
+        bad = {n: c for n, c in codes.items() if c not in (0, -2, 130)}
+        return {"stop_reason": reason, "exit_codes": codes, "bad_exits": bad}
+
+    def _wait_recorder_topics(self, want: dict[str, int], timeout: float = 20.0) -> None:
+        """The recorder subscribes to a topic once it has seen its publisher."""
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            self._check_children()
+            ok = all(any(i.node_name == "recorder" for i in self.node.get_subscriptions_info_by_topic(t))
+                     for t in want)
+            if ok:
+                return
+            self.spin_for(0.1)
+        raise LaunchError("the recorder did not subscribe to every topic in time")
+
+    def _watch(self, ep: Episode) -> str:
+        m = self.monitor
+        t_ep0 = m.sim_time
+        while True:
+            self.executor.spin_once(timeout_sec=0.05)
+            self._check_children()
+            elapsed = time.monotonic() - self.wall0
+            rtf = (m.sim_time / elapsed) if elapsed > 0 else 0.0
+            au = self.node.au_last
+            train = f"train {au.training_step} df {au.df:+.1f} N (bal {au.df_bal:+.1f})" if au is not None else f"df {self.node.df:+.1f} N"
+            self.progress.show(f"[{ep.label or 'run'}] t={m.sim_time:7.2f} s  rtf {rtf:5.2f}  "
+                               f"step {m.steps_completed}  {train}")
+            if self.node.fell or m.fell:
+                return "fell"
+            if ep.stop_steps is not None and m.steps_completed >= ep.stop_steps:
+                return "steps"
+            if ep.stop_on_au_done and self.node.au_done:
+                return "converged" if (au is not None and au.converged) else "max_training_steps"
+            if m.sim_time - t_ep0 > ep.max_sim_time:
+                return "max_sim_time"
+            if elapsed > self.wall_timeout:
+                raise LaunchError(f"wall-clock timeout after {elapsed:.0f} s")
+
+    # ---- the end
+    def close(self) -> dict:
+        self.progress.done()
+        self.group.stop(set(self.NODES))
+        info: dict[str, Any] = {}
+        if self.recorder is not None:
+            codes = self.group.stop({"recorder"}, timeout=15.0)
+            info["recorder_exit"] = codes.get("recorder")
+            bag = self.out / "bag"
+            if needs_recovery(bag):
+                rep = recover_bag(bag)
+                info["bag_recovered"] = {"messages": rep.message_count, "error": rep.error}
+        self.executor.shutdown()
+        self.node.destroy_node()
+        rclpy.try_shutdown()
+        return info
+
+
+def write_json(path: Path, data: dict) -> None:
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    with open(tmp, "w") as f:
+        json.dump(data, f, indent=2, allow_nan=False, default=_json_default)
+        f.write("\n")
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def _json_default(o):
+    import numpy as np
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, (np.floating, np.integer)):
+        return o.item()
+    raise TypeError(f"not JSON serialisable: {type(o)}")
+
+
+def clean_nans(x):
+    """JSON has no NaN: None instead."""
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    if isinstance(x, dict):
+        return {k: clean_nans(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [clean_nans(v) for v in x]
+    return x

@@ -1,0 +1,149 @@
+"""What a run measured, from the stream every tick produces. No ROS here.
+
+The batch runner feeds it directly; the stack launcher feeds it from the
+topics (/foot_forces, /gait_state, /ground_truth, /adaptive_unit/state), so
+both write the same summary.json fields.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Optional, Sequence
+
+import numpy as np
+
+from sd2_control.cog import cog_x_over_l, force_difference
+
+PP_WINDOW = 5   # setpoints at the end of a phase that count as "at the PP"
+
+
+def _mean(xs: Sequence[float]) -> Optional[float]:
+    xs = [x for x in xs if x is not None and math.isfinite(x)]
+    return float(np.mean(xs)) if xs else None
+
+
+@dataclass
+class RoundRecord:
+    round: int
+    pp: int
+    training_steps: int = 0
+    converged: bool = False
+    cog_x_over_l_start: Optional[float] = None
+    cog_x_over_l_end: Optional[float] = None
+    df_start: Optional[float] = None
+    df_end: Optional[float] = None
+    df_bal: Optional[float] = None
+    joint_changes_rad: list = field(default_factory=lambda: [0.0] * 8)
+    joints_chosen: dict = field(default_factory=dict)   # joint neuron -> times chosen
+    w_end: Optional[list] = None
+    sim_time_start_s: Optional[float] = None
+    sim_time_end_s: Optional[float] = None
+
+    def as_dict(self) -> dict[str, Any]:
+        d = dict(self.__dict__)
+        d["joint_changes_deg"] = [math.degrees(x) for x in self.joint_changes_rad]
+        return d
+
+
+class RunMonitor:
+    """Accumulates per-tick data into the run summary."""
+
+    def __init__(self, setpoints_per_phase: int = 250) -> None:
+        self.n = setpoints_per_phase
+        self._xl_by_pp: list[list[float]] = [[] for _ in range(8)]
+        self._df_by_pp: list[list[float]] = [[] for _ in range(8)]
+        self._xl_by_step: dict[int, list[list[float]]] = {}   # step -> PP -> samples
+        self._df_trace = np.zeros((8, setpoints_per_phase))
+        self._df_trace_n = np.zeros((8, setpoints_per_phase))
+        self.ticks = 0
+        self.sim_time = 0.0
+        self.fell = False
+        self.fall_reason = ""
+        self.steps_completed = 0
+        self.rounds: list[RoundRecord] = []
+        self.min_support_margin = math.inf
+
+    def on_tick(self, t: float, gauges: Sequence[float], gs_prev, fell: bool = False,
+                fall_reason: str = "", support_margin: Optional[float] = None) -> None:
+        """gauges at time t; gs_prev the gait state of the setpoint the robot
+        was executing (emitted at t - period), None before the first."""
+        self.ticks += 1
+        self.sim_time = t
+        if fell and not self.fell:
+            self.fell, self.fall_reason = True, fall_reason
+        if support_margin is not None and math.isfinite(support_margin):
+            self.min_support_margin = min(self.min_support_margin, support_margin)
+        if gs_prev is None:
+            return
+        self.steps_completed = max(self.steps_completed, int(gs_prev.step_count))
+        if gs_prev.holding:
+            return
+        phase, i = int(gs_prev.phase), int(gs_prev.setpoint_index)
+        df = force_difference(gauges)
+        self._df_trace[phase - 1, i] += df
+        self._df_trace_n[phase - 1, i] += 1
+        if i >= self.n - PP_WINDOW:
+            pp = phase % 8
+            xl = cog_x_over_l(gauges, phase)
+            self._xl_by_pp[pp].append(xl)
+            step = int(gs_prev.step_count) - (1 if phase == 8 and i == self.n - 1 else 0)
+            self._xl_by_step.setdefault(step, [[] for _ in range(8)])[pp].append(xl)
+            self._df_by_pp[pp].append(df)
+
+    def start_round(self, rnd: int, pp: int, t: float) -> RoundRecord:
+        r = RoundRecord(round=rnd, pp=pp, sim_time_start_s=t)
+        self.rounds.append(r)
+        return r
+
+    def on_training_step(self, t: float, gauges: Sequence[float], phase: int, decision) -> None:
+        """One adaptive-unit decision (sd2_learning Decision or the
+        AdaptiveUnitState message) made on the forces `gauges` at time t."""
+        if not self.rounds:
+            self.start_round(1, int(decision.pp), t)
+        r = self.rounds[-1]
+        xl = cog_x_over_l(gauges, phase)
+        if r.cog_x_over_l_start is None:
+            r.cog_x_over_l_start, r.df_start = xl, float(decision.df)
+        r.training_steps += 1
+        r.cog_x_over_l_end, r.df_end, r.df_bal = xl, float(decision.df), float(decision.df_bal)
+        r.converged = bool(decision.converged)
+        r.joint_changes_rad = [float(x) for x in decision.joint_change]
+        r.w_end = [float(x) for x in decision.w]
+        r.sim_time_end_s = t
+        j = int(decision.joint)
+        if j:
+            r.joints_chosen[str(j)] = r.joints_chosen.get(str(j), 0) + 1
+
+    # ---- results
+    def cog_x_over_l_by_pp(self) -> list[Optional[float]]:
+        return [_mean(x) for x in self._xl_by_pp]
+
+    def cog_x_over_l_by_step(self) -> list[list[Optional[float]]]:
+        """Mean X/L at each PP for each step walked (index = step number)."""
+        return [[_mean(x) for x in self._xl_by_step[s]] for s in sorted(self._xl_by_step)]
+
+    def df_by_pp(self) -> list[Optional[float]]:
+        return [_mean(x) for x in self._df_by_pp]
+
+    def df_trace(self) -> Optional[np.ndarray]:
+        """Mean df at every (phase, setpoint) of the walk, or None if a
+        setpoint was never seen."""
+        if np.any(self._df_trace_n == 0):
+            return None
+        return self._df_trace / self._df_trace_n
+
+    def summary(self) -> dict[str, Any]:
+        return {
+            "sim_time_s": self.sim_time,
+            "ticks": self.ticks,
+            "fell": self.fell,
+            "fall_reason": self.fall_reason,
+            "steps_completed": self.steps_completed,
+            "cog_x_over_l_by_pp": self.cog_x_over_l_by_pp(),
+            "cog_x_over_l_by_step": self.cog_x_over_l_by_step(),
+            "df_by_pp": self.df_by_pp(),
+            "min_support_margin_m": (None if math.isinf(self.min_support_margin)
+                                     else self.min_support_margin),
+            "rounds": [r.as_dict() for r in self.rounds],
+        }

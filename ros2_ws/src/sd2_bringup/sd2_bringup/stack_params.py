@@ -1,0 +1,80 @@
+"""The graph's parameters: the packages' YAML files, then a user's --params
+file, then the scenario's overrides, in `node_name: ros__parameters:` form.
+The stack launcher hands the merged file to every node; the batch runner
+reads the same dicts. No ROS here."""
+from __future__ import annotations
+
+import copy
+import os
+from pathlib import Path
+from typing import Any, Mapping
+
+import yaml
+
+# node name -> (package, config file)
+NODES = {
+    "sim_node": ("sd2_sim", "sim_node.yaml"),
+    "pi_controller": ("sd2_control", "pi_controller.yaml"),
+    "gait_memory": ("sd2_control", "gait_memory.yaml"),
+    "adaptive_unit": ("sd2_learning", "adaptive_unit.yaml"),
+}
+
+
+def package_config(package: str, name: str) -> Path:
+    """A package's config file: the installed share/ copy, else the source tree."""
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        p = Path(get_package_share_directory(package)) / "config" / name
+        if p.exists():
+            return p
+    except Exception:  # noqa: BLE001 - no ament index (plain checkout): use the source tree
+        pass
+    p = Path(__file__).resolve().parents[2] / package / "config" / name
+    if not p.exists():
+        raise FileNotFoundError(f"{package}/config/{name} not found")
+    return p
+
+
+def read_params_file(path: os.PathLike | str) -> dict[str, dict[str, Any]]:
+    """{node: {param: value}} from a ROS 2 parameter file."""
+    with open(path) as f:
+        data = yaml.safe_load(f) or {}
+    if not isinstance(data, dict):
+        raise ValueError(f"{path}: not a ROS 2 parameter file")
+    out: dict[str, dict[str, Any]] = {}
+    for node, body in data.items():
+        node = str(node).lstrip("/")
+        if not isinstance(body, dict) or "ros__parameters" not in body:
+            raise ValueError(f"{path}: '{node}' has no ros__parameters")
+        out[node] = dict(body["ros__parameters"] or {})
+    return out
+
+
+def merge(*layers: Mapping[str, Mapping[str, Any]]) -> dict[str, dict[str, Any]]:
+    out: dict[str, dict[str, Any]] = {n: {} for n in NODES}
+    for layer in layers:
+        for node, params in layer.items():
+            node = node.lstrip("/")
+            if node == "**":
+                for n in out:
+                    out[n].update(copy.deepcopy(dict(params)))
+            else:
+                out.setdefault(node, {}).update(copy.deepcopy(dict(params)))
+    return out
+
+
+def load_stack_params(user_file: str | None = None,
+                      overrides: Mapping[str, Mapping[str, Any]] | None = None) -> dict[str, dict[str, Any]]:
+    base = {}
+    for node, (pkg, name) in NODES.items():
+        base.update(read_params_file(package_config(pkg, name)))
+    user = read_params_file(user_file) if user_file else {}
+    return merge(base, user, overrides or {})
+
+
+def write_params_file(params: Mapping[str, Mapping[str, Any]], path: os.PathLike | str) -> None:
+    data = {node: {"ros__parameters": dict(p)} for node, p in params.items()}
+    tmp = f"{path}.tmp"
+    with open(tmp, "w") as f:
+        yaml.safe_dump(data, f, sort_keys=False)
+    os.replace(tmp, path)

@@ -1,0 +1,90 @@
+"""pi_controller and gait_memory parameters -> cores. No ROS here."""
+from __future__ import annotations
+
+import math
+import os
+from typing import Any, Mapping
+
+import numpy as np
+import yaml
+
+from sd2_sim.params import ParamSpec, resolve
+
+from .gait import Gait, GaitMemory
+from .pi_controller import ANTIWINDUP_STRATEGIES, InputWatchdog, PIController
+from .sequencer import GaitSequencer, SequencerConfig
+
+PI_SPECS: dict[str, ParamSpec] = {
+    "p": ([60.0], "proportional gain, V/rad (1 value for all joints or 8)", (0.0, 1e4)),
+    "i": ([120.0], "integral gain, V/(rad s) (1 or 8 values)", (0.0, 1e5)),
+    "u_min": (-12.0, "command clamp, V (the amplifier's -12 V)", (-1e3, 0.0)),
+    "u_max": (12.0, "command clamp, V (the amplifier's +12 V)", (0.0, 1e3)),
+    "antiwindup_strategy": ("back_calculation", f"one of {ANTIWINDUP_STRATEGIES}", None),
+    "tracking_time_constant": (0.0, "s, back-calculation T_t (0: p/i)", (0.0, 100.0)),
+    "control_period": (0.028, "s, dt of the PI law (= the setpoint period)", (0.0005, 1.0)),
+    "joint_state_timeout": (0.5, "s without joint states before commanding zero", (0.001, 60.0)),
+    "lockstep": (True, "answer each joint state with the command for its stamp", None),
+}
+
+GAIT_SPECS: dict[str, ParamSpec] = {
+    "gait_file": ("", "YAML of the designed level gait (empty: the package's config/gait_level.yaml)", None),
+    "learned_gaits_file": ("", "YAML where learned gaits are stored and loaded from (empty: none)", None),
+    "slope_deg": (math.nan, "slope if known, deg (NaN: unknown, walk the level gait)", (-20.0, 20.0)),
+    "hold_pp": (-1, "-1 walk; 0..7 stop at that PP and hold it (static learning)", (-1, 7)),
+    "hold_after_steps": (0, "complete steps before the PP is held", (0, 100000)),
+    "setpoint_period": (0.028, "s between setpoints", (0.0005, 1.0)),
+    "wait_for_corrections": (False, "lockstep: wait for the adaptive unit's correction of each tick", None),
+    "lockstep": (True, "emit the setpoint for each joint-state stamp", None),
+}
+
+
+def default_gait_file() -> str:
+    here = os.path.dirname(os.path.abspath(__file__))
+    for cand in (os.path.join(here, "..", "config", "gait_level.yaml"),):
+        if os.path.exists(cand):
+            return os.path.normpath(cand)
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        return os.path.join(get_package_share_directory("sd2_control"), "config", "gait_level.yaml")
+    except Exception:  # noqa: BLE001 - no ament index: say what is missing below
+        raise FileNotFoundError("no gait_level.yaml found (set gait_file)") from None
+
+
+def load_gait(path: str = "") -> Gait:
+    path = path or default_gait_file()
+    with open(path) as f:
+        d = yaml.safe_load(f)
+    return Gait.from_dict(d.get("gait", d))
+
+
+def pi_from_params(values: Mapping[str, Any] | None) -> tuple[dict, PIController, InputWatchdog]:
+    p = resolve(PI_SPECS, values, "pi_controller")
+    if p["antiwindup_strategy"] not in ANTIWINDUP_STRATEGIES:
+        raise ValueError(f"pi_controller: antiwindup_strategy must be one of {ANTIWINDUP_STRATEGIES}")
+    gains = {}
+    for k in ("p", "i"):
+        v = np.asarray(p[k], float)
+        if v.shape not in ((1,), (8,)):
+            raise ValueError(f"pi_controller: {k} needs 1 or 8 values, got {len(v)}")
+        gains[k] = v if v.shape == (8,) else float(v[0])
+    tt = p["tracking_time_constant"] or None
+    pi = PIController(8, p=gains["p"], i=gains["i"], u_min=p["u_min"], u_max=p["u_max"],
+                      antiwindup_strategy=p["antiwindup_strategy"], tracking_time_constant=tt)
+    return p, pi, InputWatchdog(timeout=p["joint_state_timeout"])
+
+
+def gait_from_params(values: Mapping[str, Any] | None) -> tuple[dict, GaitSequencer]:
+    p = resolve(GAIT_SPECS, values, "gait_memory")
+    level = load_gait(p["gait_file"])
+    memory = GaitMemory(level)
+    lf = p["learned_gaits_file"]
+    if lf and os.path.exists(lf):
+        stored = GaitMemory.load(lf)
+        for name in stored.gait_names:
+            g = stored.get(name)
+            if g.learned:
+                memory._put(g)  # noqa: SLF001 - same package
+    if not math.isnan(p["slope_deg"]):
+        memory.select(memory.select_for_slope(p["slope_deg"]), reset_walk=True)
+    seq = GaitSequencer(memory, SequencerConfig(p["hold_pp"], p["hold_after_steps"]))
+    return p, seq

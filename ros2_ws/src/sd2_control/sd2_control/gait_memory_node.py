@@ -1,0 +1,167 @@
+"""gait_memory: the paper's memory of programmed and learned gaits (a thin
+shell on GaitMemory / GaitSequencer).
+
+One setpoint per /joint_states stamp: /joint_setpoints (positions) and
+/gait_state. /pp_corrections from the adaptive unit are applied first; in
+lockstep with wait_for_corrections the setpoint for t waits for the
+correction stamped t. Learned gaits are stored by slope in
+learned_gaits_file (on ~/store_learned and at shutdown).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from rclpy.node import Node
+from sensor_msgs.msg import JointState
+from std_srvs.srv import Trigger
+
+from sd2_msgs.msg import GaitState, PPCorrection
+from sd2_sim.robot_params import JOINT_NAMES
+from sd2_sim.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns, to_stamp
+
+from .config import GAIT_SPECS, gait_from_params
+
+_MODES = {PPCorrection.MODE_STATIC: "static", PPCorrection.MODE_PSEUDO_DYNAMIC: "pseudo_dynamic"}
+_INDEX = {n: i for i, n in enumerate(JOINT_NAMES)}
+
+
+def correction_delta(msg: PPCorrection) -> np.ndarray | None:
+    """The correction as 8 values in the conventions order; None if malformed."""
+    if len(msg.delta) != 8 or len(msg.name) != 8 or set(msg.name) != set(JOINT_NAMES):
+        return None
+    d = np.empty(8)
+    for n, x in zip(msg.name, msg.delta):
+        d[_INDEX[n]] = x
+    return d if np.all(np.isfinite(d)) and msg.pp <= 7 and msg.mode in _MODES else None
+
+
+class GaitMemoryNode(Node):
+    def __init__(self) -> None:
+        super().__init__("gait_memory")
+        self.p, self.seq = gait_from_params(declare_specs(self, GAIT_SPECS))
+        self.lockstep = self.p["lockstep"]
+        self.wait = self.p["lockstep"] and self.p["wait_for_corrections"]
+        self.period_ns = int(round(self.p["setpoint_period"] * 1e9))
+        self.ticks: set[int] = set()        # joint-state stamps waiting for a setpoint
+        self.corrections: dict[int, PPCorrection] = {}
+        self.pending: list[PPCorrection] = []    # paced mode: applied at the next tick
+        self.done_ns = -1
+        self.applied = 0
+        self.rejected = 0
+        self.pub_sp = self.create_publisher(JointState, "/joint_setpoints", LOCKSTEP_QOS)
+        self.pub_gs = self.create_publisher(GaitState, "/gait_state", LOCKSTEP_QOS)
+        self.create_subscription(JointState, "/joint_states", self.on_state, LOCKSTEP_QOS)
+        self.create_subscription(PPCorrection, "/pp_corrections", self.on_correction, LOCKSTEP_QOS)
+        self.create_service(Trigger, "~/store_learned", self.on_store)
+        g = self.seq.memory.current_gait
+        self.get_logger().info(
+            f"gait '{g.name}' ({'learned' if g.learned else 'designed'}), "
+            f"{g.setpoints_per_phase} setpoints/phase, hold_pp={self.p['hold_pp']}, "
+            f"{'waiting for corrections' if self.wait else 'not waiting for corrections'}")
+
+    def on_state(self, msg: JointState) -> None:
+        ns = stamp_ns(msg.header.stamp)
+        if ns <= self.done_ns:
+            return     # a re-sent state: its setpoint was already published
+        if not self.lockstep:
+            self.emit(ns, self.pending)
+            self.pending = []
+            return
+        self.ticks.add(ns)
+        self.try_emit()
+
+    def on_correction(self, msg: PPCorrection) -> None:
+        if correction_delta(msg) is None:
+            self.rejected += 1
+            self.get_logger().error(f"rejected malformed /pp_corrections ({self.rejected} so far)")
+            return
+        ns = stamp_ns(msg.header.stamp)
+        if not self.lockstep:
+            self.pending.append(msg)
+        elif ns > self.done_ns:
+            self.corrections[ns] = msg
+            self.try_emit()
+
+    def try_emit(self) -> None:
+        for ns in sorted(self.ticks):
+            if self.wait and ns not in self.corrections:
+                return
+            c = self.corrections.pop(ns, None)
+            self.ticks.discard(ns)
+            self.emit(ns, [c] if c is not None else [])
+            for k in [k for k in self.corrections if k <= ns]:
+                del self.corrections[k]
+
+    def emit(self, ns: int, corrections: list) -> None:
+        pp, delta, mode = -1, None, "static"
+        for c in corrections[:-1]:       # paced: several may have arrived; apply all but the last here
+            d = correction_delta(c)
+            if np.any(d != 0.0):
+                self._count(self.seq.memory.apply_correction(int(c.pp), d, _MODES[c.mode]))
+        if corrections:
+            c = corrections[-1]
+            d = correction_delta(c)
+            if np.any(d != 0.0):     # an all-zero delta means "no change this step"
+                pp, delta, mode = int(c.pp), d, _MODES[c.mode]
+        rejected_before = self.seq.rejected
+        q, gs = self.seq.tick(pp, delta, mode)
+        if pp >= 0:
+            self._count(self.seq.rejected == rejected_before)
+        self.done_ns = max(self.done_ns, ns)
+        stamp = to_stamp(ns)
+        sp = JointState()
+        sp.header.stamp = stamp
+        sp.name = list(JOINT_NAMES)
+        sp.position = [float(x) for x in q]
+        m = GaitState()
+        m.header.stamp = stamp
+        m.pp, m.phase, m.setpoint_index = gs.pp, gs.phase, gs.setpoint_index
+        m.setpoints_per_phase, m.step_count = gs.setpoints_per_phase, gs.step_count
+        m.setpoint_period = self.p["setpoint_period"]
+        m.gait_id, m.learned, m.gait_slope_deg = gs.gait_id, gs.learned, float(gs.gait_slope_deg)
+        m.holding = gs.holding
+        # gait state first: the adaptive unit needs it before the next foot forces
+        self.pub_gs.publish(m)
+        self.pub_sp.publish(sp)
+
+    def _count(self, ok: bool) -> None:
+        if ok:
+            self.applied += 1
+        else:
+            self.rejected += 1
+            if self.rejected <= 10 or self.rejected % 1000 == 0:
+                self.get_logger().warn(f"correction rejected by the gait memory ({self.rejected} so far; "
+                                       f"{self.seq.memory.counts.rejected})")
+
+    def store_learned(self) -> str:
+        slope = self.p["slope_deg"]
+        path = self.p["learned_gaits_file"]
+        if not path or math.isnan(slope) or self.applied == 0:
+            return "nothing to store (needs learned_gaits_file, a known slope_deg and applied corrections)"
+        name = self.seq.memory.store_learned(slope)
+        self.seq.memory.save(path)
+        return f"stored gait '{name}' in {path}"
+
+    def on_store(self, req, res):
+        try:
+            res.message = self.store_learned()
+            res.success = True
+        except (OSError, ValueError) as e:
+            res.success, res.message = False, str(e)
+        return res
+
+    def close(self) -> None:
+        try:
+            msg = self.store_learned()
+            self.get_logger().info(f"{msg}; {self.applied} corrections applied, {self.rejected} rejected")
+        except (OSError, ValueError) as e:
+            self.get_logger().error(f"could not store the learned gait: {e}")
+
+
+def main(args=None) -> int:
+    return spin_node(GaitMemoryNode, args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

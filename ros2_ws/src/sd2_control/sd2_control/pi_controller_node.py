@@ -1,0 +1,118 @@
+"""pi_controller: per-joint PI position control (a thin shell on PIController).
+
+/joint_states + /joint_setpoints -> /joint_commands (volts by default).
+Lockstep: the command for stamp t is computed from the joint state and the
+setpoint both stamped t. Paced: every joint state is answered with the latest
+setpoint; if setpoints stop the last one is held, if joint states stop for
+longer than joint_state_timeout the command is zero, and the node says so.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from rclpy.node import Node
+from sensor_msgs.msg import JointState
+
+from sd2_msgs.msg import JointCommand
+from sd2_sim.robot_params import JOINT_NAMES
+from sd2_sim.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns
+
+from .config import PI_SPECS, pi_from_params
+
+_INDEX = {n: i for i, n in enumerate(JOINT_NAMES)}
+
+
+def positions(msg: JointState) -> np.ndarray | None:
+    """8 positions in the conventions order, or None if the message does not
+    name exactly the robot's joints or holds a non-finite value."""
+    if len(msg.position) != 8 or len(msg.name) != 8 or set(msg.name) != set(JOINT_NAMES):
+        return None
+    q = np.empty(8)
+    for n, x in zip(msg.name, msg.position):
+        q[_INDEX[n]] = x
+    return q if np.all(np.isfinite(q)) else None
+
+
+class PIControllerNode(Node):
+    def __init__(self) -> None:
+        super().__init__("pi_controller")
+        self.p, self.pi, self.watchdog = pi_from_params(declare_specs(self, PI_SPECS))
+        self.dt = float(self.p["control_period"])
+        self.lockstep = self.p["lockstep"]
+        self.states: dict[int, np.ndarray] = {}
+        self.setpoints: dict[int, np.ndarray] = {}
+        self.last_setpoint: np.ndarray | None = None
+        self.last_setpoint_t = None
+        self.last_state_t = None
+        self.done_ns = -1
+        self.rejected = 0
+        self.pub = self.create_publisher(JointCommand, "/joint_commands", LOCKSTEP_QOS)
+        self.create_subscription(JointState, "/joint_states", self.on_state, LOCKSTEP_QOS)
+        self.create_subscription(JointState, "/joint_setpoints", self.on_setpoint, LOCKSTEP_QOS)
+        if not self.lockstep:
+            self.create_timer(0.05, self.on_watchdog)
+        self.get_logger().info(f"PI p={self.p['p']} i={self.p['i']} clamp "
+                               f"[{self.p['u_min']}, {self.p['u_max']}] V, {'lockstep' if self.lockstep else 'paced'}")
+
+    def _reject(self, what: str) -> None:
+        self.rejected += 1
+        self.get_logger().error(f"rejected {what} ({self.rejected} so far)")
+
+    def on_state(self, msg: JointState) -> None:
+        q = positions(msg)
+        if q is None:
+            return self._reject(f"/joint_states with names {list(msg.name)} / non-finite positions")
+        ns = stamp_ns(msg.header.stamp)
+        self.last_state_t = time.monotonic()   # wall clock: sim time stops with the sim
+        if self.lockstep:
+            if ns > self.done_ns:
+                self.states[ns] = q
+                self.try_compute(ns)
+        elif self.last_setpoint is not None:
+            self.publish(ns, self.pi.compute(self.last_setpoint, q, self.dt))
+
+    def on_setpoint(self, msg: JointState) -> None:
+        q = positions(msg)
+        if q is None:
+            return self._reject("/joint_setpoints (need the 8 joints, finite)")
+        ns = stamp_ns(msg.header.stamp)
+        self.last_setpoint = q
+        self.last_setpoint_t = time.monotonic()
+        if self.lockstep and ns > self.done_ns:
+            self.setpoints[ns] = q
+            self.try_compute(ns)
+
+    def try_compute(self, ns: int) -> None:
+        if ns in self.states and ns in self.setpoints:
+            u = self.pi.compute(self.setpoints.pop(ns), self.states.pop(ns), self.dt)
+            self.done_ns = ns
+            for d in (self.states, self.setpoints):   # anything older is a re-send
+                for k in [k for k in d if k <= ns]:
+                    del d[k]
+            self.publish(ns, u)
+
+    def publish(self, ns: int, u: np.ndarray) -> None:
+        m = JointCommand()
+        m.header.stamp.sec, m.header.stamp.nanosec = divmod(ns, 1_000_000_000)
+        m.mode = JointCommand.MODE_VOLTAGE
+        m.name = list(JOINT_NAMES)
+        m.command = [float(x) for x in u]
+        self.pub.publish(m)
+
+    def on_watchdog(self) -> None:
+        now = time.monotonic()
+        dec = self.watchdog.check(now, self.last_setpoint_t, self.last_state_t)
+        if dec.changed:
+            self.get_logger().warn(f"watchdog: {dec.action}: {dec.reason}")
+        if dec.action == "zero" and self.last_state_t is not None:
+            self.pi.reset()
+            self.publish(self.get_clock().now().nanoseconds, np.zeros(8))
+
+
+def main(args=None) -> int:
+    return spin_node(PIControllerNode, args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,135 @@
+"""adaptive_unit: the paper's adaptive unit as a node (a thin shell on
+AdaptiveUnit + LearningDriver).
+
+/foot_forces + /gait_state -> /pp_corrections and /adaptive_unit/state.
+The forces of time t are judged against the gait state emitted at t - period
+(the phase the robot is executing). In lockstep every force stamp is answered
+with a correction (all-zero delta when no joint changes), so the gait memory
+can wait for it. Neuron values are written to neurons_out at the end of a
+static round and at shutdown.
+"""
+from __future__ import annotations
+
+import numpy as np
+from rclpy.node import Node
+
+from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, PPCorrection
+from sd2_sim.robot_params import JOINT_NAMES
+from sd2_sim.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns, to_stamp
+
+from .config import AU_SPECS, au_from_params
+
+_MODE = {"static": PPCorrection.MODE_STATIC, "pseudo_dynamic": PPCorrection.MODE_PSEUDO_DYNAMIC}
+
+
+class AdaptiveUnitNode(Node):
+    def __init__(self) -> None:
+        super().__init__("adaptive_unit")
+        self.p, self.driver = au_from_params(declare_specs(self, AU_SPECS))
+        self.lockstep = self.p["lockstep"]
+        self.forces: dict[int, np.ndarray] = {}
+        self.states: dict[int, GaitState] = {}
+        self.latest_state: GaitState | None = None
+        self.seen_state = False
+        self.done_ns = -1
+        self.rejected = 0
+        self.saved = False
+        self.pub_c = self.create_publisher(PPCorrection, "/pp_corrections", LOCKSTEP_QOS)
+        self.pub_s = self.create_publisher(AdaptiveUnitState, "/adaptive_unit/state", LOCKSTEP_QOS)
+        self.create_subscription(FootForces, "/foot_forces", self.on_forces, LOCKSTEP_QOS)
+        self.create_subscription(GaitState, "/gait_state", self.on_gait_state, LOCKSTEP_QOS)
+        c = self.driver.config
+        a = self.driver.au.params
+        self.get_logger().info(
+            f"mode {c.mode}, pp {c.pp}, c1={a.c1} c2={a.c2} dq={a.dq_deg} deg eps={a.eps_units} x{a.force_unit_n} N, "
+            f"round {self.p['round']}, neurons from {self.p['neurons_in'] or 'zero'}")
+
+    def on_gait_state(self, msg: GaitState) -> None:
+        ns = stamp_ns(msg.header.stamp)
+        self.seen_state = True
+        self.latest_state = msg
+        if self.lockstep:
+            self.states[ns] = msg
+            self.try_step()
+
+    def on_forces(self, msg: FootForces) -> None:
+        f = np.array([msg.left_toe, msg.left_heel, msg.right_toe, msg.right_heel], float)
+        if not np.all(np.isfinite(f)):
+            self.rejected += 1
+            self.get_logger().error(f"rejected non-finite /foot_forces {f.tolist()} ({self.rejected} so far)")
+            return
+        ns = stamp_ns(msg.header.stamp)
+        if ns <= self.done_ns:
+            return
+        if not self.lockstep:
+            self.process(ns, f, self.latest_state)
+            return
+        self.forces[ns] = f
+        self.try_step()
+
+    def try_step(self) -> None:
+        for ns in sorted(self.forces):
+            if not self.seen_state:
+                gs = None           # the very first tick: no setpoint emitted yet
+            else:
+                prev = [k for k in self.states if k < ns]
+                if not prev:
+                    return
+                k = max(prev)
+                period = int(round(self.states[k].setpoint_period * 1e9))
+                if k + period < ns:
+                    return          # the gait state of t - period has not arrived yet
+                gs = self.states[k]
+            f = self.forces.pop(ns)
+            self.process(ns, f, gs)
+            for k in [k for k in self.states if k < ns - 10**9]:
+                del self.states[k]
+
+    def process(self, ns: int, f: np.ndarray, gs: GaitState | None) -> None:
+        res = self.driver.on_tick(f, gs)
+        self.done_ns = max(self.done_ns, ns)
+        dec = res.decision
+        stamp = to_stamp(ns)
+        if dec is not None or self.lockstep:
+            c = PPCorrection()
+            c.header.stamp = stamp
+            c.mode = _MODE.get(res.correction_mode or self.driver.config.mode, PPCorrection.MODE_STATIC)
+            c.pp = max(res.correction_pp, 0)
+            c.training_step = dec.training_step if dec is not None else 0
+            c.name = list(JOINT_NAMES)
+            c.delta = [float(x) for x in (dec.delta if dec is not None and res.correction_pp >= 0 else np.zeros(8))]
+            self.pub_c.publish(c)
+        if dec is not None:
+            s = AdaptiveUnitState()
+            s.header.stamp = stamp
+            s.training_step, s.round, s.pp = dec.training_step, dec.round, dec.pp
+            s.df, s.df_bal, s.df_error, s.z = dec.df, dec.df_bal, dec.df_error, dec.z
+            s.ud, s.joint, s.direction, s.dq = dec.ud, dec.joint, dec.direction, dec.dq
+            s.w = [float(x) for x in dec.w]
+            s.v = [float(x) for x in dec.v]
+            s.joint_change = [float(x) for x in dec.joint_change]
+            s.converged = dec.converged
+            s.active = not res.done
+            self.pub_s.publish(s)
+        if res.done and not self.saved:
+            self.save()
+            self.get_logger().info(f"round over after {self.driver.steps} training steps: "
+                                   f"{'converged' if self.driver.converged else 'NOT converged'}")
+
+    def save(self) -> None:
+        if self.p["neurons_out"]:
+            self.driver.au.save(self.p["neurons_out"])
+            self.get_logger().info(f"neuron values written to {self.p['neurons_out']}")
+        self.saved = True
+
+    def close(self) -> None:
+        if not self.saved and self.driver.config.mode != "off":
+            self.save()
+
+
+def main(args=None) -> int:
+    return spin_node(AdaptiveUnitNode, args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,53 @@
+"""adaptive_unit parameters -> AdaptiveUnit + LearningDriver. No ROS here."""
+from __future__ import annotations
+
+import os
+from typing import Any, Mapping
+
+import numpy as np
+
+from sd2_control.config import load_gait
+from sd2_sim.params import ParamSpec, dataclass_specs, resolve
+
+from .adaptive_unit import AdaptiveUnit, AUParams
+from .driver import MODES, DriverConfig, LearningDriver
+
+AU_SPECS: dict[str, ParamSpec] = {
+    **dataclass_specs(AUParams, ranges={
+        "c1": (0.0, 10.0), "c2": (0.0, 10.0), "dq_deg": (1e-5, 5.0), "eps_units": (0.0, 1e4),
+        "force_unit_n": (1e-6, 100.0), "s1_threshold": (0.0, 1e6), "s2_threshold": (0.0, 1e6),
+        "noise_amplitude": (0.0, 100.0)}, skip=("n_pp",)),
+    **dataclass_specs(DriverConfig, ranges={
+        "pp": (0, 7), "settle_setpoints": (0, 100000), "max_training_steps": (1, 10**7)}),
+    "seed": (0, "selection-noise seed", (0, 2**31 - 1)),
+    "round": (1, "training round number (neurons carried between rounds by file)", (1, 100000)),
+    "neurons_in": ("", "JSON of neuron values to start from (empty: all zero, paper STEP 1)", None),
+    "neurons_out": ("", "JSON the neuron values are written to at the end of the round", None),
+    "gait_file": ("", "gait YAML with df_bal per PP (empty: sd2_control's gait_level.yaml)", None),
+    "lockstep": (True, "answer every foot-force stamp with a correction", None),
+}
+
+
+def round_seed(seed: int, rnd: int) -> int:
+    """Each round's selection noise comes from its own stream: round r of
+    seed s is the same whether the rounds run in one process or many."""
+    return int(np.random.SeedSequence([seed, rnd]).generate_state(1)[0] & 0x7FFFFFFF)
+
+
+def au_from_params(values: Mapping[str, Any] | None) -> tuple[dict, LearningDriver]:
+    p = resolve(AU_SPECS, values, "adaptive_unit")
+    if p["mode"] not in MODES:
+        raise ValueError(f"adaptive_unit: mode must be one of {MODES}")
+    au_params = AUParams(**{k: p[k] for k in AUParams.__dataclass_fields__ if k in p})
+    au = AdaptiveUnit(au_params, seed=round_seed(p["seed"], p["round"]))
+    if p["neurons_in"]:
+        if not os.path.exists(p["neurons_in"]):
+            raise FileNotFoundError(f"adaptive_unit: neurons_in {p['neurons_in']} does not exist")
+        au.load_neurons(p["neurons_in"])
+    gait = load_gait(p["gait_file"])
+    if gait.df_bal is None and p["mode"] != "off":
+        raise ValueError("adaptive_unit: the gait file has no df_bal (record it on level ground)")
+    trace = getattr(gait, "df_bal_trace", None)
+    cfg = DriverConfig(**{k: p[k] for k in DriverConfig.__dataclass_fields__})
+    df_bal = gait.df_bal if gait.df_bal is not None else np.zeros(8)
+    return p, LearningDriver(au, cfg, df_bal, gait.swing_leg, trace)

@@ -1,0 +1,143 @@
+"""When and on what the adaptive unit trains (paper section 4). No ROS here.
+
+The `AdaptiveUnit` knows STEPS 0-11; this driver knows the experiment: in
+static learning it waits until the gait memory holds the chosen PP and the
+robot has settled, then trains every setpoint until converged; in
+pseudo-dynamic learning it trains during the first half of every phase, with
+the swing leg's ankle neuron disabled. The ROS node and the batch runner call
+the same `on_tick`, once per setpoint, with the foot forces of time t and the
+gait state emitted at t - period (the phase the robot is executing), so both
+make the same decisions.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional, Sequence
+
+import numpy as np
+
+from sd2_control.cog import force_difference
+
+from .adaptive_unit import AdaptiveUnit, Decision
+
+MODES = ("off", "static", "pseudo_dynamic")
+SWING_ANKLE_NEURON = {"left": 2, "right": 3}
+
+
+@dataclass(frozen=True)
+class GaitPosition:
+    """The fields of a gait state the driver needs (sd2_msgs/GaitState or
+    sd2_control.gait.GaitStateData both fit)."""
+    pp: int
+    phase: int
+    setpoint_index: int
+    setpoints_per_phase: int
+    holding: bool
+
+    @classmethod
+    def of(cls, gs) -> "GaitPosition":
+        return cls(int(gs.pp), int(gs.phase), int(gs.setpoint_index),
+                   int(gs.setpoints_per_phase), bool(gs.holding))
+
+    def next(self) -> tuple[int, int]:
+        """(phase, index) of the setpoint the gait memory emits next."""
+        if self.holding:
+            return self.phase, self.setpoint_index
+        if self.setpoint_index + 1 < self.setpoints_per_phase:
+            return self.phase, self.setpoint_index + 1
+        return self.phase % 8 + 1, 0
+
+
+@dataclass
+class DriverConfig:
+    mode: str = "static"
+    pp: int = 2                     # static: the PP trained (paper: PP2)
+    settle_setpoints: int = 36      # static: setpoints held before training (1 s at 28 ms)
+    max_training_steps: int = 20000  # static: a round that has not converged by then ends
+    df_bal_source: str = "pp"       # pseudo-dynamic: 'pp' (df_bal of the PP) or 'trace' (level df per setpoint)
+
+    def __post_init__(self) -> None:
+        if self.mode not in MODES:
+            raise ValueError(f"mode must be one of {MODES}, got {self.mode!r}")
+        if not 0 <= int(self.pp) <= 7:
+            raise ValueError(f"pp must be 0..7, got {self.pp}")
+        if int(self.settle_setpoints) < 0 or int(self.max_training_steps) < 1:
+            raise ValueError("settle_setpoints must be >= 0 and max_training_steps >= 1")
+        if self.df_bal_source not in ("pp", "trace"):
+            raise ValueError(f"df_bal_source must be 'pp' or 'trace', got {self.df_bal_source!r}")
+
+
+@dataclass(frozen=True)
+class TickResult:
+    decision: Optional[Decision]       # None when no training step was made
+    correction_pp: int = -1            # PP the delta belongs to (-1: none)
+    correction_mode: str = ""          # 'static' or 'pseudo_dynamic'
+    done: bool = False                 # static round over (converged or out of steps)
+
+
+class LearningDriver:
+    """Feeds the adaptive unit once per setpoint according to the experiment."""
+
+    def __init__(self, au: AdaptiveUnit, config: DriverConfig, df_bal: Sequence[float],
+                 swing_leg: Sequence[str] = ("none", "right", "right", "none",
+                                             "none", "left", "left", "none"),
+                 df_bal_trace: Optional[np.ndarray] = None) -> None:
+        self.au = au
+        self.config = config
+        self.df_bal = np.asarray(df_bal, dtype=float).reshape(8)
+        if not np.all(np.isfinite(self.df_bal)):
+            raise ValueError("df_bal must hold 8 finite values (record it on level ground)")
+        self.swing_leg = tuple(swing_leg)
+        if len(self.swing_leg) != 8:
+            raise ValueError("swing_leg needs one entry per phase 1..8")
+        if config.df_bal_source == "trace" and df_bal_trace is None:
+            raise ValueError("df_bal_source 'trace' needs a recorded df_bal_trace")
+        self.df_bal_trace = None if df_bal_trace is None else np.asarray(df_bal_trace, float)
+        self._held_ticks = 0
+        self.done = False
+        self.converged = False
+        self.steps = 0
+
+    def on_tick(self, gauges: Sequence[float], gs_prev) -> TickResult:
+        """One setpoint: foot forces at t, gait state emitted at t - period
+        (None before the first setpoint)."""
+        if self.config.mode == "off" or self.done or gs_prev is None:
+            return TickResult(None)
+        g = GaitPosition.of(gs_prev)
+        df = force_difference(gauges)
+        if self.config.mode == "static":
+            return self._static(df, g)
+        return self._pseudo_dynamic(df, g)
+
+    def _static(self, df: float, g: GaitPosition) -> TickResult:
+        pp = self.config.pp
+        if not (g.holding and g.pp == pp):
+            self._held_ticks = 0
+            return TickResult(None)
+        self._held_ticks += 1
+        if self._held_ticks <= self.config.settle_setpoints:
+            return TickResult(None)
+        dec = self.au.step(df, float(self.df_bal[pp]), pp)
+        self.steps += 1
+        if dec.converged or self.steps >= self.config.max_training_steps:
+            self.done = True
+            self.converged = dec.converged
+        return TickResult(dec, pp if dec.joint else -1, "static", self.done)
+
+    def _pseudo_dynamic(self, df: float, g: GaitPosition) -> TickResult:
+        if g.holding:
+            return TickResult(None)
+        phase, index = g.next()
+        if index >= g.setpoints_per_phase // 2:     # learning in the first half only
+            return TickResult(None)
+        pp = phase % 8
+        swing = self.swing_leg[phase - 1]
+        disabled = (SWING_ANKLE_NEURON[swing],) if swing in SWING_ANKLE_NEURON else ()
+        if self.config.df_bal_source == "trace":
+            df_bal = float(self.df_bal_trace[g.phase - 1, g.setpoint_index])
+        else:
+            df_bal = float(self.df_bal[pp])
+        dec = self.au.step(df, df_bal, pp, disabled)
+        self.steps += 1
+        return TickResult(dec, pp if dec.joint else -1, "pseudo_dynamic", False)

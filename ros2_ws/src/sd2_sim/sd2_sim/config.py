@@ -1,0 +1,75 @@
+"""sim_node parameters -> Simulator, terrain, initial posture. No ROS here."""
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from typing import Any, Mapping
+
+import numpy as np
+
+from .params import ParamSpec, dataclass_specs, resolve
+from .robot_params import RobotParams
+from .terrain import KINDS, MAX_SLOPE_DEG, Terrain
+
+SIM_SPECS: dict[str, ParamSpec] = {
+    **dataclass_specs(RobotParams, ranges={
+        "control_period": (0.001, 1.0), "timestep": (1e-4, 0.01),
+        "gauge_noise_std": (0.0, 50.0), "pot_noise_std": (0.0, 0.1),
+        "friction": (0.01, 5.0), "fall_tilt_deg": (1.0, 90.0)}),
+    "terrain": ("level", f"ground: one of {KINDS}", None),
+    "slope_deg": (0.0, "slope, deg, uphill positive (slope and course)", (-MAX_SLOPE_DEG, MAX_SLOPE_DEG)),
+    "course_start": (0.3, "m along x where the course turns into the slope", (-10.0, 100.0)),
+    "start_x": (0.0, "m, where along the ground the robot stands at reset", (-100.0, 100.0)),
+    "initial_positions": ([], "rad, 8 joint angles at reset (empty: gait file PP0 or zeros)", None),
+    "gait_file": ("", "gait YAML whose PP0 is the reset posture when initial_positions is empty", None),
+    "seed": (0, "sensor-noise seed", (0, 2**31 - 1)),
+    "lockstep": (True, "advance only when the command for the current time arrived", None),
+    "real_time_factor": (1.0, "paced mode: sim seconds per wall second", (0.01, 100.0)),
+    "time_offset": (0.0, "s added to sim time in every stamp (continues /clock across rounds)", (0.0, 1e7)),
+    "publish_ground_truth": (True, "publish /ground_truth (simulation only)", None),
+    "command_timeout": (0.5, "paced mode: s of wall time without commands before commanding zero", (0.001, 60.0)),
+}
+
+
+def robot_params_from(p: Mapping[str, Any]) -> RobotParams:
+    kw = {}
+    for f in fields(RobotParams):
+        v = p[f.name]
+        kw[f.name] = tuple(v) if isinstance(v, list) else v
+    return RobotParams(**kw)
+
+
+def terrain_from(p: Mapping[str, Any]) -> Terrain:
+    kind = p["terrain"]
+    if kind == "level":
+        if p["slope_deg"] != 0.0:
+            kind = "slope"   # a slope given with the default terrain means a plane of that slope
+        else:
+            return Terrain.level()
+    if kind == "slope":
+        return Terrain.slope(p["slope_deg"])
+    if kind == "course":
+        return Terrain.course(p["slope_deg"], p["course_start"])
+    raise ValueError(f"terrain must be one of {KINDS}, got {kind!r}")
+
+
+@dataclass(frozen=True)
+class SimSetup:
+    params: dict
+    robot: RobotParams
+    terrain: Terrain
+    q0: np.ndarray
+    x0: float
+    seed: int
+
+
+def sim_setup(values: Mapping[str, Any] | None, q0_default: np.ndarray | None = None) -> SimSetup:
+    p = resolve(SIM_SPECS, values, "sim_node")
+    if p["initial_positions"]:
+        q0 = np.asarray(p["initial_positions"], float)
+        if q0.shape != (8,):
+            raise ValueError("sim_node: initial_positions needs 8 values (rad)")
+    elif q0_default is not None:
+        q0 = np.asarray(q0_default, float)
+    else:
+        q0 = np.zeros(8)
+    return SimSetup(p, robot_params_from(p), terrain_from(p), q0, float(p["start_x"]), int(p["seed"]))

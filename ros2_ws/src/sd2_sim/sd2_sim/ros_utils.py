@@ -1,0 +1,94 @@
+"""The little rclpy glue every sd2 node shares: parameters declared from the
+cores' specs (with descriptors and ranges), stamps, QoS, and main()."""
+from __future__ import annotations
+
+import math
+import os
+from typing import Any, Callable, Mapping, Optional
+
+import rclpy
+from builtin_interfaces.msg import Time
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType
+from rclpy.exceptions import ParameterUninitializedException
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+from .params import ParamSpec, resolve
+
+# Lockstep must lose nothing: reliable, and deep enough for a slow subscriber.
+LOCKSTEP_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=200,
+                          reliability=ReliabilityPolicy.RELIABLE,
+                          durability=DurabilityPolicy.VOLATILE)
+
+_EMPTY_TYPES = {float: Parameter.Type.DOUBLE_ARRAY, str: Parameter.Type.STRING_ARRAY}
+
+
+def declare_specs(node: Node, specs: Mapping[str, ParamSpec],
+                  empty_list_types: Optional[Mapping[str, type]] = None) -> dict[str, Any]:
+    """Declare every parameter of `specs` (read-only: the cores are built
+    once at start) and return the resolved, validated values."""
+    empty_list_types = empty_list_types or {}
+    values: dict[str, Any] = {}
+    for name, (default, desc, rng) in specs.items():
+        d = ParameterDescriptor(description=desc, read_only=True)
+        if rng is not None and isinstance(default, float) and not isinstance(default, bool):
+            d.floating_point_range = [FloatingPointRange(from_value=float(rng[0]), to_value=float(rng[1]))]
+        elif rng is not None and isinstance(default, int) and not isinstance(default, bool):
+            d.integer_range = [IntegerRange(from_value=int(rng[0]), to_value=int(rng[1]), step=1)]
+        if isinstance(default, list) and not default:
+            ptype = _EMPTY_TYPES[empty_list_types.get(name, float)]
+            node.declare_parameter(name, ptype, d)
+            try:
+                v = node.get_parameter(name).value
+            except ParameterUninitializedException:   # declared by type only, not given
+                v = None
+            if v is not None:
+                values[name] = list(v)
+            continue
+        if isinstance(default, float) and math.isnan(default):
+            d.floating_point_range = []   # NaN ("unknown") is outside any range
+        v = node.declare_parameter(name, default, d).value
+        if isinstance(v, (list, tuple)) or hasattr(v, "tolist"):
+            v = list(v)
+        values[name] = v
+    return resolve(specs, values, node.get_name())
+
+
+def stamp_ns(t: Time) -> int:
+    return int(t.sec) * 1_000_000_000 + int(t.nanosec)
+
+
+def to_stamp(ns: int) -> Time:
+    return Time(sec=int(ns // 1_000_000_000), nanosec=int(ns % 1_000_000_000))
+
+
+def spin_node(factory: Callable[[], Node], args=None) -> int:
+    """main() of every node, as ros2/demos writes it: spin until Ctrl-C or
+    an external shutdown, then destroy the node and shut down cleanly."""
+    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    rclpy.init(args=args)
+    node = None
+    rc = 0
+    try:
+        node = factory()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except RuntimeError:
+        # SIGINT shuts the context down while the executor may be taking a
+        # message; rclpy then raises from the dead handle. Clean if shut down.
+        if rclpy.ok():
+            raise
+    except ValueError as e:      # bad parameters: say so, exit non-zero
+        print(f"[error] {e}", flush=True)
+        rc = 2
+    finally:
+        if node is not None:
+            close = getattr(node, "close", None)
+            if close is not None:
+                close()
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return rc

@@ -1,0 +1,242 @@
+"""sim_node: the SD-2 simulator as a ROS 2 node (a thin shell on Simulator).
+
+Publishes /clock, /joint_states, /foot_forces and /ground_truth; takes
+/joint_commands. Lockstep (default): after ~/start it publishes the state of
+t_k and advances one control period only when the command stamped t_k has
+arrived: deterministic, as fast as the graph allows. Paced: a wall timer
+steps at real_time_factor with the latest command, as a robot driver would.
+"""
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+from geometry_msgs.msg import Point
+from rosgraph_msgs.msg import Clock
+from rclpy.node import Node
+from sensor_msgs.msg import JointState
+from std_srvs.srv import Trigger
+
+from sd2_msgs.msg import FootForces, GroundTruth, JointCommand
+from sd2_msgs.srv import ResetRobot, SetTerrain
+
+from .config import SIM_SPECS, sim_setup
+from .robot_params import JOINT_NAMES
+from .ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns, to_stamp
+from .simulator import Simulator
+from .terrain import Terrain
+
+_KINDS = {SetTerrain.Request.LEVEL: "level", SetTerrain.Request.SLOPE: "slope",
+          SetTerrain.Request.COURSE: "course"}
+_MODES = {"voltage": JointCommand.MODE_VOLTAGE, "torque": JointCommand.MODE_TORQUE}
+
+
+def _terrain(kind: int, slope_deg: float, course_start: float) -> Terrain:
+    name = _KINDS.get(int(kind))
+    if name is None:
+        raise ValueError(f"unknown terrain kind {kind}")
+    if name == "level":
+        return Terrain.level()
+    if name == "slope":
+        return Terrain.slope(slope_deg)
+    return Terrain.course(slope_deg, course_start)
+
+
+class SimNode(Node):
+    def __init__(self) -> None:
+        super().__init__("sim_node")
+        p = declare_specs(self, SIM_SPECS)
+        q0 = None
+        if not p["initial_positions"] and p["gait_file"]:
+            from sd2_control.config import load_gait  # optional: only for the reset posture
+            q0 = load_gait(p["gait_file"]).pps[0]
+        self.setup = sim_setup(p, q0_default=q0)
+        self.sim = Simulator(self.setup.robot, seed=self.setup.seed)
+        self.obs = self.sim.reset(self.setup.terrain, self.setup.q0, self.setup.x0, seed=self.setup.seed)
+        self.lockstep = p["lockstep"]
+        self.period_ns = int(round(self.setup.robot.control_period * 1e9))
+        self.offset_ns = int(round(p["time_offset"] * 1e9))
+        self.tick = 0
+        self.mode = _MODES[self.setup.robot.actuator_mode]
+        self.gt_enabled = p["publish_ground_truth"]
+        self.command = np.zeros(8)
+        self.last_command_wall = None
+        self.command_timeout = p["command_timeout"]
+        self.rejected = 0
+        self.stale = 0
+        self.started = False
+        self._fall_logged = False
+
+        self.pub_clock = self.create_publisher(Clock, "/clock", LOCKSTEP_QOS)
+        self.pub_js = self.create_publisher(JointState, "/joint_states", LOCKSTEP_QOS)
+        self.pub_ff = self.create_publisher(FootForces, "/foot_forces", LOCKSTEP_QOS)
+        self.pub_gt = self.create_publisher(GroundTruth, "/ground_truth", LOCKSTEP_QOS)
+        self.create_subscription(JointCommand, "/joint_commands", self.on_command, LOCKSTEP_QOS)
+        self.create_service(Trigger, "~/start", self.on_start)
+        self.create_service(SetTerrain, "~/set_terrain", self.on_set_terrain)
+        self.create_service(ResetRobot, "~/reset", self.on_reset)
+        self._last_publish_wall = time.monotonic()
+        if self.lockstep:
+            # Re-send the current state if the graph stalls (a late joiner);
+            # every consumer handles a stamp once, so repeats are harmless.
+            self.create_timer(2.0, self.on_stall_check)
+        else:
+            self.create_timer(self.setup.robot.control_period / p["real_time_factor"], self.on_paced_tick)
+            self.started = True
+        self.get_logger().info(
+            f"SD-2 on {self.setup.terrain.kind} {self.setup.terrain.slope_deg:+.1f} deg, "
+            f"{'lockstep (waiting for ~/start)' if self.lockstep else 'paced'}, "
+            f"period {self.setup.robot.control_period * 1e3:.1f} ms, actuators {self.setup.robot.actuator_mode}")
+
+    # ---- time
+    def now_ns(self) -> int:
+        return self.offset_ns + self.tick * self.period_ns
+
+    # ---- publishing
+    def publish_state(self) -> None:
+        ns = self.now_ns()
+        stamp = to_stamp(ns)
+        o = self.obs
+        self.pub_clock.publish(Clock(clock=stamp))
+        js = JointState()
+        js.header.stamp = stamp
+        js.name = list(JOINT_NAMES)
+        js.position = o.q.tolist()
+        js.velocity = o.qd.tolist()
+        js.effort = o.effort.tolist()
+        self.pub_js.publish(js)
+        ff = FootForces()
+        ff.header.stamp = stamp
+        ff.header.frame_id = "sole"
+        ff.left_toe, ff.left_heel, ff.right_toe, ff.right_heel = (float(x) for x in o.gauges)
+        self.pub_ff.publish(ff)
+        if self.gt_enabled:
+            self.pub_gt.publish(self.ground_truth_msg(stamp))
+        if o.fell and not self._fall_logged:
+            self._fall_logged = True
+            self.get_logger().error(f"robot fell at t={ns * 1e-9:.3f} s: {o.fall_reason}")
+        self._last_publish_wall = time.monotonic()
+
+    def ground_truth_msg(self, stamp) -> GroundTruth:
+        g = self.sim.ground_truth()
+        m = GroundTruth()
+        m.header.stamp = stamp
+        m.header.frame_id = "world"
+        m.slope_deg = float(g.slope_deg)
+        m.com = Point(x=float(g.com[0]), y=float(g.com[1]), z=float(g.com[2]))
+        m.cog_x_slope = float(g.cog_x_slope)
+        m.cog_y = float(g.cog_y)
+        m.left_heel_x_slope = float(g.left_heel_x_slope)
+        m.right_heel_x_slope = float(g.right_heel_x_slope)
+        m.foot_length = float(g.foot_length)
+        m.torso_roll = float(g.torso_roll)
+        m.torso_pitch = float(g.torso_pitch)
+        m.left_contact = bool(g.left_contact)
+        m.right_contact = bool(g.right_contact)
+        m.contact_forces = [float(x) for x in g.contact_forces]
+        m.support_polygon = [Point(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in g.support_polygon]
+        m.support_margin = float(g.support_margin) if math.isfinite(g.support_margin) else -1.0
+        m.fell = bool(g.fell)
+        m.fall_reason = g.fall_reason
+        return m
+
+    # ---- commands
+    def _parse(self, msg: JointCommand) -> np.ndarray | None:
+        """The command as 8 values in the conventions order, or None (logged, counted)."""
+        err = None
+        if msg.mode != self.mode:
+            err = f"mode {msg.mode} but the actuators are in {self.setup.robot.actuator_mode} mode"
+        elif len(msg.command) != 8:
+            err = f"{len(msg.command)} values, want 8"
+        elif msg.name and (len(msg.name) != 8 or set(msg.name) != set(JOINT_NAMES)):
+            err = f"joint names {list(msg.name)} do not match {list(JOINT_NAMES)}"
+        else:
+            cmd = np.asarray(msg.command, float)
+            if msg.name:
+                order = {n: i for i, n in enumerate(msg.name)}
+                cmd = cmd[[order[n] for n in JOINT_NAMES]]
+            if not np.all(np.isfinite(cmd)):
+                err = f"non-finite command {cmd.tolist()}"
+            else:
+                return cmd
+        self.rejected += 1
+        self.get_logger().error(f"rejected /joint_commands ({self.rejected} so far): {err}")
+        return None
+
+    def on_command(self, msg: JointCommand) -> None:
+        cmd = self._parse(msg)
+        if cmd is None:
+            return
+        if not self.lockstep:
+            self.command = cmd
+            self.last_command_wall = time.monotonic()
+            return
+        if not self.started:
+            return
+        ns = stamp_ns(msg.header.stamp)
+        if ns != self.now_ns():
+            self.stale += 1      # an answer to an older (re-sent) state: already stepped
+            return
+        self.advance(cmd)
+
+    def advance(self, cmd: np.ndarray) -> None:
+        self.obs = self.sim.step(cmd)
+        self.tick += 1
+        self.publish_state()
+
+    # ---- timers
+    def on_paced_tick(self) -> None:
+        cmd = self.command
+        if self.last_command_wall is None or time.monotonic() - self.last_command_wall > self.command_timeout:
+            cmd = np.zeros(8)
+        self.advance(cmd)
+
+    def on_stall_check(self) -> None:
+        if self.started and time.monotonic() - self._last_publish_wall > 2.0:
+            self.get_logger().warn(f"no command for t={self.now_ns() * 1e-9:.3f} s in 2 s; re-sending the state")
+            self.publish_state()
+
+    # ---- services
+    def on_start(self, req, res):
+        if not self.started:
+            self.started = True
+            self.publish_state()
+        res.success, res.message = True, f"running at t={self.now_ns() * 1e-9:.3f} s"
+        return res
+
+    def on_set_terrain(self, req, res):
+        try:
+            self.sim.set_terrain(_terrain(req.kind, req.slope_deg, req.course_start))
+            res.success, res.message = True, f"terrain {self.sim.terrain}"
+        except ValueError as e:
+            res.success, res.message = False, str(e)
+            self.get_logger().error(f"set_terrain rejected: {e}")
+        return res
+
+    def on_reset(self, req, res):
+        try:
+            terrain = _terrain(req.kind, req.slope_deg, req.course_start)
+            q = self.setup.q0
+            if req.name:
+                if len(req.name) != len(req.position) or set(req.name) != set(JOINT_NAMES):
+                    raise ValueError("name/position must give all 8 joints")
+                order = {n: i for i, n in enumerate(req.name)}
+                q = np.asarray(req.position, float)[[order[n] for n in JOINT_NAMES]]
+            self.obs = self.sim.reset(terrain, q, float(req.x))
+            self._fall_logged = False
+            res.success, res.message = True, f"reset on {terrain}"
+            if self.started:
+                self.publish_state()
+        except ValueError as e:
+            res.success, res.message = False, str(e)
+            self.get_logger().error(f"reset rejected: {e}")
+        return res
+
+
+def main(args=None) -> int:
+    return spin_node(SimNode, args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,209 @@
+#!/usr/bin/env python3
+"""Run the whole SD-2 graph for one scenario, record it to MCAP, summarise it.
+
+    python scripts/run_stack.py level-walk --steps 2
+    python scripts/run_stack.py slope-walk --slope 5 --steps 1
+    python scripts/run_stack.py static --slope 3 --pp 2 --rounds 1 --neurons-out n3.json
+    python scripts/run_stack.py pseudo-dynamic --slope 5 --rounds 6
+    python scripts/run_stack.py course --slope 5 --steps 4
+
+Every node runs as its own process, with its package's YAML parameters, then
+--params FILE, then the scenario's settings. Output in --out DIR (default
+runs/<time>-<scenario>/): summary.json, params*.yaml, logs/, bag/ (rosbag2
+layout, MCAP). Exit 0 on success, 1 on a failure (message on stderr), 130 on
+Ctrl-C (the bag is still finalised).
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import shutil
+import signal
+import sys
+import time
+from datetime import datetime
+from pathlib import Path
+
+os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+
+from sd2_bringup.launcher import Episode, LaunchError, Stack, clean_nans, write_json  # noqa: E402
+from sd2_bringup.stack_params import load_stack_params  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENARIOS = ("level-walk", "slope-walk", "static", "pseudo-dynamic", "course")
+STEP_TIME = 8 * 250 * 0.028   # s of sim time per step at the default gait
+
+
+def parse_args(argv=None) -> argparse.Namespace:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("scenario", choices=SCENARIOS)
+    ap.add_argument("--steps", type=int, default=None, help="steps to walk (level-walk, slope-walk, course)")
+    ap.add_argument("--slope", type=float, default=None, help="slope, deg, uphill positive")
+    ap.add_argument("--pp", type=int, default=2, help="static: primitive point trained (0..7)")
+    ap.add_argument("--rounds", type=int, default=1, help="static: training rounds; pseudo-dynamic: steps in all")
+    ap.add_argument("--neurons-in", default=None, help="neuron values to start from (JSON)")
+    ap.add_argument("--neurons-out", default=None, help="write the trained neuron values here (JSON)")
+    ap.add_argument("--course-start", type=float, default=0.3, help="course: m of level ground before the slope")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--out", default=None, help="run folder (default runs/<time>-<scenario>)")
+    ap.add_argument("--mode", choices=("lockstep", "paced"), default="lockstep")
+    ap.add_argument("--rtf", type=float, default=1.0, help="paced: real-time factor")
+    ap.add_argument("--params", default=None, help="ROS 2 parameter file with overrides (node_name: ros__parameters:)")
+    ap.add_argument("--no-record", action="store_true", help="do not record a bag")
+    ap.add_argument("--timeout", type=float, default=3000.0, help="wall-clock limit, s")
+    a = ap.parse_args(argv)
+    if a.slope is not None and not -20.0 <= a.slope <= 20.0:
+        ap.error("--slope must be within -20..20 deg")
+    if not 0 <= a.pp <= 7:
+        ap.error("--pp must be 0..7")
+    if a.rounds < 1:
+        ap.error("--rounds must be >= 1")
+    if a.scenario == "pseudo-dynamic" and a.rounds < 3:
+        ap.error("pseudo-dynamic needs --rounds >= 3 (round 1 level, 2 slope unlearned, learning from 3)")
+    if a.neurons_in and not os.path.exists(a.neurons_in):
+        ap.error(f"--neurons-in {a.neurons_in} does not exist")
+    return a
+
+
+def base_overrides(a: argparse.Namespace) -> dict:
+    lock = a.mode == "lockstep"
+    return {
+        "sim_node": {"seed": a.seed, "lockstep": lock, "real_time_factor": a.rtf},
+        "pi_controller": {"lockstep": lock},
+        "gait_memory": {"lockstep": lock, "wait_for_corrections": False},
+        "adaptive_unit": {"lockstep": lock, "seed": a.seed, "mode": "off"},
+    }
+
+
+def terrain(slope: float, course_start: float | None = None) -> dict:
+    if course_start is not None:
+        return {"terrain": "course", "slope_deg": slope, "course_start": course_start}
+    return {"terrain": "level" if slope == 0.0 else "slope", "slope_deg": slope}
+
+
+def layer(params: dict, **nodes) -> dict:
+    out = {k: dict(v) for k, v in params.items()}
+    for node, kv in nodes.items():
+        out.setdefault(node, {}).update(kv)
+    return out
+
+
+def episodes(a: argparse.Namespace, out: Path):
+    """The scenario as a list of episodes (each one start of the robot's nodes);
+    time_offset is filled in as the run goes so /clock only moves forward."""
+    base = load_stack_params(a.params, base_overrides(a))
+    lock = a.mode == "lockstep"
+    if a.scenario in ("level-walk", "slope-walk"):
+        slope = 0.0 if a.scenario == "level-walk" else (a.slope if a.slope is not None else 5.0)
+        steps = a.steps or (10 if a.scenario == "level-walk" else 1)
+        p = layer(base, sim_node=terrain(slope))
+        yield Episode(p, stop_steps=steps, max_sim_time=steps * STEP_TIME + 60, label="walk")
+    elif a.scenario == "static":
+        slope = a.slope if a.slope is not None else 3.0
+        prev = a.neurons_in or ""
+        for r in range(1, a.rounds + 1):
+            nout = str(out / f"neurons_round{r}.json")
+            p = layer(base, sim_node=terrain(slope),
+                      gait_memory={"hold_pp": a.pp, "wait_for_corrections": lock},
+                      adaptive_unit={"mode": "static", "pp": a.pp, "round": r,
+                                     "neurons_in": prev, "neurons_out": nout})
+            maxsteps = p["adaptive_unit"].get("max_training_steps", 20000)
+            yield Episode(p, stop_on_au_done=True, label=f"round{r}", round_number=r, learning=True,
+                          pp=a.pp, max_sim_time=(maxsteps + 3000) * 0.028)
+            prev = nout
+    elif a.scenario == "pseudo-dynamic":
+        slope = a.slope if a.slope is not None else 5.0
+        yield Episode(layer(base, sim_node=terrain(0.0)), stop_steps=1, label="round1_level",
+                      max_sim_time=STEP_TIME + 60)
+        yield Episode(layer(base, sim_node=terrain(slope)), stop_steps=1, label="round2_slope",
+                      max_sim_time=STEP_TIME + 60)
+        steps = a.rounds - 2
+        p = layer(base, sim_node=terrain(slope),
+                  gait_memory={"wait_for_corrections": lock, "slope_deg": slope,
+                               "learned_gaits_file": str(out / "learned_gaits.yaml")},
+                  adaptive_unit={"mode": "pseudo_dynamic", "dq_deg": 0.02, "round": 3,
+                                 "neurons_in": a.neurons_in or "",
+                                 "neurons_out": str(out / "neurons_pseudo_dynamic.json")})
+        yield Episode(p, stop_steps=steps, label="learning", round_number=3, learning=True,
+                      max_sim_time=steps * STEP_TIME + 60)
+    elif a.scenario == "course":
+        slope = a.slope if a.slope is not None else 5.0
+        steps = a.steps or 6
+        p = layer(base, sim_node=terrain(slope, a.course_start),
+                  gait_memory={"wait_for_corrections": lock, "slope_deg": slope,
+                               "learned_gaits_file": str(out / "learned_gaits.yaml")},
+                  adaptive_unit={"mode": "pseudo_dynamic", "dq_deg": 0.02,
+                                 "neurons_in": a.neurons_in or "",
+                                 "neurons_out": str(out / "neurons_course.json")})
+        yield Episode(p, stop_steps=steps, label="course", learning=True, round_number=1,
+                      max_sim_time=steps * STEP_TIME + 60)
+
+
+def main(argv=None) -> int:
+    a = parse_args(argv)
+    out = Path(a.out) if a.out else ROOT / "runs" / f"{datetime.now():%Y%m%d-%H%M%S}-{a.scenario}"
+    if out.exists() and any(out.iterdir()):
+        print(f"error: {out} exists and is not empty", file=sys.stderr)
+        return 1
+    out.mkdir(parents=True, exist_ok=True)
+    wall0 = time.monotonic()
+    stack = None
+    results, status, error = [], "ok", ""
+
+    def on_sigterm(signum, frame):
+        raise KeyboardInterrupt
+    signal.signal(signal.SIGTERM, on_sigterm)
+    try:
+        stack = Stack(out, record=not a.no_record, wall_timeout=a.timeout)
+        for ep in episodes(a, out):
+            ep.params["sim_node"]["time_offset"] = (stack.monitor.sim_time + 0.028) if results else 0.0
+            res = stack.run_episode(ep)
+            res["label"] = ep.label
+            results.append(res)
+            if res["bad_exits"]:
+                raise LaunchError(f"nodes exited badly: {res['bad_exits']} (see {out / 'logs'})")
+            if res["stop_reason"] == "fell":
+                break
+    except KeyboardInterrupt:
+        status, error = "interrupted", "interrupted by the user"
+    except (LaunchError, ValueError, FileNotFoundError) as e:
+        status, error = "error", str(e)
+    finally:
+        info = stack.close() if stack is not None else {}
+    wall = time.monotonic() - wall0
+    m = stack.monitor if stack is not None else None
+    summary = {
+        "scenario": a.scenario, "seed": a.seed, "mode": a.mode,
+        "slope_deg": (a.slope if a.slope is not None else
+                      {"level-walk": 0.0, "slope-walk": 5.0, "static": 3.0}.get(a.scenario, 5.0)),
+        "status": status, "error": error,
+        "wall_time_s": wall,
+        "episodes": results, **info,
+    }
+    if m is not None:
+        s = m.summary()
+        summary.update(s)
+        summary["real_time_factor"] = s["sim_time_s"] / wall if wall > 0 else 0.0
+    if a.neurons_out and stack is not None:
+        last = sorted(out.glob("neurons_*.json"), key=os.path.getmtime)
+        if last:
+            shutil.copyfile(last[-1], a.neurons_out)
+    write_json(out / "summary.json", clean_nans(summary))
+    print(f"run folder: {out}")
+    if m is not None:
+        xl = ", ".join("-" if x is None else f"{x:.3f}" for x in summary.get("cog_x_over_l_by_pp", []))
+        print(f"{a.scenario}: sim {summary.get('sim_time_s', 0):.1f} s in {wall:.1f} s wall "
+              f"(rtf {summary.get('real_time_factor', 0):.2f}), steps {summary.get('steps_completed')}, "
+              f"fell {summary.get('fell')}; X/L by PP: {xl}")
+        for r in summary.get("rounds", []):
+            print(f"  round {r['round']}: {r['training_steps']} training steps, converged {r['converged']}, "
+                  f"X/L {r['cog_x_over_l_start']} -> {r['cog_x_over_l_end']}")
+    if status != "ok":
+        print(f"error: {error}", file=sys.stderr)
+        return 130 if status == "interrupted" else 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
