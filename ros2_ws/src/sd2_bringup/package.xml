@@ -13,6 +13,9 @@
   <exec_depend>sd2_sim</exec_depend>
   <exec_depend>sd2_control</exec_depend>
   <exec_depend>sd2_learning</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
+  <exec_depend>visualization_msgs</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>python3-pytest</test_depend>

@@ -24,6 +24,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from std_srvs.srv import Trigger
 
+from sd2_control.config import gait_from_params
 from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, GroundTruth
 from sd2_sim.ros_utils import LOCKSTEP_QOS, stamp_ns
 
@@ -278,6 +279,10 @@ class Stack:
 
     # ---- one episode
     def run_episode(self, ep: Episode) -> dict:
+        if not ep.params["sim_node"].get("initial_positions"):
+            # The robot starts in the home posture of the gait it will walk (PP0).
+            _, seq = gait_from_params(ep.params["gait_memory"])
+            ep.params["sim_node"]["initial_positions"] = [float(x) for x in seq.memory.current_gait.pps[0]]
         pfile = self.out / f"params{('_' + ep.label) if ep.label else ''}.yaml"
         write_params_file(ep.params, pfile)
         if self.record and self.recorder is None:

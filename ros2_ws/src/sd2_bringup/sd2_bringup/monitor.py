@@ -62,6 +62,7 @@ class RunMonitor:
         self.fall_reason = ""
         self.steps_completed = 0
         self.rounds: list[RoundRecord] = []
+        self.decisions: list[tuple[int, int, float]] = []   # (joint, direction, df) per training step
         self.min_support_margin = math.inf
 
     def on_tick(self, t: float, gauges: Sequence[float], gs_prev, fell: bool = False,
@@ -102,6 +103,7 @@ class RunMonitor:
         if not self.rounds:
             self.start_round(1, int(decision.pp), t)
         r = self.rounds[-1]
+        self.decisions.append((int(decision.joint), int(decision.direction), float(decision.df)))
         xl = cog_x_over_l(gauges, phase)
         if r.cog_x_over_l_start is None:
             r.cog_x_over_l_start, r.df_start = xl, float(decision.df)

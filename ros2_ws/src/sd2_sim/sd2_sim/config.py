@@ -19,13 +19,15 @@ SIM_SPECS: dict[str, ParamSpec] = {
     "slope_deg": (0.0, "slope, deg, uphill positive (slope and course)", (-MAX_SLOPE_DEG, MAX_SLOPE_DEG)),
     "course_start": (0.3, "m along x where the course turns into the slope", (-10.0, 100.0)),
     "start_x": (0.0, "m, where along the ground the robot stands at reset", (-100.0, 100.0)),
-    "initial_positions": ([], "rad, 8 joint angles at reset (empty: gait file PP0 or zeros)", None),
-    "gait_file": ("", "gait YAML whose PP0 is the reset posture when initial_positions is empty", None),
+    "initial_positions": ([], "rad, 8 joint angles at reset (empty: zeros; the launcher passes the gait's PP0)", None),
     "seed": (0, "sensor-noise seed", (0, 2**31 - 1)),
     "lockstep": (True, "advance only when the command for the current time arrived", None),
     "real_time_factor": (1.0, "paced mode: sim seconds per wall second", (0.01, 100.0)),
     "time_offset": (0.0, "s added to sim time in every stamp (continues /clock across rounds)", (0.0, 1e7)),
     "publish_ground_truth": (True, "publish /ground_truth (simulation only)", None),
+    "marker_every": (10, "publish /robot_markers every N ticks (0: never)", (0, 100000)),
+    "video_path": ("", "write a rendered GIF of the run here at shutdown (empty: no rendering)", None),
+    "video_every": (25, "ticks between video frames", (1, 100000)),
     "command_timeout": (0.5, "paced mode: s of wall time without commands before commanding zero", (0.001, 60.0)),
 }
 

@@ -9,7 +9,7 @@ from typing import Any, Callable, Mapping, Optional
 import rclpy
 from builtin_interfaces.msg import Time
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType
-from rclpy.exceptions import ParameterUninitializedException
+from rclpy.exceptions import ParameterException, ParameterUninitializedException
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -81,7 +81,7 @@ def spin_node(factory: Callable[[], Node], args=None) -> int:
         # message; rclpy then raises from the dead handle. Clean if shut down.
         if rclpy.ok():
             raise
-    except ValueError as e:      # bad parameters: say so, exit non-zero
+    except (ValueError, ParameterException, FileNotFoundError) as e:   # bad parameters
         print(f"[error] {e}", flush=True)
         rc = 2
     finally:

@@ -12,11 +12,13 @@ import math
 import time
 
 import numpy as np
-from geometry_msgs.msg import Point
+from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
 from rosgraph_msgs.msg import Clock
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
+from std_msgs.msg import ColorRGBA
 from std_srvs.srv import Trigger
+from visualization_msgs.msg import Marker, MarkerArray
 
 from sd2_msgs.msg import FootForces, GroundTruth, JointCommand
 from sd2_msgs.srv import ResetRobot, SetTerrain
@@ -26,6 +28,10 @@ from .robot_params import JOINT_NAMES
 from .ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns, to_stamp
 from .simulator import Simulator
 from .terrain import Terrain
+from .visual import robot_shapes, write_gif
+
+_MARKER = {"box": Marker.CUBE, "sphere": Marker.SPHERE, "cylinder": Marker.CYLINDER,
+           "capsule": Marker.CYLINDER}
 
 _KINDS = {SetTerrain.Request.LEVEL: "level", SetTerrain.Request.SLOPE: "slope",
           SetTerrain.Request.COURSE: "course"}
@@ -47,11 +53,7 @@ class SimNode(Node):
     def __init__(self) -> None:
         super().__init__("sim_node")
         p = declare_specs(self, SIM_SPECS)
-        q0 = None
-        if not p["initial_positions"] and p["gait_file"]:
-            from sd2_control.config import load_gait  # optional: only for the reset posture
-            q0 = load_gait(p["gait_file"]).pps[0]
-        self.setup = sim_setup(p, q0_default=q0)
+        self.setup = sim_setup(p)
         self.sim = Simulator(self.setup.robot, seed=self.setup.seed)
         self.obs = self.sim.reset(self.setup.terrain, self.setup.q0, self.setup.x0, seed=self.setup.seed)
         self.lockstep = p["lockstep"]
@@ -72,6 +74,10 @@ class SimNode(Node):
         self.pub_js = self.create_publisher(JointState, "/joint_states", LOCKSTEP_QOS)
         self.pub_ff = self.create_publisher(FootForces, "/foot_forces", LOCKSTEP_QOS)
         self.pub_gt = self.create_publisher(GroundTruth, "/ground_truth", LOCKSTEP_QOS)
+        self.marker_every = p["marker_every"]
+        self.pub_markers = self.create_publisher(MarkerArray, "/robot_markers", LOCKSTEP_QOS)
+        self.video_path, self.video_every = p["video_path"], p["video_every"]
+        self.frames: list = []
         self.create_subscription(JointCommand, "/joint_commands", self.on_command, LOCKSTEP_QOS)
         self.create_service(Trigger, "~/start", self.on_start)
         self.create_service(SetTerrain, "~/set_terrain", self.on_set_terrain)
@@ -113,6 +119,10 @@ class SimNode(Node):
         self.pub_ff.publish(ff)
         if self.gt_enabled:
             self.pub_gt.publish(self.ground_truth_msg(stamp))
+        if self.marker_every and self.tick % self.marker_every == 0:
+            self.pub_markers.publish(self.markers(stamp))
+        if self.video_path and self.tick % self.video_every == 0:
+            self.frames.append(self.sim.render(320, 240))
         if o.fell and not self._fall_logged:
             self._fall_logged = True
             self.get_logger().error(f"robot fell at t={ns * 1e-9:.3f} s: {o.fall_reason}")
@@ -140,6 +150,28 @@ class SimNode(Node):
         m.fell = bool(g.fell)
         m.fall_reason = g.fall_reason
         return m
+
+    def markers(self, stamp) -> MarkerArray:
+        """The links as shapes in the world frame (Foxglove / RViz 3D view)."""
+        arr = MarkerArray()
+        for sh in robot_shapes(self.sim.model, self.sim.data):
+            m = Marker()
+            m.header.stamp = stamp
+            m.header.frame_id = "world"
+            m.ns, m.id, m.type, m.action = "sd2", sh.id, _MARKER[sh.kind], Marker.ADD
+            m.pose = Pose(position=Point(x=float(sh.pos[0]), y=float(sh.pos[1]), z=float(sh.pos[2])),
+                          orientation=Quaternion(x=float(sh.quat[0]), y=float(sh.quat[1]),
+                                                 z=float(sh.quat[2]), w=float(sh.quat[3])))
+            m.scale = Vector3(x=float(sh.size[0]), y=float(sh.size[1]), z=float(sh.size[2]))
+            m.color = ColorRGBA(r=float(sh.rgba[0]), g=float(sh.rgba[1]), b=float(sh.rgba[2]), a=float(sh.rgba[3]))
+            arr.markers.append(m)
+        return arr
+
+    def close(self) -> None:
+        if self.video_path and self.frames:
+            fps = 1.0 / (self.setup.robot.control_period * self.video_every)
+            write_gif(self.frames, self.video_path, fps=min(25.0, fps * 4))   # 4x real time
+            self.get_logger().info(f"wrote {len(self.frames)} frames to {self.video_path}")
 
     # ---- commands
     def _parse(self, msg: JointCommand) -> np.ndarray | None:

@@ -1,0 +1,58 @@
+"""The robot's geometry as simple shapes in the world frame, for 3D views
+(the sim node turns them into visualization_msgs/MarkerArray), and GIF
+writing of rendered frames. No ROS here."""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from typing import Sequence
+
+import mujoco
+import numpy as np
+
+SHAPES = {int(mujoco.mjtGeom.mjGEOM_BOX): "box", int(mujoco.mjtGeom.mjGEOM_SPHERE): "sphere",
+          int(mujoco.mjtGeom.mjGEOM_CYLINDER): "cylinder", int(mujoco.mjtGeom.mjGEOM_CAPSULE): "capsule"}
+
+
+@dataclass(frozen=True)
+class Shape:
+    id: int
+    kind: str                 # box | sphere | cylinder | capsule
+    size: np.ndarray          # full extents x, y, z (m)
+    pos: np.ndarray           # (3,) world
+    quat: np.ndarray          # (4,) world, x y z w
+    rgba: np.ndarray          # (4,)
+
+
+def robot_shapes(model: mujoco.MjModel, data: mujoco.MjData) -> list[Shape]:
+    """Every visible geom of the robot's bodies (not the ground)."""
+    out = []
+    q = np.zeros(4)
+    for g in range(model.ngeom):
+        if model.geom_bodyid[g] == 0 or model.geom_rgba[g][3] == 0:
+            continue
+        kind = SHAPES.get(int(model.geom_type[g]))
+        if kind is None:
+            continue
+        s = model.geom_size[g]
+        if kind == "box":
+            size = 2 * s
+        elif kind == "sphere":
+            size = np.full(3, 2 * s[0])
+        else:   # cylinder/capsule: radius, half-length along z
+            size = np.array([2 * s[0], 2 * s[0], 2 * s[1] + (2 * s[0] if kind == "capsule" else 0)])
+        mujoco.mju_mat2Quat(q, data.geom_xmat[g])
+        out.append(Shape(g, kind, size.copy(), data.geom_xpos[g].copy(),
+                         np.array([q[1], q[2], q[3], q[0]]), model.geom_rgba[g].copy()))
+    return out
+
+
+def write_gif(frames: Sequence[np.ndarray], path: str, fps: float = 10.0) -> None:
+    """Frames (H, W, 3) uint8 -> animated GIF, written atomically."""
+    from PIL import Image
+    if not frames:
+        raise ValueError("no frames to write")
+    imgs = [Image.fromarray(np.asarray(f, dtype=np.uint8)) for f in frames]
+    tmp = f"{path}.tmp.gif"
+    imgs[0].save(tmp, save_all=True, append_images=imgs[1:], duration=int(1000 / fps), loop=0)
+    os.replace(tmp, path)

@@ -1,0 +1,138 @@
+"""The whole graph in subprocesses through scripts/run_stack.py: the bag read
+back by an independent reader (mcap + mcap_ros2, with only the schemas in the
+file), lockstep bit-identical to the batch runner, analysis figures, and a
+clean stop on SIGINT."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from mcap.reader import make_reader
+from mcap_ros2.reader import read_ros2_messages
+
+from sd2_bringup.batch import run_episode
+from sd2_bringup.stack_params import read_params_file
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def run_stack(*args, timeout=600):
+    p = subprocess.run([sys.executable, str(ROOT / "scripts" / "run_stack.py"), *args],
+                       capture_output=True, text=True, timeout=timeout, cwd=ROOT)
+    return p
+
+
+def bag_messages(run_dir, topics):
+    mcap = next((Path(run_dir) / "bag").glob("*.mcap"))
+    out = {t: [] for t in topics}
+    for m in read_ros2_messages(str(mcap), topics=topics):
+        out[m.channel.topic].append(m.ros_msg)
+    return out
+
+
+@pytest.fixture(scope="module")
+def level_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("stack") / "level"
+    p = run_stack("level-walk", "--steps", "1", "--seed", "3", "--out", str(out))
+    assert p.returncode == 0, p.stdout + p.stderr
+    return out
+
+
+def test_level_walk_summary_and_bag(level_run):
+    s = json.loads((level_run / "summary.json").read_text())
+    for k in ("scenario", "seed", "slope_deg", "mode", "sim_time_s", "wall_time_s", "real_time_factor",
+              "fell", "steps_completed", "cog_x_over_l_by_pp"):
+        assert k in s, k
+    assert s["scenario"] == "level-walk" and s["seed"] == 3 and s["mode"] == "lockstep"
+    assert not s["fell"] and s["steps_completed"] == 1
+    assert len(s["cog_x_over_l_by_pp"]) == 8 and all(x is not None for x in s["cog_x_over_l_by_pp"])
+    assert abs(s["sim_time_s"] - 2000 * 0.028) < 0.1
+    # metadata.yaml beside the .mcap, counts equal to what an independent reader finds
+    meta = yaml.safe_load((level_run / "bag" / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    assert meta["version"] == 9 and meta["storage_identifier"] == "mcap"
+    want = {t["topic_metadata"]["name"]: t["message_count"] for t in meta["topics_with_message_count"]}
+    got = {}
+    with open(next((level_run / "bag").glob("*.mcap")), "rb") as f:
+        r = make_reader(f, validate_crcs=True)
+        assert r.get_header().profile == "ros2"
+        for schema, channel, _ in r.iter_messages():
+            assert schema.encoding == "ros2msg" and channel.message_encoding == "cdr"
+            assert "offered_qos_profiles" in channel.metadata and "topic_type_hash" in channel.metadata
+            got[channel.topic] = got.get(channel.topic, 0) + 1
+    assert got == want
+    for t in ("/clock", "/joint_states", "/foot_forces", "/joint_commands", "/joint_setpoints", "/gait_state"):
+        assert got.get(t, 0) >= 2000, (t, got.get(t))
+
+
+def test_lockstep_graph_is_bit_identical_to_batch(level_run):
+    """The forces the graph recorded are, bit for bit, the batch runner's."""
+    params = read_params_file(level_run / "params_walk.yaml")
+    res = run_episode(params, max_ticks=2001, stop_steps=1, record=True)
+    msgs = bag_messages(level_run, ["/foot_forces", "/joint_commands"])
+    graph = np.array([[m.left_toe, m.left_heel, m.right_toe, m.right_heel] for m in msgs["/foot_forces"]])
+    batch = res.trace["gauges"]
+    n = min(len(graph), len(batch))
+    assert n >= 1990
+    assert np.array_equal(graph[:n], batch[:n])
+    s = json.loads((level_run / "summary.json").read_text())
+    assert s["cog_x_over_l_by_pp"] == pytest.approx(res.summary["cog_x_over_l_by_pp"], abs=1e-12)
+
+
+def test_analysis_makes_figures(level_run, tmp_path):
+    p = subprocess.run([sys.executable, str(ROOT / "scripts" / "analyze_bag.py"), str(level_run),
+                        "--out", str(tmp_path)], capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stdout + p.stderr
+    pngs = sorted(x.name for x in tmp_path.glob("*.png"))
+    assert "xl_trace.png" in pngs and "forces.png" in pngs
+    assert all((tmp_path / x).stat().st_size > 5000 for x in pngs)
+
+
+def test_static_learning_graph_matches_batch(tmp_path):
+    """Same seed, same decisions: the adaptive unit in the lockstep graph
+    chooses the same joints and directions as in the batch runner."""
+    pfile = tmp_path / "short.yaml"
+    pfile.write_text("adaptive_unit:\n  ros__parameters:\n    max_training_steps: 120\n")
+    out = tmp_path / "static"
+    p = run_stack("static", "--slope", "3", "--pp", "2", "--rounds", "1", "--seed", "7",
+                  "--params", str(pfile), "--out", str(out))
+    assert p.returncode == 0, p.stdout + p.stderr
+    s = json.loads((out / "summary.json").read_text())
+    assert s["rounds"] and s["rounds"][0]["training_steps"] > 0
+    graph = [(m.training_step, m.joint, m.direction, m.df)
+             for m in bag_messages(out, ["/adaptive_unit/state"])["/adaptive_unit/state"]]
+    params = read_params_file(out / "params_round1.yaml")
+    res = run_episode(params, max_ticks=100000, round_number=1)
+    batch = [(i + 1, j, d, df) for i, (j, d, df) in enumerate(res.monitor.decisions)]
+    assert len(graph) == len(batch) == s["rounds"][0]["training_steps"]
+    assert graph == batch
+
+
+def test_sigint_leaves_a_finalised_bag_and_no_processes(tmp_path):
+    out = tmp_path / "interrupted"
+    p = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk",
+                          "--steps", "5", "--out", str(out)], cwd=ROOT,
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:   # wait until the graph is running
+        if (out / "bag").exists() and any((out / "bag").glob("*.mcap")) and \
+                (out / "logs" / "recorder.log").exists() and "messages:" in (out / "logs" / "recorder.log").read_text():
+            break
+        time.sleep(0.5)
+    p.send_signal(signal.SIGINT)
+    stdout, _ = p.communicate(timeout=120)
+    assert p.returncode == 130, stdout
+    meta = yaml.safe_load((out / "bag" / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    assert meta["message_count"] > 0
+    with open(next((out / "bag").glob("*.mcap")), "rb") as f:
+        n = sum(1 for _ in make_reader(f, validate_crcs=True).iter_messages())
+    assert n == meta["message_count"]
+    s = json.loads((out / "summary.json").read_text())
+    assert s["status"] == "interrupted"
+    left = subprocess.run(["pgrep", "-f", str(out)], capture_output=True, text=True)
+    assert left.stdout.strip() == "", f"stray processes: {left.stdout}"
