@@ -63,6 +63,7 @@ class RunMonitor:
         self.steps_completed = 0
         self.rounds: list[RoundRecord] = []
         self.decisions: list[tuple[int, int, float]] = []   # (joint, direction, df) per training step
+        self.training_trace: list[dict] = []   # per training step: the numbers the paper's Figs. 8-12 plot
         self.min_support_margin = math.inf
 
     def on_tick(self, t: float, gauges: Sequence[float], gs_prev, fell: bool = False,
@@ -111,6 +112,12 @@ class RunMonitor:
         r.cog_x_over_l_end, r.df_end, r.df_bal = xl, float(decision.df), float(decision.df_bal)
         r.converged = bool(decision.converged)
         r.joint_changes_rad = [float(x) for x in decision.joint_change]
+        self.training_trace.append({"round": r.round, "t": t, "x_over_l": xl, "df": float(decision.df),
+                                    "df_bal": float(decision.df_bal), "z": float(decision.z),
+                                    "joint": j0 if (j0 := int(decision.joint)) else 0,
+                                    "direction": int(decision.direction),
+                                    "joint_change": r.joint_changes_rad, "w": [float(x) for x in decision.w],
+                                    "converged": bool(decision.converged)})
         r.w_end = [float(x) for x in decision.w]
         r.sim_time_end_s = t
         j = int(decision.joint)

@@ -1,0 +1,40 @@
+#!/usr/bin/env python3
+"""Regenerate the parameter tables of docs/interfaces.md from the nodes'
+parameter specs (the code the nodes declare them from), between the
+<!-- params:begin --> and <!-- params:end --> markers."""
+import math
+import re
+from pathlib import Path
+
+from sd2_control.config import GAIT_SPECS, PI_SPECS
+from sd2_learning.config import AU_SPECS
+from sd2_sim.config import SIM_SPECS
+
+DOC = Path(__file__).resolve().parents[1] / "docs" / "interfaces.md"
+
+
+def table(name, specs):
+    rows = [f"### {name}", "", "| parameter | default | range | meaning |", "|---|---|---|---|"]
+    for k, (v, desc, rng) in specs.items():
+        if isinstance(v, float) and math.isnan(v):
+            v = "NaN"
+        r = f"{rng[0]} .. {rng[1]}" if rng else ""
+        rows.append(f"| `{k}` | `{v}` | {r} | {desc} |")
+    return "\n".join(rows) + "\n"
+
+
+def main():
+    body = "\n".join([
+        "All parameters are read-only (declared once at start; the cores are built from them).",
+        "`sim_node` also takes every field of `RobotParams` (`sd2_sim/robot_params.py`, each with its reason).", "",
+        table("sim_node (sd2_sim)", SIM_SPECS), table("pi_controller (sd2_control)", PI_SPECS),
+        table("gait_memory (sd2_control)", GAIT_SPECS), table("adaptive_unit (sd2_learning)", AU_SPECS)])
+    text = DOC.read_text()
+    new = re.sub(r"<!-- params:begin -->.*<!-- params:end -->",
+                 "<!-- params:begin -->\n" + body + "<!-- params:end -->", text, flags=re.S)
+    DOC.write_text(new)
+    print(f"wrote {DOC}")
+
+
+if __name__ == "__main__":
+    main()
