@@ -27,14 +27,10 @@ from pathlib import Path
 
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 
-from sd2_bringup.launcher import Episode, LaunchError, Stack, clean_nans, write_json  # noqa: E402
-from sd2_bringup.stack_params import load_stack_params  # noqa: E402
+from sd2_bringup.launcher import LaunchError, Stack, clean_nans, write_json  # noqa: E402
+from sd2_bringup.scenarios import SCENARIOS, episodes  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-SCENARIOS = ("level-walk", "slope-walk", "static", "pseudo-dynamic", "course")
-STEP_TIME = 8 * 250 * 0.028   # s of sim time per step at the default gait
-
-
 def parse_args(argv=None) -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scenario", choices=SCENARIOS)
@@ -64,80 +60,6 @@ def parse_args(argv=None) -> argparse.Namespace:
     if a.neurons_in and not os.path.exists(a.neurons_in):
         ap.error(f"--neurons-in {a.neurons_in} does not exist")
     return a
-
-
-def base_overrides(a: argparse.Namespace) -> dict:
-    lock = a.mode == "lockstep"
-    return {
-        "sim_node": {"seed": a.seed, "lockstep": lock, "real_time_factor": a.rtf},
-        "pi_controller": {"lockstep": lock},
-        "gait_memory": {"lockstep": lock, "wait_for_corrections": False},
-        "adaptive_unit": {"lockstep": lock, "seed": a.seed, "mode": "off"},
-    }
-
-
-def terrain(slope: float, course_start: float | None = None) -> dict:
-    if course_start is not None:
-        return {"terrain": "course", "slope_deg": slope, "course_start": course_start}
-    return {"terrain": "level" if slope == 0.0 else "slope", "slope_deg": slope}
-
-
-def layer(params: dict, **nodes) -> dict:
-    out = {k: dict(v) for k, v in params.items()}
-    for node, kv in nodes.items():
-        out.setdefault(node, {}).update(kv)
-    return out
-
-
-def episodes(a: argparse.Namespace, out: Path):
-    """The scenario as a list of episodes (each one start of the robot's nodes);
-    time_offset is filled in as the run goes so /clock only moves forward."""
-    base = load_stack_params(a.params, base_overrides(a))
-    lock = a.mode == "lockstep"
-    if a.scenario in ("level-walk", "slope-walk"):
-        slope = 0.0 if a.scenario == "level-walk" else (a.slope if a.slope is not None else 5.0)
-        steps = a.steps or (10 if a.scenario == "level-walk" else 1)
-        p = layer(base, sim_node=terrain(slope))
-        yield Episode(p, stop_steps=steps, max_sim_time=steps * STEP_TIME + 60, label="walk")
-    elif a.scenario == "static":
-        slope = a.slope if a.slope is not None else 3.0
-        prev = a.neurons_in or ""
-        for r in range(1, a.rounds + 1):
-            nout = str(out / f"neurons_round{r}.json")
-            p = layer(base, sim_node=terrain(slope),
-                      gait_memory={"hold_pp": a.pp, "wait_for_corrections": lock},
-                      adaptive_unit={"mode": "static", "pp": a.pp, "round": r,
-                                     "neurons_in": prev, "neurons_out": nout})
-            maxsteps = p["adaptive_unit"].get("max_training_steps", 20000)
-            yield Episode(p, stop_on_au_done=True, label=f"round{r}", round_number=r, learning=True,
-                          pp=a.pp, max_sim_time=(maxsteps + 3000) * 0.028)
-            prev = nout
-    elif a.scenario == "pseudo-dynamic":
-        slope = a.slope if a.slope is not None else 5.0
-        yield Episode(layer(base, sim_node=terrain(0.0)), stop_steps=1, label="round1_level",
-                      max_sim_time=STEP_TIME + 60)
-        yield Episode(layer(base, sim_node=terrain(slope)), stop_steps=1, label="round2_slope",
-                      max_sim_time=STEP_TIME + 60)
-        steps = a.rounds - 2
-        p = layer(base, sim_node=terrain(slope),
-                  gait_memory={"wait_for_corrections": lock, "slope_deg": slope,
-                               "learned_gaits_file": str(out / "learned_gaits.yaml")},
-                  adaptive_unit={"mode": "pseudo_dynamic", "dq_deg": 0.02, "round": 3,
-                                 "neurons_in": a.neurons_in or "",
-                                 "neurons_out": str(out / "neurons_pseudo_dynamic.json")})
-        yield Episode(p, stop_steps=steps, label="learning", round_number=3, learning=True,
-                      max_sim_time=steps * STEP_TIME + 60)
-    elif a.scenario == "course":
-        slope = a.slope if a.slope is not None else 5.0
-        steps = a.steps or 6
-        p = layer(base, sim_node=terrain(slope, a.course_start),
-                  gait_memory={"wait_for_corrections": lock, "slope_deg": slope,
-                               "learned_gaits_file": str(out / "learned_gaits.yaml")},
-                  adaptive_unit={"mode": "pseudo_dynamic", "dq_deg": 0.02,
-                                 "neurons_in": a.neurons_in or "",
-                                 "neurons_out": str(out / "neurons_course.json")})
-        yield Episode(p, stop_steps=steps, label="course", learning=True, round_number=1,
-                      max_sim_time=steps * STEP_TIME + 60)
 
 
 def main(argv=None) -> int:

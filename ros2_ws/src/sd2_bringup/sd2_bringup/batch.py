@@ -20,6 +20,7 @@ from typing import Any, Callable, Mapping, Optional
 import numpy as np
 
 from sd2_control.config import gait_from_params, pi_from_params
+from sd2_control.sequencer import store_learned_gait
 from sd2_learning.config import au_from_params
 from sd2_sim.config import sim_setup
 from sd2_sim.simulator import Simulator
@@ -51,7 +52,7 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     sim = Simulator(setup.robot, seed=setup.seed)
     obs = sim.reset(setup.terrain, setup.q0, setup.x0, seed=setup.seed)
     pi_p, pi, _ = pi_from_params(params.get("pi_controller"))
-    _, driver = au_from_params(params.get("adaptive_unit"))
+    au_p, driver = au_from_params(params.get("adaptive_unit"))
     dt = float(pi_p["control_period"])
     t0 = float(setup.params["time_offset"])
     n = seq.memory.setpoints_per_phase
@@ -87,7 +88,30 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
         gs_prev = gs
         if progress is not None and k % 250 == 0:
             progress(k, monitor)
+    # What the nodes do when they stop: the adaptive unit writes its neurons,
+    # the gait memory stores a learned gait under its slope.
+    if driver.config.mode != "off" and au_p["neurons_out"]:
+        driver.au.save(au_p["neurons_out"])
+    store_learned_gait(seq.memory, gm_p["slope_deg"], gm_p["learned_gaits_file"])
     summary = monitor.summary()
     summary["slope_deg"] = setup.terrain.slope_deg
     trace = {k: np.asarray(v) for k, v in rec.items()} if record else {}
     return EpisodeResult(summary, monitor, driver, seq.memory, trace)
+
+
+def run_scenario(episodes, progress=None) -> list[EpisodeResult]:
+    """The episodes of a scenario (sd2_bringup.scenarios.episodes) in one
+    process, as the launcher runs them as processes: /clock continues,
+    neurons are carried by file, a fall ends the scenario."""
+    results: list[EpisodeResult] = []
+    t = 0.0
+    for ep in episodes:
+        ep.params["sim_node"]["time_offset"] = (t + 0.028) if results else 0.0
+        max_ticks = int(ep.max_sim_time / 0.028) + 2
+        r = run_episode(ep.params, max_ticks=max_ticks, stop_steps=ep.stop_steps,
+                        round_number=max(ep.round_number, 1), progress=progress)
+        results.append(r)
+        t = r.monitor.sim_time
+        if r.summary["fell"]:
+            break
+    return results

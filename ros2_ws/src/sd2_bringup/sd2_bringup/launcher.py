@@ -30,6 +30,7 @@ from sd2_sim.ros_utils import LOCKSTEP_QOS, stamp_ns
 
 from .mcap_bag import needs_recovery, recover_bag
 from .monitor import RunMonitor
+from .scenarios import Episode
 from .stack_params import write_params_file
 
 EXECUTABLES = {"sim_node": ("sd2_sim", "sim_node"), "pi_controller": ("sd2_control", "pi_controller"),
@@ -188,19 +189,6 @@ class StackMonitor(Node):
         self.au_last = m
         if not m.active:
             self.au_done = True
-
-
-@dataclass
-class Episode:
-    """One start-to-stop of the robot's nodes (the recorder keeps running)."""
-    params: dict
-    stop_steps: Optional[int] = None     # complete steps
-    stop_on_au_done: bool = False
-    max_sim_time: float = 3600.0
-    label: str = ""
-    round_number: int = 0
-    learning: bool = False
-    pp: int = -1
 
 
 @dataclass

@@ -32,6 +32,7 @@ GAIT_SPECS: dict[str, ParamSpec] = {
     "slope_deg": (math.nan, "slope if known, deg (NaN: unknown, walk the level gait)", (-20.0, 20.0)),
     "hold_pp": (-1, "-1 walk; 0..7 stop at that PP and hold it (static learning)", (-1, 7)),
     "hold_after_steps": (0, "complete steps before the PP is held", (0, 100000)),
+    "hold_from_start": (False, "hold hold_pp from the first setpoint (start the robot in that posture)", None),
     "setpoint_period": (0.028, "s between setpoints", (0.0005, 1.0)),
     "wait_for_corrections": (False, "lockstep: wait for the adaptive unit's correction of each tick", None),
     "lockstep": (True, "emit the setpoint for each joint-state stamp", None),
@@ -86,5 +87,5 @@ def gait_from_params(values: Mapping[str, Any] | None) -> tuple[dict, GaitSequen
                 memory._put(g)  # noqa: SLF001 - same package
     if not math.isnan(p["slope_deg"]):
         memory.select(memory.select_for_slope(p["slope_deg"]), reset_walk=True)
-    seq = GaitSequencer(memory, SequencerConfig(p["hold_pp"], p["hold_after_steps"]))
+    seq = GaitSequencer(memory, SequencerConfig(p["hold_pp"], p["hold_after_steps"], p["hold_from_start"]))
     return p, seq

@@ -9,8 +9,6 @@ learned_gaits_file (on ~/store_learned and at shutdown).
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
@@ -21,6 +19,7 @@ from sd2_sim.robot_params import JOINT_NAMES
 from sd2_sim.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns, to_stamp
 
 from .config import GAIT_SPECS, gait_from_params
+from .sequencer import store_learned_gait
 
 _MODES = {PPCorrection.MODE_STATIC: "static", PPCorrection.MODE_PSEUDO_DYNAMIC: "pseudo_dynamic"}
 _INDEX = {n: i for i, n in enumerate(JOINT_NAMES)}
@@ -135,13 +134,7 @@ class GaitMemoryNode(Node):
                                        f"{self.seq.memory.counts.rejected})")
 
     def store_learned(self) -> str:
-        slope = self.p["slope_deg"]
-        path = self.p["learned_gaits_file"]
-        if not path or math.isnan(slope) or self.applied == 0:
-            return "nothing to store (needs learned_gaits_file, a known slope_deg and applied corrections)"
-        name = self.seq.memory.store_learned(slope)
-        self.seq.memory.save(path)
-        return f"stored gait '{name}' in {path}"
+        return store_learned_gait(self.seq.memory, self.p["slope_deg"], self.p["learned_gaits_file"])
 
     def on_store(self, req, res):
         try:

@@ -1,0 +1,113 @@
+"""The scenarios of scripts/run_stack.py as episodes: which parameters each
+start of the robot's nodes gets. The stack launcher runs them as processes,
+the batch runner (reproduce_paper.py) in one loop. No ROS here."""
+from __future__ import annotations
+
+import argparse
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterator, Optional
+
+from .stack_params import load_stack_params
+
+SCENARIOS = ("level-walk", "slope-walk", "static", "pseudo-dynamic", "course")
+
+
+@dataclass
+class Episode:
+    """One start-to-stop of the robot's nodes (the recorder keeps running)."""
+    params: dict
+    stop_steps: Optional[int] = None     # complete steps
+    stop_on_au_done: bool = False
+    max_sim_time: float = 3600.0
+    label: str = ""
+    round_number: int = 0
+    learning: bool = False
+    pp: int = -1
+
+
+def scenario_args(scenario: str, **kw) -> argparse.Namespace:
+    """The options of run_stack.py with their defaults, for callers in Python."""
+    d = dict(steps=None, slope=None, pp=2, rounds=1, neurons_in=None, neurons_out=None,
+             course_start=0.3, seed=0, mode="lockstep", rtf=1.0, params=None)
+    d.update(kw)
+    return argparse.Namespace(scenario=scenario, **d)
+
+
+STEP_TIME = 8 * 250 * 0.028   # s of sim time per step at the default gait
+
+
+def base_overrides(a: argparse.Namespace) -> dict:
+    lock = a.mode == "lockstep"
+    return {
+        "sim_node": {"seed": a.seed, "lockstep": lock, "real_time_factor": a.rtf},
+        "pi_controller": {"lockstep": lock},
+        "gait_memory": {"lockstep": lock, "wait_for_corrections": False},
+        "adaptive_unit": {"lockstep": lock, "seed": a.seed, "mode": "off"},
+    }
+
+
+def terrain(slope: float, course_start: float | None = None) -> dict:
+    if course_start is not None:
+        return {"terrain": "course", "slope_deg": slope, "course_start": course_start}
+    return {"terrain": "level" if slope == 0.0 else "slope", "slope_deg": slope}
+
+
+def layer(params: dict, **nodes) -> dict:
+    out = {k: dict(v) for k, v in params.items()}
+    for node, kv in nodes.items():
+        out.setdefault(node, {}).update(kv)
+    return out
+
+
+def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
+    """The scenario as a list of episodes (each one start of the robot's nodes);
+    time_offset is filled in as the run goes so /clock only moves forward."""
+    base = load_stack_params(a.params, base_overrides(a))
+    lock = a.mode == "lockstep"
+    if a.scenario in ("level-walk", "slope-walk"):
+        slope = 0.0 if a.scenario == "level-walk" else (a.slope if a.slope is not None else 5.0)
+        steps = a.steps or (10 if a.scenario == "level-walk" else 1)
+        p = layer(base, sim_node=terrain(slope))
+        yield Episode(p, stop_steps=steps, max_sim_time=steps * STEP_TIME + 60, label="walk")
+    elif a.scenario == "static":
+        slope = a.slope if a.slope is not None else 3.0
+        prev = a.neurons_in or ""
+        for r in range(1, a.rounds + 1):
+            nout = str(out / f"neurons_round{r}.json")
+            p = layer(base, sim_node=terrain(slope),
+                      gait_memory={"hold_pp": a.pp, "wait_for_corrections": lock},
+                      adaptive_unit={"mode": "static", "pp": a.pp, "round": r,
+                                     "neurons_in": prev, "neurons_out": nout})
+            maxsteps = p["adaptive_unit"].get("max_training_steps", 20000)
+            yield Episode(p, stop_on_au_done=True, label=f"round{r}", round_number=r, learning=True,
+                          pp=a.pp, max_sim_time=(maxsteps + 3000) * 0.028)
+            prev = nout
+    elif a.scenario == "pseudo-dynamic":
+        slope = a.slope if a.slope is not None else 5.0
+        yield Episode(layer(base, sim_node=terrain(0.0)), stop_steps=1, label="round1_level",
+                      max_sim_time=STEP_TIME + 60)
+        yield Episode(layer(base, sim_node=terrain(slope)), stop_steps=1, label="round2_slope",
+                      max_sim_time=STEP_TIME + 60)
+        steps = a.rounds - 2
+        p = layer(base, sim_node=terrain(slope),
+                  gait_memory={"wait_for_corrections": lock, "slope_deg": slope,
+                               "learned_gaits_file": str(out / "learned_gaits.yaml")},
+                  adaptive_unit={"mode": "pseudo_dynamic", "dq_deg": 0.02, "round": 3,
+                                 "neurons_in": a.neurons_in or "",
+                                 "neurons_out": str(out / "neurons_pseudo_dynamic.json")})
+        yield Episode(p, stop_steps=steps, label="learning", round_number=3, learning=True,
+                      max_sim_time=steps * STEP_TIME + 60)
+    elif a.scenario == "course":
+        slope = a.slope if a.slope is not None else 5.0
+        steps = a.steps or 6
+        p = layer(base, sim_node=terrain(slope, a.course_start),
+                  gait_memory={"wait_for_corrections": lock, "slope_deg": slope,
+                               "learned_gaits_file": str(out / "learned_gaits.yaml")},
+                  adaptive_unit={"mode": "pseudo_dynamic", "dq_deg": 0.02,
+                                 "neurons_in": a.neurons_in or "",
+                                 "neurons_out": str(out / "neurons_course.json")})
+        yield Episode(p, stop_steps=steps, label="course", learning=True, round_number=1,
+                      max_sim_time=steps * STEP_TIME + 60)
+
+

@@ -1,0 +1,368 @@
+#!/usr/bin/env python3
+"""Run the paper's experiments E0-E6 (docs/reproduction.md) on the simulated
+SD-2 with several seeds and write docs/reproduction.md and its figures.
+
+    python scripts/reproduce_paper.py              # 10 seeds, all experiments
+    python scripts/reproduce_paper.py --seeds 3 --only E1,E3
+
+The experiments run the same cores as the ROS graph, in one loop (the batch
+runner, bit-identical to the lockstep graph), through the same scenario
+definitions as scripts/run_stack.py.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from sd2_bringup.batch import run_episode, run_scenario  # noqa: E402
+from sd2_bringup.scenarios import episodes, scenario_args  # noqa: E402
+from sd2_control.cog import cog_x_over_l  # noqa: E402
+from sd2_control.config import load_gait  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+NEURON_JOINTS = {1: (0, 4), 2: (2,), 3: (6,)}
+NEURON_NAME = {1: "hip pitch pair (torso)", 2: "left ankle pitch", 3: "right ankle pitch"}
+PERIOD = 0.028
+
+
+def med_range(xs):
+    xs = [x for x in xs if x is not None and not (isinstance(x, float) and math.isnan(x))]
+    if not xs:
+        return "-"
+    return f"{statistics.median(xs):.4g} [{min(xs):.4g}-{max(xs):.4g}]"
+
+
+def static_round(tmp: Path, slope: float, seed: int, tag: str, neurons_in: str | None = None,
+                 rounds: int = 1, pp: int = 2, extra: dict | None = None):
+    """One static-learning scenario; returns (round dicts, monitors, neurons file)."""
+    out = tmp / tag
+    out.mkdir(parents=True, exist_ok=True)
+    a = scenario_args("static", slope=slope, pp=pp, rounds=rounds, seed=seed, neurons_in=neurons_in)
+    eps = list(episodes(a, out))
+    for ep in eps:
+        for node, kv in (extra or {}).items():
+            ep.params[node].update(kv)
+    res = run_scenario(eps)
+    empty = {"training_steps": 0, "converged": False, "cog_x_over_l_start": None,
+             "cog_x_over_l_end": None, "joint_changes_rad": [0.0] * 8, "joint_changes_deg": [0.0] * 8}
+    rounds_ = [(r.summary["rounds"][0] if r.summary["rounds"] else dict(empty)) | {"fell": r.summary["fell"]}
+               for r in res]
+    return rounds_, [r.monitor for r in res], str(out / f"neurons_round{len(res)}.json"), res
+
+
+def winner(joint_changes):
+    """The joint neuron whose joints moved most (by |change|)."""
+    jc = np.abs(np.asarray(joint_changes))
+    return max(NEURON_JOINTS, key=lambda j: jc[list(NEURON_JOINTS[j])].max())
+
+
+def plot_training(mon, path, title):
+    tr = mon.training_trace
+    k = np.arange(1, len(tr) + 1)
+    fig, ax = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
+    ax[0].plot(k, [t["x_over_l"] for t in tr], lw=0.8)
+    ax[0].axhline(1.1, color="k", ls="--", lw=0.8, label="target 1.1 (level gait)")
+    ax[0].set_ylabel("COG projection X/L")
+    ax[0].legend(loc="lower right")
+    ax[1].plot(k, [t["z"] for t in tr], lw=0.5)
+    ax[1].set_ylabel("reinforcement z (N)")
+    ax[1].set_xlabel("training step")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_joints(mon, path, title):
+    tr = mon.training_trace
+    k = np.arange(1, len(tr) + 1)
+    jc = np.degrees(np.array([t["joint_change"] for t in tr]))
+    w = np.array([t["w"] for t in tr])
+    fig, ax = plt.subplots(3, 2, figsize=(9, 6), sharex=True)
+    for row, j in enumerate((1, 2, 3)):
+        ax[row, 0].plot(k, jc[:, NEURON_JOINTS[j][0]], lw=0.8)
+        ax[row, 0].set_ylabel(f"joint {j} change (deg)", fontsize=8)
+        ax[row, 1].plot(k, w[:, j - 1], lw=0.8, color="C1")
+        ax[row, 1].set_ylabel(f"w({j}) ", fontsize=8)
+        ax[row, 0].set_title(NEURON_NAME[j], fontsize=8)
+    ax[2, 0].set_xlabel("training step")
+    ax[2, 1].set_xlabel("training step")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def xl_trace(rec):
+    return np.array([cog_x_over_l(g, int(ph)) for g, ph in zip(rec["gauges"], rec["phase"])])
+
+
+class Report:
+    def __init__(self, seeds):
+        self.seeds = seeds
+        self.rows = []      # (id, experiment, paper, measured, note)
+        self.sections = []
+        self.figdir = ROOT / "docs" / "figures"
+        self.figdir.mkdir(parents=True, exist_ok=True)
+
+    def fig(self, name):
+        return self.figdir / name
+
+
+def e0(rep: Report, tmp: Path):
+    """Level gait vs slopes, no learning (Fig. 5)."""
+    traces, pp2 = {}, {}
+    for slope in (0.0, 3.0, 5.0, 7.0, -3.0):
+        a = scenario_args("level-walk" if slope == 0 else "slope-walk", slope=slope, steps=1, seed=0)
+        ep = next(episodes(a, tmp / f"e0_{slope}"))
+        r = run_episode(ep.params, max_ticks=2100, stop_steps=1, record=True)
+        traces[slope] = xl_trace(r.trace)
+        pp2[slope] = (r.summary["cog_x_over_l_by_pp"][2], r.summary["fell"])
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.plot(traces[0.0], "k-.", lw=1, label="level")
+    ax.plot(traces[5.0], "C0-", lw=1, label="+5 deg")
+    ax.set_xlabel("setpoint in the step")
+    ax.set_ylabel("X/L")
+    ax.legend()
+    ax.set_title("E0 (paper Fig. 5): COG projection, level gait on level ground and on +5 deg")
+    fig.tight_layout()
+    fig.savefig(rep.fig("e0_fig5.png"), dpi=110)
+    plt.close(fig)
+    m = ", ".join(f"{s:+.0f} deg: {v:.3f}{' (fell)' if f else ''}" for s, (v, f) in pp2.items())
+    rep.rows.append(("E0", "level gait on slopes, X/L at PP2", "level 1.1, 3 deg 0.85, 5 deg near the edge",
+                     m, "seed 0, one step each"))
+    rep.sections.append("## E0: the level gait on slopes (Fig. 5)\n\n![E0](figures/e0_fig5.png)\n\n"
+                        f"X/L at PP2 measured from the gauges: {m}.\n")
+
+
+def e1_e2_e3(rep: Report, tmp: Path):
+    res = {k: [] for k in ("s3", "s7", "c3_7", "c5", "f5")}
+    mons = {}
+    for s in rep.seeds:
+        r3, m3, n3, _ = static_round(tmp, 3.0, s, f"s3_{s}")
+        r7, m7, _, _ = static_round(tmp, 7.0, s, f"s7_{s}")
+        r37, _, n37, _ = static_round(tmp, 7.0, s, f"c37_{s}", neurons_in=n3)
+        c5, mc5, _, _ = static_round(tmp, 5.0, s, f"c5_{s}", neurons_in=n37)
+        f5, _, _, _ = static_round(tmp, 5.0, s, f"f5_{s}")
+        res["s3"].append(r3[0]); res["s7"].append(r7[0]); res["c3_7"].append(r37[0])
+        res["c5"].append(c5[0]); res["f5"].append(f5[0])
+        if s == rep.seeds[0]:
+            mons = {"s3": m3[0], "s7": m7[0], "c5": mc5[0]}
+        print(f"  seed {s}: 3deg {r3[0]['training_steps']}, 7deg {r7[0]['training_steps']}, "
+              f"5deg carried {c5[0]['training_steps']} fresh {f5[0]['training_steps']}", flush=True)
+    plot_training(mons["s3"], rep.fig("e1_fig8.png"), "E1 (Fig. 8): first round at PP2 on 3 deg")
+    plot_joints(mons["s3"], rep.fig("e1_fig9.png"), "E1 (Fig. 9): joint changes and joint neurons, 3 deg")
+    plot_joints(mons["s7"], rep.fig("e2_fig10.png"), "E2 (Fig. 10): first round on 7 deg")
+    plot_joints(mons["c5"], rep.fig("e3_fig11.png"), "E3 (Fig. 11): 5 deg with neurons from 3 + 7 deg")
+
+    def steps(k): return [r["training_steps"] for r in res[k]]
+    def conv(k): return sum(1 for r in res[k] if r["converged"] and not r["fell"])
+    def wins(k):
+        c = {}
+        for r in res[k]:
+            j = winner(r["joint_changes_rad"])
+            c[j] = c.get(j, 0) + 1
+        return ", ".join(f"{NEURON_NAME[j]} {n}/{len(res[k])}" for j, n in sorted(c.items()))
+    n = len(rep.seeds)
+    xs = med_range([r["cog_x_over_l_start"] for r in res["s3"]])
+    xe = med_range([r["cog_x_over_l_end"] for r in res["s3"]])
+    rep.rows.append(("E1", "static, PP2, 3 deg, first round", "1850 steps (5.18 s); X/L 0.85 -> 1.1; joint 1 wins",
+                     f"{med_range(steps('s3'))} steps, converged {conv('s3')}/{n}; X/L {xs} -> {xe}; winner: {wins('s3')}",
+                     f"{n} seeds"))
+    rep.rows.append(("E2", "static, PP2, 7 deg, first round", "converges (count not given)",
+                     f"{med_range(steps('s7'))} steps, converged {conv('s7')}/{n}; winner: {wins('s7')}", f"{n} seeds"))
+    rep.rows.append(("E3", "5 deg with neurons from 3 + 7 deg", "550 steps (1.54 s), only joint 1 moves",
+                     f"carried {med_range(steps('c5'))} vs fresh {med_range(steps('f5'))} steps; "
+                     f"converged {conv('c5')}/{n} and {conv('f5')}/{n}; winner carried: {wins('c5')}", f"{n} seeds"))
+    rep.sections.append(
+        "## E1-E3: static learning at PP2\n\n"
+        "![Fig 8](figures/e1_fig8.png)\n![Fig 9](figures/e1_fig9.png)\n"
+        "![Fig 10](figures/e2_fig10.png)\n![Fig 11](figures/e3_fig11.png)\n\n"
+        "| seed | 3 deg | 7 deg | 7 deg after 3 | 5 deg carried | 5 deg fresh |\n|---|---|---|---|---|---|\n" +
+        "\n".join(f"| {s} | {a['training_steps']} | {b['training_steps']} | {c['training_steps']} | "
+                  f"{d['training_steps']} | {e['training_steps']} |"
+                  for s, a, b, c, d, e in zip(rep.seeds, res["s3"], res["s7"], res["c3_7"], res["c5"], res["f5"]))
+        + "\n")
+    rep.e_res = res
+
+
+def e4(rep: Report, tmp: Path):
+    per_round = []   # seed -> list of round dicts
+    last_mon = None
+    for s in rep.seeds:
+        rounds, mons, _, _ = static_round(tmp, 3.0, s, f"e4_{s}", rounds=5)
+        per_round.append(rounds)
+        if s == rep.seeds[0]:
+            last_mon = mons[-1]
+    plot_training(last_mon, rep.fig("e4_fig12.png"), "E4 (Fig. 12): fifth round, 3 deg")
+    lines = []
+    for i in range(5):
+        st = [rs[i]["training_steps"] for rs in per_round if len(rs) > i]
+        mod = [sum(abs(x) for x in rs[i]["joint_changes_deg"]) for rs in per_round if len(rs) > i]
+        lines.append(f"| {i + 1} | {med_range(st)} | {med_range(mod)} |")
+    classes = {}
+    for rs in per_round:
+        j = winner(rs[-1]["joint_changes_rad"])
+        cls = "torso bent (hip pair)" if j == 1 else "ankle adjusted"
+        classes[cls] = classes.get(cls, 0) + 1
+    st5 = [rs[-1]["training_steps"] for rs in per_round if len(rs) == 5]
+    rep.rows.append(("E4", "five rounds at 3 deg, neurons kept", "5th round 0.42 s (~150 steps); two posture classes",
+                     f"5th round {med_range(st5)} steps; final posture: " +
+                     ", ".join(f"{k} {v}/{len(per_round)}" for k, v in classes.items()), f"{len(rep.seeds)} seeds"))
+    rep.sections.append("## E4: five rounds (Fig. 12)\n\n![Fig 12](figures/e4_fig12.png)\n\n"
+                        "| round | training steps, median [range] | total joint modification, deg |\n|---|---|---|\n"
+                        + "\n".join(lines) + "\n")
+
+
+def e5(rep: Report, tmp: Path):
+    """20 deg: the slope raised in stages, each stage placed directly in the PP2
+    learned on the previous one (the level gait cannot stand on 20 deg)."""
+    stages = [7.0, 10.0, 13.0, 16.0, 20.0]
+    outcome = []
+    for s in rep.seeds[:3]:
+        gait_file = ""
+        neurons = None
+        log = []
+        for i, slope in enumerate(stages):
+            extra = {}
+            if gait_file:
+                q0 = load_gait(gait_file).pps[2]
+                extra = {"gait_memory": {"gait_file": gait_file, "hold_from_start": True},
+                         "adaptive_unit": {"gait_file": gait_file, "settle_setpoints": 36},
+                         "sim_node": {"initial_positions": [float(x) for x in q0]}}
+            rounds, mons, n_out, res = static_round(tmp, slope, s, f"e5_{s}_{i}", neurons_in=neurons, extra=extra)
+            r = rounds[0]
+            log.append((slope, r["training_steps"], r["converged"], r["fell"]))
+            if r["fell"] or not r["converged"]:
+                break
+            neurons = n_out
+            g = res[0].memory.current_gait
+            gait_file = str(tmp / f"e5_{s}_{i}" / "learned_pp2.yaml")
+            import yaml
+            d = g.to_dict()
+            with open(gait_file, "w") as f:
+                yaml.safe_dump(d, f)
+        outcome.append(log)
+        print(f"  E5 seed {s}: {log}", flush=True)
+    reached = [max((st for st, _, c, f in log if c and not f), default=None) for log in outcome]
+    rep.rows.append(("E5", "trained robot on 20 deg", "stabilised quickly",
+                     "highest slope converged: " + ", ".join(str(x) for x in reached),
+                     f"stages {stages}, each from the previous stage's learned PP2, {len(outcome)} seeds"))
+    rep.sections.append("## E5: 20 deg\n\nStages " + ", ".join(f"{x:g}" for x in stages) +
+                        " deg; each stage starts with the robot placed in the PP2 posture learned on the previous "
+                        "stage (neurons carried). Per seed (slope, steps, converged, fell):\n\n" +
+                        "\n".join(f"- seed {s}: {log}" for s, log in zip(rep.seeds, outcome)) + "\n")
+
+
+def e6(rep: Report, tmp: Path, n_learn: int = 20):
+    dists = []
+    keep = None
+    for s in rep.seeds[:5]:
+        a = scenario_args("pseudo-dynamic", slope=5.0, rounds=n_learn + 2, seed=s)
+        eps = list(episodes(a, tmp / f"e6_{s}"))
+        recs = []
+        t = 0.0
+        for ep in eps:
+            ep.params["sim_node"]["time_offset"] = t
+            r = run_episode(ep.params, max_ticks=int(ep.max_sim_time / PERIOD), stop_steps=ep.stop_steps,
+                            record=True, round_number=max(ep.round_number, 1))
+            recs.append(r)
+            t = r.monitor.sim_time + PERIOD
+            if r.summary["fell"]:
+                break
+        level = xl_trace(recs[0].trace)[:2000]
+        traces = [level, xl_trace(recs[1].trace)[:2000]] if len(recs) > 1 else [level]
+        if len(recs) > 2:
+            x = xl_trace(recs[2].trace)
+            traces += [x[i * 2000:(i + 1) * 2000] for i in range(len(x) // 2000)]
+        d = [float(np.nanmean(np.abs(tr - level[:len(tr)]))) for tr in traces]
+        dists.append(d)
+        if keep is None:
+            keep = (traces, recs)
+        print(f"  E6 seed {s}: distance per round {[round(x, 3) for x in d]}", flush=True)
+    traces, recs = keep
+    fig, ax = plt.subplots(figsize=(8, 4))
+    k = lambda a: np.convolve(a, np.ones(25) / 25, mode="same")
+    ax.plot(k(traces[0]), "k-.", label="round 1: level")
+    ax.plot(k(traces[1]), label="round 2: 5 deg, no learning")
+    for rnd in (10, 20):
+        if len(traces) > rnd + 1:
+            ax.plot(k(traces[rnd + 1]), label=f"after {rnd} learning rounds")
+    ax.set_xlabel("setpoint in the step"); ax.set_ylabel("X/L (25-setpoint moving average)")
+    ax.legend(fontsize=8); ax.set_title("E6 (Fig. 14): pseudo-dynamic learning on 5 deg")
+    fig.tight_layout(); fig.savefig(rep.fig("e6_fig14.png"), dpi=110); plt.close(fig)
+    if len(recs) > 2:
+        sp = recs[2].trace["setpoint"]
+        lv = recs[0].trace["setpoint"][:2000]
+        last = sp[-2000:] if len(sp) >= 2000 else sp
+        fig, ax = plt.subplots(2, 2, figsize=(9, 5), sharex=True)
+        for a_, j, name in zip(ax.flat, (0, 2, 4, 6), ("left hip pitch", "left ankle pitch", "right hip pitch",
+                                                       "right ankle pitch")):
+            a_.plot(np.degrees(lv[:, j]), "k", lw=0.6, label="level gait")
+            a_.plot(np.degrees(last[:, j]), "C0", lw=1, label="after learning on 5 deg")
+            a_.set_title(name, fontsize=9); a_.set_ylabel("deg")
+        ax[0, 0].legend(fontsize=7)
+        fig.suptitle("E6 (Fig. 15): the gait after pseudo-dynamic learning")
+        fig.tight_layout(); fig.savefig(rep.fig("e6_fig15.png"), dpi=110); plt.close(fig)
+    cols = max(len(d) for d in dists)
+    med = [statistics.median([d[i] for d in dists if len(d) > i]) for i in range(cols)]
+    rep.rows.append(("E6", "pseudo-dynamic, 5 deg, dq 0.02", "trace approaches the level trace after 10 and 20 rounds",
+                     f"mean |X/L - level|: round 2 {med[1]:.3f}" +
+                     (f", after 10 rounds {med[11]:.3f}" if cols > 11 else "") +
+                     (f", after 20 rounds {med[21]:.3f}" if cols > 21 else ""), f"{len(dists)} seeds"))
+    rep.sections.append("## E6: pseudo-dynamic learning (Figs. 14-15)\n\n![Fig 14](figures/e6_fig14.png)\n"
+                        "![Fig 15](figures/e6_fig15.png)\n\nMedian distance of each round's X/L trace from the "
+                        "level trace (round 1 level, 2 slope without learning, 3.. learning):\n\n" +
+                        ", ".join(f"{i + 1}: {x:.3f}" for i, x in enumerate(med)) + "\n")
+
+
+def write_report(rep: Report, wall: float, notes: str):
+    path = ROOT / "docs" / "reproduction.md"
+    lines = ["# Reproducing Salatian, Yi & Zheng (1997) on the simulated SD-2", "",
+             f"Written by `scripts/reproduce_paper.py` (seeds {rep.seeds}, {wall:.0f} s on this machine). "
+             "Each experiment runs the project's cores through the batch runner, which the lockstep ROS "
+             "graph reproduces bit for bit (tests/test_stack.py). Median [range] over seeds.", "",
+             "| # | experiment | paper | measured | runs |", "|---|---|---|---|---|"]
+    lines += [f"| {a} | {b} | {c} | {d} | {e} |" for a, b, c, d, e in rep.rows]
+    lines += ["", notes, ""] + rep.sections
+    tmp = path.with_suffix(".md.tmp")
+    tmp.write_text("\n".join(lines) + "\n")
+    os.replace(tmp, path)
+    print(f"wrote {path}")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--seeds", type=int, default=10)
+    ap.add_argument("--only", default="E0,E1,E4,E5,E6", help="comma list of E0,E1 (E1-E3),E4,E5,E6")
+    ap.add_argument("--notes", default=str(ROOT / "docs" / "reproduction_notes.md"),
+                    help="markdown inserted after the table (discussion)")
+    a = ap.parse_args(argv)
+    rep = Report(list(range(a.seeds)))
+    only = {x.strip().upper() for x in a.only.split(",")}
+    t0 = time.monotonic()
+    with tempfile.TemporaryDirectory() as td:
+        tmp = Path(td)
+        for name, fn in (("E0", e0), ("E1", e1_e2_e3), ("E4", e4), ("E5", e5), ("E6", e6)):
+            if name in only:
+                print(f"{name} ...", flush=True)
+                fn(rep, tmp)
+    notes = Path(a.notes).read_text() if os.path.exists(a.notes) else ""
+    write_report(rep, time.monotonic() - t0, notes)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
