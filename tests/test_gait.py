@@ -68,6 +68,8 @@ def test_mirror_pp_and_from_half():
         {"df_bal": np.full(8, math.inf)},
         {"swing_leg": ("none",) * 7},
         {"swing_leg": ("none",) * 7 + ("both",)},
+        {"df_bal_trace": np.zeros((8, 249))},
+        {"df_bal_trace": np.full((8, 250), math.inf)},
     ],
 )
 def test_gait_validation(kwargs):
@@ -90,6 +92,27 @@ def test_gait_dict_round_trip_and_degrees_view():
     d["pps_deg"][0][0] += 1.0
     with pytest.raises(ValueError, match="disagree"):
         Gait.from_dict(d)
+
+
+def test_df_bal_trace_round_trip_yaml_and_memory(tmp_path):
+    trace = np.random.Generator(np.random.PCG64(3)).normal(0.0, 20.0, (8, N))
+    trace[2, 7] = math.nan                      # a setpoint not recorded
+    g = level_gait(df_bal_trace=trace)
+    assert level_gait().df_bal_trace is None and level_gait().to_dict()["df_bal_trace_n"] is None
+    d = g.to_dict()
+    assert d["df_bal_trace_n"][2][7] is None and len(d["df_bal_trace_n"]) == 8
+    back = Gait.from_dict(json.loads(json.dumps(d)))
+    assert back.equals(g)
+    np.testing.assert_array_equal(back.df_bal_trace[0], trace[0])
+    assert math.isnan(back.df_bal_trace[2, 7])
+    mem = GaitMemory(g)
+    path = tmp_path / "mem.yaml"
+    mem.save(path)
+    loaded = GaitMemory.load(path).level_gait.df_bal_trace
+    np.testing.assert_array_equal(loaded[np.isfinite(trace)], trace[np.isfinite(trace)])
+    bad = dict(d, df_bal_trace_n=d["df_bal_trace_n"][:7])
+    with pytest.raises(ValueError, match="df_bal_trace"):
+        Gait.from_dict(bad)
 
 
 # -- walking ---------------------------------------------------------------------

@@ -15,8 +15,14 @@ from .pi_controller import ANTIWINDUP_STRATEGIES, InputWatchdog, PIController
 from .sequencer import GaitSequencer, SequencerConfig
 
 PI_SPECS: dict[str, ParamSpec] = {
-    "p": ([60.0], "proportional gain, V/rad (1 value for all joints or 8)", (0.0, 1e4)),
-    "i": ([120.0], "integral gain, V/(rad s) (1 or 8 values)", (0.0, 1e5)),
+    # Tuned on the level gait with the N = 700 gearbox (docs/gait.md): stiff hips
+    # hold the stance hip roll (largest load); softer ankles keep the 28 ms loop
+    # from rocking the whole robot heel-toe on the stance foot. Keep equal to
+    # config/pi_controller.yaml.
+    "p": ([200.0, 200.0, 100.0, 100.0, 200.0, 200.0, 100.0, 100.0],
+          "proportional gain, V/rad (1 value for all joints or 8)", (0.0, 1e4)),
+    "i": ([1000.0, 1000.0, 300.0, 300.0, 1000.0, 1000.0, 300.0, 300.0],
+          "integral gain, V/(rad s) (1 or 8 values)", (0.0, 1e5)),
     "u_min": (-12.0, "command clamp, V (the amplifier's -12 V)", (-1e3, 0.0)),
     "u_max": (12.0, "command clamp, V (the amplifier's +12 V)", (0.0, 1e3)),
     "antiwindup_strategy": ("back_calculation", f"one of {ANTIWINDUP_STRATEGIES}", None),

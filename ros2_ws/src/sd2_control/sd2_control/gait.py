@@ -86,7 +86,9 @@ class Gait:
     """One gait: 8 PPs plus what is known about it.
 
     ``df_bal`` (N, per PP) and ``x_over_l_design`` may hold NaN for PPs not
-    recorded yet. ``slope_deg`` is NaN when unknown (the designed level gait
+    recorded yet. ``df_bal_trace`` (N, shape (8, setpoints_per_phase), row k =
+    phase k+1) is the optional level-ground df at every setpoint, for
+    learning that compares against the level walk along a phase. ``slope_deg`` is NaN when unknown (the designed level gait
     uses 0.0 or NaN as its designer sees fit).
     """
 
@@ -99,6 +101,7 @@ class Gait:
     x_over_l_design: Optional[np.ndarray] = None
     swing_leg: tuple[str, ...] = DEFAULT_SWING_LEG
     notes: str = ""
+    df_bal_trace: Optional[np.ndarray] = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name:
@@ -116,6 +119,9 @@ class Gait:
             self.df_bal = _vector(self.df_bal, (N_PPS,), "df_bal", allow_nan=True)
         if self.x_over_l_design is not None:
             self.x_over_l_design = _vector(self.x_over_l_design, (N_PPS,), "x_over_l_design", allow_nan=True)
+        if self.df_bal_trace is not None:
+            self.df_bal_trace = _vector(self.df_bal_trace, (N_PPS, self.setpoints_per_phase),
+                                        "df_bal_trace", allow_nan=True)
         legs = tuple(self.swing_leg)
         if len(legs) != 8 or any(leg not in SWING_LEGS for leg in legs):
             raise ValueError(f"swing_leg must be 8 entries from {SWING_LEGS}, got {self.swing_leg!r}")
@@ -157,6 +163,8 @@ class Gait:
             "x_over_l_design": _nan_to_none(self.x_over_l_design),
             "swing_leg": list(self.swing_leg),
             "notes": self.notes,
+            "df_bal_trace_n": None if self.df_bal_trace is None
+            else [_nan_to_none(row) for row in self.df_bal_trace],
         }
 
     @classmethod
@@ -187,6 +195,8 @@ class Gait:
             x_over_l_design=_none_to_nan(d.get("x_over_l_design")),
             swing_leg=tuple(d.get("swing_leg", DEFAULT_SWING_LEG)),
             notes=d.get("notes", ""),
+            df_bal_trace=None if d.get("df_bal_trace_n") is None
+            else np.array([_none_to_nan(row) for row in d["df_bal_trace_n"]], dtype=float),
         )
 
 

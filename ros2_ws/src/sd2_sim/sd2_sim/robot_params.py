@@ -30,10 +30,14 @@ ACTUATOR_MODES = ("voltage", "torque")
 @dataclass(frozen=True)
 class RobotParams:
     # ---- geometry (m). Sole = bottom of the contact spheres, home posture.
-    foot_length: float = 0.16
-    """L, toe-to-heel contact distance. With the COG 0.652 m up it gives
-    h/L = 4.07, inside the 4.0-4.3 band: the PP2 posture shifts from X/L 1.1
-    to 0.89 on 3 deg and is 0.6 (inside the heel edge 0.5) on 7 deg."""
+    foot_length: float = 0.19
+    """L, toe-to-heel contact distance. With the COG 0.652 m up, h/L = 3.43.
+    Was 0.16 (h/L 4.07); raised for the level gait's PP0 on 7 deg: its feet are
+    staggered by 0.5 L, so the rear edge of the support area is the diagonal
+    heel-heel line, and with L = 0.16 the 7 deg shift (h tan 7 = 0.080 m) put
+    the COG exactly on it (fell in the first second). With 0.19 the level gait
+    holds PP2 on 7 deg (X/L 0.65) and PP2 shifts from 1.11 to 0.91 on 3 deg
+    (paper 0.85); measured in docs/gait.md."""
     contact_radius: float = 0.004
     """Small spheres approximate the paper's point contacts (Fig. 3)."""
     third_point_medial: float = 0.07
@@ -91,9 +95,12 @@ class RobotParams:
     # ---- DC motor + gearbox, command = amplifier voltage (paper: 12 V, 2 A)
     actuator_mode: str = "voltage"
     """'voltage' (command in V) or 'torque' (command in N m, same clamp)."""
-    gear_ratio: float = 350.0
-    """N: max torque 17.5 N m against the largest holding torque measured,
-    12.5 N m (stance hip roll in single support); no-load speed 1.37 rad/s."""
+    gear_ratio: float = 700.0
+    """N: max torque 35 N m, no-load speed 0.69 rad/s (the gait needs < 0.05),
+    back-EMF damping N^2 kt ke / R = 153 N m s/rad. Was 350: with the whole
+    robot (~5 kg m^2) on the stance ankle, the 28 ms PI loop was underdamped
+    and rocked the foot heel-toe; doubling N quadruples the damping, so the
+    stance ankle can be stiff enough for 7 deg (docs/gait.md)."""
     motor_kt: float = 0.025
     """N m/A torque constant (small 12 V DC motor)."""
     motor_ke: float = 0.025

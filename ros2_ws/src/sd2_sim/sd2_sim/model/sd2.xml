@@ -11,7 +11,7 @@
   <visual><global offwidth="1280" offheight="960"/><quality shadowsize="4096"/></visual>
   <default>
     <joint type="hinge" damping="0.5" frictionloss="0.2"
-           armature="0.1225" limited="true"/>
+           armature="0.49" limited="true"/>
     <default class="pitch"><joint axis="0 1 0"/></default>
     <default class="roll"><joint axis="1 0 0"/></default>
     <!-- Bit 1: robot, bit 2: ground, bit 4: foot-vs-foot. Links touch only the
@@ -23,7 +23,7 @@
                                    density="0" condim="3" friction="1 0.005 0.0001" solref="0.005 1" solimp="0.95 0.99 0.001"/></default>
     <default class="ground"><geom type="box" contype="2" conaffinity="1" condim="3"
                                   friction="1 0.005 0.0001" solref="0.005 1" solimp="0.95 0.99 0.001" material="grid"/></default>
-    <general ctrllimited="true" ctrlrange="-12 12" forcelimited="true" forcerange="-17.5 17.5" gainprm="4.375" biastype="affine" biasprm="0 0 -38.28125"/>
+    <general ctrllimited="true" ctrlrange="-12 12" forcelimited="true" forcerange="-35 35" gainprm="8.75" biastype="affine" biasprm="0 0 -153.125"/>
   </default>
   <asset>
     <texture name="grid" type="2d" builtin="checker" rgb1="0.25 0.3 0.35" rgb2="0.35 0.4 0.45" width="512" height="512"/>
@@ -66,13 +66,13 @@
             <body name="left_foot" pos="0 0 -0.03">
               <joint name="left_ankle_pitch" class="pitch" range="-0.785398 0.785398"/>
               <inertial pos="0 0 -0.025" mass="0.4"
-                        diaginertia="0.000254167 0.000954133 0.00118163"/>
+                        diaginertia="0.000254167 0.00132013 0.00154763"/>
               <geom class="link" type="cylinder" size="0.025 0.025" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
               <geom name="left_sole_plate" class="plate" type="box"
-                    size="0.084 0.0425 0.01"
+                    size="0.099 0.0425 0.01"
                     pos="0 -0.0325 -0.025"/>
-              <geom name="left_toe" class="contact" pos="0.08 0 -0.046" rgba="0.9 0.2 0.2 1"/>
-              <geom name="left_heel" class="contact" pos="-0.08 0 -0.046" rgba="0.2 0.2 0.9 1"/>
+              <geom name="left_toe" class="contact" pos="0.095 0 -0.046" rgba="0.9 0.2 0.2 1"/>
+              <geom name="left_heel" class="contact" pos="-0.095 0 -0.046" rgba="0.2 0.2 0.9 1"/>
               <geom name="left_third" class="contact" pos="0 -0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
             </body>
           </body>
@@ -98,13 +98,13 @@
             <body name="right_foot" pos="0 0 -0.03">
               <joint name="right_ankle_pitch" class="pitch" range="-0.785398 0.785398"/>
               <inertial pos="0 0 -0.025" mass="0.4"
-                        diaginertia="0.000254167 0.000954133 0.00118163"/>
+                        diaginertia="0.000254167 0.00132013 0.00154763"/>
               <geom class="link" type="cylinder" size="0.025 0.025" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
               <geom name="right_sole_plate" class="plate" type="box"
-                    size="0.084 0.0425 0.01"
+                    size="0.099 0.0425 0.01"
                     pos="0 0.0325 -0.025"/>
-              <geom name="right_toe" class="contact" pos="0.08 0 -0.046" rgba="0.9 0.2 0.2 1"/>
-              <geom name="right_heel" class="contact" pos="-0.08 0 -0.046" rgba="0.2 0.2 0.9 1"/>
+              <geom name="right_toe" class="contact" pos="0.095 0 -0.046" rgba="0.9 0.2 0.2 1"/>
+              <geom name="right_heel" class="contact" pos="-0.095 0 -0.046" rgba="0.2 0.2 0.9 1"/>
               <geom name="right_third" class="contact" pos="0 0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
             </body>
           </body>

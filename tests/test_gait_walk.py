@@ -1,0 +1,89 @@
+"""The designed level gait walked by the batch runner (default sensor noise).
+
+The numbers are those of docs/gait.md: the level walk stays on the design,
+slopes shift X/L at PP2 heel-ward in order, and PP2 holds on 7 deg.
+"""
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "scripts"))
+
+import design_gait as dg  # noqa: E402
+from sd2_bringup.batch import run_episode  # noqa: E402
+from sd2_control.config import PI_SPECS, load_gait  # noqa: E402
+from sd2_control.gait import Gait  # noqa: E402
+
+GAIT = str(dg.GAIT_FILE)
+HOLD_TICKS = 500 + 180          # phases 1-2, then PP2 held for 5 s
+
+
+@pytest.fixture(scope="module")
+def gait() -> Gait:
+    return load_gait(GAIT)
+
+
+@pytest.fixture(scope="module")
+def pp2_by_slope() -> dict:
+    out = {}
+    for slope in (3.0, 5.0, 7.0):
+        s = run_episode(dg.episode_params(GAIT, slope, hold_pp=2), max_ticks=HOLD_TICKS).summary
+        out[slope] = s
+    return out
+
+
+def test_gait_file_validates_and_matches_the_design(gait):
+    assert gait.name == "level" and not gait.learned and gait.slope_deg == 0.0
+    np.testing.assert_allclose(gait.x_over_l_design, dg.X_OVER_L_DESIGN)
+    assert gait.df_bal.shape == (8,) and np.all(np.isfinite(gait.df_bal))
+    assert gait.df_bal_trace.shape == (8, gait.setpoints_per_phase)
+    assert np.all(np.isfinite(gait.df_bal_trace))
+    # The trace ends each phase where df_bal was taken (last setpoints of the phase).
+    ends = gait.df_bal_trace[[7, 0, 1, 2, 3, 4, 5, 6], -5:].mean(axis=1)
+    np.testing.assert_allclose(ends, gait.df_bal, atol=1e-2)
+    # Deterministic IK: re-running the design gives the stored PPs.
+    np.testing.assert_allclose(dg.design_gait().pps, gait.pps, atol=1e-9)
+    # Kinematic X/L of PP0-3 equals the design; the swing foot is 2 cm up at PP2.
+    kin = dg.DesignKinematics()
+    for k in range(4):
+        assert abs(dg.describe(kin, gait.pps[k])["x_over_l"] - dg.X_OVER_L_DESIGN[k]) < 1e-4
+    assert abs(dg.describe(kin, gait.pps[2])["right_min_z"] - 0.02) < 1e-4
+
+
+def test_pi_yaml_equals_pi_specs_defaults():
+    y = yaml.safe_load(dg.PI_FILE.read_text())["pi_controller"]["ros__parameters"]
+    for name in ("p", "i", "control_period", "u_min", "u_max", "antiwindup_strategy"):
+        assert y[name] == PI_SPECS[name][0], name
+    assert y["control_period"] == 0.028
+
+
+def test_level_walk_two_steps_on_the_design(gait):
+    s = run_episode(dg.episode_params(GAIT), max_ticks=4010, stop_steps=2).summary
+    assert not s["fell"] and s["steps_completed"] == 2
+    xl = np.array(s["cog_x_over_l_by_pp"], float)
+    assert np.all(np.abs(xl - gait.x_over_l_design) < 0.05), xl
+    assert abs(xl[2] - 1.10) < 0.03
+    # df at the PPs repeats the stored level record (same seed, first 2 of its 10 steps).
+    assert np.all(np.abs(np.array(s["df_by_pp"]) - gait.df_bal) < 5.0)
+
+
+def test_uphill_shifts_pp2_heelward_in_order(pp2_by_slope):
+    level = 1.10
+    x3, x5 = (pp2_by_slope[d]["cog_x_over_l_by_pp"][2] for d in (3.0, 5.0))
+    assert not pp2_by_slope[3.0]["fell"] and not pp2_by_slope[5.0]["fell"]
+    assert x3 < level - 0.12 and x5 < x3 - 0.08, (x3, x5)
+
+
+def test_pp2_holds_on_7_degrees(pp2_by_slope):
+    s = pp2_by_slope[7.0]
+    assert not s["fell"], s["fall_reason"]
+    assert s["sim_time_s"] >= (HOLD_TICKS - 1) * 0.028 - 1e-9     # ran to the end: 5 s of hold
+    x7 = s["cog_x_over_l_by_pp"][2]
+    assert 0.55 < x7 < pp2_by_slope[5.0]["cog_x_over_l_by_pp"][2] - 0.08
