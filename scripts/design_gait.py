@@ -34,6 +34,7 @@ for _pkg in ("sd2_sim", "sd2_control", "sd2_learning", "sd2_bringup"):
     if _p not in sys.path:
         sys.path.insert(0, _p)
 
+from sd2_bringup.batch import run_episode  # noqa: E402
 from sd2_control.gait import Gait  # noqa: E402
 from sd2_sim.robot_params import CONTACT_NAMES, RobotParams, mjcf  # noqa: E402
 
@@ -124,12 +125,17 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], q0: np.ndarray, free: Se
 @dataclass(frozen=True)
 class GaitTargets:
     """Design targets, eq. (1) frame (right heel at 0 in phases 8, 1, 2, 3)."""
-    x_over_l: tuple[float, float, float, float] = (0.75, 1.0, 1.1, 1.1)
-    """PP0: centre of the two-foot area; PP1: over the left foot centre; PP2:
-    the paper's best stability for phase 2; PP3: the COG stays over the left foot."""
+    x_over_l: tuple[float, float, float, float] = (0.75, 1.001, 1.071, 1.081)
+    """True-COG IK targets. The design values (X_OVER_L_DESIGN: PP0 centre of the
+    two-foot area 0.75; PP1 over the left foot centre 1.0; PP2 the paper's best
+    stability for phase 2, 1.1; PP3 the COG still over the left foot, 1.1) are
+    what the gauges should read with eqs. (1)-(3); the unsensed third point,
+    a quarter foot behind the centre, carries part of the single-support load,
+    so the gauges read the COG ahead of where it is. These targets were found
+    by `design_gait.py --calibrate 1` (one pass: target += design - reading)."""
     medial_offset: tuple[float, float, float] = (0.008, 0.008, 0.008)
     """m, COG this far medial of the left toe-heel line at PP1, PP2, PP3."""
-    swing_clearance: float = 0.02
+    swing_clearance: float = 0.04
     """m, lowest swing-foot sphere above the ground at PP2."""
     swing_heel_x_over_l: float = 1.0
     """Right heel x / L at PP2: above its landing spot (L-2L), so phase 3 mostly lowers it."""
@@ -323,6 +329,12 @@ def design_gait(params: Optional[RobotParams] = None, targets: GaitTargets = Gai
                           x_over_l_design=np.array(X_OVER_L_DESIGN), notes=NOTES)
 
 
+def measure_level_pp(gait_file: str, steps: int = 2) -> list:
+    """Gauge X/L at each PP over a short level walk."""
+    r = run_episode(episode_params(gait_file), max_ticks=steps * 2000 + 10, stop_steps=steps)
+    return r.summary["cog_x_over_l_by_pp"]
+
+
 def write_gait(gait: Gait, path: Path) -> None:
     d = gait.to_dict()
     if d["df_bal_trace_n"] is not None:
@@ -338,8 +350,31 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     ap.add_argument("--no-measure", action="store_true", help="IK only, no batch-runner walk")
     ap.add_argument("--numbers", type=Path, default=ROOT / "docs/figures/gait_measured.yaml",
                     help="where to write the measured numbers")
+    ap.add_argument("--medial", type=float, default=GaitTargets.medial_offset[0],
+                    help="m, COG medial of the stance toe-heel line at PP1-PP3")
+    ap.add_argument("--clearance", type=float, default=GaitTargets.swing_clearance,
+                    help="m, swing foot above its landing spot at PP2")
+    ap.add_argument("--calibrate", type=int, default=0,
+                    help="passes that shift the IK targets of PP1-PP3 so the gauges read the design X/L")
     a = ap.parse_args(argv)
-    gait = design_gait()
+    targets = GaitTargets(medial_offset=(a.medial,) * 3, swing_clearance=a.clearance)
+    gait = design_gait(targets=targets)
+    for _ in range(a.calibrate):
+        # The unsensed third point (behind the foot centre) carries part of the
+        # load in single support, so eqs. (1)-(3) read the COG a little ahead of
+        # where it is. The design values are what the gauges should read (the
+        # paper's measured X/L); shift the true-COG targets by the reading error.
+        write_gait(gait, a.out)
+        got = measure_level_pp(str(a.out))
+        xt = list(targets.x_over_l)
+        for k in (1, 2, 3):
+            xt[k] += X_OVER_L_DESIGN[k] - got[k]
+        targets = GaitTargets(x_over_l=tuple(xt), medial_offset=targets.medial_offset,
+                              swing_clearance=targets.swing_clearance,
+                              swing_heel_x_over_l=targets.swing_heel_x_over_l)
+        print(f"calibration: gauges read {np.round(got[:4], 3).tolist()}, true-COG targets now "
+              f"{np.round(xt, 3).tolist()}")
+        gait = design_gait(targets=targets)
     kin = DesignKinematics()
     for k, q in enumerate(gait.pps[:4]):
         dsc = describe(kin, q)

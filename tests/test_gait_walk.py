@@ -50,11 +50,12 @@ def test_gait_file_validates_and_matches_the_design(gait):
     np.testing.assert_allclose(ends, gait.df_bal, atol=1e-2)
     # Deterministic IK: re-running the design gives the stored PPs.
     np.testing.assert_allclose(dg.design_gait().pps, gait.pps, atol=1e-9)
-    # Kinematic X/L of PP0-3 equals the design; the swing foot is 2 cm up at PP2.
+    # Kinematic X/L of PP0-3 equals the IK targets (the true COG; the gauges read
+    # the design values, checked on a walk below); the swing foot is 4 cm up at PP2.
     kin = dg.DesignKinematics()
     for k in range(4):
-        assert abs(dg.describe(kin, gait.pps[k])["x_over_l"] - dg.X_OVER_L_DESIGN[k]) < 1e-4
-    assert abs(dg.describe(kin, gait.pps[2])["right_min_z"] - 0.02) < 1e-4
+        assert abs(dg.describe(kin, gait.pps[k])["x_over_l"] - dg.GaitTargets().x_over_l[k]) < 1e-4
+    assert abs(dg.describe(kin, gait.pps[2])["right_min_z"] - dg.GaitTargets().swing_clearance) < 1e-4
 
 
 def test_pi_yaml_equals_pi_specs_defaults():

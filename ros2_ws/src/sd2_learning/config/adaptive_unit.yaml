@@ -17,6 +17,9 @@ adaptive_unit:
     settle_setpoints: 36  # DriverConfig.settle_setpoints [0, 100000]
     max_training_steps: 20000  # DriverConfig.max_training_steps [1, 10000000]
     df_bal_source: pp  # DriverConfig.df_bal_source
+    train_every: 4  # DriverConfig.train_every [1, 1000]
+    df_window: 2  # DriverConfig.df_window [1, 1000]
+    disable_swing_ankle: true  # DriverConfig.disable_swing_ankle
     seed: 0  # selection-noise seed [0, 2147483647]
     round: 1  # training round number (neurons carried between rounds by file) [1, 100000]
     neurons_in: ''  # JSON of neuron values to start from (empty: all zero, paper STEP 1)

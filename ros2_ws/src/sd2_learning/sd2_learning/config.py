@@ -18,7 +18,8 @@ AU_SPECS: dict[str, ParamSpec] = {
         "force_unit_n": (1e-6, 100.0), "s1_threshold": (0.0, 1e6), "s2_threshold": (0.0, 1e6),
         "noise_amplitude": (0.0, 100.0)}, skip=("n_pp",)),
     **dataclass_specs(DriverConfig, ranges={
-        "pp": (0, 7), "settle_setpoints": (0, 100000), "max_training_steps": (1, 10**7)}),
+        "pp": (0, 7), "settle_setpoints": (0, 100000), "max_training_steps": (1, 10**7),
+        "train_every": (1, 1000), "df_window": (1, 1000)}),
     "seed": (0, "selection-noise seed", (0, 2**31 - 1)),
     "round": (1, "training round number (neurons carried between rounds by file)", (1, 100000)),
     "neurons_in": ("", "JSON of neuron values to start from (empty: all zero, paper STEP 1)", None),

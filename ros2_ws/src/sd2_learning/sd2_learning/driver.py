@@ -56,6 +56,13 @@ class DriverConfig:
     settle_setpoints: int = 36      # static: setpoints held before training (1 s at 28 ms)
     max_training_steps: int = 20000  # static: a round that has not converged by then ends
     df_bal_source: str = "pp"       # pseudo-dynamic: 'pp' (df_bal of the PP) or 'trace' (level df per setpoint)
+    # Static learning on the simulated SD-2 (docs/adaptive_unit.md, "Training period"):
+    # one training step every 4 setpoints (112 ms) on the mean df of the last 2,
+    # so that z sees the settled effect of the change, not the PI's lag and the
+    # reaction transient (paper literal: train_every=1, df_window=1).
+    train_every: int = 4            # static: setpoints per training step
+    df_window: int = 2              # static: setpoints of df averaged for each training step
+    disable_swing_ankle: bool = True  # static: exclude the swing leg's ankle neuron (always in pseudo-dynamic)
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -66,6 +73,8 @@ class DriverConfig:
             raise ValueError("settle_setpoints must be >= 0 and max_training_steps >= 1")
         if self.df_bal_source not in ("pp", "trace"):
             raise ValueError(f"df_bal_source must be 'pp' or 'trace', got {self.df_bal_source!r}")
+        if int(self.train_every) < 1 or not 1 <= int(self.df_window) <= int(self.train_every):
+            raise ValueError("train_every must be >= 1 and df_window within 1..train_every")
 
 
 @dataclass(frozen=True)
@@ -95,6 +104,7 @@ class LearningDriver:
             raise ValueError("df_bal_source 'trace' needs a recorded df_bal_trace")
         self.df_bal_trace = None if df_bal_trace is None else np.asarray(df_bal_trace, float)
         self._held_ticks = 0
+        self._dfs: list[float] = []
         self.done = False
         self.converged = False
         self.steps = 0
@@ -116,9 +126,18 @@ class LearningDriver:
             self._held_ticks = 0
             return TickResult(None)
         self._held_ticks += 1
-        if self._held_ticks <= self.config.settle_setpoints:
+        c = self.config
+        if self._held_ticks <= c.settle_setpoints:
             return TickResult(None)
-        dec = self.au.step(df, float(self.df_bal[pp]), pp)
+        self._dfs.append(df)
+        if (self._held_ticks - c.settle_setpoints) % c.train_every:
+            return TickResult(None)
+        df_used = float(np.mean(self._dfs[-c.df_window:]))
+        self._dfs.clear()
+        phase = pp if pp else 8
+        swing = self.swing_leg[phase - 1]
+        disabled = (SWING_ANKLE_NEURON[swing],) if c.disable_swing_ankle and swing in SWING_ANKLE_NEURON else ()
+        dec = self.au.step(df_used, float(self.df_bal[pp]), pp, disabled)
         self.steps += 1
         if dec.converged or self.steps >= self.config.max_training_steps:
             self.done = True

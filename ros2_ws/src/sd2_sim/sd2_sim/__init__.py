@@ -1,4 +1,10 @@
 """SD-2 simulator core (MuJoCo, no ROS)."""
+import os
+
+# Headless always: offscreen EGL rendering, chosen before mujoco is first imported.
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+# noqa: E402 below: the environment must be set before mujoco loads.
 from .robot_params import CONTACT_NAMES, JOINT_NAMES, RobotParams, mjcf
 from .simulator import GroundTruth, Observation, PostureKinematics, Simulator
 from .terrain import Terrain

@@ -41,9 +41,17 @@ class RobotParams:
     contact_radius: float = 0.004
     """Small spheres approximate the paper's point contacts (Fig. 3)."""
     third_point_medial: float = 0.07
-    """Lateral offset of the unsensed third point toward the other foot, at
-    mid-length so f_heel - f_toe depends only on the COG's x offset (eqs. 1-3).
+    """Lateral offset of the unsensed third point toward the other foot.
     Wide, because the single-support triangle narrows to nothing at the heel."""
+    third_point_back: float = 0.25
+    """Third point this fraction of L behind the foot centre. The support
+    triangle toe-heel-third is widest at the third point; uphill the COG
+    projection moves toward the heel (X/L 0.64 at PP2 on 7 deg), where a
+    mid-length third point leaves a 2 cm wide triangle and single support on
+    7 deg fell in some seeds; a quarter back keeps >= 3.7 cm there (and 2 cm at
+    X/L 1.3, -3 deg downhill). f_heel - f_toe stays monotonic in the COG
+    position; the unsensed third point takes ~10 % of the load in single
+    support (double support: none, see third_point_raise)."""
     third_point_raise: float = 0.0001
     """The third sphere sits 0.1 mm above the toe-heel sole plane. Under load
     the stiff contacts sink 0.025 mm at 30 N, 0.07 mm at 87 N, so while the toe-heel lines carry the
@@ -133,6 +141,13 @@ class RobotParams:
     enough that the feet sink < 1 mm under the robot's weight."""
     solimp: tuple[float, float, float] = (0.95, 0.99, 0.001)
     """High impedance reached within 1 mm penetration."""
+    friction_cone: str = "elliptic"
+    """MuJoCo friction cone. With the default pyramidal cone and impratio 1 the
+    soft contacts let a foot creep downhill on 7 deg at ~0.7 mm/s (measured:
+    150 mm in 220 s of single support, then a fall); elliptic + impratio 10
+    cut that 20-fold (0.03 mm/s), as MuJoCo's docs advise against slip."""
+    impratio: float = 10.0
+    """Ratio of frictional to normal constraint impedance (see friction_cone)."""
     contact_load_threshold: float = 0.5
     """N; a contact carrying more counts as loaded (contact flags, polygon)."""
 
@@ -140,8 +155,11 @@ class RobotParams:
     timestep: float = 0.001
     control_period: float = 0.028
     """One Simulator.step = one setpoint period of the paper (28 ms)."""
-    fall_tilt_deg: float = 30.0
-    """Torso tilt from the ground normal that counts as a fall."""
+    fall_tilt_deg: float = 60.0
+    """Torso tilt from the ground normal that counts as a fall. The adaptive
+    unit may bend the torso on purpose (hip pitch pair: 15 deg and more on a
+    7 deg slope, plus the slope and the PP's own lean), so 30 deg flagged
+    stable postures; a real fall also shows as a non-foot contact."""
     gravity: float = 9.81
 
     def __post_init__(self) -> None:
@@ -157,15 +175,17 @@ class RobotParams:
                     "leg_mass", "ankle_link_mass", "foot_mass", "gear_ratio", "motor_kt",
                     "motor_ke", "motor_resistance", "max_voltage", "max_current",
                     "rotor_inertia", "pot_range_deg", "timestep", "control_period",
-                    "fall_tilt_deg", "friction", "gravity")
+                    "fall_tilt_deg", "friction", "gravity", "impratio")
         for name in positive:
             if getattr(self, name) <= 0:
                 raise ValueError(f"RobotParams.{name} must be > 0, got {getattr(self, name)}")
         for name in ("pot_noise_std", "gauge_noise_std", "gauge_resolution",
-                     "joint_damping", "joint_frictionloss", "third_point_medial", "third_point_raise",
+                     "joint_damping", "joint_frictionloss", "third_point_medial", "third_point_raise", "third_point_back",
                      "contact_load_threshold"):
             if getattr(self, name) < 0:
                 raise ValueError(f"RobotParams.{name} must be >= 0, got {getattr(self, name)}")
+        if self.friction_cone not in ("elliptic", "pyramidal"):
+            raise ValueError(f"friction_cone must be 'elliptic' or 'pyramidal', got {self.friction_cone!r}")
         if self.actuator_mode not in ACTUATOR_MODES:
             raise ValueError(f"actuator_mode must be one of {ACTUATOR_MODES}, got {self.actuator_mode!r}")
         if self.pot_bits < 0:
@@ -281,7 +301,7 @@ def _leg_xml(p: RobotParams, side: str) -> str:
                     pos="0 {plate_y:.6g} {plate_z + p.foot_thickness / 2:.6g}"/>
               <geom name="{side}_toe" class="contact" pos="{p.foot_length / 2:.6g} 0 {cz:.6g}" rgba="0.9 0.2 0.2 1"/>
               <geom name="{side}_heel" class="contact" pos="{-p.foot_length / 2:.6g} 0 {cz:.6g}" rgba="0.2 0.2 0.9 1"/>
-              <geom name="{side}_third" class="contact" pos="0 {medial:.6g} {cz + p.third_point_raise:.6g}" rgba="0.2 0.8 0.2 1"/>
+              <geom name="{side}_third" class="contact" pos="{-p.third_point_back * p.foot_length:.6g} {medial:.6g} {cz + p.third_point_raise:.6g}" rgba="0.2 0.8 0.2 1"/>
             </body>
           </body>
         </body>
@@ -308,7 +328,8 @@ def mjcf(p: RobotParams | None = None) -> str:
     return f"""<mujoco model="sd2">
   <!-- Generated by sd2_sim.robot_params.mjcf(); edit RobotParams, not this file. -->
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="{p.timestep:.6g}" integrator="implicitfast" gravity="0 0 {-p.gravity:.6g}">
+  <option timestep="{p.timestep:.6g}" integrator="implicitfast" gravity="0 0 {-p.gravity:.6g}"
+          cone="{p.friction_cone}" impratio="{p.impratio:.6g}">
     <!-- The ground boxes move at run time; the midphase BVH of the world body
          would keep their compile-time boxes, so it is off (few geoms anyway). -->
     <flag midphase="disable"/>
