@@ -131,6 +131,7 @@ class StackMonitor(Node):
         self.fell, self.fall_reason = False, ""
         self.margin: Optional[float] = None
         self.au_last: Optional[AdaptiveUnitState] = None
+        self.au_pending: list[AdaptiveUnitState] = []
         self.au_done = False
         self.df = math.nan
         self.create_subscription(GaitState, "/gait_state", self.on_gait, LOCKSTEP_QOS)
@@ -179,16 +180,27 @@ class StackMonitor(Node):
             self.last_ns = ns
             for k in [k for k in self.gait if k < ns - 10**9]:
                 del self.gait[k]
+        self._drain_au()
         for k in [k for k in self.forces_by_ns if k < self.last_ns - 10**9]:
             del self.forces_by_ns[k]
 
     def on_au(self, m: AdaptiveUnitState) -> None:
-        ns = stamp_ns(m.header.stamp)
-        g, phase = self.forces_by_ns.get(ns, ((math.nan,) * 4, 2))
-        self.monitor.on_training_step(ns * 1e-9, g, phase, m)
-        self.au_last = m
-        if not m.active:
-            self.au_done = True
+        self.au_pending.append(m)
+        self._drain_au()
+
+    def _drain_au(self) -> None:
+        """A training step is judged on the forces of its stamp: wait until
+        those have been handed to the monitor."""
+        while self.au_pending and stamp_ns(self.au_pending[0].header.stamp) <= self.last_ns:
+            m = self.au_pending.pop(0)
+            ns = stamp_ns(m.header.stamp)
+            if ns not in self.forces_by_ns:
+                continue     # from before this monitor saw the graph
+            g, phase = self.forces_by_ns[ns]
+            self.monitor.on_training_step(ns * 1e-9, g, phase, m)
+            self.au_last = m
+            if not m.active:
+                self.au_done = True
 
 
 @dataclass

@@ -319,6 +319,7 @@ class BagWriter:
         self._writer.start(profile="ros2", library=LIBRARY)
         self._file.flush()
         self._schemas: Dict[str, int] = {}
+        self._schema_text: Dict[str, str] = {}
         self._channels: Dict[str, int] = {}
         self._topics: Dict[str, TopicInfo] = {}
         self._pending_bytes = 0
@@ -346,16 +347,13 @@ class BagWriter:
                 if self._topics[name].type != full_type:
                     raise ValueError(f"topic {name} already has type {self._topics[name].type}")
                 return
-            if full_type not in self._schemas:
-                text = schema_text if schema_text is not None else \
+            # The schema text is resolved now (a missing .msg is an error here),
+            # but schema and channel go into the file with the first message:
+            # a topic that never carries a message is not in the bag at all, so
+            # metadata.yaml counts agree with what any reader finds.
+            if full_type not in self._schema_text:
+                self._schema_text[full_type] = schema_text if schema_text is not None else \
                     self._definitions.full_text(full_type)
-                self._schemas[full_type] = self._writer.register_schema(
-                    name=full_type, encoding="ros2msg", data=text.encode("utf-8"))
-                self._pending_bytes += len(text)
-            self._channels[name] = self._writer.register_channel(
-                topic=name, message_encoding="cdr", schema_id=self._schemas[full_type],
-                metadata={"offered_qos_profiles": qos_profiles_yaml,
-                          "topic_type_hash": type_hash})
             self._topics[name] = TopicInfo(name, full_type, qos_profiles_yaml, type_hash)
 
     @property
@@ -383,7 +381,10 @@ class BagWriter:
             self._check_open()
             channel = self._channels.get(topic)
             if channel is None:
-                raise ValueError(f"unknown topic {topic!r}; call add_topic first")
+                info = self._topics.get(topic)
+                if info is None:
+                    raise ValueError(f"unknown topic {topic!r}; call add_topic first")
+                channel = self._register_channel(info)
             self._writer.add_message(channel_id=channel, log_time=log_time_ns,
                                      data=bytes(data), publish_time=publish_time_ns)
             self._topics[topic].message_count += 1
@@ -394,6 +395,19 @@ class BagWriter:
             if (self._pending_bytes >= self._chunk_size
                     or self._clock() - self._last_flush >= self._flush_interval):
                 self._flush_locked()
+
+    def _register_channel(self, info: "TopicInfo") -> int:
+        if info.type not in self._schemas:
+            text = self._schema_text[info.type]
+            self._schemas[info.type] = self._writer.register_schema(
+                name=info.type, encoding="ros2msg", data=text.encode("utf-8"))
+            self._pending_bytes += len(text)
+        channel = self._writer.register_channel(
+            topic=info.name, message_encoding="cdr", schema_id=self._schemas[info.type],
+            metadata={"offered_qos_profiles": info.offered_qos_profiles,
+                      "topic_type_hash": info.type_description_hash})
+        self._channels[info.name] = channel
+        return channel
 
     def flush_if_due(self) -> bool:
         """Close the open chunk if it holds messages older than flush_interval_s.
@@ -439,7 +453,8 @@ class BagWriter:
             os.fsync(self._file.fileno())
             self._file.close()
             self._closed = True
-            meta = metadata_dict(list(self._topics.values()), self.relative_file,
+            meta = metadata_dict([t for t in self._topics.values() if t.message_count > 0],
+                                 self.relative_file,
                                  self._start_ns or 0, self._end_ns or 0)
             return write_metadata(self.bag_dir, meta)
 

@@ -4,15 +4,17 @@ from __future__ import annotations
 
 import math
 import os
+import signal
 from typing import Any, Callable, Mapping, Optional
 
 import rclpy
 from builtin_interfaces.msg import Time
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType
 from rclpy.exceptions import ParameterException, ParameterUninitializedException
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.signals import SignalHandlerOptions
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from .params import ParamSpec, resolve
@@ -65,22 +67,31 @@ def to_stamp(ns: int) -> Time:
 
 
 def spin_node(factory: Callable[[], Node], args=None) -> int:
-    """main() of every node, as ros2/demos writes it: spin until Ctrl-C or
-    an external shutdown, then destroy the node and shut down cleanly."""
+    """main() of every node: spin until Ctrl-C (SIGINT) or SIGTERM, then
+    close, destroy the node and shut down cleanly (exit 0).
+
+    The signals only set a flag that the spin loop checks: letting rclpy's
+    own handler shut the context down while the executor is taking a message
+    makes the take fail with a RuntimeError instead of a clean exit."""
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    rclpy.init(args=args)
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stop = {"requested": False}
+
+    def on_signal(signum, frame):
+        stop["requested"] = True
+
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
     node = None
+    executor = SingleThreadedExecutor()
     rc = 0
     try:
         node = factory()
-        rclpy.spin(node)
+        executor.add_node(node)
+        while rclpy.ok() and not stop["requested"]:
+            executor.spin_once(timeout_sec=0.1)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
-    except RuntimeError:
-        # SIGINT shuts the context down while the executor may be taking a
-        # message; rclpy then raises from the dead handle. Clean if shut down.
-        if rclpy.ok():
-            raise
     except (ValueError, ParameterException, FileNotFoundError) as e:   # bad parameters
         print(f"[error] {e}", flush=True)
         rc = 2
@@ -89,6 +100,8 @@ def spin_node(factory: Callable[[], Node], args=None) -> int:
             close = getattr(node, "close", None)
             if close is not None:
                 close()
+            executor.remove_node(node)
             node.destroy_node()
+        executor.shutdown()
         rclpy.try_shutdown()
     return rc
