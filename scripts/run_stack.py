@@ -48,6 +48,9 @@ def parse_args(argv=None) -> argparse.Namespace:
     ap.add_argument("--params", default=None, help="ROS 2 parameter file with overrides (node_name: ros__parameters:)")
     ap.add_argument("--no-record", action="store_true", help="do not record a bag")
     ap.add_argument("--timeout", type=float, default=3000.0, help="wall-clock limit, s")
+    ap.add_argument("--domain-id", type=int, default=None,
+                    help="ROS_DOMAIN_ID of the graph (default: $ROS_DOMAIN_ID if set, else a free-ish "
+                         "one from the process id, so that two runs on one machine do not mix)")
     a = ap.parse_args(argv)
     if a.slope is not None and not -20.0 <= a.slope <= 20.0:
         ap.error("--slope must be within -20..20 deg")
@@ -64,6 +67,10 @@ def parse_args(argv=None) -> argparse.Namespace:
 
 def main(argv=None) -> int:
     a = parse_args(argv)
+    if a.domain_id is not None:
+        os.environ["ROS_DOMAIN_ID"] = str(a.domain_id)
+    elif "ROS_DOMAIN_ID" not in os.environ:
+        os.environ["ROS_DOMAIN_ID"] = str(10 + os.getpid() % 90)
     out = Path(a.out) if a.out else ROOT / "runs" / f"{datetime.now():%Y%m%d-%H%M%S}-{a.scenario}"
     if out.exists() and any(out.iterdir()):
         print(f"error: {out} exists and is not empty", file=sys.stderr)
@@ -112,7 +119,7 @@ def main(argv=None) -> int:
         if last:
             shutil.copyfile(last[-1], a.neurons_out)
     write_json(out / "summary.json", clean_nans(summary))
-    print(f"run folder: {out}")
+    print(f"run folder: {out} (graph on ROS_DOMAIN_ID={os.environ['ROS_DOMAIN_ID']})")
     if m is not None:
         xl = ", ".join("-" if x is None else f"{x:.3f}" for x in summary.get("cog_x_over_l_by_pp", []))
         print(f"{a.scenario}: sim {summary.get('sim_time_s', 0):.1f} s in {wall:.1f} s wall "
