@@ -315,9 +315,11 @@ PP0: double support, left foot 0.5 L ahead of the right, rolls 0, torso
 upright (X/L 0.75 by symmetry). PP1: COG 8 mm medial of the left toe-heel
 line, right foot still flat in place; the closed chain keeps the hips midway
 between the feet, so X/L 1.0 comes from bending the torso forward (21 deg).
-PP2: single support on the left foot, X/L 1.1, torso upright, right foot flat,
-2 cm above its landing spot (right heel at x = L). PP3: right foot flat at
-L-2L, COG still over the left foot (X/L 1.1, torso 12 deg back). PP4-7:
+PP2: single support on the left foot, gauges read X/L 1.1, torso upright, right
+foot flat, 4 cm above its landing spot (right heel at x = L). PP3: right foot
+flat at L-2L, COG still over the left foot (gauges 1.1, torso 14 deg back).
+IK targets of the true COG (GaitTargets.x_over_l) are calibrated so that the
+gauges read the design X/L (the unsensed third point carries load). PP4-7:
 mirror images (Gait.from_half). df_bal_n and df_bal_trace_n: mean df per PP
 (last 5 setpoints of the phase) and per setpoint over a 10-step level walk in
 the batch runner, default sensor noise, seed 0, default PI gains."""

@@ -110,10 +110,32 @@ def xl_trace(rec):
 
 
 class Report:
+    """Rows and sections per experiment; kept in docs/figures/reproduction.json
+    so that `--only E6` re-runs E6 and keeps the others' measured results."""
+    CACHE = ROOT / "docs" / "figures" / "reproduction.json"
+    ORDER = ("E0", "Z", "E1", "LIT", "E4", "E5", "E6")
+
     def __init__(self, seeds):
+        import json
         self.seeds = seeds
+        self.store = json.loads(self.CACHE.read_text()) if self.CACHE.exists() else {}
+        self.current = None
         self.rows = []      # (id, experiment, paper, measured, note)
         self.sections = []
+
+    def begin(self, name):
+        self.current = name
+        self.rows, self.sections = [], []
+
+    def end(self, wall):
+        self.store[self.current] = {"rows": self.rows, "sections": self.sections,
+                                    "seeds": self.seeds, "wall_s": wall}
+
+    def save(self):
+        import json
+        tmp = self.CACHE.with_suffix(".tmp")
+        tmp.write_text(json.dumps(self.store, indent=1))
+        os.replace(tmp, self.CACHE)
         self.figdir = ROOT / "docs" / "figures"
         self.figdir.mkdir(parents=True, exist_ok=True)
 
@@ -196,6 +218,54 @@ def e1_e2_e3(rep: Report, tmp: Path):
                   for s, a, b, c, d, e in zip(rep.seeds, res["s3"], res["s7"], res["c3_7"], res["c5"], res["f5"]))
         + "\n")
     rep.e_res = res
+
+
+def sensitivity(rep: Report, tmp: Path):
+    """What one dq step does to df, against the gauge noise (paper-targets:
+    the size of z per step against the noise decides the step counts)."""
+    import yaml
+    from sd2_bringup.stack_params import load_stack_params
+    from sd2_control.gait import Gait
+    base = load_gait("")
+    dq = math.radians(0.015)
+    out = {}
+    for name, joints in (("none", ()), ("hip pitch pair", (0, 4)), ("left ankle pitch", (2,))):
+        g = base.copy()
+        for j in joints:
+            g.pps[2][j] += math.radians(1.0)
+        f = tmp / f"sens_{name.replace(' ', '_')}.yaml"
+        f.write_text(yaml.safe_dump(g.to_dict()))
+        P = load_stack_params(None, {
+            "sim_node": {"terrain": "slope", "slope_deg": 3.0,
+                         "initial_positions": [float(x) for x in g.pps[2]]},
+            "gait_memory": {"gait_file": str(f), "hold_pp": 2, "hold_from_start": True},
+            "adaptive_unit": {"mode": "off", "gait_file": str(f)}})
+        r = run_episode(P, max_ticks=400, record=True)
+        g4 = r.trace["gauges"][100:]
+        df = (g4[:, 1] + g4[:, 3]) - (g4[:, 0] + g4[:, 2])
+        out[name] = (float(np.mean(df)), float(np.std(df)))
+    sigma = out["none"][1]
+    rows = []
+    for name in ("hip pitch pair", "left ankle pitch"):
+        per_step = (out[name][0] - out["none"][0]) * dq / math.radians(1.0)
+        rows.append(f"{name}: {per_step:+.3f} N per dq step")
+    rep.sensitivity = (sigma, rows)
+    rep.rows.append(("z", "df change per dq = 0.015 deg vs noise (PP2, 3 deg)", "z per step of the order of the noise (inferred)",
+                     "; ".join(rows) + f"; df noise sigma {sigma:.2f} N per setpoint", "held posture +1 deg, 300 setpoints"))
+
+
+def literal(rep: Report, tmp: Path):
+    """The paper's schedule taken literally: a training step every setpoint."""
+    res = []
+    for s in rep.seeds[:5]:
+        r, _, _, _ = static_round(tmp, 3.0, s, f"lit_{s}", extra={"adaptive_unit": {
+            "train_every": 1, "df_window": 1, "disable_swing_ankle": False, "max_training_steps": 6000}})
+        res.append(r[0])
+    conv = sum(1 for r in res if r["converged"] and not r["fell"])
+    fell = sum(1 for r in res if r["fell"])
+    rep.rows.append(("E1-literal", "as E1, a training step every setpoint, swing ankle enabled",
+                     "1850 steps", f"converged {conv}/{len(res)}, fell {fell}/{len(res)}, steps "
+                     f"{med_range([r['training_steps'] for r in res])}", f"{len(res)} seeds, max 6000 steps"))
 
 
 def e4(rep: Report, tmp: Path):
@@ -330,13 +400,19 @@ def e6(rep: Report, tmp: Path, n_learn: int = 20):
 
 def write_report(rep: Report, wall: float, notes: str):
     path = ROOT / "docs" / "reproduction.md"
+    done = [k for k in rep.ORDER if k in rep.store]
+    total = sum(rep.store[k]["wall_s"] for k in done)
     lines = ["# Reproducing Salatian, Yi & Zheng (1997) on the simulated SD-2", "",
-             f"Written by `scripts/reproduce_paper.py` (seeds {rep.seeds}, {wall:.0f} s on this machine). "
+             "Written by `scripts/reproduce_paper.py` " +
+             f"({total:.0f} s of computing on this machine; seeds per experiment in the last column). "
              "Each experiment runs the project's cores through the batch runner, which the lockstep ROS "
              "graph reproduces bit for bit (tests/test_stack.py). Median [range] over seeds.", "",
              "| # | experiment | paper | measured | runs |", "|---|---|---|---|---|"]
-    lines += [f"| {a} | {b} | {c} | {d} | {e} |" for a, b, c, d, e in rep.rows]
-    lines += ["", notes, ""] + rep.sections
+    for k in done:
+        lines += [f"| {a} | {b} | {c} | {d} | {e} |" for a, b, c, d, e in rep.store[k]["rows"]]
+    lines += ["", notes, ""]
+    for k in done:
+        lines += rep.store[k]["sections"]
     tmp = path.with_suffix(".md.tmp")
     tmp.write_text("\n".join(lines) + "\n")
     os.replace(tmp, path)
@@ -346,7 +422,8 @@ def write_report(rep: Report, wall: float, notes: str):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--seeds", type=int, default=10)
-    ap.add_argument("--only", default="E0,E1,E4,E5,E6", help="comma list of E0,E1 (E1-E3),E4,E5,E6")
+    ap.add_argument("--only", default="E0,Z,E1,LIT,E4,E5,E6",
+                    help="comma list of E0, Z (sensitivity), E1 (E1-E3), LIT (paper-literal schedule), E4, E5, E6")
     ap.add_argument("--notes", default=str(ROOT / "docs" / "reproduction_notes.md"),
                     help="markdown inserted after the table (discussion)")
     a = ap.parse_args(argv)
@@ -355,10 +432,15 @@ def main(argv=None) -> int:
     t0 = time.monotonic()
     with tempfile.TemporaryDirectory() as td:
         tmp = Path(td)
-        for name, fn in (("E0", e0), ("E1", e1_e2_e3), ("E4", e4), ("E5", e5), ("E6", e6)):
+        for name, fn in (("E0", e0), ("Z", sensitivity), ("E1", e1_e2_e3), ("LIT", literal),
+                         ("E4", e4), ("E5", e5), ("E6", e6)):
             if name in only:
                 print(f"{name} ...", flush=True)
+                t1 = time.monotonic()
+                rep.begin(name)
                 fn(rep, tmp)
+                rep.end(time.monotonic() - t1)
+                rep.save()
     notes = Path(a.notes).read_text() if os.path.exists(a.notes) else ""
     write_report(rep, time.monotonic() - t0, notes)
     return 0

@@ -34,6 +34,13 @@ def scenario_args(scenario: str, **kw) -> argparse.Namespace:
     return argparse.Namespace(scenario=scenario, **d)
 
 
+# Pseudo-dynamic learning (paper section 4.2: dq 0.02 deg). A training step
+# every 16 setpoints on the mean df of those 16, against the level walk's df at
+# the same setpoints: per setpoint, z is buried under ~5 N of df noise and the
+# PP random-walked until the robot fell (docs/adaptive_unit.md).
+PSEUDO_DYNAMIC = {"mode": "pseudo_dynamic", "dq_deg": 0.02, "train_every": 16, "df_window": 16,
+                  "df_bal_source": "trace"}
+
 STEP_TIME = 8 * 250 * 0.028   # s of sim time per step at the default gait
 
 
@@ -93,7 +100,7 @@ def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
         p = layer(base, sim_node=terrain(slope),
                   gait_memory={"wait_for_corrections": lock, "slope_deg": slope,
                                "learned_gaits_file": str(out / "learned_gaits.yaml")},
-                  adaptive_unit={"mode": "pseudo_dynamic", "dq_deg": 0.02, "round": 3,
+                  adaptive_unit={**PSEUDO_DYNAMIC, "round": 3,
                                  "neurons_in": a.neurons_in or "",
                                  "neurons_out": str(out / "neurons_pseudo_dynamic.json")})
         yield Episode(p, stop_steps=steps, label="learning", round_number=3, learning=True,
@@ -104,7 +111,7 @@ def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
         p = layer(base, sim_node=terrain(slope, a.course_start),
                   gait_memory={"wait_for_corrections": lock, "slope_deg": slope,
                                "learned_gaits_file": str(out / "learned_gaits.yaml")},
-                  adaptive_unit={"mode": "pseudo_dynamic", "dq_deg": 0.02,
+                  adaptive_unit={**PSEUDO_DYNAMIC,
                                  "neurons_in": a.neurons_in or "",
                                  "neurons_out": str(out / "neurons_course.json")})
         yield Episode(p, stop_steps=steps, label="course", learning=True, round_number=1,

@@ -51,11 +51,15 @@ notes: 'Designed by scripts/design_gait.py: numerical IK (damped Gauss-Newton,
 
   between the feet, so X/L 1.0 comes from bending the torso forward (21 deg).
 
-  PP2: single support on the left foot, X/L 1.1, torso upright, right foot flat,
+  PP2: single support on the left foot, gauges read X/L 1.1, torso upright, right
 
-  2 cm above its landing spot (right heel at x = L). PP3: right foot flat at
+  foot flat, 4 cm above its landing spot (right heel at x = L). PP3: right foot
 
-  L-2L, COG still over the left foot (X/L 1.1, torso 12 deg back). PP4-7:
+  flat at L-2L, COG still over the left foot (gauges 1.1, torso 14 deg back).
+
+  IK targets of the true COG (GaitTargets.x_over_l) are calibrated so that the
+
+  gauges read the design X/L (the unsensed third point carries load). PP4-7:
 
   mirror images (Gait.from_half). df_bal_n and df_bal_trace_n: mean df per PP
 

@@ -60,9 +60,10 @@ class DriverConfig:
     # one training step every 4 setpoints (112 ms) on the mean df of the last 2,
     # so that z sees the settled effect of the change, not the PI's lag and the
     # reaction transient (paper literal: train_every=1, df_window=1).
-    train_every: int = 4            # static: setpoints per training step
-    df_window: int = 2              # static: setpoints of df averaged for each training step
+    train_every: int = 4            # setpoints per training step
+    df_window: int = 2              # setpoints of df averaged for each training step
     disable_swing_ankle: bool = True  # static: exclude the swing leg's ankle neuron (always in pseudo-dynamic)
+    double_support_hips_only: bool = True  # pseudo-dynamic: only the hip pair at PPs with both feet down
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -147,16 +148,34 @@ class LearningDriver:
     def _pseudo_dynamic(self, df: float, g: GaitPosition) -> TickResult:
         if g.holding:
             return TickResult(None)
+        c = self.config
         phase, index = g.next()
+        pp = phase % 8
+        if c.df_bal_source == "trace":
+            ref = float(self.df_bal_trace[g.phase - 1, g.setpoint_index])
+        else:
+            ref = float(self.df_bal[pp])
+        self._dfs.append((df, ref))
         if index >= g.setpoints_per_phase // 2:     # learning in the first half only
             return TickResult(None)
-        pp = phase % 8
+        if index % c.train_every:
+            return TickResult(None)
+        window = self._dfs[-c.df_window:]
+        self._dfs.clear()
+        df_used = float(np.mean([w[0] for w in window]))
+        df_bal = float(np.mean([w[1] for w in window]))
         swing = self.swing_leg[phase - 1]
         disabled = (SWING_ANKLE_NEURON[swing],) if swing in SWING_ANKLE_NEURON else ()
-        if self.config.df_bal_source == "trace":
-            df_bal = float(self.df_bal_trace[g.phase - 1, g.setpoint_index])
-        else:
-            df_bal = float(self.df_bal[pp])
-        dec = self.au.step(df, df_bal, pp, disabled)
+        if c.double_support_hips_only and not self.single_support_pp(pp):
+            # Both feet are down at this PP: one ankle alone would fight the closed
+            # chain of the two legs; the hip pair (torso) does not.
+            disabled = (2, 3)
+        dec = self.au.step(df_used, df_bal, pp, disabled)
         self.steps += 1
         return TickResult(dec, pp if dec.joint else -1, "pseudo_dynamic", False)
+
+    def single_support_pp(self, pp: int) -> bool:
+        """PP pp (end of phase pp, PP0 = end of phase 8) has one foot in the air:
+        a leg swings in that phase and in the next."""
+        phase = pp if pp else 8
+        return self.swing_leg[phase - 1] != "none" and self.swing_leg[phase % 8] != "none"
