@@ -93,20 +93,12 @@ class GaitMemoryNode(Node):
                 del self.corrections[k]
 
     def emit(self, ns: int, corrections: list) -> None:
-        pp, delta, mode = -1, None, "static"
-        for c in corrections[:-1]:       # paced: several may have arrived; apply all but the last here
-            d = correction_delta(c)
-            if np.any(d != 0.0):
-                self._count(self.seq.memory.apply_correction(int(c.pp), d, _MODES[c.mode]))
-        if corrections:
-            c = corrections[-1]
+        # Corrections first, then the setpoint: the order of GaitSequencer.tick.
+        for c in corrections:
             d = correction_delta(c)
             if np.any(d != 0.0):     # an all-zero delta means "no change this step"
-                pp, delta, mode = int(c.pp), d, _MODES[c.mode]
-        rejected_before = self.seq.rejected
-        q, gs = self.seq.tick(pp, delta, mode)
-        if pp >= 0:
-            self._count(self.seq.rejected == rejected_before)
+                self._count(self.seq.memory.apply_correction(int(c.pp), d, _MODES[c.mode]))
+        q, gs = self.seq.tick()
         self.done_ns = max(self.done_ns, ns)
         stamp = to_stamp(ns)
         sp = JointState()

@@ -1,0 +1,103 @@
+"""The learning driver (when the adaptive unit trains), the gait sequencer
+(walk, hold a PP) and the run monitor, on hand-made inputs."""
+import numpy as np
+import pytest
+
+from sd2_bringup.monitor import RunMonitor
+from sd2_control.gait import Gait, GaitMemory, GaitStateData
+from sd2_control.sequencer import GaitSequencer, SequencerConfig
+from sd2_learning.adaptive_unit import AdaptiveUnit, AUParams
+from sd2_learning.driver import DriverConfig, LearningDriver
+
+N = 10   # setpoints per phase in these tests
+
+
+def gs(pp, phase, index, holding=False, step=0):
+    return GaitStateData(pp=pp, phase=phase, setpoint_index=index, setpoints_per_phase=N,
+                         step_count=step, gait_id="level", learned=False, gait_slope_deg=0.0,
+                         holding=holding)
+
+
+def forces(df):
+    """Gauges [lt, lh, rt, rh] with heel - toe = df on the left foot."""
+    return [50.0 - df / 2, 50.0 + df / 2, 0.0, 0.0]
+
+
+class Recorder(AdaptiveUnit):
+    def __init__(self):
+        super().__init__(AUParams(), seed=1)
+        self.calls = []
+
+    def step(self, df, df_bal, pp, disabled=()):
+        self.calls.append((df, df_bal, pp, tuple(sorted(disabled))))
+        return super().step(df, df_bal, pp, disabled)
+
+
+def test_static_waits_for_the_hold_and_the_settling_then_trains_every_k():
+    au = Recorder()
+    d = LearningDriver(au, DriverConfig(mode="static", pp=2, settle_setpoints=3, train_every=4,
+                                        df_window=2), df_bal=[0.0] * 8)
+    assert d.on_tick(forces(30), gs(2, 2, 5)).decision is None           # walking: no training
+    results = [d.on_tick(forces(float(k)), gs(2, 2, N - 1, holding=True)) for k in range(1, 16)]
+    trained = [i for i, r in enumerate(results) if r.decision is not None]
+    assert trained == [6, 10, 14]                         # after 3 settling ticks, every 4th
+    assert [c[0] for c in au.calls] == [6.5, 10.5, 14.5]  # mean df of the last 2 setpoints
+    assert all(c[3] == (3,) for c in au.calls)            # swing (right) ankle disabled at PP2
+
+
+def test_static_round_ends_on_convergence():
+    au = AdaptiveUnit(AUParams(), seed=0)
+    d = LearningDriver(au, DriverConfig(mode="static", pp=2, settle_setpoints=0, train_every=1,
+                                        df_window=1), df_bal=[0.0] * 8)
+    r = d.on_tick(forces(0.2), gs(2, 2, N - 1, holding=True))   # |df - df_bal| < eps = 1 N
+    assert r.done and d.converged and r.decision.converged and r.correction_pp == -1
+    assert d.on_tick(forces(20.0), gs(2, 2, N - 1, holding=True)).decision is None
+
+
+def test_pseudo_dynamic_first_half_only_and_which_neurons():
+    au = Recorder()
+    trace = np.arange(8 * N, dtype=float).reshape(8, N)
+    d = LearningDriver(au, DriverConfig(mode="pseudo_dynamic", train_every=2, df_window=2,
+                                        df_bal_source="trace"), df_bal=[0.0] * 8, df_bal_trace=trace)
+    for phase in (1, 2):
+        for i in range(N):
+            prev = gs(phase % 8, phase, i)
+            d.on_tick(forces(5.0), prev)
+    # training only where the next setpoint index is < N // 2 and a multiple of train_every
+    pps = [c[2] for c in au.calls]
+    disabled = {c[2]: c[3] for c in au.calls}
+    assert set(pps) <= {1, 2, 3}
+    assert disabled[1] == (2, 3)          # PP1: both feet down -> hip pair only
+    assert disabled[2] == (3,)            # PP2: single support on the left, right ankle off
+    # the reference is the level trace at the setpoints averaged
+    first = au.calls[0]
+    assert first[1] == pytest.approx(np.mean(trace[0, 0:2]))
+
+
+def test_sequencer_holds_the_pp_once_reached_and_from_start():
+    pps = np.zeros((8, 8))
+    for k in range(8):
+        pps[k, 0] = 0.01 * k
+    g = Gait(name="level", pps=pps, setpoints_per_phase=N)
+    seq = GaitSequencer(GaitMemory(g), SequencerConfig(hold_pp=2))
+    out = [seq.tick() for _ in range(4 * N)]
+    held = [s for _, s in out if s.holding]
+    assert held and all(s.pp == 2 for s in held)
+    assert out[2 * N - 1][1].phase == 2 and not out[2 * N - 1][1].holding     # PP2 emitted walking
+    assert all(q[0] == pytest.approx(0.02) for q, s in out[2 * N:])
+    seq2 = GaitSequencer(GaitMemory(g), SequencerConfig(hold_pp=5, hold_from_start=True))
+    q, s = seq2.tick()
+    assert s.holding and s.pp == 5 and q[0] == pytest.approx(0.05)
+
+
+def test_monitor_x_over_l_by_pp_and_steps():
+    m = RunMonitor(setpoints_per_phase=N)
+    # all load on the left toe in phase 2 -> eq. (1) gives 1.5; equal left toe/heel in phase 1 -> 1.0
+    for i in range(N):
+        m.on_tick(0.0, [10.0, 10.0, 0.0, 0.0], gs(1, 1, i))
+        m.on_tick(0.0, [20.0, 0.0, 0.0, 0.0], gs(2, 2, i))
+    xl = m.cog_x_over_l_by_pp()
+    assert xl[1] == pytest.approx(1.0) and xl[2] == pytest.approx(1.5) and xl[0] is None
+    m.on_tick(1.0, [10, 10, 10, 10], gs(0, 8, N - 1, step=1), fell=True, fall_reason="test")
+    s = m.summary()
+    assert s["steps_completed"] == 1 and s["fell"] and s["fall_reason"] == "test"
