@@ -17,9 +17,7 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import sys
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Optional, Sequence
@@ -145,7 +143,6 @@ def design_first_half(kin: DesignKinematics, t: GaitTargets = GaitTargets()) -> 
     """PP0..PP3 (4, 8) rad by IK."""
     L = kin.L
     half_w = 2 * kin.params.hip_half_width
-    eye = np.eye(3)
 
     def right_foot_at(p: Pose, heel_x: float) -> np.ndarray:
         rr = p.right_foot_rot

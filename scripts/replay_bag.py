@@ -23,7 +23,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "ros2_ws" / "src" /
 import yaml  # noqa: E402
 
 from sd2_bringup.bag_analysis import find_bag  # noqa: E402
-from sd2_bringup.mcap_bag import find_mcap_files, iter_records_tolerant  # noqa: E402
+from sd2_bringup.mcap_bag import find_mcap_files, iter_bag_messages  # noqa: E402
 
 
 def message_class(type_name: str):
@@ -33,23 +33,11 @@ def message_class(type_name: str):
 
 def read_raw(bag: Path, topics):
     """(log_time, topic, bytes) of every readable message; {topic: (type, qos yaml)}."""
-    from mcap.records import Channel, Message, Schema
     files = [bag] if bag.is_file() else find_mcap_files(bag)
-    schemas, channels, out, info = {}, {}, [], {}
-    for f in files:
-        it, _ = iter_records_tolerant(f)
-        for rec in it:
-            if isinstance(rec, Schema):
-                schemas[rec.id] = rec
-            elif isinstance(rec, Channel):
-                channels[rec.id] = rec
-            elif isinstance(rec, Message):
-                ch = channels.get(rec.channel_id)
-                if ch is None or ch.schema_id not in schemas or (topics and ch.topic not in topics):
-                    continue
-                info[ch.topic] = (schemas[ch.schema_id].name,
-                                  ch.metadata.get("offered_qos_profiles", ""))
-                out.append((rec.log_time, len(out), ch.topic, rec.data))
+    out, info = [], {}
+    for schema, ch, rec in iter_bag_messages(files, topics):
+        info[ch.topic] = (schema.name, ch.metadata.get("offered_qos_profiles", ""))
+        out.append((rec.log_time, len(out), ch.topic, rec.data))
     out.sort()  # log time, then file order
     return out, info
 

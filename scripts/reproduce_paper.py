@@ -122,6 +122,11 @@ class Report:
         self.current = None
         self.rows = []      # (id, experiment, paper, measured, note)
         self.sections = []
+        self.figdir = ROOT / "docs" / "figures"
+        self.figdir.mkdir(parents=True, exist_ok=True)
+
+    def fig(self, name):
+        return self.figdir / name
 
     def begin(self, name):
         self.current = name
@@ -136,11 +141,6 @@ class Report:
         tmp = self.CACHE.with_suffix(".tmp")
         tmp.write_text(json.dumps(self.store, indent=1))
         os.replace(tmp, self.CACHE)
-        self.figdir = ROOT / "docs" / "figures"
-        self.figdir.mkdir(parents=True, exist_ok=True)
-
-    def fig(self, name):
-        return self.figdir / name
 
 
 def e0(rep: Report, tmp: Path):
@@ -225,7 +225,6 @@ def sensitivity(rep: Report, tmp: Path):
     the size of z per step against the noise decides the step counts)."""
     import yaml
     from sd2_bringup.stack_params import load_stack_params
-    from sd2_control.gait import Gait
     base = load_gait("")
     dq = math.radians(0.015)
     out = {}

@@ -16,7 +16,6 @@ Ctrl-C (the bag is still finalised).
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import shutil
 import signal

@@ -5,7 +5,6 @@ sd2_msgs needed) and encoded with mcap_ros2's schema-driven CDR encoder."""
 from __future__ import annotations
 
 import math
-import os
 import subprocess
 import sys
 from pathlib import Path

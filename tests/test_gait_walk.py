@@ -5,7 +5,6 @@ slopes shift X/L at PP2 heel-ward in order, and PP2 holds on 7 deg.
 """
 from __future__ import annotations
 
-import math
 import sys
 from pathlib import Path
 

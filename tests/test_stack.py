@@ -3,7 +3,6 @@ back by an independent reader (mcap + mcap_ros2, with only the schemas in the
 file), lockstep bit-identical to the batch runner, analysis figures, and a
 clean stop on SIGINT."""
 import json
-import os
 import signal
 import subprocess
 import sys

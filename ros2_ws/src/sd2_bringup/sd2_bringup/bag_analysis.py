@@ -21,10 +21,9 @@ from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
-from mcap.records import Channel, Message, Schema
 from mcap_ros2.decoder import DecoderFactory
 
-from sd2_bringup.mcap_bag import find_mcap_files, iter_records_tolerant
+from sd2_bringup.mcap_bag import find_mcap_files, iter_bag_messages
 
 N_PP = 8
 # Foot-length units of the support area per phase, with the layout of eqs. (1)-(2):
@@ -75,30 +74,19 @@ def read_bag(path: str | os.PathLike, topics: Optional[Sequence[str]] = None) ->
     factory = DecoderFactory()
     types: Dict[str, str] = {}
     messages: Dict[str, List[Tuple[int, Any]]] = {}
-    complete = True
-    for f in files:
-        schemas: Dict[int, Schema] = {}
-        channels: Dict[int, Channel] = {}
-        decoders: Dict[int, Any] = {}
-        it, errors = iter_records_tolerant(f)
-        for rec in it:
-            if isinstance(rec, Schema):
-                schemas[rec.id] = rec
-            elif isinstance(rec, Channel):
-                channels[rec.id] = rec
-            elif isinstance(rec, Message):
-                ch = channels.get(rec.channel_id)
-                if ch is None or (topics is not None and ch.topic not in topics):
-                    continue
-                dec = decoders.get(ch.id)
-                if dec is None:
-                    dec = factory.decoder_for(ch.message_encoding, schemas.get(ch.schema_id))
-                    if dec is None:
-                        continue
-                    decoders[ch.id] = dec
-                    types[ch.topic] = schemas[ch.schema_id].name
-                messages.setdefault(ch.topic, []).append((rec.log_time, dec(rec.data)))
-        complete = complete and not errors
+    decoders: Dict[tuple, Any] = {}
+    errors: List[str] = []
+    for schema, ch, rec in iter_bag_messages(files, topics, errors):
+        key = (str(ch.topic), ch.id, schema.id)
+        dec = decoders.get(key)
+        if dec is None:
+            dec = factory.decoder_for(ch.message_encoding, schema)
+            if dec is None:
+                continue
+            decoders[key] = dec
+            types[ch.topic] = schema.name
+        messages.setdefault(ch.topic, []).append((rec.log_time, dec(rec.data)))
+    complete = not errors
     for lst in messages.values():
         lst.sort(key=lambda m: m[0])
     return BagData(bag, types, messages, complete)

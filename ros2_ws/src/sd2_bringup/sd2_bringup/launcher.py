@@ -32,6 +32,7 @@ from .mcap_bag import needs_recovery, recover_bag
 from .monitor import RunMonitor
 from .scenarios import Episode
 from .stack_params import write_params_file
+from sd2_sim.fileio import atomic_write_text
 
 EXECUTABLES = {"sim_node": ("sd2_sim", "sim_node"), "pi_controller": ("sd2_control", "pi_controller"),
                "gait_memory": ("sd2_control", "gait_memory"),
@@ -371,13 +372,7 @@ class Stack:
 
 
 def write_json(path: Path, data: dict) -> None:
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    with open(tmp, "w") as f:
-        json.dump(data, f, indent=2, allow_nan=False, default=_json_default)
-        f.write("\n")
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    atomic_write_text(path, json.dumps(data, indent=2, allow_nan=False, default=_json_default) + "\n")
 
 
 def _json_default(o):

@@ -30,6 +30,7 @@ import yaml
 from mcap.records import Channel, Message, Schema
 from mcap.stream_reader import StreamReader
 from mcap.writer import CompressionType, Writer
+from sd2_sim.fileio import atomic_write_text
 
 LIBRARY = "sd2_bringup.mcap_bag (python mcap writer, rosbag2 layout)"
 SEPARATOR = "=" * 80
@@ -252,17 +253,7 @@ def write_metadata(bag_dir: str | os.PathLike, meta: dict) -> Path:
     bag_dir = Path(bag_dir)
     text = yaml.dump(meta, Dumper=_QuotedDumper, sort_keys=False, default_flow_style=False,
                      width=1 << 20)
-    fd, tmp = tempfile.mkstemp(prefix=".metadata.", suffix=".tmp", dir=bag_dir)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, bag_dir / METADATA_FILE)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    atomic_write_text(bag_dir / METADATA_FILE, text)
     return bag_dir / METADATA_FILE
 
 
@@ -508,6 +499,29 @@ def iter_records_tolerant(path: str | os.PathLike, validate_crcs: bool = True
     return gen(), errors
 
 
+def iter_bag_messages(files: Sequence[str | os.PathLike], topics: Optional[Sequence[str]] = None,
+                      errors: Optional[List[str]] = None) -> Iterator[Tuple[Schema, Channel, Message]]:
+    """(schema, channel, message) of every readable message of the files, in
+    file order, tolerating a damaged tail (its reason goes into `errors`).
+    Messages on a channel without a known schema are skipped."""
+    for f in files:
+        schemas: Dict[int, Schema] = {}
+        channels: Dict[int, Channel] = {}
+        it, errs = iter_records_tolerant(f)
+        for rec in it:
+            if isinstance(rec, Schema):
+                schemas[rec.id] = rec
+            elif isinstance(rec, Channel):
+                channels[rec.id] = rec
+            elif isinstance(rec, Message):
+                ch = channels.get(rec.channel_id)
+                if ch is None or ch.schema_id not in schemas or (topics and ch.topic not in topics):
+                    continue
+                yield schemas[ch.schema_id], ch, rec
+        if errors is not None:
+            errors.extend(errs)
+
+
 def read_partial(path: str | os.PathLike) -> PartialRead:
     """Schemas, channels and messages of every readable record of an MCAP file."""
     from mcap.records import Footer
@@ -596,6 +610,6 @@ __all__ = [
     "BagWriter", "MessageDefinitionSource", "QosProfile", "TopicInfo", "PartialRead",
     "RecoveryReport", "SEPARATOR", "INFINITE_NS", "parse_msg_dependencies",
     "qos_profiles_yaml", "metadata_dict", "write_metadata", "read_metadata",
-    "read_partial", "iter_records_tolerant", "recover_bag", "needs_recovery",
+    "read_partial", "iter_records_tolerant", "iter_bag_messages", "recover_bag", "needs_recovery",
     "find_mcap_files", "split_type_name",
 ]

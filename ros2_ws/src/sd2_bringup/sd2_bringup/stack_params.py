@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 import yaml
+from sd2_sim.fileio import atomic_write_text
 
 # node name -> (package, config file)
 NODES = {
@@ -74,7 +75,4 @@ def load_stack_params(user_file: str | None = None,
 
 def write_params_file(params: Mapping[str, Mapping[str, Any]], path: os.PathLike | str) -> None:
     data = {node: {"ros__parameters": dict(p)} for node, p in params.items()}
-    tmp = f"{path}.tmp"
-    with open(tmp, "w") as f:
-        yaml.safe_dump(data, f, sort_keys=False)
-    os.replace(tmp, path)
+    atomic_write_text(path, yaml.safe_dump(data, sort_keys=False))

@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Optional, Sequence, Union
@@ -19,6 +17,7 @@ import numpy as np
 import yaml
 
 from .cog import pp_to_phase
+from sd2_sim.fileio import atomic_write_text
 
 JOINT_NAMES: tuple[str, ...] = (
     "left_hip_pitch", "left_hip_roll", "left_ankle_pitch", "left_ankle_roll",
@@ -514,18 +513,7 @@ class GaitMemory:
     def save(self, path: Union[str, Path]) -> None:
         """Write YAML (.yaml/.yml) or JSON (.json) atomically (temp file + os.replace)."""
         path = Path(path)
-        text = _dump(self.to_dict(), path)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as f:
-                f.write(text)
-                f.flush()
-                os.fsync(f.fileno())
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
+        atomic_write_text(path, _dump(self.to_dict(), path))
 
     @classmethod
     def load(cls, path: Union[str, Path]) -> "GaitMemory":

@@ -16,12 +16,12 @@ from __future__ import annotations
 import json
 import math
 import os
-import tempfile
 from dataclasses import asdict, dataclass, fields
 from numbers import Real
 from typing import Any, Collection, Mapping
 
 import numpy as np
+from sd2_sim.fileio import atomic_write_text
 
 N_JOINTS = 8
 """Length of every joint vector (order in docs/conventions.md)."""
@@ -359,19 +359,7 @@ class AdaptiveUnit:
     def save(self, path: str | os.PathLike[str]) -> None:
         """Write the state as JSON atomically (temp file in the same folder,
         fsync, os.replace), so a reader never sees a half-written file."""
-        path = os.fspath(path)
-        folder = os.path.dirname(os.path.abspath(path))
-        fd, tmp = tempfile.mkstemp(prefix=".au_", suffix=".tmp", dir=folder)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as f:
-                json.dump(self.state_dict(), f, indent=1)
-                f.flush()
-                os.fsync(f.fileno())
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
+        atomic_write_text(path, json.dumps(self.state_dict(), indent=1))
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> "AdaptiveUnit":

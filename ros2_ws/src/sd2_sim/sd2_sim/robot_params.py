@@ -11,7 +11,7 @@ parameters as the MuJoCo model, so the XML can never disagree with them.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
