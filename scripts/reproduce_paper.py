@@ -113,7 +113,7 @@ class Report:
     """Rows and sections per experiment; kept in docs/figures/reproduction.json
     so that `--only E6` re-runs E6 and keeps the others' measured results."""
     CACHE = ROOT / "docs" / "figures" / "reproduction.json"
-    ORDER = ("E0", "Z", "E1", "LIT", "E4", "E5", "E6")
+    ORDER = ("E0", "Z", "E1", "DOWN", "LIT", "E4", "E5", "E6")
 
     def __init__(self, seeds):
         import json
@@ -267,6 +267,25 @@ def literal(rep: Report, tmp: Path):
                      f"{med_range([r['training_steps'] for r in res])}", f"{len(res)} seeds, max 6000 steps"))
 
 
+def downhill(rep: Report, tmp: Path):
+    """Static learning at PP2 on a downhill slope (the paper's down pair of
+    direction neurons, ud = 0), fresh neurons and carried from 3 deg uphill."""
+    res, carried = [], []
+    for s in rep.seeds:
+        r3, _, n3, _ = static_round(tmp, 3.0, s, f"d_up_{s}")
+        r, _, _, _ = static_round(tmp, -3.0, s, f"d_{s}")
+        c, _, _, _ = static_round(tmp, -3.0, s, f"dc_{s}", neurons_in=n3)
+        res.append(r[0]); carried.append(c[0])
+    def conv(rs): return sum(1 for r in rs if r["converged"] and not r["fell"])
+    n = len(res)
+    rep.rows.append(("E1-down", "static, PP2, -3 deg (downhill), first round", "(not in the paper)",
+                     f"fresh {med_range([r['training_steps'] for r in res])} steps, converged {conv(res)}/{n}, "
+                     f"X/L {med_range([r['cog_x_over_l_start'] for r in res])} -> "
+                     f"{med_range([r['cog_x_over_l_end'] for r in res])}; after 3 deg uphill training "
+                     f"{med_range([r['training_steps'] for r in carried])} steps, converged {conv(carried)}/{n}",
+                     f"{n} seeds"))
+
+
 def e4(rep: Report, tmp: Path):
     per_round = []   # seed -> list of round dicts
     last_mon = None
@@ -340,6 +359,7 @@ def e6(rep: Report, tmp: Path, n_learn: int = 20):
     keep = None
     for s in rep.seeds[:5]:
         a = scenario_args("pseudo-dynamic", slope=5.0, rounds=n_learn + 2, seed=s)
+        (tmp / f"e6_{s}").mkdir(parents=True, exist_ok=True)
         eps = list(episodes(a, tmp / f"e6_{s}"))
         recs = []
         t = 0.0
@@ -421,8 +441,9 @@ def write_report(rep: Report, wall: float, notes: str):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--seeds", type=int, default=10)
-    ap.add_argument("--only", default="E0,Z,E1,LIT,E4,E5,E6",
-                    help="comma list of E0, Z (sensitivity), E1 (E1-E3), LIT (paper-literal schedule), E4, E5, E6")
+    ap.add_argument("--only", default="E0,Z,E1,DOWN,LIT,E4,E5,E6",
+                    help="comma list of E0, Z (sensitivity), E1 (E1-E3), DOWN (downhill), "
+                         "LIT (paper-literal schedule), E4, E5, E6")
     ap.add_argument("--notes", default=str(ROOT / "docs" / "reproduction_notes.md"),
                     help="markdown inserted after the table (discussion)")
     a = ap.parse_args(argv)
@@ -431,7 +452,7 @@ def main(argv=None) -> int:
     t0 = time.monotonic()
     with tempfile.TemporaryDirectory() as td:
         tmp = Path(td)
-        for name, fn in (("E0", e0), ("Z", sensitivity), ("E1", e1_e2_e3), ("LIT", literal),
+        for name, fn in (("E0", e0), ("Z", sensitivity), ("E1", e1_e2_e3), ("DOWN", downhill), ("LIT", literal),
                          ("E4", e4), ("E5", e5), ("E6", e6)):
             if name in only:
                 print(f"{name} ...", flush=True)

@@ -46,6 +46,8 @@ def parse_args(argv=None) -> argparse.Namespace:
     ap.add_argument("--rtf", type=float, default=1.0, help="paced: real-time factor")
     ap.add_argument("--params", default=None, help="ROS 2 parameter file with overrides (node_name: ros__parameters:)")
     ap.add_argument("--no-record", action="store_true", help="do not record a bag")
+    ap.add_argument("--video", action="store_true",
+                    help="render the run offscreen into OUT/run<N>.gif (one per episode; slower)")
     ap.add_argument("--timeout", type=float, default=3000.0, help="wall-clock limit, s")
     ap.add_argument("--domain-id", type=int, default=None,
                     help="ROS_DOMAIN_ID of the graph (default: $ROS_DOMAIN_ID if set, else a free-ish "
@@ -86,6 +88,8 @@ def main(argv=None) -> int:
         stack = Stack(out, record=not a.no_record, wall_timeout=a.timeout)
         for ep in episodes(a, out):
             ep.params["sim_node"]["time_offset"] = (stack.monitor.sim_time + 0.028) if results else 0.0
+            if a.video:
+                ep.params["sim_node"]["video_path"] = str(out / f"run{len(results) + 1}.gif")
             res = stack.run_episode(ep)
             res["label"] = ep.label
             results.append(res)

@@ -135,3 +135,17 @@ def test_sigint_leaves_a_finalised_bag_and_no_processes(tmp_path):
     assert s["status"] == "interrupted"
     left = subprocess.run(["pgrep", "-f", str(out)], capture_output=True, text=True)
     assert left.stdout.strip() == "", f"stray processes: {left.stdout}"
+
+
+def test_level_gait_on_a_slope_through_the_graph(level_run, tmp_path):
+    """The paper's Fig. 5 through the real nodes: on +5 deg the same gait's
+    X/L at every single-support PP sits toward the heel, by about (h/L) tan 5."""
+    out = tmp_path / "slope5"
+    p = run_stack("slope-walk", "--slope", "5", "--steps", "1", "--seed", "3", "--out", str(out))
+    assert p.returncode == 0, p.stdout + p.stderr
+    s5 = json.loads((out / "summary.json").read_text())
+    lv = json.loads((level_run / "summary.json").read_text())
+    assert not s5["fell"] and s5["steps_completed"] == 1 and s5["slope_deg"] == 5.0
+    for pp in (1, 2, 3, 5, 6, 7):
+        shift = lv["cog_x_over_l_by_pp"][pp] - s5["cog_x_over_l_by_pp"][pp]
+        assert 0.2 < shift < 0.45, (pp, shift)

@@ -83,7 +83,8 @@ def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
         for r in range(1, a.rounds + 1):
             nout = str(out / f"neurons_round{r}.json")
             p = layer(base, sim_node=terrain(slope),
-                      gait_memory={"hold_pp": a.pp, "wait_for_corrections": lock},
+                      gait_memory={"hold_pp": a.pp, "wait_for_corrections": lock, "slope_deg": slope,
+                                   "learned_gaits_file": str(out / f"learned_gaits_round{r}.yaml")},
                       adaptive_unit={"mode": "static", "pp": a.pp, "round": r,
                                      "neurons_in": prev, "neurons_out": nout})
             maxsteps = p["adaptive_unit"].get("max_training_steps", 20000)
