@@ -408,7 +408,7 @@ def e6(rep: Report, tmp: Path, n_learn: int = 20):
     cols = max(len(d) for d in dists)
     med = [statistics.median([d[i] for d in dists if len(d) > i]) for i in range(cols)]
     rep.rows.append(("E6", "pseudo-dynamic, 5 deg, dq 0.02", "trace approaches the level trace after 10 and 20 rounds",
-                     f"mean |X/L - level|: round 2 {med[1]:.3f}" +
+                     f"mean abs(X/L - level): round 2 {med[1]:.3f}" +
                      (f", after 10 rounds {med[11]:.3f}" if cols > 11 else "") +
                      (f", after 20 rounds {med[21]:.3f}" if cols > 21 else ""), f"{len(dists)} seeds"))
     rep.sections.append("## E6: pseudo-dynamic learning (Figs. 14-15)\n\n![Fig 14](figures/e6_fig14.png)\n"
