@@ -106,7 +106,11 @@ def test_static_learning_graph_matches_batch(tmp_path):
     graph = [(m.training_step, m.joint, m.direction, m.df)
              for m in bag_messages(out, ["/adaptive_unit/state"])["/adaptive_unit/state"]]
     params = read_params_file(out / "params_round1.yaml")
+    # The graph stored its learned gait there at the end; the replay must start,
+    # as the graph did, before any gait was learned.
+    params["gait_memory"]["learned_gaits_file"] = str(tmp_path / "replay_learned.yaml")
     res = run_episode(params, max_ticks=100000, round_number=1)
+    assert (out / "learned_gaits_round1.yaml").exists()     # the learned PP2, stored under 3 deg
     batch = [(i + 1, j, d, df) for i, (j, d, df) in enumerate(res.monitor.decisions)]
     assert len(graph) == len(batch) == s["rounds"][0]["training_steps"]
     assert graph == batch
