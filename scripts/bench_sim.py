@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import argparse
 import platform
-import re
 import sys
 import time
 from pathlib import Path
@@ -19,6 +18,7 @@ sys.path.insert(0, str(ROOT / "ros2_ws/src/sd2_sim"))
 import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
+from sd2_sim.fileio import replace_section  # noqa: E402
 from sd2_sim import RobotParams, Simulator, Terrain  # noqa: E402
 
 BEGIN, END = "<!-- bench_sim:begin -->", "<!-- bench_sim:end -->"
@@ -102,12 +102,7 @@ def main() -> int:
     ])
     if not args.no_write:
         path = ROOT / "docs/benchmarks.md"
-        text = path.read_text() if path.exists() else "# Benchmarks\n"
-        if BEGIN in text and END in text:
-            text = re.sub(re.escape(BEGIN) + ".*?" + re.escape(END), lambda _: section, text, flags=re.S)
-        else:
-            text = text.rstrip("\n") + "\n\n" + section + "\n"
-        path.write_text(text)
+        replace_section(path, BEGIN, END, section)
         print(f"wrote {path.relative_to(ROOT)}")
     return 0
 

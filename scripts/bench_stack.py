@@ -21,7 +21,6 @@ import argparse
 import json
 import os
 import platform
-import re
 import subprocess
 import sys
 import tempfile
@@ -34,6 +33,8 @@ for _pkg in ("sd2_sim", "sd2_control", "sd2_learning", "sd2_bringup"):
     _p = str(ROOT / "ros2_ws" / "src" / _pkg)
     if _p not in sys.path:
         sys.path.insert(0, _p)
+
+from sd2_sim.fileio import replace_section  # noqa: E402
 
 BEGIN, END = "<!-- bench_stack:begin -->", "<!-- bench_stack:end -->"
 STEP_TICKS = 2000          # 8 phases x 250 setpoints (docs/conventions.md)
@@ -123,12 +124,7 @@ def section(steps: int, runs: list[Run], batch: Run, marginal: float | None, loa
 
 def write_section(text: str) -> Path:
     path = ROOT / "docs/benchmarks.md"
-    doc = path.read_text() if path.exists() else "# Benchmarks\n"
-    if BEGIN in doc and END in doc:
-        doc = re.sub(re.escape(BEGIN) + ".*?" + re.escape(END), lambda _: text, doc, flags=re.S)
-    else:
-        doc = doc.rstrip("\n") + "\n\n" + text + "\n"
-    path.write_text(doc)
+    replace_section(path, BEGIN, END, text)
     return path
 
 

@@ -3,12 +3,12 @@
 parameter specs (the code the nodes declare them from), between the
 <!-- params:begin --> and <!-- params:end --> markers."""
 import math
-import re
 from pathlib import Path
 
 from sd2_control.config import GAIT_SPECS, PI_SPECS
 from sd2_learning.config import AU_SPECS
 from sd2_sim.config import SIM_SPECS
+from sd2_sim.fileio import replace_section
 
 DOC = Path(__file__).resolve().parents[1] / "docs" / "interfaces.md"
 
@@ -29,10 +29,8 @@ def main():
         "`sim_node` also takes every field of `RobotParams` (`sd2_sim/robot_params.py`, each with its reason).", "",
         table("sim_node (sd2_sim)", SIM_SPECS), table("pi_controller (sd2_control)", PI_SPECS),
         table("gait_memory (sd2_control)", GAIT_SPECS), table("adaptive_unit (sd2_learning)", AU_SPECS)])
-    text = DOC.read_text()
-    new = re.sub(r"<!-- params:begin -->.*<!-- params:end -->",
-                 "<!-- params:begin -->\n" + body + "<!-- params:end -->", text, flags=re.S)
-    DOC.write_text(new)
+    replace_section(DOC, "<!-- params:begin -->", "<!-- params:end -->",
+                    "<!-- params:begin -->\n" + body + "<!-- params:end -->")
     print(f"wrote {DOC}")
 
 

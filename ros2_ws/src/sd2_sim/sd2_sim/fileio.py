@@ -23,3 +23,17 @@ def atomic_write_text(path: str | os.PathLike, text: str) -> None:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+def replace_section(path: str | os.PathLike, begin: str, end: str, text: str,
+                    default: str = "# Benchmarks\n") -> None:
+    """Put `text` (which starts with `begin` and ends with `end`) in place of
+    the part of the file between those markers, or append it; atomically.
+    The benchmark and documentation scripts each own one such section."""
+    import re
+    doc = open(path, encoding="utf-8").read() if os.path.exists(path) else default
+    if begin in doc and end in doc:
+        doc = re.sub(re.escape(begin) + ".*?" + re.escape(end), lambda _: text, doc, flags=re.S)
+    else:
+        doc = doc.rstrip("\n") + "\n\n" + text + "\n"
+    atomic_write_text(path, doc)
