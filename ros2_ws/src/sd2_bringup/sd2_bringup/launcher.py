@@ -343,6 +343,8 @@ class Stack:
             self.progress.show(f"[{ep.label or 'run'}] t={m.sim_time:7.2f} s  rtf {rtf:5.2f}  "
                                f"step {m.steps_completed}  {train}")
             if self.node.fell or m.fell:
+                if not m.fell:     # seen in /ground_truth before the forces of that tick
+                    m.fell, m.fall_reason = True, self.node.fall_reason
                 return "fell"
             if ep.stop_steps is not None and m.steps_completed >= ep.stop_steps:
                 return "steps"
