@@ -26,7 +26,7 @@ from pathlib import Path
 
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 
-from sd2_bringup.launcher import LaunchError, Stack, clean_nans, write_json  # noqa: E402
+from sd2_bringup.launcher import LaunchError, Stack, clean_nans, free_domain_id, write_json  # noqa: E402
 from sd2_bringup.scenarios import SCENARIOS, episodes  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -71,7 +71,7 @@ def main(argv=None) -> int:
     if a.domain_id is not None:
         os.environ["ROS_DOMAIN_ID"] = str(a.domain_id)
     elif "ROS_DOMAIN_ID" not in os.environ:
-        os.environ["ROS_DOMAIN_ID"] = str(10 + os.getpid() % 90)
+        os.environ["ROS_DOMAIN_ID"] = str(free_domain_id(start=10 + os.getpid() % 90))
     out = Path(a.out) if a.out else ROOT / "runs" / f"{datetime.now():%Y%m%d-%H%M%S}-{a.scenario}"
     if out.exists() and any(out.iterdir()):
         print(f"error: {out} exists and is not empty", file=sys.stderr)

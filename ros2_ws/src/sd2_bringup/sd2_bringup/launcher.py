@@ -373,6 +373,31 @@ class Stack:
         return info
 
 
+def free_domain_id(start: int, tries: int = 20, listen_s: float = 1.0) -> int:
+    """A ROS_DOMAIN_ID on which no other node is seen, so that two runs on one
+    machine never mix their topics (same-domain runs did: a level walk was
+    stopped by a concurrent run's fall). Tries start, start+1, ... (10..99)."""
+    for k in range(tries):
+        d = 10 + (start - 10 + k) % 90
+        ctx = rclpy.Context()
+        rclpy.init(context=ctx, domain_id=d)
+        try:
+            node = Node("sd2_domain_probe", context=ctx)
+            ex = SingleThreadedExecutor(context=ctx)
+            ex.add_node(node)
+            end = time.monotonic() + listen_s
+            while time.monotonic() < end:
+                ex.spin_once(timeout_sec=0.1)
+            others = [n for n, _ in node.get_node_names_and_namespaces() if n != "sd2_domain_probe"]
+            ex.shutdown()
+            node.destroy_node()
+        finally:
+            rclpy.try_shutdown(context=ctx)
+        if not others:
+            return d
+    raise LaunchError(f"no free ROS_DOMAIN_ID found in {tries} tries; pass --domain-id")
+
+
 def write_json(path: Path, data: dict) -> None:
     atomic_write_text(path, json.dumps(data, indent=2, allow_nan=False, default=_json_default) + "\n")
 
