@@ -360,17 +360,7 @@ def e6(rep: Report, tmp: Path, n_learn: int = 20):
     for s in rep.seeds[:5]:
         a = scenario_args("pseudo-dynamic", slope=5.0, rounds=n_learn + 2, seed=s)
         (tmp / f"e6_{s}").mkdir(parents=True, exist_ok=True)
-        eps = list(episodes(a, tmp / f"e6_{s}"))
-        recs = []
-        t = 0.0
-        for ep in eps:
-            ep.params["sim_node"]["time_offset"] = t
-            r = run_episode(ep.params, max_ticks=int(ep.max_sim_time / PERIOD), stop_steps=ep.stop_steps,
-                            record=True, round_number=max(ep.round_number, 1))
-            recs.append(r)
-            t = r.monitor.sim_time + PERIOD
-            if r.summary["fell"]:
-                break
+        recs = run_scenario(list(episodes(a, tmp / f"e6_{s}")), record=True)
         level = xl_trace(recs[0].trace)[:2000]
         traces = [level, xl_trace(recs[1].trace)[:2000]] if len(recs) > 1 else [level]
         if len(recs) > 2:

@@ -101,3 +101,24 @@ def test_monitor_x_over_l_by_pp_and_steps():
     m.on_tick(1.0, [10, 10, 10, 10], gs(0, 8, N - 1, step=1), fell=True, fall_reason="test")
     s = m.summary()
     assert s["steps_completed"] == 1 and s["fell"] and s["fall_reason"] == "test"
+
+
+def test_tick_pairer_waits_for_the_gait_state_of_t_minus_period():
+    from sd2_learning.driver import TickPairer
+    P = 28
+    tp = TickPairer()
+    assert tp.add_forces(0, "f0")
+    assert [x for x in tp.ready()] == [(0, "f0", None)]        # the first tick: no gait state
+    assert not tp.add_forces(0, "again")                       # a re-sent stamp is ignored
+    assert tp.add_forces(28, "f1") and list(tp.ready()) == []   # waits for the state of t=0
+    tp.add_state(0, "g0", P)
+    tp.add_state(28, "g1", P)                                   # arrives early: not used for t=28
+    assert list(tp.ready()) == [(28, "f1", "g0")]
+    tp.add_forces(84, "f3")
+    tp.add_forces(56, "f2")
+    assert list(tp.ready()) == [(56, "f2", "g1")]               # 84 waits for the state of 56
+    tp.add_state(56, "g2", P)
+    assert list(tp.ready()) == [(84, "f3", "g2")]
+    tp.reset()                                                  # a new sim continues the clock
+    tp.add_forces(1000, "h0")
+    assert list(tp.ready()) == [(1000, "h0", None)]

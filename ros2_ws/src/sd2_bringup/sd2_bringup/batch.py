@@ -99,7 +99,7 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     return EpisodeResult(summary, monitor, driver, seq.memory, trace)
 
 
-def run_scenario(episodes, progress=None) -> list[EpisodeResult]:
+def run_scenario(episodes, progress=None, record: bool = False) -> list[EpisodeResult]:
     """The episodes of a scenario (sd2_bringup.scenarios.episodes) in one
     process, as the launcher runs them as processes: /clock continues,
     neurons are carried by file, a fall ends the scenario."""
@@ -109,7 +109,7 @@ def run_scenario(episodes, progress=None) -> list[EpisodeResult]:
         ep.params["sim_node"]["time_offset"] = (t + 0.028) if results else 0.0
         max_ticks = int(ep.max_sim_time / 0.028) + 2
         r = run_episode(ep.params, max_ticks=max_ticks, stop_steps=ep.stop_steps,
-                        round_number=max(ep.round_number, 1), progress=progress)
+                        round_number=max(ep.round_number, 1), progress=progress, record=record)
         results.append(r)
         t = r.monitor.sim_time
         if r.summary["fell"]:

@@ -24,7 +24,9 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from std_srvs.srv import Trigger
 
+from sd2_control.cog import force_difference
 from sd2_control.config import gait_from_params
+from sd2_learning.driver import TickPairer
 from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, GroundTruth
 from sd2_sim.ros_utils import LOCKSTEP_QOS, stamp_ns
 
@@ -124,11 +126,8 @@ class StackMonitor(Node):
     def __init__(self, monitor: RunMonitor) -> None:
         super().__init__("stack_monitor")
         self.monitor = monitor
-        self.gait: dict[int, GaitState] = {}
-        self.forces: dict[int, FootForces] = {}
+        self.pairer = TickPairer()
         self.forces_by_ns: dict[int, tuple] = {}
-        self.first_ns: Optional[int] = None
-        self.last_ns = -1
         self.fell, self.fall_reason = False, ""
         self.margin: Optional[float] = None
         self.au_last: Optional[AdaptiveUnitState] = None
@@ -147,42 +146,21 @@ class StackMonitor(Node):
         self.margin = m.support_margin
 
     def on_gait(self, m: GaitState) -> None:
-        self.gait[stamp_ns(m.header.stamp)] = m
+        self.pairer.add_state(stamp_ns(m.header.stamp), m, int(round(m.setpoint_period * 1e9)))
         self._drain()
 
     def on_forces(self, m: FootForces) -> None:
-        ns = stamp_ns(m.header.stamp)
-        if ns <= self.last_ns:
-            return
-        if self.first_ns is None:
-            self.first_ns = ns
-        self.forces[ns] = m
-        self._drain()
-
-    def _gs_before(self, ns: int):
-        prev = [k for k in self.gait if k < ns]
-        return self.gait[max(prev)] if prev else None
+        if self.pairer.add_forces(stamp_ns(m.header.stamp), m):
+            self._drain()
 
     def _drain(self) -> None:
-        for ns in sorted(self.forces):
-            gs = None
-            if ns != self.first_ns:
-                gs = self._gs_before(ns)
-                if gs is None:
-                    return
-                period = int(round(gs.setpoint_period * 1e9))
-                if stamp_ns(gs.header.stamp) + period < ns:
-                    return
-            m = self.forces.pop(ns)
+        for ns, m, gs in self.pairer.ready():
             g = (m.left_toe, m.left_heel, m.right_toe, m.right_heel)
-            self.df = (g[1] + g[3]) - (g[0] + g[2])
+            self.df = force_difference(g)
             self.monitor.on_tick(ns * 1e-9, g, gs, self.fell, self.fall_reason, self.margin)
             self.forces_by_ns[ns] = (g, gs.phase if gs is not None else 8)
-            self.last_ns = ns
-            for k in [k for k in self.gait if k < ns - 10**9]:
-                del self.gait[k]
         self._drain_au()
-        for k in [k for k in self.forces_by_ns if k < self.last_ns - 10**9]:
+        for k in [k for k in self.forces_by_ns if k < self.pairer.last_ns - 10**9]:
             del self.forces_by_ns[k]
 
     def on_au(self, m: AdaptiveUnitState) -> None:
@@ -192,7 +170,7 @@ class StackMonitor(Node):
     def _drain_au(self) -> None:
         """A training step is judged on the forces of its stamp: wait until
         those have been handed to the monitor."""
-        while self.au_pending and stamp_ns(self.au_pending[0].header.stamp) <= self.last_ns:
+        while self.au_pending and stamp_ns(self.au_pending[0].header.stamp) <= self.pairer.last_ns:
             m = self.au_pending.pop(0)
             ns = stamp_ns(m.header.stamp)
             if ns not in self.forces_by_ns:
@@ -305,8 +283,7 @@ class Stack:
         if ep.learning:
             self.monitor.start_round(ep.round_number, ep.pp, self.monitor.sim_time)
         self.node.au_done = False
-        self.node.first_ns = None      # a new sim: its first tick has no gait state before it
-        self.node.gait.clear()
+        self.node.pairer.reset()      # a new sim: its first tick has no gait state before it
         fut = self.node.start_client.call_async(Trigger.Request())
         t_start = time.monotonic()
         while not fut.done():

@@ -18,6 +18,7 @@ from sd2_sim.robot_params import JOINT_NAMES
 from sd2_sim.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns, to_stamp
 
 from .config import AU_SPECS, au_from_params
+from .driver import TickPairer
 
 _MODE = {"static": PPCorrection.MODE_STATIC, "pseudo_dynamic": PPCorrection.MODE_PSEUDO_DYNAMIC}
 
@@ -27,10 +28,8 @@ class AdaptiveUnitNode(Node):
         super().__init__("adaptive_unit")
         self.p, self.driver = au_from_params(declare_specs(self, AU_SPECS))
         self.lockstep = self.p["lockstep"]
-        self.forces: dict[int, np.ndarray] = {}
-        self.states: dict[int, GaitState] = {}
+        self.pairer = TickPairer()
         self.latest_state: GaitState | None = None
-        self.seen_state = False
         self.done_ns = -1
         self.rejected = 0
         self.saved = False
@@ -45,11 +44,9 @@ class AdaptiveUnitNode(Node):
             f"round {self.p['round']}, neurons from {self.p['neurons_in'] or 'zero'}")
 
     def on_gait_state(self, msg: GaitState) -> None:
-        ns = stamp_ns(msg.header.stamp)
-        self.seen_state = True
         self.latest_state = msg
         if self.lockstep:
-            self.states[ns] = msg
+            self.pairer.add_state(stamp_ns(msg.header.stamp), msg, int(round(msg.setpoint_period * 1e9)))
             self.try_step()
 
     def on_forces(self, msg: FootForces) -> None:
@@ -59,31 +56,16 @@ class AdaptiveUnitNode(Node):
             self.get_logger().error(f"rejected non-finite /foot_forces {f.tolist()} ({self.rejected} so far)")
             return
         ns = stamp_ns(msg.header.stamp)
-        if ns <= self.done_ns:
-            return
         if not self.lockstep:
-            self.process(ns, f, self.latest_state)
+            if ns > self.done_ns:
+                self.process(ns, f, self.latest_state)
             return
-        self.forces[ns] = f
-        self.try_step()
+        if self.pairer.add_forces(ns, f):
+            self.try_step()
 
     def try_step(self) -> None:
-        for ns in sorted(self.forces):
-            if not self.seen_state:
-                gs = None           # the very first tick: no setpoint emitted yet
-            else:
-                prev = [k for k in self.states if k < ns]
-                if not prev:
-                    return
-                k = max(prev)
-                period = int(round(self.states[k].setpoint_period * 1e9))
-                if k + period < ns:
-                    return          # the gait state of t - period has not arrived yet
-                gs = self.states[k]
-            f = self.forces.pop(ns)
+        for ns, f, gs in self.pairer.ready():
             self.process(ns, f, gs)
-            for k in [k for k in self.states if k < ns - 10**9]:
-                del self.states[k]
 
     def process(self, ns: int, f: np.ndarray, gs: GaitState | None) -> None:
         res = self.driver.on_tick(f, gs)
