@@ -22,6 +22,7 @@ from typing import Any, Optional
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
 from std_srvs.srv import Trigger
 
 from sd2_control.cog import force_difference
@@ -215,7 +216,11 @@ class Stack:
         self.record = record
         self.wall_timeout = wall_timeout
         self.progress = Progress(sys.stderr.isatty())
-        rclpy.init(args=["--ros-args", "-p", "use_sim_time:=true"])
+        # Ctrl-C must reach run_stack as KeyboardInterrupt (so it stops the nodes
+        # and finishes the bag), not shut the context down mid-take: that makes
+        # the executor raise a RuntimeError instead (seen: exit 1, not 130).
+        rclpy.init(args=["--ros-args", "-p", "use_sim_time:=true"],
+                   signal_handler_options=SignalHandlerOptions.NO)
         self.monitor = RunMonitor()
         self.node = StackMonitor(self.monitor)
         self.executor = SingleThreadedExecutor()
@@ -357,7 +362,7 @@ def free_domain_id(start: int, tries: int = 20, listen_s: float = 1.0) -> int:
     for k in range(tries):
         d = 10 + (start - 10 + k) % 90
         ctx = rclpy.Context()
-        rclpy.init(context=ctx, domain_id=d)
+        rclpy.init(context=ctx, domain_id=d, signal_handler_options=SignalHandlerOptions.NO)
         try:
             node = Node("sd2_domain_probe", context=ctx)
             ex = SingleThreadedExecutor(context=ctx)
