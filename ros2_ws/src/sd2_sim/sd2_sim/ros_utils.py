@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 import os
 import signal
+import threading
 from typing import Any, Callable, Mapping, Optional
 
 import rclpy
@@ -99,9 +100,25 @@ def spin_node(factory: Callable[[], Node], args=None) -> int:
         if node is not None:
             close = getattr(node, "close", None)
             if close is not None:
-                close()
+                close()          # the node's own results (files) first
+        # Tearing down the DDS entities has been seen to hang for over 13 s
+        # (a node SIGKILLed by the launcher after a finished round); everything
+        # the node owes is done by now, so do not let it hang the graph's stop.
+        guard = threading.Timer(TEARDOWN_TIMEOUT_S, _forced_exit, args=(rc,))
+        guard.daemon = True
+        guard.start()
+        if node is not None:
             executor.remove_node(node)
             node.destroy_node()
         executor.shutdown()
         rclpy.try_shutdown()
+        guard.cancel()
     return rc
+
+
+TEARDOWN_TIMEOUT_S = 5.0
+
+
+def _forced_exit(rc: int) -> None:
+    print(f"[warn] ROS teardown did not finish in {TEARDOWN_TIMEOUT_S:.0f} s; exiting", flush=True)
+    os._exit(rc)
