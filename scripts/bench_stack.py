@@ -75,7 +75,7 @@ def bench_graph(steps: int, record: bool, workdir: Path) -> Run:
     """scripts/run_stack.py level-walk (lockstep), numbers from its summary.json."""
     out = workdir / f"graph_{steps}_{'rec' if record else 'norec'}"
     cmd = [sys.executable, str(ROOT / "scripts/run_stack.py"), "level-walk",
-           "--steps", str(steps), "--out", str(out)] + ([] if record else ["--no-record"])
+           "--steps", str(steps), "--domain-id", "auto", "--out", str(out)] + ([] if record else ["--no-record"])
     p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
     if p.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} exited {p.returncode}:\n{p.stderr[-2000:]}")

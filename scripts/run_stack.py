@@ -10,14 +10,17 @@
 Every node runs as its own process, with its package's YAML parameters, then
 --params FILE, then the scenario's settings. Output in --out DIR (default
 runs/<time>-<scenario>/): summary.json, params*.yaml, logs/, bag/ (rosbag2
-layout, MCAP). Exit 0 on success, 1 on a failure (message on stderr), 130 on
-Ctrl-C (the bag is still finalised).
+layout, MCAP). Exit 0 on success, 1 on a failure (message on stderr), 2 on
+refused input (options, parameter files, --out, a busy ROS domain: nothing is
+started and no folder is made), 130 on Ctrl-C and 143 on SIGTERM (the bag is
+still finalised). The graph's ROS domain: --domain-id, else $ROS_DOMAIN_ID,
+else 0; refused if other nodes are already there (--join to run beside them,
+--domain-id auto for a free one).
 """
 from __future__ import annotations
 
 import argparse
 import os
-import shutil
 import signal
 import sys
 import time
@@ -26,14 +29,16 @@ from pathlib import Path
 
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 
-from sd2_bringup.launcher import LaunchError, Stack, clean_nans, free_domain_id, write_json  # noqa: E402
+from sd2_bringup.launcher import (LaunchError, Stack, Terminated, choose_domain, domain_arg,  # noqa: E402
+                                  positive_int, prepare_out_dir, write_results)
 from sd2_bringup.scenarios import SCENARIOS, episodes  # noqa: E402
+from sd2_bringup.stack_params import check_stack_params  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 def parse_args(argv=None) -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scenario", choices=SCENARIOS)
-    ap.add_argument("--steps", type=int, default=None, help="steps to walk (level-walk, slope-walk, course)")
+    ap.add_argument("--steps", type=positive_int, default=None, help="steps to walk (level-walk, slope-walk, course)")
     ap.add_argument("--slope", type=float, default=None, help="slope, deg, uphill positive")
     ap.add_argument("--pp", type=int, default=2, help="static: primitive point trained (0..7)")
     ap.add_argument("--rounds", type=int, default=1, help="static: training rounds; pseudo-dynamic: steps in all")
@@ -49,9 +54,12 @@ def parse_args(argv=None) -> argparse.Namespace:
     ap.add_argument("--video", action="store_true",
                     help="render the run offscreen into OUT/run<N>.gif (one per episode; slower)")
     ap.add_argument("--timeout", type=float, default=3000.0, help="wall-clock limit, s")
-    ap.add_argument("--domain-id", type=int, default=None,
-                    help="ROS_DOMAIN_ID of the graph (default: $ROS_DOMAIN_ID if set, else a free-ish "
-                         "one from the process id, so that two runs on one machine do not mix)")
+    ap.add_argument("--domain-id", type=domain_arg, default=None,
+                    help="ROS_DOMAIN_ID of the graph: an integer, or 'auto' for one on which no other "
+                         "node is seen (default: $ROS_DOMAIN_ID if set, else 0). A domain with other "
+                         "nodes on it is refused unless --join")
+    ap.add_argument("--join", action="store_true",
+                    help="run even if other nodes are already on the domain (they will see each other)")
     a = ap.parse_args(argv)
     if a.slope is not None and not -20.0 <= a.slope <= 20.0:
         ap.error("--slope must be within -20..20 deg")
@@ -66,27 +74,36 @@ def parse_args(argv=None) -> argparse.Namespace:
     return a
 
 
+def refuse(msg: str) -> int:
+    print(f"run_stack: error: {msg}", file=sys.stderr)
+    return 2
+
+
 def main(argv=None) -> int:
     a = parse_args(argv)
-    if a.domain_id is not None:
-        os.environ["ROS_DOMAIN_ID"] = str(a.domain_id)
-    elif "ROS_DOMAIN_ID" not in os.environ:
-        os.environ["ROS_DOMAIN_ID"] = str(free_domain_id(start=10 + os.getpid() % 90))
     out = Path(a.out) if a.out else ROOT / "runs" / f"{datetime.now():%Y%m%d-%H%M%S}-{a.scenario}"
-    if out.exists() and any(out.iterdir()):
-        print(f"error: {out} exists and is not empty", file=sys.stderr)
-        return 1
-    out.mkdir(parents=True, exist_ok=True)
+    # Everything a user gave is checked before anything starts or is made.
+    try:
+        eps = list(episodes(a, out))
+        for ep in eps:
+            check_stack_params(ep.params, a.params or "parameters")
+    except (ValueError, FileNotFoundError) as e:
+        return refuse(str(e))
+    try:
+        os.environ["ROS_DOMAIN_ID"] = str(choose_domain(a.domain_id, a.join))
+        prepare_out_dir(out)
+    except LaunchError as e:
+        return refuse(str(e))
     wall0 = time.monotonic()
     stack = None
     results, status, error = [], "ok", ""
 
     def on_sigterm(signum, frame):
-        raise KeyboardInterrupt
+        raise Terminated
     signal.signal(signal.SIGTERM, on_sigterm)
     try:
         stack = Stack(out, record=not a.no_record, wall_timeout=a.timeout)
-        for ep in episodes(a, out):
+        for ep in eps:
             ep.params["sim_node"]["time_offset"] = (stack.monitor.sim_time + 0.028) if results else 0.0
             if a.video:
                 ep.params["sim_node"]["video_path"] = str(out / f"run{len(results) + 1}.gif")
@@ -98,7 +115,9 @@ def main(argv=None) -> int:
             if res["stop_reason"] == "fell":
                 break
     except KeyboardInterrupt:
-        status, error = "interrupted", "interrupted by the user"
+        status, error = "interrupted", "interrupted by the user (SIGINT)"
+    except Terminated:
+        status, error = "terminated", "terminated by SIGTERM"
     except (LaunchError, ValueError, FileNotFoundError) as e:
         status, error = "error", str(e)
     finally:
@@ -117,11 +136,9 @@ def main(argv=None) -> int:
         s = m.summary()
         summary.update(s)
         summary["real_time_factor"] = s["sim_time_s"] / wall if wall > 0 else 0.0
-    if a.neurons_out and stack is not None:
-        last = sorted(out.glob("neurons_*.json"), key=os.path.getmtime)
-        if last:
-            shutil.copyfile(last[-1], a.neurons_out)
-    write_json(out / "summary.json", clean_nans(summary))
+    done = write_results(out, summary, a.neurons_out)
+    if a.neurons_out and done["neurons_out"] is None:
+        print(f"warning: {a.neurons_out} not written: the run did not succeed", file=sys.stderr)
     print(f"run folder: {out} (graph on ROS_DOMAIN_ID={os.environ['ROS_DOMAIN_ID']})")
     if m is not None:
         xl = ", ".join("-" if x is None else f"{x:.3f}" for x in summary.get("cog_x_over_l_by_pp", []))
@@ -133,7 +150,7 @@ def main(argv=None) -> int:
                   f"X/L {r['cog_x_over_l_start']} -> {r['cog_x_over_l_end']}")
     if status != "ok":
         print(f"error: {error}", file=sys.stderr)
-        return 130 if status == "interrupted" else 1
+        return {"interrupted": 130, "terminated": 143}.get(status, 1)
     return 0
 
 

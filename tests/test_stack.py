@@ -22,7 +22,8 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def run_stack(*args, timeout=600):
-    p = subprocess.run([sys.executable, str(ROOT / "scripts" / "run_stack.py"), *args],
+    """run_stack.py on a ROS domain of its own (tests run beside other graphs)."""
+    p = subprocess.run([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "--domain-id", "auto", *args],
                        capture_output=True, text=True, timeout=timeout, cwd=ROOT)
     return p
 
@@ -119,7 +120,7 @@ def test_static_learning_graph_matches_batch(tmp_path):
 def test_sigint_leaves_a_finalised_bag_and_no_processes(tmp_path):
     out = tmp_path / "interrupted"
     p = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk",
-                          "--steps", "5", "--out", str(out)], cwd=ROOT,
+                          "--steps", "5", "--domain-id", "auto", "--out", str(out)], cwd=ROOT,
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline:   # wait until the graph is running
@@ -153,22 +154,3 @@ def test_level_gait_on_a_slope_through_the_graph(level_run, tmp_path):
     for pp in (1, 2, 3, 5, 6, 7):
         shift = lv["cog_x_over_l_by_pp"][pp] - s5["cog_x_over_l_by_pp"][pp]
         assert 0.2 < shift < 0.45, (pp, shift)
-
-
-def test_run_stack_avoids_a_domain_in_use(tmp_path):
-    """Two graphs on one machine must not mix: the launcher's default domain
-    skips one where other nodes are seen."""
-    import os
-    import signal
-    from ament_index_python.packages import get_package_prefix
-    from sd2_bringup.launcher import free_domain_id
-    exe = os.path.join(get_package_prefix("sd2_sim"), "lib", "sd2_sim", "sim_node")
-    busy = 10 + (os.getpid() * 7) % 80
-    p = subprocess.Popen([exe, "--ros-args", "-p", "lockstep:=false"], stdout=subprocess.DEVNULL,
-                         stderr=subprocess.STDOUT, env=dict(os.environ, ROS_DOMAIN_ID=str(busy)))
-    try:
-        time.sleep(3.0)
-        assert free_domain_id(busy, listen_s=2.0) != busy
-    finally:
-        p.send_signal(signal.SIGINT)
-        p.wait(timeout=15)

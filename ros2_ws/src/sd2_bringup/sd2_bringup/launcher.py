@@ -8,6 +8,7 @@ runner uses, so summary.json means the same thing for both.
 """
 from __future__ import annotations
 
+import argparse
 import json
 import math
 import os
@@ -355,29 +356,144 @@ class Stack:
         return info
 
 
-def free_domain_id(start: int, tries: int = 20, listen_s: float = 1.0) -> int:
+def nodes_on_domain(domain: int, listen_s: float = 1.0) -> list[str]:
+    """Names of the nodes seen on ROS_DOMAIN_ID `domain` within listen_s (this
+    probe's own node excluded)."""
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, domain_id=domain, signal_handler_options=SignalHandlerOptions.NO)
+    try:
+        node = Node("sd2_domain_probe", context=ctx)
+        ex = SingleThreadedExecutor(context=ctx)
+        ex.add_node(node)
+        end = time.monotonic() + listen_s
+        others: list[str] = []
+        while time.monotonic() < end and not others:
+            ex.spin_once(timeout_sec=0.1)
+            others = sorted({n for n, _ in node.get_node_names_and_namespaces() if n != "sd2_domain_probe"})
+        ex.shutdown()
+        node.destroy_node()
+    finally:
+        rclpy.try_shutdown(context=ctx)
+    return others
+
+
+def free_domain_id(start: int, tries: int = 20, listen_s: float = 3.0) -> int:
     """A ROS_DOMAIN_ID on which no other node is seen, so that two runs on one
     machine never mix their topics (same-domain runs did: a level walk was
     stopped by a concurrent run's fall). Tries start, start+1, ... (10..99)."""
     for k in range(tries):
         d = 10 + (start - 10 + k) % 90
-        ctx = rclpy.Context()
-        rclpy.init(context=ctx, domain_id=d, signal_handler_options=SignalHandlerOptions.NO)
-        try:
-            node = Node("sd2_domain_probe", context=ctx)
-            ex = SingleThreadedExecutor(context=ctx)
-            ex.add_node(node)
-            end = time.monotonic() + listen_s
-            while time.monotonic() < end:
-                ex.spin_once(timeout_sec=0.1)
-            others = [n for n, _ in node.get_node_names_and_namespaces() if n != "sd2_domain_probe"]
-            ex.shutdown()
-            node.destroy_node()
-        finally:
-            rclpy.try_shutdown(context=ctx)
-        if not others:
+        if not nodes_on_domain(d, listen_s):
             return d
     raise LaunchError(f"no free ROS_DOMAIN_ID found in {tries} tries; pass --domain-id")
+
+
+MAX_DOMAIN_ID = 232     # ROS 2: 0..232 (0..101 keep clear of Linux's ephemeral ports)
+# Discovery on loopback: a process's first probe sees a node in ~0.05 s, a
+# later probe in the same process only after 2.2-3.1 s (measured on the
+# loaded 2-core machine); a probe stops as soon as it sees a node.
+DOMAIN_LISTEN_S = 5.0
+
+
+def domain_arg(text: str) -> str:
+    """argparse type of --domain-id: 'auto' or an integer 0..232."""
+    if text == "auto":
+        return text
+    try:
+        d = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--domain-id must be 'auto' or an integer 0..{MAX_DOMAIN_ID}, "
+                                         f"got {text!r}") from None
+    if not 0 <= d <= MAX_DOMAIN_ID:
+        raise argparse.ArgumentTypeError(f"--domain-id must be within 0..{MAX_DOMAIN_ID}, got {d}")
+    return str(d)
+
+
+def positive_int(text: str) -> int:
+    """argparse type of counts such as --steps: an integer >= 1."""
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {n}")
+    return n
+
+
+def choose_domain(requested: Optional[str], join: bool = False, env: Optional[dict] = None,
+                  listen_s: float = DOMAIN_LISTEN_S) -> int:
+    """The graph's ROS_DOMAIN_ID, as ROS users expect it: --domain-id, else
+    $ROS_DOMAIN_ID, else 0 (so `ros2 topic echo` in another shell sees the
+    graph). A domain on which other nodes are already seen is refused (a
+    second graph there answered the first one's joint states and knocked
+    its robot over) unless `join`; 'auto' searches for a free domain."""
+    env = os.environ if env is None else env
+    if requested == "auto":
+        return free_domain_id(start=10 + os.getpid() % 90)
+    if requested is not None:
+        d = int(requested)
+    else:
+        text = env.get("ROS_DOMAIN_ID", "").strip()
+        try:
+            d = int(text) if text else 0
+        except ValueError:
+            raise LaunchError(f"$ROS_DOMAIN_ID={text!r} is not an integer domain id") from None
+        if not 0 <= d <= MAX_DOMAIN_ID:
+            raise LaunchError(f"$ROS_DOMAIN_ID={d} is outside 0..{MAX_DOMAIN_ID}")
+    if not join:
+        others = nodes_on_domain(d, listen_s)
+        if others:
+            shown = ", ".join(others[:6]) + (", ..." if len(others) > 6 else "")
+            raise LaunchError(f"ROS domain {d} is in use: nodes {shown} are already running there. "
+                              f"Stop them, pick another domain (--domain-id N or --domain-id auto), "
+                              f"or pass --join to run beside them")
+    return d
+
+
+def prepare_out_dir(out: Path) -> None:
+    """Create the run folder; refuse one that holds files or cannot be made."""
+    if out.exists() and not out.is_dir():
+        raise LaunchError(f"--out {out} exists and is not a folder")
+    if out.exists() and any(out.iterdir()):
+        raise LaunchError(f"--out {out} exists and is not empty")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        probe = out / ".write_test"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as e:
+        raise LaunchError(f"--out {out}: cannot create a run folder there ({e.strerror})") from None
+
+
+class Terminated(BaseException):
+    """SIGTERM reached the launcher (a job scheduler, `kill`, a timeout)."""
+
+
+FAILED_SUFFIX = ".failed"
+
+
+def write_results(out: Path, summary: dict, neurons_out: Optional[str] = None) -> dict:
+    """The one writer of a run's results: summary.json always; the trained
+    neuron values to `neurons_out` only if the run succeeded (status ok, no
+    fall). A failed run leaves nothing that could pass for a good result:
+    its neuron and learned-gait files in the run folder get the suffix
+    '.failed' and summary.json lists them. Returns what was done."""
+    ok = summary.get("status") == "ok" and not summary.get("fell")
+    done: dict[str, Any] = {"neurons_out": None, "marked_failed": []}
+    produced = sorted(list(out.glob("neurons_*.json")) + list(out.glob("learned_gaits*.yaml")),
+                      key=os.path.getmtime)
+    if ok:
+        last = [p for p in produced if p.name.startswith("neurons_")]
+        if neurons_out and last:
+            atomic_write_text(neurons_out, last[-1].read_text(encoding="utf-8"))
+            done["neurons_out"] = str(neurons_out)
+    else:
+        for p in produced:
+            p.replace(p.with_name(p.name + FAILED_SUFFIX))
+            done["marked_failed"].append(p.name + FAILED_SUFFIX)
+    summary = dict(summary, results=done)
+    write_json(out / "summary.json", clean_nans(summary))
+    return done
 
 
 def write_json(path: Path, data: dict) -> None:

@@ -29,6 +29,8 @@ from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSPro
                        ReliabilityPolicy)
 from rclpy.signals import SignalHandlerOptions
 
+from sd2_sim.ros_utils import ParentWatch
+
 from sd2_bringup.mcap_bag import DEFAULT_CHUNK_SIZE, BagWriter, QosProfile, qos_profiles_yaml
 
 
@@ -198,11 +200,15 @@ def main(args: Optional[List[str]] = None) -> int:
     signal.signal(signal.SIGTERM, on_signal)
     node = None
     executor = SingleThreadedExecutor()
+    parent = ParentWatch()
     try:
         node = RecorderNode()
         executor.add_node(node)
         while not stop["requested"] and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)
+            if parent.gone():
+                node.get_logger().error(f"the launcher (pid {parent.ppid}) is gone; finishing the bag")
+                break
         # Drain: take what has arrived until 0.2 s pass without a new message (max 2 s).
         deadline = time.monotonic() + 2.0
         quiet_since, last = time.monotonic(), node.message_count

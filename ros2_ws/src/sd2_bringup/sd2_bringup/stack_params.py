@@ -37,9 +37,17 @@ def package_config(package: str, name: str) -> Path:
 
 
 def read_params_file(path: os.PathLike | str) -> dict[str, dict[str, Any]]:
-    """{node: {param: value}} from a ROS 2 parameter file."""
-    with open(path) as f:
-        data = yaml.safe_load(f) or {}
+    """{node: {param: value}} from a ROS 2 parameter file. A file that cannot
+    be read or is not valid YAML is a ValueError naming the file."""
+    try:
+        with open(path) as f:
+            data = yaml.safe_load(f) or {}
+    except OSError as e:
+        raise ValueError(f"{path}: cannot read the parameter file: {e.strerror}") from None
+    except yaml.YAMLError as e:
+        where = getattr(e, "problem_mark", None)
+        at = f" (line {where.line + 1}, column {where.column + 1})" if where is not None else ""
+        raise ValueError(f"{path}: not valid YAML{at}: {getattr(e, 'problem', None) or e}") from None
     if not isinstance(data, dict):
         raise ValueError(f"{path}: not a ROS 2 parameter file")
     out: dict[str, dict[str, Any]] = {}
@@ -47,8 +55,19 @@ def read_params_file(path: os.PathLike | str) -> dict[str, dict[str, Any]]:
         node = str(node).lstrip("/")
         if not isinstance(body, dict) or "ros__parameters" not in body:
             raise ValueError(f"{path}: '{node}' has no ros__parameters")
-        out[node] = dict(body["ros__parameters"] or {})
+        params = body["ros__parameters"] or {}
+        if not isinstance(params, dict):
+            raise ValueError(f"{path}: '{node}': ros__parameters must be a mapping")
+        out[node] = dict(params)
     return out
+
+
+def check_sections(params: Mapping[str, Any], source: str) -> None:
+    """Every section must be one of the graph's nodes (or '**'): a section
+    for a node that does not exist would be ignored silently."""
+    unknown = sorted(n for n in params if n.lstrip("/") not in NODES and n.lstrip("/") != "**")
+    if unknown:
+        raise ValueError(f"{source}: unknown node section(s) {unknown}; the nodes are {sorted(NODES)}")
 
 
 def merge(*layers: Mapping[str, Mapping[str, Any]]) -> dict[str, dict[str, Any]]:
@@ -70,9 +89,32 @@ def load_stack_params(user_file: str | None = None,
     for node, (pkg, name) in NODES.items():
         base.update(read_params_file(package_config(pkg, name)))
     user = read_params_file(user_file) if user_file else {}
+    check_sections(user, str(user_file))
     return merge(base, user, overrides or {})
 
 
 def write_params_file(params: Mapping[str, Mapping[str, Any]], path: os.PathLike | str) -> None:
     data = {node: {"ros__parameters": dict(p)} for node, p in params.items()}
     atomic_write_text(path, yaml.safe_dump(data, sort_keys=False))
+
+
+def node_specs() -> dict[str, dict]:
+    """Each node's parameter specs (the tables its node declares from)."""
+    from sd2_control.config import GAIT_SPECS, PI_SPECS
+    from sd2_learning.config import AU_SPECS
+    from sd2_sim.config import SIM_SPECS
+    return {"sim_node": SIM_SPECS, "pi_controller": PI_SPECS, "gait_memory": GAIT_SPECS,
+            "adaptive_unit": AU_SPECS}
+
+
+def check_stack_params(params: Mapping[str, Mapping[str, Any]], source: str = "parameters") -> None:
+    """Names, types and ranges of every node's parameters, before any node
+    starts: an unknown name or node, or a bad value, is a ValueError that
+    names the node and the parameter (the nodes check again on start)."""
+    from sd2_sim.params import resolve
+    check_sections(params, source)
+    specs = node_specs()
+    for node, values in params.items():
+        node = node.lstrip("/")
+        if node in specs:
+            resolve(specs[node], values, node)

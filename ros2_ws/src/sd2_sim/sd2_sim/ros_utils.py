@@ -56,7 +56,17 @@ def declare_specs(node: Node, specs: Mapping[str, ParamSpec],
         if isinstance(v, (list, tuple)) or hasattr(v, "tolist"):
             v = list(v)
         values[name] = v
+    check_no_unknown_overrides(node, specs)
     return resolve(specs, values, node.get_name())
+
+
+def check_no_unknown_overrides(node: Node, specs: Mapping[str, Any]) -> None:
+    """A --params-file or -p name this node does not declare would be
+    ignored by rclpy without a word: refuse it, naming it and the node."""
+    given = set(getattr(node, "_parameter_overrides", {}) or {})
+    unknown = sorted(given - set(specs) - {"use_sim_time"})
+    if unknown:
+        raise ValueError(f"{node.get_name()}: unknown parameter(s) {unknown}")
 
 
 def stamp_ns(t: Time) -> int:
@@ -86,11 +96,15 @@ def spin_node(factory: Callable[[], Node], args=None) -> int:
     node = None
     executor = SingleThreadedExecutor()
     rc = 0
+    parent = ParentWatch()
     try:
         node = factory()
         executor.add_node(node)
         while rclpy.ok() and not stop["requested"]:
             executor.spin_once(timeout_sec=0.1)
+            if parent.gone():
+                node.get_logger().error(f"the launcher (pid {parent.ppid}) is gone; shutting down")
+                break
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except (ValueError, ParameterException, FileNotFoundError) as e:   # bad parameters
@@ -117,6 +131,20 @@ def spin_node(factory: Callable[[], Node], args=None) -> int:
 
 
 TEARDOWN_TIMEOUT_S = 5.0
+
+
+class ParentWatch:
+    """Did the process that started this one die? (Its children are then
+    re-parented.) A node started by a launcher stops, finishing its files,
+    when the launcher dies however it died, kill -9 included; a node started
+    from a shell or by init (parent pid 1 from the start) is not affected
+    until its parent changes."""
+
+    def __init__(self) -> None:
+        self.ppid = os.getppid()
+
+    def gone(self) -> bool:
+        return self.ppid != 1 and os.getppid() != self.ppid
 
 
 def _forced_exit(rc: int) -> None:

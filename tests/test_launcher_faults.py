@@ -1,0 +1,115 @@
+"""The launcher against faults from outside (issue #12): a ROS domain that
+another graph already uses, and a launcher killed with SIGKILL."""
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+from mcap.reader import make_reader
+
+from sd2_bringup.launcher import LaunchError, choose_domain, free_domain_id, nodes_on_domain
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def busy_domain():
+    """A sim_node (lockstep: idle until ~/start) alone on a domain of its own."""
+    from ament_index_python.packages import get_package_prefix
+    exe = os.path.join(get_package_prefix("sd2_sim"), "lib", "sd2_sim", "sim_node")
+    d = free_domain_id(10 + (os.getpid() * 7) % 80)
+    p = subprocess.Popen([exe], stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT,
+                         env=dict(os.environ, ROS_DOMAIN_ID=str(d)))
+    deadline = time.monotonic() + 60
+    while "sim_node" not in nodes_on_domain(d, 1.0):     # started (mujoco, model) and discovered
+        assert time.monotonic() < deadline and p.poll() is None, "the sim_node did not come up"
+    yield d
+    p.send_signal(signal.SIGINT)
+    p.wait(timeout=15)
+
+
+def test_an_explicit_busy_domain_is_refused_naming_it(busy_domain):
+    with pytest.raises(LaunchError, match=rf"ROS domain {busy_domain} is in use: nodes sim_node"):
+        choose_domain(str(busy_domain))
+    with pytest.raises(LaunchError, match="in use"):       # $ROS_DOMAIN_ID counts as explicit
+        choose_domain(None, env={"ROS_DOMAIN_ID": str(busy_domain)})
+    assert choose_domain(str(busy_domain), join=True, listen_s=0.1) == busy_domain
+    assert free_domain_id(busy_domain, listen_s=5.0) != busy_domain
+
+
+def test_run_stack_on_a_busy_domain_exits_2_without_a_folder(busy_domain, tmp_path):
+    out = tmp_path / "second"
+    p = subprocess.run([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk", "--steps", "1",
+                        "--domain-id", str(busy_domain), "--out", str(out)],
+                       capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert p.returncode == 2, p.stderr
+    assert f"ROS domain {busy_domain} is in use" in p.stderr and "--join" in p.stderr
+    assert "Traceback" not in p.stderr and not out.exists()
+
+
+def test_default_domain_is_ros_domain_id_else_0():
+    assert choose_domain(None, join=True, env={}) == 0
+    assert choose_domain(None, join=True, env={"ROS_DOMAIN_ID": "17"}) == 17
+    with pytest.raises(LaunchError, match="not an integer"):
+        choose_domain(None, join=True, env={"ROS_DOMAIN_ID": "x"})
+
+
+def _wait_recording(out: Path, timeout=180.0):
+    log = out / "logs" / "recorder.log"
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if log.exists() and "messages: " in log.read_text(errors="replace"):
+            return
+        time.sleep(0.5)
+    raise AssertionError("the graph never started recording")
+
+
+def test_kill_9_of_the_launcher_leaves_no_node_and_a_readable_bag(tmp_path):
+    out = tmp_path / "killed"
+    p = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk", "--steps", "5",
+                          "--domain-id", "auto", "--out", str(out)], cwd=ROOT,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    _wait_recording(out)
+    p.kill()
+    p.wait()
+    deadline, left = time.monotonic() + 10.0, "?"
+    while time.monotonic() < deadline:
+        left = subprocess.run(["pgrep", "-f", str(out)], capture_output=True, text=True).stdout.strip()
+        if not left:
+            break
+        time.sleep(0.25)
+    if left:
+        subprocess.run(["pkill", "-KILL", "-f", str(out)])   # only this test's own run folder
+    assert not left, f"node processes outlived the launcher: {left}"
+    for name in ("sim_node", "pi_controller", "gait_memory", "recorder"):
+        assert "is gone; " in (out / "logs" / f"{name}.log").read_text(errors="replace"), name
+    # the recorder finished the bag itself: metadata written, CRCs valid, counts equal
+    meta = yaml.safe_load((out / "bag" / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    assert not list((out / "bag").glob("*.partial"))
+    with open(next((out / "bag").glob("*.mcap")), "rb") as f:
+        n = sum(1 for _ in make_reader(f, validate_crcs=True).iter_messages())
+    assert n == meta["message_count"] > 0
+    a = subprocess.run([sys.executable, str(ROOT / "scripts" / "analyze_bag.py"), str(out)],
+                       capture_output=True, text=True, timeout=300)
+    assert a.returncode == 0, a.stderr
+
+
+def test_sigterm_is_reported_as_terminated(tmp_path):
+    import json
+    out = tmp_path / "term"
+    p = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk", "--steps", "5",
+                          "--domain-id", "auto", "--out", str(out)], cwd=ROOT,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    _wait_recording(out)
+    p.terminate()
+    _, err = p.communicate(timeout=120)
+    assert p.returncode == 143, err
+    s = json.loads((out / "summary.json").read_text())
+    assert s["status"] == "terminated" and s["error"] == "terminated by SIGTERM"
+    assert "interrupted by the user" not in err
+    left = subprocess.run(["pgrep", "-f", str(out)], capture_output=True, text=True).stdout.strip()
+    assert not left

@@ -1,0 +1,91 @@
+"""run_stack.py refuses bad input before anything starts: a clear one-line
+error naming what is wrong, exit code 2, no traceback, and no run folder
+left behind that would block reusing --out (issue #12, cases 6, 8, 9)."""
+import importlib.util
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+spec = importlib.util.spec_from_file_location("run_stack", ROOT / "scripts" / "run_stack.py")
+run_stack = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(run_stack)
+
+
+def refused(capsys, *args):
+    try:
+        rc = run_stack.main(list(args))
+    except SystemExit as e:      # argparse
+        rc = e.code
+    err = capsys.readouterr().err
+    assert rc == 2, err
+    assert "Traceback" not in err
+    return err
+
+
+@pytest.mark.parametrize("steps", ["0", "-1", "1.5", "x"])
+def test_steps_must_be_a_positive_integer(capsys, tmp_path, steps):
+    err = refused(capsys, "level-walk", "--steps", steps, "--domain-id", "auto", "--out", str(tmp_path / "r"))
+    assert "--steps" in err
+    assert not (tmp_path / "r").exists()
+
+
+def test_malformed_yaml_names_the_file_and_leaves_no_folder(capsys, tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("pi_controller:\n  ros__parameters:\n    p: [1, 2\n")
+    err = refused(capsys, "level-walk", "--params", str(bad), "--domain-id", "auto", "--out", str(tmp_path / "r"))
+    assert str(bad) in err and "not valid YAML" in err and "line 4" in err
+    assert not (tmp_path / "r").exists()
+
+
+@pytest.mark.parametrize("body, words", [
+    ("pi_controller:\n  ros__parameters:\n    p_gain_typo: 1.0\n", ["pi_controller", "p_gain_typo"]),
+    ("pi_controlr:\n  ros__parameters:\n    p: 1.0\n", ["pi_controlr", "unknown node section"]),
+    ("adaptive_unit:\n  ros__parameters:\n    c1: 99.0\n", ["adaptive_unit", "c1", "outside"]),
+    ("sim_node:\n  ros__parameters:\n    friction: one\n", ["friction", "number"]),
+    ("gait_memory:\n  ros__parameters:\n    slope_deg: .inf\n", ["slope_deg", "finite"]),
+    ("- a list\n", ["not a ROS 2 parameter file"]),
+    ("pi_controller:\n  p: 1.0\n", ["no ros__parameters"]),
+])
+def test_bad_parameter_files_are_refused_with_the_name_and_node(capsys, tmp_path, body, words):
+    f = tmp_path / "p.yaml"
+    f.write_text(body)
+    err = refused(capsys, "level-walk", "--params", str(f), "--domain-id", "auto", "--out", str(tmp_path / "r"))
+    for w in words:
+        assert w in err, (w, err)
+    assert not (tmp_path / "r").exists()
+
+
+def test_missing_params_file(capsys, tmp_path):
+    err = refused(capsys, "level-walk", "--params", str(tmp_path / "none.yaml"), "--out", str(tmp_path / "r"))
+    assert "none.yaml" in err and "No such file" in err
+
+
+def test_unwritable_or_busy_out_is_refused(capsys, tmp_path):
+    err = refused(capsys, "level-walk", "--steps", "1", "--domain-id", "auto", "--out", "/proc/sd2-no-such-dir")
+    assert "/proc/sd2-no-such-dir" in err
+    full = tmp_path / "full"
+    full.mkdir()
+    (full / "x").write_text("")
+    err = refused(capsys, "level-walk", "--domain-id", "auto", "--out", str(full))
+    assert "not empty" in err and str(full) in err
+    afile = tmp_path / "afile"
+    afile.write_text("")
+    err = refused(capsys, "level-walk", "--domain-id", "auto", "--out", str(afile))
+    assert "not a folder" in err
+
+
+@pytest.mark.parametrize("d", ["233", "-1", "seven"])
+def test_bad_domain_ids(capsys, tmp_path, d):
+    err = refused(capsys, "level-walk", "--domain-id", d, "--out", str(tmp_path / "r"))
+    assert "--domain-id" in err
+
+
+def test_refusal_from_the_command_line_has_no_traceback(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("pi_controller:\n  ros__parameters:\n    p: [1, 2\n")
+    p = subprocess.run([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk", "--params",
+                        str(bad), "--out", str(tmp_path / "r")], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2 and "Traceback" not in p.stderr and str(bad) in p.stderr
