@@ -18,7 +18,7 @@ sys.path.insert(0, str(ROOT / "ros2_ws/src/sd2_sim"))
 import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
-from sd2_sim.fileio import replace_section  # noqa: E402
+from sd2_common.fileio import replace_section  # noqa: E402
 from sd2_sim import RobotParams, Simulator, Terrain  # noqa: E402
 
 BEGIN, END = "<!-- bench_sim:begin -->", "<!-- bench_sim:end -->"

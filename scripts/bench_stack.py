@@ -34,7 +34,7 @@ for _pkg in ("sd2_sim", "sd2_control", "sd2_learning", "sd2_bringup"):
     if _p not in sys.path:
         sys.path.insert(0, _p)
 
-from sd2_sim.fileio import replace_section  # noqa: E402
+from sd2_common.fileio import replace_section  # noqa: E402
 
 BEGIN, END = "<!-- bench_stack:begin -->", "<!-- bench_stack:end -->"
 STEP_TICKS = 2000          # 8 phases x 250 setpoints (docs/conventions.md)

@@ -63,7 +63,7 @@ class DesignKinematics:
         self.model = mujoco.MjModel.from_xml_string(mjcf(self.params))
         self.data = mujoco.MjData(self.model)
         m = self.model
-        from sd2_sim.robot_params import JOINT_NAMES
+        from sd2_common.robot import JOINT_NAMES
         self._qadr = np.array([m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, n)]
                                for n in JOINT_NAMES])
         self._sph = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n) for n in CONTACT_NAMES])

@@ -8,7 +8,7 @@ from pathlib import Path
 from sd2_control.config import GAIT_SPECS, PI_SPECS
 from sd2_learning.config import AU_SPECS
 from sd2_sim.config import SIM_SPECS
-from sd2_sim.fileio import replace_section
+from sd2_common.fileio import replace_section
 
 DOC = Path(__file__).resolve().parents[1] / "docs" / "interfaces.md"
 

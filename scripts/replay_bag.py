@@ -24,6 +24,7 @@ import yaml  # noqa: E402
 
 from sd2_bringup.bag_analysis import find_bag  # noqa: E402
 from sd2_bringup.mcap_bag import find_mcap_files, iter_bag_messages  # noqa: E402
+from sd2_common.discovery import local_discovery  # noqa: E402
 
 
 def message_class(type_name: str):
@@ -51,7 +52,7 @@ def main(argv=None) -> int:
     ap.add_argument("--topics", nargs="+", help="only these topics")
     ap.add_argument("--clock", action="store_true", help="publish /clock from the log times")
     ap.add_argument("--wait", type=float, default=1.0,
-                    help="s to wait after creating publishers, for discovery (default 1)")
+                    help="s to wait at most for every topic to have a subscriber (default 1)")
     a = ap.parse_args(argv)
     if not (math.isfinite(a.rate) and a.rate > 0):
         print("replay_bag: --rate must be finite and > 0", file=sys.stderr)
@@ -66,8 +67,9 @@ def main(argv=None) -> int:
         print(f"replay_bag: no messages to play in {bag}", file=sys.stderr)
         return 1
 
-    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    local_discovery()
     import rclpy
+    from rclpy.duration import Duration
     from rclpy.executors import ExternalShutdownException
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
     from rosgraph_msgs.msg import Clock
@@ -90,7 +92,11 @@ def main(argv=None) -> int:
     clock_pub = node.create_publisher(Clock, "/clock", 10) if a.clock else None
     sent = 0
     try:
-        time.sleep(a.wait)
+        # Discovery: start once every topic has a subscriber (or after --wait s:
+        # a topic nobody listens to is played anyway, as ros2 bag play does).
+        end = time.monotonic() + a.wait
+        while time.monotonic() < end and any(p.get_subscription_count() == 0 for p in pubs.values()):
+            rclpy.spin_once(node, timeout_sec=0.05)
         t_bag0, t_wall0 = msgs[0][0], time.monotonic()
         for log_time, _, topic, data in msgs:
             if not a.max_speed:
@@ -105,6 +111,9 @@ def main(argv=None) -> int:
             if topic in pubs:
                 pubs[topic].publish(bytes(data))
                 sent += 1
+        # Reliable publishers: do not leave before the subscribers have everything.
+        for p in pubs.values():
+            p.wait_for_all_acked(Duration(seconds=5))
         node.get_logger().info(f"replayed {sent} messages on {len(pubs)} topics")
     except (KeyboardInterrupt, ExternalShutdownException):
         pass

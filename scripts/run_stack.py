@@ -24,10 +24,12 @@ import time
 from datetime import datetime
 from pathlib import Path
 
-os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+from sd2_bringup.launcher import LaunchError, Stack, free_domain_id
+from sd2_bringup.scenarios import SCENARIOS, episodes
+from sd2_common.discovery import local_discovery
+from sd2_common.fileio import write_json
 
-from sd2_bringup.launcher import LaunchError, Stack, clean_nans, free_domain_id, write_json  # noqa: E402
-from sd2_bringup.scenarios import SCENARIOS, episodes  # noqa: E402
+local_discovery()
 
 ROOT = Path(__file__).resolve().parents[1]
 def parse_args(argv=None) -> argparse.Namespace:
@@ -121,7 +123,7 @@ def main(argv=None) -> int:
         last = sorted(out.glob("neurons_*.json"), key=os.path.getmtime)
         if last:
             shutil.copyfile(last[-1], a.neurons_out)
-    write_json(out / "summary.json", clean_nans(summary))
+    write_json(out / "summary.json", summary)
     print(f"run folder: {out} (graph on ROS_DOMAIN_ID={os.environ['ROS_DOMAIN_ID']})")
     if m is not None:
         xl = ", ".join("-" if x is None else f"{x:.3f}" for x in summary.get("cog_x_over_l_by_pp", []))

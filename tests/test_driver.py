@@ -104,7 +104,7 @@ def test_monitor_x_over_l_by_pp_and_steps():
 
 
 def test_tick_pairer_waits_for_the_gait_state_of_t_minus_period():
-    from sd2_learning.driver import TickPairer
+    from sd2_common.ticks import TickPairer
     P = 28
     tp = TickPairer()
     assert tp.add_forces(0, "f0")

@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from sd2_control.gait import JOINT_NAMES, Gait, GaitMemory, GaitMemoryConfig, mirror_pp
+from sd2_common.robot import JOINT_NAMES
+from sd2_control.gait import Gait, GaitMemory, GaitMemoryConfig, mirror_pp
 
 N = 250
 

@@ -358,7 +358,7 @@ def test_replay_bag_republishes_recorded_bytes(tmp_path):
         assert lis.stdout.readline().strip() == "ready"
         rep = subprocess.run([sys.executable, str(ROOT / "scripts" / "replay_bag.py"), str(bag),
                               "--max-speed", "--topics", "/chatter", "/joint_states",
-                              "--wait", "2"], env=env, capture_output=True, text=True, timeout=60)
+                              "--wait", "20"], env=env, capture_output=True, text=True, timeout=60)
         assert rep.returncode == 0, rep.stderr
         out, err = lis.communicate(timeout=40)
     finally:

@@ -9,7 +9,7 @@ from sd2_bringup.stack_params import NODES, load_stack_params, merge, package_co
 from sd2_control.config import GAIT_SPECS, PI_SPECS
 from sd2_learning.config import AU_SPECS, au_from_params
 from sd2_sim.config import SIM_SPECS, sim_setup
-from sd2_sim.params import resolve
+from sd2_common.params import resolve
 
 SPECS = {"sim_node": SIM_SPECS, "pi_controller": PI_SPECS, "gait_memory": GAIT_SPECS,
          "adaptive_unit": AU_SPECS}

@@ -15,8 +15,8 @@ from sensor_msgs.msg import JointState
 
 from sd2_msgs.msg import GroundTruth, JointCommand
 from sd2_msgs.srv import ResetRobot, SetTerrain
-from sd2_sim.robot_params import JOINT_NAMES
-from sd2_sim.ros_utils import LOCKSTEP_QOS
+from sd2_common.robot import JOINT_NAMES
+from sd2_common.ros_utils import LOCKSTEP_QOS
 
 
 @pytest.fixture(scope="module")

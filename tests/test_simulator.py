@@ -7,7 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from sd2_sim import JOINT_NAMES, RobotParams, Simulator, Terrain, mjcf
+from sd2_common.robot import JOINT_NAMES
+from sd2_sim import RobotParams, Simulator, Terrain, mjcf
 
 G = 9.81
 L = RobotParams().foot_length

@@ -160,14 +160,31 @@ def test_run_stack_avoids_a_domain_in_use(tmp_path):
     skips one where other nodes are seen."""
     import os
     import signal
+    import rclpy
     from ament_index_python.packages import get_package_prefix
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.node import Node
     from sd2_bringup.launcher import free_domain_id
-    exe = os.path.join(get_package_prefix("sd2_sim"), "lib", "sd2_sim", "sim_node")
+    exe = os.path.join(get_package_prefix("sd2_control"), "lib", "sd2_control", "pi_controller")
     busy = 10 + (os.getpid() * 7) % 80
-    p = subprocess.Popen([exe, "--ros-args", "-p", "lockstep:=false"], stdout=subprocess.DEVNULL,
+    p = subprocess.Popen([exe], stdout=subprocess.DEVNULL,
                          stderr=subprocess.STDOUT, env=dict(os.environ, ROS_DOMAIN_ID=str(busy)))
     try:
-        time.sleep(3.0)
+        # Wait on the graph, not the clock: until the node is seen on `busy`.
+        ctx = rclpy.Context()
+        rclpy.init(context=ctx, domain_id=busy)
+        probe = Node("busy_probe", context=ctx)
+        ex = SingleThreadedExecutor(context=ctx)
+        ex.add_node(probe)
+        end = time.monotonic() + 60
+        while time.monotonic() < end and "pi_controller" not in probe.get_node_names():
+            assert p.poll() is None
+            ex.spin_once(timeout_sec=0.1)
+        seen = "pi_controller" in probe.get_node_names()
+        ex.shutdown()
+        probe.destroy_node()
+        rclpy.try_shutdown(context=ctx)
+        assert seen, "pi_controller not seen on its domain in 60 s"
         assert free_domain_id(busy, listen_s=2.0) != busy
     finally:
         p.send_signal(signal.SIGINT)

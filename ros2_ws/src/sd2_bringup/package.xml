@@ -9,6 +9,7 @@
 
   <exec_depend>rclpy</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>sd2_common</exec_depend>
   <exec_depend>sd2_msgs</exec_depend>
   <exec_depend>sd2_sim</exec_depend>
   <exec_depend>sd2_control</exec_depend>

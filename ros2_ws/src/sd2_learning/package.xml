@@ -10,7 +10,7 @@
   <exec_depend>rclpy</exec_depend>
   <exec_depend>sd2_msgs</exec_depend>
   <exec_depend>sd2_control</exec_depend>
-  <exec_depend>sd2_sim</exec_depend>
+  <exec_depend>sd2_common</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
 
   <test_depend>python3-pytest</test_depend>

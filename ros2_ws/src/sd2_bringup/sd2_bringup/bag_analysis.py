@@ -24,6 +24,8 @@ import numpy as np
 from mcap_ros2.decoder import DecoderFactory
 
 from sd2_bringup.mcap_bag import find_mcap_files, iter_bag_messages
+from sd2_common import topics
+from sd2_common.topics import resolved
 
 N_PP = 8
 # Foot-length units of the support area per phase, with the layout of eqs. (1)-(2):
@@ -151,13 +153,13 @@ class XLTrace:
 
 
 def xl_trace(data: BagData) -> Optional[XLTrace]:
-    ff = data.messages.get("/foot_forces", [])
+    ff = data.messages.get(resolved(topics.FOOT_FORCES), [])
     if not ff:
         return None
     t = _times(ff)
     forces = np.array([[m.left_toe, m.left_heel, m.right_toe, m.right_heel] for _, m in ff],
                       dtype=float)
-    gs = data.messages.get("/gait_state", [])
+    gs = data.messages.get(resolved(topics.GAIT_STATE), [])
     n = len(ff)
     phase = np.zeros(n, dtype=int)
     pp = np.zeros(n, dtype=int)
@@ -245,7 +247,7 @@ def _fixed(rows: List[Sequence[float]], width: int) -> np.ndarray:
 
 
 def training_trace(data: BagData, xl: Optional[XLTrace] = None) -> Optional[TrainingTrace]:
-    au = [(t, m) for t, m in data.messages.get("/adaptive_unit/state", []) if m.active]
+    au = [(t, m) for t, m in data.messages.get(resolved(topics.ADAPTIVE_UNIT_STATE), []) if m.active]
     if not au:
         return None
     ms = [m for _, m in au]
@@ -436,8 +438,8 @@ def plot_rounds(rounds: List[dict], path: Path) -> Path:
 def setpoint_steps(data: BagData) -> Dict[int, Tuple[np.ndarray, np.ndarray, str]]:
     """step -> (setpoint index in step, (N, 8) joint setpoints rad, gait_id),
     each /joint_setpoints message placed by the latest /gait_state at or before it."""
-    sp = data.messages.get("/joint_setpoints", [])
-    gs = data.messages.get("/gait_state", [])
+    sp = data.messages.get(resolved(topics.JOINT_SETPOINTS), [])
+    gs = data.messages.get(resolved(topics.GAIT_STATE), [])
     if not sp or not gs:
         return {}
     st, gt = _times(sp), _times(gs)
@@ -556,7 +558,7 @@ def write_summary(res: Analysis, data: BagData, trace: Optional[XLTrace],
             lines.append("reference_mean_xl_per_pp: " + " ".join(_fmt(v) for v in ref))
     else:
         lines.append("no /foot_forces: no X/L trace")
-    gt = data.messages.get("/ground_truth", [])
+    gt = data.messages.get(resolved(topics.GROUND_TRUTH), [])
     if gt:
         fell = [m for _, m in gt if m.fell]
         lines.append(f"fell: {bool(fell)}" + (f" ({fell[0].fall_reason})" if fell else ""))

@@ -8,7 +8,6 @@ runner uses, so summary.json means the same thing for both.
 """
 from __future__ import annotations
 
-import json
 import math
 import os
 import signal
@@ -25,17 +24,18 @@ from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 from std_srvs.srv import Trigger
 
+from sd2_common import topics
+from sd2_common.discovery import local_discovery
+from sd2_common.ros_utils import LOCKSTEP_QOS, stamp_ns
+from sd2_common.ticks import TickPairer
 from sd2_control.cog import force_difference
 from sd2_control.config import gait_from_params
-from sd2_learning.driver import TickPairer
 from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, GroundTruth
-from sd2_sim.ros_utils import LOCKSTEP_QOS, stamp_ns
 
 from .mcap_bag import needs_recovery, recover_bag
 from .monitor import RunMonitor
 from .scenarios import Episode
 from .stack_params import write_params_file
-from sd2_sim.fileio import atomic_write_text
 
 EXECUTABLES = {"sim_node": ("sd2_sim", "sim_node"), "pi_controller": ("sd2_control", "pi_controller"),
                "gait_memory": ("sd2_control", "gait_memory"),
@@ -60,8 +60,7 @@ def executable(package: str, name: str) -> str:
 
 
 def child_env() -> dict[str, str]:
-    env = dict(os.environ)
-    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    env = local_discovery(dict(os.environ))
     env["PYTHONUNBUFFERED"] = "1"
     return env
 
@@ -135,11 +134,11 @@ class StackMonitor(Node):
         self.au_pending: list[AdaptiveUnitState] = []
         self.au_done = False
         self.df = math.nan
-        self.create_subscription(GaitState, "/gait_state", self.on_gait, LOCKSTEP_QOS)
-        self.create_subscription(FootForces, "/foot_forces", self.on_forces, LOCKSTEP_QOS)
-        self.create_subscription(GroundTruth, "/ground_truth", self.on_gt, LOCKSTEP_QOS)
-        self.create_subscription(AdaptiveUnitState, "/adaptive_unit/state", self.on_au, LOCKSTEP_QOS)
-        self.start_client = self.create_client(Trigger, "/sim_node/start")
+        self.create_subscription(GaitState, topics.GAIT_STATE, self.on_gait, LOCKSTEP_QOS)
+        self.create_subscription(FootForces, topics.FOOT_FORCES, self.on_forces, LOCKSTEP_QOS)
+        self.create_subscription(GroundTruth, topics.GROUND_TRUTH, self.on_gt, LOCKSTEP_QOS)
+        self.create_subscription(AdaptiveUnitState, topics.ADAPTIVE_UNIT_STATE, self.on_au, LOCKSTEP_QOS)
+        self.start_client = self.create_client(Trigger, topics.SIM_START)
 
     def on_gt(self, m: GroundTruth) -> None:
         if m.fell and not self.fell:
@@ -275,13 +274,13 @@ class Stack:
             extra = () if name == "sim_node" else ("-p", "use_sim_time:=true")
             self.group.start(name, pfile, extra)
         learning = ep.params["adaptive_unit"].get("mode", "off") != "off"
-        want = {"/joint_states": 2, "/foot_forces": 2 if learning else 1, "/joint_commands": 1,
-                "/joint_setpoints": 1, "/gait_state": 2 if learning else 1}
+        want = {topics.JOINT_STATES: 2, topics.FOOT_FORCES: 2 if learning else 1, topics.JOINT_COMMANDS: 1,
+                topics.JOINT_SETPOINTS: 1, topics.GAIT_STATE: 2 if learning else 1}
         if learning:
-            want["/pp_corrections"] = 1
+            want[topics.PP_CORRECTIONS] = 1
         if self.record:
             want = {t: n + 1 for t, n in want.items()}
-            want["/ground_truth"] = 2
+            want[topics.GROUND_TRUTH] = 2
         self.wait_connected(want)
         if self.record:
             self._wait_recorder_topics(want)
@@ -378,27 +377,3 @@ def free_domain_id(start: int, tries: int = 20, listen_s: float = 1.0) -> int:
         if not others:
             return d
     raise LaunchError(f"no free ROS_DOMAIN_ID found in {tries} tries; pass --domain-id")
-
-
-def write_json(path: Path, data: dict) -> None:
-    atomic_write_text(path, json.dumps(data, indent=2, allow_nan=False, default=_json_default) + "\n")
-
-
-def _json_default(o):
-    import numpy as np
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    if isinstance(o, (np.floating, np.integer)):
-        return o.item()
-    raise TypeError(f"not JSON serialisable: {type(o)}")
-
-
-def clean_nans(x):
-    """JSON has no NaN: None instead."""
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    if isinstance(x, dict):
-        return {k: clean_nans(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [clean_nans(v) for v in x]
-    return x

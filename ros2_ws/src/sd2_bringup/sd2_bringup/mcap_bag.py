@@ -30,7 +30,7 @@ import yaml
 from mcap.records import Channel, Message, Schema
 from mcap.stream_reader import StreamReader
 from mcap.writer import CompressionType, Writer
-from sd2_sim.fileio import atomic_write_text
+from sd2_common.fileio import atomic_write_text
 
 LIBRARY = "sd2_bringup.mcap_bag (python mcap writer, rosbag2 layout)"
 SEPARATOR = "=" * 80

@@ -12,7 +12,6 @@ process are taken and written, then the bag is finished; exit code 0.
 from __future__ import annotations
 
 import importlib
-import os
 import re
 import signal
 import sys
@@ -29,6 +28,7 @@ from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSPro
                        ReliabilityPolicy)
 from rclpy.signals import SignalHandlerOptions
 
+from sd2_common.discovery import local_discovery
 from sd2_bringup.mcap_bag import DEFAULT_CHUNK_SIZE, BagWriter, QosProfile, qos_profiles_yaml
 
 
@@ -183,7 +183,7 @@ class RecorderNode(Node):
 
 
 def main(args: Optional[List[str]] = None) -> int:
-    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    local_discovery()
     # Own signal handling: on SIGINT/SIGTERM we stop spinning but keep the
     # context alive, so messages already in the process can still be taken.
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)

@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 import yaml
-from sd2_sim.fileio import atomic_write_text
+from sd2_common.fileio import atomic_write_text
 
 # node name -> (package, config file)
 NODES = {

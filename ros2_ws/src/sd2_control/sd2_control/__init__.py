@@ -9,7 +9,6 @@ from .cog import (
     pp_to_phase,
 )
 from .gait import (
-    JOINT_NAMES,
     Gait,
     GaitMemory,
     GaitMemoryConfig,
@@ -21,6 +20,6 @@ from .pi_controller import InputWatchdog, PIController, WatchdogDecision
 
 __all__ = [
     "CogEstimate", "cog_projection", "cog_x_over_l", "equation_for_phase", "force_difference",
-    "phase_to_pp", "pp_to_phase", "JOINT_NAMES", "Gait", "GaitMemory", "GaitMemoryConfig",
+    "phase_to_pp", "pp_to_phase", "Gait", "GaitMemory", "GaitMemoryConfig",
     "GaitStateData", "interpolate", "mirror_pp", "InputWatchdog", "PIController", "WatchdogDecision",
 ]

@@ -8,7 +8,7 @@ from typing import Any, Mapping
 import numpy as np
 import yaml
 
-from sd2_sim.params import ParamSpec, resolve
+from sd2_common.params import ParamSpec, resolve
 
 from .gait import Gait, GaitMemory
 from .pi_controller import ANTIWINDUP_STRATEGIES, InputWatchdog, PIController

@@ -16,14 +16,11 @@ from typing import Any, Iterable, Optional, Sequence, Union
 import numpy as np
 import yaml
 
-from .cog import pp_to_phase
-from sd2_sim.fileio import atomic_write_text
+from sd2_common.fileio import atomic_write_text, nan_to_none, none_to_nan
+from sd2_common.robot import JOINT_NAMES, N_JOINTS
 
-JOINT_NAMES: tuple[str, ...] = (
-    "left_hip_pitch", "left_hip_roll", "left_ankle_pitch", "left_ankle_roll",
-    "right_hip_pitch", "right_hip_roll", "right_ankle_pitch", "right_ankle_roll",
-)
-N_JOINTS = 8
+from .cog import pp_to_phase
+
 N_PPS = 8
 ROLL_JOINTS = (1, 3, 5, 7)
 SWING_LEGS = ("none", "left", "right")
@@ -66,18 +63,6 @@ def interpolate(start: np.ndarray, target: np.ndarray, index: int, n: int) -> np
     """
     w = (index + 1) / n
     return (1.0 - w) * start + w * target
-
-
-def _nan_to_none(arr: Optional[np.ndarray]) -> Optional[list]:
-    if arr is None:
-        return None
-    return [None if math.isnan(x) else float(x) for x in arr.tolist()]
-
-
-def _none_to_nan(values: Optional[Sequence[Optional[float]]]) -> Optional[np.ndarray]:
-    if values is None:
-        return None
-    return np.array([math.nan if x is None else float(x) for x in values], dtype=float)
 
 
 @dataclass(eq=False)
@@ -158,12 +143,12 @@ class Gait:
             "setpoints_per_phase": self.setpoints_per_phase,
             "slope_deg": None if math.isnan(self.slope_deg) else self.slope_deg,
             "learned": self.learned,
-            "df_bal_n": _nan_to_none(self.df_bal),
-            "x_over_l_design": _nan_to_none(self.x_over_l_design),
+            "df_bal_n": nan_to_none(self.df_bal),
+            "x_over_l_design": nan_to_none(self.x_over_l_design),
             "swing_leg": list(self.swing_leg),
             "notes": self.notes,
             "df_bal_trace_n": None if self.df_bal_trace is None
-            else [_nan_to_none(row) for row in self.df_bal_trace],
+            else [nan_to_none(row) for row in self.df_bal_trace],
         }
 
     @classmethod
@@ -190,12 +175,12 @@ class Gait:
             setpoints_per_phase=d.get("setpoints_per_phase", 250),
             slope_deg=math.nan if slope is None else slope,
             learned=d.get("learned", False),
-            df_bal=_none_to_nan(d.get("df_bal_n")),
-            x_over_l_design=_none_to_nan(d.get("x_over_l_design")),
+            df_bal=none_to_nan(d.get("df_bal_n")),
+            x_over_l_design=none_to_nan(d.get("x_over_l_design")),
             swing_leg=tuple(d.get("swing_leg", DEFAULT_SWING_LEG)),
             notes=d.get("notes", ""),
             df_bal_trace=None if d.get("df_bal_trace_n") is None
-            else np.array([_none_to_nan(row) for row in d["df_bal_trace_n"]], dtype=float),
+            else np.array([none_to_nan(row) for row in d["df_bal_trace_n"]], dtype=float),
         )
 
 

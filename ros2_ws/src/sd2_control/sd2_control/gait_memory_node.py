@@ -14,25 +14,24 @@ from rclpy.node import Node
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 
+from sd2_common import topics
+from sd2_common.robot import JOINT_NAMES, by_joint_name
+from sd2_common.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns, to_stamp
 from sd2_msgs.msg import GaitState, PPCorrection
-from sd2_sim.robot_params import JOINT_NAMES
-from sd2_sim.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns, to_stamp
 
 from .config import GAIT_SPECS, gait_from_params
 from .sequencer import store_learned_gait
 
 _MODES = {PPCorrection.MODE_STATIC: "static", PPCorrection.MODE_PSEUDO_DYNAMIC: "pseudo_dynamic"}
-_INDEX = {n: i for i, n in enumerate(JOINT_NAMES)}
 
 
 def correction_delta(msg: PPCorrection) -> np.ndarray | None:
     """The correction as 8 values in the conventions order; None if malformed."""
-    if len(msg.delta) != 8 or len(msg.name) != 8 or set(msg.name) != set(JOINT_NAMES):
+    try:
+        d = by_joint_name(msg.name, msg.delta, "delta")
+    except ValueError:
         return None
-    d = np.empty(8)
-    for n, x in zip(msg.name, msg.delta):
-        d[_INDEX[n]] = x
-    return d if np.all(np.isfinite(d)) and msg.pp <= 7 and msg.mode in _MODES else None
+    return d if msg.pp <= 7 and msg.mode in _MODES else None
 
 
 class GaitMemoryNode(Node):
@@ -48,10 +47,10 @@ class GaitMemoryNode(Node):
         self.done_ns = -1
         self.applied = 0
         self.rejected = 0
-        self.pub_sp = self.create_publisher(JointState, "/joint_setpoints", LOCKSTEP_QOS)
-        self.pub_gs = self.create_publisher(GaitState, "/gait_state", LOCKSTEP_QOS)
-        self.create_subscription(JointState, "/joint_states", self.on_state, LOCKSTEP_QOS)
-        self.create_subscription(PPCorrection, "/pp_corrections", self.on_correction, LOCKSTEP_QOS)
+        self.pub_sp = self.create_publisher(JointState, topics.JOINT_SETPOINTS, LOCKSTEP_QOS)
+        self.pub_gs = self.create_publisher(GaitState, topics.GAIT_STATE, LOCKSTEP_QOS)
+        self.create_subscription(JointState, topics.JOINT_STATES, self.on_state, LOCKSTEP_QOS)
+        self.create_subscription(PPCorrection, topics.PP_CORRECTIONS, self.on_correction, LOCKSTEP_QOS)
         self.create_service(Trigger, "~/store_learned", self.on_store)
         g = self.seq.memory.current_gait
         self.get_logger().info(

@@ -14,24 +14,21 @@ import numpy as np
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
+from sd2_common import topics
+from sd2_common.robot import JOINT_NAMES, by_joint_name
+from sd2_common.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns
 from sd2_msgs.msg import JointCommand
-from sd2_sim.robot_params import JOINT_NAMES
-from sd2_sim.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns
 
 from .config import PI_SPECS, pi_from_params
-
-_INDEX = {n: i for i, n in enumerate(JOINT_NAMES)}
 
 
 def positions(msg: JointState) -> np.ndarray | None:
     """8 positions in the conventions order, or None if the message does not
     name exactly the robot's joints or holds a non-finite value."""
-    if len(msg.position) != 8 or len(msg.name) != 8 or set(msg.name) != set(JOINT_NAMES):
+    try:
+        return by_joint_name(msg.name, msg.position, "positions")
+    except ValueError:
         return None
-    q = np.empty(8)
-    for n, x in zip(msg.name, msg.position):
-        q[_INDEX[n]] = x
-    return q if np.all(np.isfinite(q)) else None
 
 
 class PIControllerNode(Node):
@@ -47,9 +44,9 @@ class PIControllerNode(Node):
         self.last_state_t = None
         self.done_ns = -1
         self.rejected = 0
-        self.pub = self.create_publisher(JointCommand, "/joint_commands", LOCKSTEP_QOS)
-        self.create_subscription(JointState, "/joint_states", self.on_state, LOCKSTEP_QOS)
-        self.create_subscription(JointState, "/joint_setpoints", self.on_setpoint, LOCKSTEP_QOS)
+        self.pub = self.create_publisher(JointCommand, topics.JOINT_COMMANDS, LOCKSTEP_QOS)
+        self.create_subscription(JointState, topics.JOINT_STATES, self.on_state, LOCKSTEP_QOS)
+        self.create_subscription(JointState, topics.JOINT_SETPOINTS, self.on_setpoint, LOCKSTEP_QOS)
         if not self.lockstep:
             self.create_timer(0.05, self.on_watchdog)
         self.get_logger().info(f"PI p={self.p['p']} i={self.p['i']} clamp "

@@ -3,7 +3,6 @@
 from .adaptive_unit import (
     JOINT_NEURON_TO_JOINTS,
     N_JOINT_NEURONS,
-    N_JOINTS,
     UD_DOWN,
     UD_UP,
     AdaptiveUnit,
@@ -16,7 +15,6 @@ __all__ = [
     "AdaptiveUnit",
     "Decision",
     "JOINT_NEURON_TO_JOINTS",
-    "N_JOINTS",
     "N_JOINT_NEURONS",
     "UD_DOWN",
     "UD_UP",

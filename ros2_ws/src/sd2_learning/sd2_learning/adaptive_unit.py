@@ -21,10 +21,9 @@ from numbers import Real
 from typing import Any, Collection, Mapping
 
 import numpy as np
-from sd2_sim.fileio import atomic_write_text
 
-N_JOINTS = 8
-"""Length of every joint vector (order in docs/conventions.md)."""
+from sd2_common.fileio import atomic_write_text
+from sd2_common.robot import N_JOINTS
 
 N_JOINT_NEURONS = 3
 """Joint neurons per PP: j = 1 hip pitch pair, 2 left ankle pitch, 3 right ankle pitch."""

@@ -13,12 +13,13 @@ from __future__ import annotations
 import numpy as np
 from rclpy.node import Node
 
+from sd2_common import topics
+from sd2_common.robot import JOINT_NAMES
+from sd2_common.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns, to_stamp
+from sd2_common.ticks import TickPairer
 from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, PPCorrection
-from sd2_sim.robot_params import JOINT_NAMES
-from sd2_sim.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns, to_stamp
 
 from .config import AU_SPECS, au_from_params
-from .driver import TickPairer
 
 _MODE = {"static": PPCorrection.MODE_STATIC, "pseudo_dynamic": PPCorrection.MODE_PSEUDO_DYNAMIC}
 
@@ -33,10 +34,10 @@ class AdaptiveUnitNode(Node):
         self.done_ns = -1
         self.rejected = 0
         self.saved = False
-        self.pub_c = self.create_publisher(PPCorrection, "/pp_corrections", LOCKSTEP_QOS)
-        self.pub_s = self.create_publisher(AdaptiveUnitState, "/adaptive_unit/state", LOCKSTEP_QOS)
-        self.create_subscription(FootForces, "/foot_forces", self.on_forces, LOCKSTEP_QOS)
-        self.create_subscription(GaitState, "/gait_state", self.on_gait_state, LOCKSTEP_QOS)
+        self.pub_c = self.create_publisher(PPCorrection, topics.PP_CORRECTIONS, LOCKSTEP_QOS)
+        self.pub_s = self.create_publisher(AdaptiveUnitState, topics.ADAPTIVE_UNIT_STATE, LOCKSTEP_QOS)
+        self.create_subscription(FootForces, topics.FOOT_FORCES, self.on_forces, LOCKSTEP_QOS)
+        self.create_subscription(GaitState, topics.GAIT_STATE, self.on_gait_state, LOCKSTEP_QOS)
         c = self.driver.config
         a = self.driver.au.params
         self.get_logger().info(

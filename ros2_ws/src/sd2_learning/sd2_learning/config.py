@@ -6,8 +6,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from sd2_common.params import ParamSpec, dataclass_specs, resolve
 from sd2_control.config import load_gait
-from sd2_sim.params import ParamSpec, dataclass_specs, resolve
 
 from .adaptive_unit import AdaptiveUnit, AUParams
 from .driver import MODES, DriverConfig, LearningDriver

@@ -49,57 +49,6 @@ class GaitPosition:
         return self.phase % 8 + 1, 0
 
 
-class TickPairer:
-    """Pairs the foot forces of t with the gait state emitted at t - period,
-    as on_tick wants them, from messages that arrive in any order (the
-    adaptive-unit node and the stack launcher both listen to the graph).
-
-    The first force stamp after start (or reset) has no gait state before it;
-    every later one waits until the state of t - period has arrived. A stamp
-    is handed out once: re-sent or older forces are ignored."""
-
-    def __init__(self, keep_ns: int = 1_000_000_000) -> None:
-        self.keep_ns = keep_ns
-        self.reset()
-        self.last_ns = -1
-
-    def reset(self) -> None:
-        """A new simulation: its first tick has no gait state before it."""
-        self._forces: dict[int, object] = {}
-        self._states: dict[int, tuple[object, int]] = {}
-        self._first_ns: Optional[int] = None
-
-    def add_state(self, ns: int, state, period_ns: int) -> None:
-        self._states[ns] = (state, period_ns)
-
-    def add_forces(self, ns: int, forces) -> bool:
-        """False for a stamp already handed out (or older)."""
-        if ns <= self.last_ns:
-            return False
-        if self._first_ns is None:
-            self._first_ns = ns
-        self._forces[ns] = forces
-        return True
-
-    def ready(self):
-        """(ns, forces, gait state or None) for every stamp that can be judged, in order."""
-        for ns in sorted(self._forces):
-            state = None
-            if ns != self._first_ns:
-                prev = [k for k in self._states if k < ns]
-                if not prev:
-                    return
-                k = max(prev)
-                state, period_ns = self._states[k]
-                if k + period_ns < ns:
-                    return          # the gait state of t - period has not arrived yet
-            forces = self._forces.pop(ns)
-            self.last_ns = ns
-            for k in [k for k in self._states if k < ns - self.keep_ns]:
-                del self._states[k]
-            yield ns, forces, state
-
-
 @dataclass
 class DriverConfig:
     mode: str = "static"

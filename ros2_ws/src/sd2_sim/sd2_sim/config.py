@@ -6,7 +6,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from .params import ParamSpec, dataclass_specs, resolve
+from sd2_common.params import ParamSpec, dataclass_specs, resolve
+
 from .robot_params import RobotParams
 from .terrain import KINDS, MAX_SLOPE_DEG, Terrain
 

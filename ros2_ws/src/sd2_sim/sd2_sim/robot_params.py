@@ -15,11 +15,8 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
-# Conventions order (docs/conventions.md); every 8-vector uses it.
-JOINT_NAMES: tuple[str, ...] = (
-    "left_hip_pitch", "left_hip_roll", "left_ankle_pitch", "left_ankle_roll",
-    "right_hip_pitch", "right_hip_roll", "right_ankle_pitch", "right_ankle_roll",
-)
+from sd2_common.robot import JOINT_NAMES
+
 # Contact spheres, in the order of GroundTruth.contact_forces.
 CONTACT_NAMES: tuple[str, ...] = (
     "left_toe", "left_heel", "left_third", "right_toe", "right_heel", "right_third",

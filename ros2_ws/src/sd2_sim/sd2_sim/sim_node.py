@@ -23,9 +23,11 @@ from visualization_msgs.msg import Marker, MarkerArray
 from sd2_msgs.msg import FootForces, GroundTruth, JointCommand
 from sd2_msgs.srv import ResetRobot, SetTerrain
 
+from sd2_common import topics
+from sd2_common.robot import JOINT_NAMES, by_joint_name
+from sd2_common.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns, to_stamp
+
 from .config import SIM_SPECS, sim_setup
-from .robot_params import JOINT_NAMES
-from .ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns, to_stamp
 from .simulator import Simulator
 from .terrain import Terrain
 from .visual import robot_shapes, write_gif
@@ -70,15 +72,15 @@ class SimNode(Node):
         self.started = False
         self._fall_logged = False
 
-        self.pub_clock = self.create_publisher(Clock, "/clock", LOCKSTEP_QOS)
-        self.pub_js = self.create_publisher(JointState, "/joint_states", LOCKSTEP_QOS)
-        self.pub_ff = self.create_publisher(FootForces, "/foot_forces", LOCKSTEP_QOS)
-        self.pub_gt = self.create_publisher(GroundTruth, "/ground_truth", LOCKSTEP_QOS)
+        self.pub_clock = self.create_publisher(Clock, topics.CLOCK, LOCKSTEP_QOS)
+        self.pub_js = self.create_publisher(JointState, topics.JOINT_STATES, LOCKSTEP_QOS)
+        self.pub_ff = self.create_publisher(FootForces, topics.FOOT_FORCES, LOCKSTEP_QOS)
+        self.pub_gt = self.create_publisher(GroundTruth, topics.GROUND_TRUTH, LOCKSTEP_QOS)
         self.marker_every = p["marker_every"]
-        self.pub_markers = self.create_publisher(MarkerArray, "/robot_markers", LOCKSTEP_QOS)
+        self.pub_markers = self.create_publisher(MarkerArray, topics.ROBOT_MARKERS, LOCKSTEP_QOS)
         self.video_path, self.video_every = p["video_path"], p["video_every"]
         self.frames: list = []
-        self.create_subscription(JointCommand, "/joint_commands", self.on_command, LOCKSTEP_QOS)
+        self.create_subscription(JointCommand, topics.JOINT_COMMANDS, self.on_command, LOCKSTEP_QOS)
         self.create_service(Trigger, "~/start", self.on_start)
         self.create_service(SetTerrain, "~/set_terrain", self.on_set_terrain)
         self.create_service(ResetRobot, "~/reset", self.on_reset)
@@ -179,19 +181,11 @@ class SimNode(Node):
         err = None
         if msg.mode != self.mode:
             err = f"mode {msg.mode} but the actuators are in {self.setup.robot.actuator_mode} mode"
-        elif len(msg.command) != 8:
-            err = f"{len(msg.command)} values, want 8"
-        elif msg.name and (len(msg.name) != 8 or set(msg.name) != set(JOINT_NAMES)):
-            err = f"joint names {list(msg.name)} do not match {list(JOINT_NAMES)}"
         else:
-            cmd = np.asarray(msg.command, float)
-            if msg.name:
-                order = {n: i for i, n in enumerate(msg.name)}
-                cmd = cmd[[order[n] for n in JOINT_NAMES]]
-            if not np.all(np.isfinite(cmd)):
-                err = f"non-finite command {cmd.tolist()}"
-            else:
-                return cmd
+            try:
+                return by_joint_name(msg.name, msg.command, "command", unnamed_ok=True)
+            except ValueError as e:
+                err = str(e)
         self.rejected += 1
         self.get_logger().error(f"rejected /joint_commands ({self.rejected} so far): {err}")
         return None
@@ -251,10 +245,7 @@ class SimNode(Node):
             terrain = _terrain(req.kind, req.slope_deg, req.course_start)
             q = self.setup.q0
             if req.name:
-                if len(req.name) != len(req.position) or set(req.name) != set(JOINT_NAMES):
-                    raise ValueError("name/position must give all 8 joints")
-                order = {n: i for i, n in enumerate(req.name)}
-                q = np.asarray(req.position, float)[[order[n] for n in JOINT_NAMES]]
+                q = by_joint_name(req.name, req.position, "reset position")
             self.obs = self.sim.reset(terrain, q, float(req.x))
             self._fall_logged = False
             res.success, res.message = True, f"reset on {terrain}"

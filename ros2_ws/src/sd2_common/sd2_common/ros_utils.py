@@ -18,6 +18,7 @@ from rclpy.parameter import Parameter
 from rclpy.signals import SignalHandlerOptions
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
+from .discovery import local_discovery
 from .params import ParamSpec, resolve
 
 # Lockstep must lose nothing: reliable, and deep enough for a slow subscriber.
@@ -74,7 +75,7 @@ def spin_node(factory: Callable[[], Node], args=None) -> int:
     The signals only set a flag that the spin loop checks: letting rclpy's
     own handler shut the context down while the executor is taking a message
     makes the take fail with a RuntimeError instead of a clean exit."""
-    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    local_discovery()
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     stop = {"requested": False}
 

@@ -1,10 +1,16 @@
 """Files that are either complete or not there: every file the project writes
 (gaits, neuron values, summaries, parameter files, bag metadata) goes through
-`atomic_write_text`. No ROS here."""
+`atomic_write_text`. JSON has no NaN: `nan_to_none` / `none_to_nan` are the
+one conversion. No ROS here."""
 from __future__ import annotations
 
+import json
+import math
 import os
 import tempfile
+from typing import Any, Optional, Sequence
+
+import numpy as np
 
 
 def atomic_write_text(path: str | os.PathLike, text: str) -> None:
@@ -37,3 +43,31 @@ def replace_section(path: str | os.PathLike, begin: str, end: str, text: str,
     else:
         doc = doc.rstrip("\n") + "\n\n" + text + "\n"
     atomic_write_text(path, doc)
+
+
+def nan_to_none(x: Any) -> Any:
+    """JSON has no NaN (or inf): None instead, in nested dicts, lists, tuples
+    and numpy arrays; numpy scalars become Python numbers."""
+    if isinstance(x, np.ndarray):
+        x = x.tolist()
+    elif isinstance(x, (np.floating, np.integer)):
+        x = x.item()
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    if isinstance(x, dict):
+        return {k: nan_to_none(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [nan_to_none(v) for v in x]
+    return x
+
+
+def none_to_nan(values: Optional[Sequence[Optional[float]]]) -> Optional[np.ndarray]:
+    """The inverse for a vector read back from JSON/YAML: None -> NaN."""
+    if values is None:
+        return None
+    return np.array([math.nan if x is None else float(x) for x in values], dtype=float)
+
+
+def write_json(path: str | os.PathLike, data: Any, indent: int = 2) -> None:
+    """`data` as JSON (NaN -> null), atomically."""
+    atomic_write_text(path, json.dumps(nan_to_none(data), indent=indent, allow_nan=False) + "\n")

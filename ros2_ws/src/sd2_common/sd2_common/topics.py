@@ -1,0 +1,32 @@
+"""The graph's topic and service names, relative, so that every node can be
+namespaced (`-r __ns:=/robot1`) and remapped (`-r joint_commands:=...`).
+
+`/clock` is the one absolute name: rclpy's time source listens on `/clock`
+whatever the node's namespace. In the bag (and in analysis code reading it)
+the names appear resolved in the root namespace: `resolved(FOOT_FORCES)`.
+"""
+from __future__ import annotations
+
+CLOCK = "/clock"
+JOINT_STATES = "joint_states"
+FOOT_FORCES = "foot_forces"
+GROUND_TRUTH = "ground_truth"
+ROBOT_MARKERS = "robot_markers"
+JOINT_COMMANDS = "joint_commands"
+JOINT_SETPOINTS = "joint_setpoints"
+GAIT_STATE = "gait_state"
+PP_CORRECTIONS = "pp_corrections"
+ADAPTIVE_UNIT_STATE = "adaptive_unit/state"
+
+# Services (the servers declare them private, `~/start`; clients use these).
+SIM_START = "sim_node/start"
+SIM_SET_TERRAIN = "sim_node/set_terrain"
+SIM_RESET = "sim_node/reset"
+GAIT_STORE_LEARNED = "gait_memory/store_learned"
+
+
+def resolved(name: str, namespace: str = "/") -> str:
+    """A relative name as it appears in `namespace` ('/': the root)."""
+    if name.startswith("/"):
+        return name
+    return namespace.rstrip("/") + "/" + name
