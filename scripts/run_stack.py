@@ -27,12 +27,13 @@ import time
 from datetime import datetime
 from pathlib import Path
 
-os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-
-from sd2_bringup.launcher import (LaunchError, Stack, Terminated, choose_domain, domain_arg,  # noqa: E402
+from sd2_bringup.launcher import (LaunchError, Stack, Terminated, choose_domain, domain_arg,
                                   positive_int, prepare_out_dir, write_results)
-from sd2_bringup.scenarios import SCENARIOS, episodes  # noqa: E402
-from sd2_bringup.stack_params import check_stack_params  # noqa: E402
+from sd2_bringup.scenarios import SCENARIOS, episodes
+from sd2_bringup.stack_params import check_stack_params
+from sd2_common.discovery import local_discovery
+
+local_discovery()
 
 ROOT = Path(__file__).resolve().parents[1]
 def parse_args(argv=None) -> argparse.Namespace:

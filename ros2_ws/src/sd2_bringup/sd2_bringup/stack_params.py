@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 import yaml
-from sd2_sim.fileio import atomic_write_text
+from sd2_common.fileio import atomic_write_text
 
 # node name -> (package, config file)
 NODES = {
@@ -111,7 +111,7 @@ def check_stack_params(params: Mapping[str, Mapping[str, Any]], source: str = "p
     """Names, types and ranges of every node's parameters, before any node
     starts: an unknown name or node, or a bad value, is a ValueError that
     names the node and the parameter (the nodes check again on start)."""
-    from sd2_sim.params import resolve
+    from sd2_common.params import resolve
     check_sections(params, source)
     specs = node_specs()
     for node, values in params.items():
