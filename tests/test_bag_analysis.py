@@ -50,7 +50,12 @@ def stamp(ns: int) -> dict:
     return {"stamp": {"sec": ns // 10**9, "nanosec": ns % 10**9}, "frame_id": ""}
 
 
-def build_bag(bag: Path, learned_offset: float = 0.0, rounds=((30, 25), (10, 8))) -> None:
+def build_bag(bag: Path, learned_offset: float = 0.0, rounds=((30, 25), (10, 8)),
+              state_lead_ns: int = 1_000_000, last_inactive: bool = False) -> None:
+    """state_lead_ns: how long before its setpoint's force reading a gait
+    state is stamped. In the graph it is one period: the state stamped t is
+    executed until the forces of t + period are read, and the next state
+    carries the same stamp as those forces."""
     src = MessageDefinitionSource(
         prefixes=[sys.prefix],
         package_msg_dirs={"sd2_msgs": ROOT / "ros2_ws" / "src" / "sd2_msgs" / "msg"})
@@ -72,12 +77,12 @@ def build_bag(bag: Path, learned_offset: float = 0.0, rounds=((30, 25), (10, 8))
             for i in range(SPP):
                 t = T0 + k * PERIOD_NS
                 # gait state stamped 1 ms before its setpoint's force reading ("at or before")
-                put("/gait_state", {"header": stamp(t - 1_000_000), "pp": phase % 8,
+                put("/gait_state", {"header": stamp(t - state_lead_ns), "pp": phase % 8,
                                     "phase": phase, "setpoint_index": i,
                                     "setpoints_per_phase": SPP, "step_count": step,
                                     "setpoint_period": 0.028, "gait_id": "level",
                                     "learned": step == 1, "gait_slope_deg": 0.0,
-                                    "holding": False}, t - 1_000_000)
+                                    "holding": False}, t - state_lead_ns)
                 f = END_FORCES.get((step, phase), [10, 10, 10, 10]) if i == SPP - 1 \
                     else [10, 10, 10, 10]
                 put("/foot_forces", {"header": stamp(t), "left_toe": float(f[0]),
@@ -99,7 +104,7 @@ def build_bag(bag: Path, learned_offset: float = 0.0, rounds=((30, 25), (10, 8))
                 "z": 0.1 * s, "ud": 1, "joint": 1, "direction": 1, "dq": 0.015 * math.pi / 180,
                 "w": [0.5 + 0.01 * s, 0.5, 0.5], "v": [0.5] * 12,
                 "joint_change": [0.001 * s, 0, 0, 0, 0.001 * s, 0, 0, 0],
-                "converged": s >= conv_at, "active": True}, t)
+                "converged": s >= conv_at, "active": not (last_inactive and s == n)}, t)
     w.close()
 
 
@@ -144,6 +149,28 @@ def test_trace_phases_and_mean_xl_per_pp(bag):
     assert mean_xl_per_pp(tr, window=2)[2] == pytest.approx((1.25 + 1.0 + 2 * EVEN_A) / 4)
     with pytest.raises(ValueError):
         mean_xl_per_pp(tr, window=0)
+
+
+def test_graph_stamping_pairs_forces_with_the_state_before_them(tmp_path):
+    """As in the graph (and as the launcher's monitor pairs them): the forces
+    of t belong to the gait state stamped t - period, not to the state
+    stamped t that answers them. Paired the other way (main before #12),
+    every end-of-phase reading was counted at the next PP."""
+    build_bag(tmp_path / "bag", state_lead_ns=PERIOD_NS)
+    tr = xl_trace(read_bag(tmp_path))
+    means = mean_xl_per_pp(tr)
+    for pp, v in EXPECTED_PP.items():
+        assert means[pp] == pytest.approx(v, abs=1e-12)
+    assert tr.setpoint_in_step[1:].tolist() == list(range(8 * SPP)) * 2
+
+
+def test_the_converging_step_published_inactive_is_counted(tmp_path):
+    """The adaptive unit publishes the step that converges with active =
+    False; the analysis dropped it and said one step fewer, not converged."""
+    build_bag(tmp_path / "bag", rounds=((12, 12), (7, 99)), last_inactive=True)
+    data = read_bag(tmp_path)
+    rounds = rounds_summary(training_trace(data, xl_trace(data)))
+    assert [(d["round"], d["training_steps"], d["converged"]) for d in rounds] == [(1, 12, True), (2, 7, False)]
 
 
 def test_training_rounds(bag):

@@ -25,6 +25,7 @@ from mcap_ros2.decoder import DecoderFactory
 
 from sd2_bringup.mcap_bag import find_mcap_files, iter_bag_messages
 from sd2_common import topics
+from sd2_common.ticks import judging_state
 from sd2_common.topics import resolved
 
 N_PP = 8
@@ -153,9 +154,21 @@ class XLTrace:
 
 
 def xl_trace(data: BagData) -> Optional[XLTrace]:
-    ff = data.messages.get(resolved(topics.FOOT_FORCES), [])
-    if not ff:
+    """X/L and gait position of every force reading, each paired with its
+    gait state by the rule the adaptive unit and the launcher's monitor use
+    (sd2_common.ticks.judging_state): the forces of t with the state emitted
+    at t - period; no state (phase 0) for the first tick of a simulation or
+    when that state is missing. A re-sent force stamp counts once."""
+    ff_all = data.messages.get(resolved(topics.FOOT_FORCES), [])
+    if not ff_all:
         return None
+    seen: set = set()
+    ff = []
+    for entry in ff_all:
+        ns = stamp_ns(entry[1])
+        if ns not in seen:
+            seen.add(ns)
+            ff.append(entry)
     t = _times(ff)
     forces = np.array([[m.left_toe, m.left_heel, m.right_toe, m.right_heel] for _, m in ff],
                       dtype=float)
@@ -170,22 +183,20 @@ def xl_trace(data: BagData) -> Optional[XLTrace]:
     learned = np.zeros(n, dtype=bool)
     gait_id = [""] * n
     if gs:
-        gt = _times(gs)
-        order = np.argsort(gt, kind="stable")
-        gt = gt[order]
-        gmsgs = [gs[i][1] for i in order]
-        # Latest gait state at or before each force sample; a float tolerance of
-        # 1 ns keeps equal stamps together.
-        idx = np.searchsorted(gt, t + 1e-9, side="right") - 1
-        cols = np.array([[g.phase, g.pp, g.setpoint_index, g.setpoints_per_phase, g.step_count,
-                          g.holding, g.learned] for g in gmsgs], dtype=np.int64)
-        ok = idx >= 0
-        sel = cols[idx[ok]]
-        phase[ok], pp[ok], spi[ok], spp[ok], step[ok] = sel[:, 0], sel[:, 1], sel[:, 2], \
-            np.maximum(sel[:, 3], 1), sel[:, 4]
-        holding[ok], learned[ok] = sel[:, 5].astype(bool), sel[:, 6].astype(bool)
-        for k in np.nonzero(ok)[0]:
-            gait_id[k] = gmsgs[idx[k]].gait_id
+        by_ns = {}
+        for _, g in gs:
+            by_ns.setdefault(stamp_ns(g), g)
+        g_ns = sorted(by_ns)
+        gmsgs = [by_ns[k] for k in g_ns]
+        periods = [int(round(g.setpoint_period * 1e9)) for g in gmsgs]
+        for k, (_, m) in enumerate(ff):
+            i, current = judging_state(g_ns, periods, stamp_ns(m))
+            if not current:
+                continue
+            g = gmsgs[i]
+            phase[k], pp[k], spi[k] = g.phase, g.pp, g.setpoint_index
+            spp[k], step[k] = max(int(g.setpoints_per_phase), 1), g.step_count
+            holding[k], learned[k], gait_id[k] = bool(g.holding), bool(g.learned), g.gait_id
     xl = xl_from_forces(forces, phase)
     return XLTrace(t, forces, xl, phase, pp, spi, spp, step, holding, learned, gait_id)
 
@@ -247,7 +258,9 @@ def _fixed(rows: List[Sequence[float]], width: int) -> np.ndarray:
 
 
 def training_trace(data: BagData, xl: Optional[XLTrace] = None) -> Optional[TrainingTrace]:
-    au = [(t, m) for t, m in data.messages.get(resolved(topics.ADAPTIVE_UNIT_STATE), []) if m.active]
+    # Every state, the converging step too: the adaptive unit publishes the
+    # step that ends a round with active = False.
+    au = [(t, m) for t, m in data.messages.get(resolved(topics.ADAPTIVE_UNIT_STATE), [])]
     if not au:
         return None
     ms = [m for _, m in au]

@@ -3,7 +3,20 @@ from messages that arrive in any order: the adaptive unit judges a tick on
 that pair, and the launcher's monitor must see the same pairs. No ROS here."""
 from __future__ import annotations
 
-from typing import Optional
+from bisect import bisect_left
+from typing import Optional, Sequence
+
+
+def judging_state(stamps: Sequence[int], periods: Sequence[int], ns: int) -> tuple[int, bool]:
+    """The pairing rule, for the live pairer below and for a recorded bag
+    (bag_analysis): the index of the latest gait state stamped before the
+    forces of `ns` (-1: none), and whether it is the state of ns - period
+    (its stamp + its period >= ns), i.e. the setpoint the robot was
+    executing when the forces were read. `stamps` sorted ascending."""
+    i = bisect_left(stamps, ns) - 1
+    if i < 0:
+        return -1, False
+    return i, stamps[i] + periods[i] >= ns
 
 
 class TickPairer:
@@ -43,13 +56,11 @@ class TickPairer:
         for ns in sorted(self._forces):
             state = None
             if ns != self._first_ns:
-                prev = [k for k in self._states if k < ns]
-                if not prev:
-                    return
-                k = max(prev)
-                state, period_ns = self._states[k]
-                if k + period_ns < ns:
+                keys = sorted(self._states)
+                i, current = judging_state(keys, [self._states[k][1] for k in keys], ns)
+                if not current:
                     return          # the gait state of t - period has not arrived yet
+                state = self._states[keys[i]][0]
             forces = self._forces.pop(ns)
             self.last_ns = ns
             for k in [k for k in self._states if k < ns - self.keep_ns]:
