@@ -9,6 +9,7 @@ runner uses, so summary.json means the same thing for both.
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import os
 import signal
@@ -141,6 +142,8 @@ class StackMonitor(Node):
         self.create_subscription(GroundTruth, topics.GROUND_TRUTH, self.on_gt, LOCKSTEP_QOS)
         self.create_subscription(AdaptiveUnitState, topics.ADAPTIVE_UNIT_STATE, self.on_au, LOCKSTEP_QOS)
         self.start_client = self.create_client(Trigger, topics.SIM_START)
+        self.rejection_clients = {n: self.create_client(Trigger, topics.rejections_service(n))
+                                  for n in Stack.NODES}
 
     def on_gt(self, m: GroundTruth) -> None:
         if m.fell and not self.fell:
@@ -229,6 +232,7 @@ class Stack:
         self.recorder: Optional[Proc] = None
         self.wall0 = time.monotonic()
         self.interrupted = False
+        self.rejected: dict[str, dict[str, int]] = {}     # node -> reason -> messages
 
     # ---- graph plumbing
     def spin_for(self, seconds: float) -> None:
@@ -297,9 +301,26 @@ class Stack:
             if time.monotonic() - t_start > 10:
                 raise LaunchError("sim_node did not answer ~/start")
         reason = self._watch(ep)
+        self.collect_rejections()
         codes = self.group.stop(set(self.NODES))
         bad = {n: c for n, c in codes.items() if c not in (0, -2, 130)}
         return {"stop_reason": reason, "exit_codes": codes, "bad_exits": bad}
+
+    def collect_rejections(self, timeout: float = 3.0) -> None:
+        """Each node's count of rejected messages per reason (its
+        ~/rejections service), added up over the episodes."""
+        futs = {n: c.call_async(Trigger.Request()) for n, c in self.node.rejection_clients.items()
+                if c.service_is_ready()}
+        end = time.monotonic() + timeout
+        while time.monotonic() < end and not all(f.done() for f in futs.values()):
+            self.executor.spin_once(timeout_sec=0.05)
+        for n, f in futs.items():
+            if not f.done() or f.result() is None:
+                self.rejected.setdefault(n, {})["(no answer)"] = 1
+                continue
+            counts = self.rejected.setdefault(n, {})
+            for reason, k in json.loads(f.result().message).items():
+                counts[reason] = self.rejected.get(n, {}).get(reason, 0) + int(k)
 
     def _wait_recorder_topics(self, want: dict[str, int], timeout: float = 20.0) -> None:
         """The recorder subscribes to a topic once it has seen its publisher."""
@@ -342,7 +363,7 @@ class Stack:
     def close(self) -> dict:
         self.progress.done()
         self.group.stop(set(self.NODES))
-        info: dict[str, Any] = {}
+        info: dict[str, Any] = {"rejected_messages": self.rejected}
         if self.recorder is not None:
             codes = self.group.stop({"recorder"}, timeout=15.0)
             info["recorder_exit"] = codes.get("recorder")

@@ -24,15 +24,5 @@ def by_joint_name(names: Sequence[str], values: Sequence[float], what: str = "va
     `unnamed_ok`, an empty `names` means the values are in the conventions
     order already). Raises ValueError saying what is wrong: other names, a
     wrong length, a non-finite value."""
-    names = list(names)
-    v = np.asarray(list(values), dtype=float)
-    if v.shape != (N_JOINTS,):
-        raise ValueError(f"{what}: {v.size} values, want {N_JOINTS}")
-    if names or not unnamed_ok:
-        if len(names) != N_JOINTS or set(names) != set(JOINT_NAMES):
-            raise ValueError(f"{what}: joint names {names} do not match {list(JOINT_NAMES)}")
-        order = {n: i for i, n in enumerate(names)}
-        v = v[[order[n] for n in JOINT_NAMES]]
-    if not np.all(np.isfinite(v)):
-        raise ValueError(f"{what}: non-finite value in {v.tolist()}")
-    return v
+    from .checks import joint_vector     # the one implementation (raises checks.Rejected, a ValueError)
+    return joint_vector(names, values, what, unnamed_ok=unnamed_ok)

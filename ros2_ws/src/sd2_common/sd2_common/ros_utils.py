@@ -134,6 +134,42 @@ def spin_node(factory: Callable[[], Node], args=None) -> int:
 TEARDOWN_TIMEOUT_S = 5.0
 
 
+class Rejections:
+    """The node side of sd2_common.checks: every rejected message is counted
+    per reason and logged with its reason; `~/rejections` (std_srvs/Trigger)
+    answers the counts as JSON {reason: count}, which the launcher puts in
+    summary.json (`rejected_messages`); close() logs them."""
+
+    def __init__(self, node: Node) -> None:
+        from std_srvs.srv import Trigger
+
+        from .checks import RejectionCounter
+        self.node = node
+        self.counter = RejectionCounter()
+        node.create_service(Trigger, "~/rejections", self._serve)
+
+    def reject(self, topic: str, err) -> None:
+        n = self.counter.add(topic, err)
+        try:
+            name = self.node.resolve_topic_name(topic)
+        except Exception:  # noqa: BLE001 - only for the log line
+            name = topic
+        self.node.get_logger().error(f"rejected {name} ({n} so far): {err}")
+
+    def now_ns(self) -> int:
+        return self.node.get_clock().now().nanoseconds
+
+    def _serve(self, req, res):
+        import json
+        res.success, res.message = True, json.dumps(self.counter.by_reason, sort_keys=True)
+        return res
+
+    def log_summary(self) -> None:
+        if self.counter.total:
+            self.node.get_logger().warn(f"messages rejected: {self.counter.by_reason} "
+                                        f"(by topic {self.counter.by_topic})")
+
+
 class ParentWatch:
     """Did the process that started this one die? (Its children are then
     re-parented.) A node started by a launcher stops, finishing its files,

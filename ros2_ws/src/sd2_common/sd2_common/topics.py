@@ -25,6 +25,11 @@ SIM_RESET = "sim_node/reset"
 GAIT_STORE_LEARNED = "gait_memory/store_learned"
 
 
+def rejections_service(node: str) -> str:
+    """Every node's `~/rejections` (std_srvs/Trigger: JSON {reason: count})."""
+    return f"{node}/rejections"
+
+
 def resolved(name: str, namespace: str = "/") -> str:
     """A relative name as it appears in `namespace` ('/': the root)."""
     if name.startswith("/"):

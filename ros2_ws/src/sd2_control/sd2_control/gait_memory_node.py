@@ -15,8 +15,9 @@ from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 
 from sd2_common import topics
-from sd2_common.robot import JOINT_NAMES, by_joint_name
-from sd2_common.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns, to_stamp
+from sd2_common import checks
+from sd2_common.robot import JOINT_NAMES
+from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_node, stamp_ns, to_stamp
 from sd2_msgs.msg import GaitState, PPCorrection
 
 from .config import GAIT_SPECS, gait_from_params
@@ -25,13 +26,11 @@ from .sequencer import store_learned_gait
 _MODES = {PPCorrection.MODE_STATIC: "static", PPCorrection.MODE_PSEUDO_DYNAMIC: "pseudo_dynamic"}
 
 
-def correction_delta(msg: PPCorrection) -> np.ndarray | None:
-    """The correction as 8 values in the conventions order; None if malformed."""
-    try:
-        d = by_joint_name(msg.name, msg.delta, "delta")
-    except ValueError:
-        return None
-    return d if msg.pp <= 7 and msg.mode in _MODES else None
+def correction_delta(msg: PPCorrection) -> tuple[int, np.ndarray, str]:
+    """(pp, delta in the conventions order, mode name) of a correction;
+    raises checks.Rejected saying what is wrong."""
+    d = checks.correction(msg.name, msg.delta, msg.pp, msg.mode, tuple(_MODES))
+    return int(msg.pp), d, _MODES[msg.mode]
 
 
 class GaitMemoryNode(Node):
@@ -42,11 +41,14 @@ class GaitMemoryNode(Node):
         self.wait = self.p["lockstep"] and self.p["wait_for_corrections"]
         self.period_ns = int(round(self.p["setpoint_period"] * 1e9))
         self.ticks: set[int] = set()        # joint-state stamps waiting for a setpoint
-        self.corrections: dict[int, PPCorrection] = {}
-        self.pending: list[PPCorrection] = []    # paced mode: applied at the next tick
+        self.corrections: dict[int, tuple] = {}   # stamp -> checked (pp, delta, mode)
+        self.pending: list[tuple] = []    # paced mode: checked corrections: applied at the next tick
         self.done_ns = -1
+        self.last_out: tuple | None = None    # (ns, gait state, setpoint): the answer to done_ns
+        self.resent = 0
         self.applied = 0
-        self.rejected = 0
+        self.rejected = 0                     # corrections the gait memory refused (limits)
+        self.rejections = Rejections(self)
         self.pub_sp = self.create_publisher(JointState, topics.JOINT_SETPOINTS, LOCKSTEP_QOS)
         self.pub_gs = self.create_publisher(GaitState, topics.GAIT_STATE, LOCKSTEP_QOS)
         self.create_subscription(JointState, topics.JOINT_STATES, self.on_state, LOCKSTEP_QOS)
@@ -60,8 +62,19 @@ class GaitMemoryNode(Node):
 
     def on_state(self, msg: JointState) -> None:
         ns = stamp_ns(msg.header.stamp)
+        try:
+            checks.joint_positions(msg.name, msg.position, topics.JOINT_STATES)
+            checks.check_stamp(ns, self.rejections.now_ns(), None if self.lockstep else checks.STAMP_MAX_AGE_S)
+        except checks.Rejected as e:
+            return self.rejections.reject(topics.JOINT_STATES, e)
         if ns <= self.done_ns:
-            return     # a re-sent state: its setpoint was already published
+            # A re-sent state (the sim saw no command): answer it again, the
+            # same setpoint, in case ours was lost; an older one is history.
+            if self.lockstep and self.last_out is not None and ns == self.last_out[0]:
+                self.resent += 1
+                self.pub_gs.publish(self.last_out[1])
+                self.pub_sp.publish(self.last_out[2])
+            return
         if not self.lockstep:
             self.emit(ns, self.pending)
             self.pending = []
@@ -70,15 +83,16 @@ class GaitMemoryNode(Node):
         self.try_emit()
 
     def on_correction(self, msg: PPCorrection) -> None:
-        if correction_delta(msg) is None:
-            self.rejected += 1
-            self.get_logger().error(f"rejected malformed /pp_corrections ({self.rejected} so far)")
-            return
         ns = stamp_ns(msg.header.stamp)
+        try:
+            c = correction_delta(msg)
+            checks.check_stamp(ns, self.rejections.now_ns(), None if self.lockstep else checks.STAMP_MAX_AGE_S)
+        except checks.Rejected as e:
+            return self.rejections.reject(topics.PP_CORRECTIONS, e)
         if not self.lockstep:
-            self.pending.append(msg)
+            self.pending.append(c)
         elif ns > self.done_ns:
-            self.corrections[ns] = msg
+            self.corrections[ns] = c
             self.try_emit()
 
     def try_emit(self) -> None:
@@ -93,10 +107,9 @@ class GaitMemoryNode(Node):
 
     def emit(self, ns: int, corrections: list) -> None:
         # Corrections first, then the setpoint: the order of GaitSequencer.tick.
-        for c in corrections:
-            d = correction_delta(c)
+        for pp, d, mode in corrections:
             if np.any(d != 0.0):     # an all-zero delta means "no change this step"
-                self._count(self.seq.memory.apply_correction(int(c.pp), d, _MODES[c.mode]))
+                self._count(self.seq.memory.apply_correction(pp, d, mode))
         q, gs = self.seq.tick()
         self.done_ns = max(self.done_ns, ns)
         stamp = to_stamp(ns)
@@ -114,6 +127,7 @@ class GaitMemoryNode(Node):
         # gait state first: the adaptive unit needs it before the next foot forces
         self.pub_gs.publish(m)
         self.pub_sp.publish(sp)
+        self.last_out = (ns, m, sp)
 
     def _count(self, ok: bool) -> None:
         if ok:
@@ -136,6 +150,7 @@ class GaitMemoryNode(Node):
         return res
 
     def close(self) -> None:
+        self.rejections.log_summary()
         try:
             msg = self.store_learned()
             self.get_logger().info(f"{msg}; {self.applied} corrections applied, {self.rejected} rejected")

@@ -15,20 +15,12 @@ from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
 from sd2_common import topics
-from sd2_common.robot import JOINT_NAMES, by_joint_name
-from sd2_common.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns
+from sd2_common import checks
+from sd2_common.robot import JOINT_NAMES
+from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_node, stamp_ns
 from sd2_msgs.msg import JointCommand
 
 from .config import PI_SPECS, pi_from_params
-
-
-def positions(msg: JointState) -> np.ndarray | None:
-    """8 positions in the conventions order, or None if the message does not
-    name exactly the robot's joints or holds a non-finite value."""
-    try:
-        return by_joint_name(msg.name, msg.position, "positions")
-    except ValueError:
-        return None
 
 
 class PIControllerNode(Node):
@@ -43,7 +35,9 @@ class PIControllerNode(Node):
         self.last_setpoint_t = None
         self.last_state_t = None
         self.done_ns = -1
-        self.rejected = 0
+        self.last_command: JointCommand | None = None     # the answer to done_ns, for a re-sent state
+        self.resent = 0
+        self.rejections = Rejections(self)
         self.pub = self.create_publisher(JointCommand, topics.JOINT_COMMANDS, LOCKSTEP_QOS)
         self.create_subscription(JointState, topics.JOINT_STATES, self.on_state, LOCKSTEP_QOS)
         self.create_subscription(JointState, topics.JOINT_SETPOINTS, self.on_setpoint, LOCKSTEP_QOS)
@@ -52,28 +46,38 @@ class PIControllerNode(Node):
         self.get_logger().info(f"PI p={self.p['p']} i={self.p['i']} clamp "
                                f"[{self.p['u_min']}, {self.p['u_max']}] V, {'lockstep' if self.lockstep else 'paced'}")
 
-    def _reject(self, what: str) -> None:
-        self.rejected += 1
-        self.get_logger().error(f"rejected {what} ({self.rejected} so far)")
+    def _checked(self, topic: str, msg: JointState, measured: bool):
+        """(stamp, positions) of a valid message, else None (counted, logged)."""
+        ns = stamp_ns(msg.header.stamp)
+        try:
+            q = checks.joint_positions(msg.name, msg.position, topic, measured=measured)
+            checks.check_stamp(ns, self.rejections.now_ns(), None if self.lockstep else checks.STAMP_MAX_AGE_S)
+        except checks.Rejected as e:
+            self.rejections.reject(topic, e)
+            return None
+        return ns, q
 
     def on_state(self, msg: JointState) -> None:
-        q = positions(msg)
-        if q is None:
-            return self._reject(f"/joint_states with names {list(msg.name)} / non-finite positions")
-        ns = stamp_ns(msg.header.stamp)
+        got = self._checked(topics.JOINT_STATES, msg, measured=True)
+        if got is None:
+            return
+        ns, q = got
         self.last_state_t = time.monotonic()   # wall clock: sim time stops with the sim
         if self.lockstep:
             if ns > self.done_ns:
                 self.states[ns] = q
                 self.try_compute(ns)
+            elif ns == self.done_ns and self.last_command is not None:
+                self.resent += 1      # the sim re-sent the state: our command may be lost
+                self.pub.publish(self.last_command)
         elif self.last_setpoint is not None:
             self.publish(ns, self.pi.compute(self.last_setpoint, q, self.dt))
 
     def on_setpoint(self, msg: JointState) -> None:
-        q = positions(msg)
-        if q is None:
-            return self._reject("/joint_setpoints (need the 8 joints, finite)")
-        ns = stamp_ns(msg.header.stamp)
+        got = self._checked(topics.JOINT_SETPOINTS, msg, measured=False)
+        if got is None:
+            return
+        ns, q = got
         self.last_setpoint = q
         self.last_setpoint_t = time.monotonic()
         if self.lockstep and ns > self.done_ns:
@@ -96,6 +100,7 @@ class PIControllerNode(Node):
         m.name = list(JOINT_NAMES)
         m.command = [float(x) for x in u]
         self.pub.publish(m)
+        self.last_command = m
 
     def on_watchdog(self) -> None:
         now = time.monotonic()
@@ -105,6 +110,10 @@ class PIControllerNode(Node):
         if dec.action == "zero" and self.last_state_t is not None:
             self.pi.reset()
             self.publish(self.get_clock().now().nanoseconds, np.zeros(8))
+
+
+    def close(self) -> None:
+        self.rejections.log_summary()
 
 
 def main(args=None) -> int:

@@ -14,8 +14,9 @@ import numpy as np
 from rclpy.node import Node
 
 from sd2_common import topics
+from sd2_common import checks
 from sd2_common.robot import JOINT_NAMES
-from sd2_common.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns, to_stamp
+from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_node, stamp_ns, to_stamp
 from sd2_common.ticks import TickPairer
 from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, PPCorrection
 
@@ -32,7 +33,9 @@ class AdaptiveUnitNode(Node):
         self.pairer = TickPairer()
         self.latest_state: GaitState | None = None
         self.done_ns = -1
-        self.rejected = 0
+        self.last_correction: PPCorrection | None = None   # the answer to done_ns, for a re-sent reading
+        self.resent = 0
+        self.rejections = Rejections(self)
         self.saved = False
         self.pub_c = self.create_publisher(PPCorrection, topics.PP_CORRECTIONS, LOCKSTEP_QOS)
         self.pub_s = self.create_publisher(AdaptiveUnitState, topics.ADAPTIVE_UNIT_STATE, LOCKSTEP_QOS)
@@ -44,25 +47,45 @@ class AdaptiveUnitNode(Node):
             f"mode {c.mode}, pp {c.pp}, c1={a.c1} c2={a.c2} dq={a.dq_deg} deg eps={a.eps_units} x{a.force_unit_n} N, "
             f"round {self.p['round']}, neurons from {self.p['neurons_in'] or 'zero'}")
 
+    def _stamp_ok(self, topic: str, ns: int) -> bool:
+        try:
+            checks.check_stamp(ns, self.rejections.now_ns(), None if self.lockstep else checks.STAMP_MAX_AGE_S)
+            return True
+        except checks.Rejected as e:
+            self.rejections.reject(topic, e)
+            return False
+
     def on_gait_state(self, msg: GaitState) -> None:
+        ns = stamp_ns(msg.header.stamp)
+        try:
+            checks.gait_position(msg.pp, msg.phase, msg.setpoint_index, msg.setpoints_per_phase,
+                                 msg.setpoint_period)
+        except checks.Rejected as e:
+            return self.rejections.reject(topics.GAIT_STATE, e)
+        if not self._stamp_ok(topics.GAIT_STATE, ns):
+            return
         self.latest_state = msg
         if self.lockstep:
-            self.pairer.add_state(stamp_ns(msg.header.stamp), msg, int(round(msg.setpoint_period * 1e9)))
+            self.pairer.add_state(ns, msg, int(round(msg.setpoint_period * 1e9)))
             self.try_step()
 
     def on_forces(self, msg: FootForces) -> None:
-        f = np.array([msg.left_toe, msg.left_heel, msg.right_toe, msg.right_heel], float)
-        if not np.all(np.isfinite(f)):
-            self.rejected += 1
-            self.get_logger().error(f"rejected non-finite /foot_forces {f.tolist()} ({self.rejected} so far)")
-            return
         ns = stamp_ns(msg.header.stamp)
+        try:
+            f = checks.gauges([msg.left_toe, msg.left_heel, msg.right_toe, msg.right_heel])
+        except checks.Rejected as e:
+            return self.rejections.reject(topics.FOOT_FORCES, e)
+        if not self._stamp_ok(topics.FOOT_FORCES, ns):
+            return
         if not self.lockstep:
             if ns > self.done_ns:
                 self.process(ns, f, self.latest_state)
             return
         if self.pairer.add_forces(ns, f):
             self.try_step()
+        elif ns == self.done_ns and self.last_correction is not None:
+            self.resent += 1      # a re-sent reading: answer it again, the same correction
+            self.pub_c.publish(self.last_correction)
 
     def try_step(self) -> None:
         for ns, f, gs in self.pairer.ready():
@@ -82,6 +105,7 @@ class AdaptiveUnitNode(Node):
             c.name = list(JOINT_NAMES)
             c.delta = [float(x) for x in (dec.delta if dec is not None and res.correction_pp >= 0 else np.zeros(8))]
             self.pub_c.publish(c)
+            self.last_correction = c
         if dec is not None:
             s = AdaptiveUnitState()
             s.header.stamp = stamp
@@ -106,6 +130,7 @@ class AdaptiveUnitNode(Node):
         self.saved = True
 
     def close(self) -> None:
+        self.rejections.log_summary()
         if not self.saved and self.driver.config.mode != "off":
             self.save()
 

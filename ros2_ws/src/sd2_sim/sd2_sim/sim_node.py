@@ -23,9 +23,9 @@ from visualization_msgs.msg import Marker, MarkerArray
 from sd2_msgs.msg import FootForces, GroundTruth, JointCommand
 from sd2_msgs.srv import ResetRobot, SetTerrain
 
-from sd2_common import topics
+from sd2_common import checks, topics
 from sd2_common.robot import JOINT_NAMES, by_joint_name
-from sd2_common.ros_utils import LOCKSTEP_QOS, declare_specs, spin_node, stamp_ns, to_stamp
+from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_node, stamp_ns, to_stamp
 
 from .config import SIM_SPECS, sim_setup
 from .simulator import Simulator
@@ -67,7 +67,10 @@ class SimNode(Node):
         self.command = np.zeros(8)
         self.last_command_wall = None
         self.command_timeout = p["command_timeout"]
-        self.rejected = 0
+        self.rejections = Rejections(self)
+        self.bands = checks.Bands.from_robot(self.setup.robot)
+        # paced: a command older than the command timeout (in sim time) is not applied
+        self.command_max_age_s = p["command_timeout"] * p["real_time_factor"]
         self.stale = 0
         self.started = False
         self._fall_logged = False
@@ -170,6 +173,7 @@ class SimNode(Node):
         return arr
 
     def close(self) -> None:
+        self.rejections.log_summary()
         if self.video_path and self.frames:
             fps = 1.0 / (self.setup.robot.control_period * self.video_every)
             write_gif(self.frames, self.video_path, fps=min(25.0, fps * 4))   # 4x real time
@@ -177,18 +181,21 @@ class SimNode(Node):
 
     # ---- commands
     def _parse(self, msg: JointCommand) -> np.ndarray | None:
-        """The command as 8 values in the conventions order, or None (logged, counted)."""
-        err = None
-        if msg.mode != self.mode:
-            err = f"mode {msg.mode} but the actuators are in {self.setup.robot.actuator_mode} mode"
-        else:
-            try:
-                return by_joint_name(msg.name, msg.command, "command", unnamed_ok=True)
-            except ValueError as e:
-                err = str(e)
-        self.rejected += 1
-        self.get_logger().error(f"rejected /joint_commands ({self.rejected} so far): {err}")
-        return None
+        """The command as 8 values in the conventions order, or None (logged,
+        counted): mode, names, length, finiteness, the amplifier's band, and
+        in paced mode a stamp neither older than the command timeout nor
+        ahead of the sim's clock."""
+        try:
+            if msg.mode != self.mode:
+                raise checks.Rejected("wrong_mode", f"mode {msg.mode} but the actuators are in "
+                                                    f"{self.setup.robot.actuator_mode} mode")
+            cmd = checks.joint_command(msg.name, msg.command, self.bands)
+            if not self.lockstep:
+                checks.check_stamp(stamp_ns(msg.header.stamp), self.now_ns(), self.command_max_age_s)
+            return cmd
+        except checks.Rejected as e:
+            self.rejections.reject(topics.JOINT_COMMANDS, e)
+            return None
 
     def on_command(self, msg: JointCommand) -> None:
         cmd = self._parse(msg)
