@@ -58,9 +58,41 @@ def test_bad_commands_are_rejected_and_the_sim_keeps_running(sim):
     assert spin_until(node, lambda: log.read_text().count("rejected /joint_commands") >= 4)
     assert spin_until(node, lambda: len(states) > n0 + 10), "the sim stopped after bad commands"
     assert "(4 so far)" in log.read_text()
+    for reason in ("non_finite", "wrong_length", "unknown_names", "wrong_mode"):
+        assert f"): {reason}: " in log.read_text(), reason     # every rejection logged with its reason
     assert p.poll() is None
     t = [s.header.stamp.sec + s.header.stamp.nanosec * 1e-9 for s in states]
     assert all(b > a for a, b in zip(t, t[1:]))
+
+
+def test_paced_commands_stale_future_or_out_of_band_are_not_applied(sim):
+    """Issue #12: a 12 V command stamped t = 0 arriving later was applied and
+    the robot fell; one of 1e6 V was accepted. Each is refused, by reason."""
+    import json
+    from std_srvs.srv import Trigger
+    from sd2_common.ros_utils import to_stamp
+    p, node, log = sim
+    states = []
+    node.create_subscription(JointState, "/joint_states", states.append, LOCKSTEP_QOS)
+    pub = node.create_publisher(JointCommand, "/joint_commands", LOCKSTEP_QOS)
+    # rtf 4 and a 0.5 s command timeout: older than 2 s of sim time is stale
+    assert spin_until(node, lambda: states and states[-1].header.stamp.sec >= 4)
+    rej = node.create_client(Trigger, "/sim_node/rejections")
+    assert rej.wait_for_service(timeout_sec=10)
+
+    def counts():
+        f = rej.call_async(Trigger.Request())
+        assert spin_until(node, f.done)
+        return json.loads(f.result().message)
+    before = counts()
+    now = states[-1].header.stamp
+    for stamp, u in ((to_stamp(0), 12.0), (to_stamp((now.sec + 1000) * 10**9), 12.0), (now, 1e6)):
+        pub.publish(JointCommand(mode=0, name=list(JOINT_NAMES), command=[u] * 8, header=states[-1].header.__class__(stamp=stamp)))
+    assert spin_until(node, lambda: log.read_text().count("stamp") >= 2 and "outside" in log.read_text())
+    after = counts()
+    added = {k: after.get(k, 0) - before.get(k, 0) for k in after}
+    assert added == {**{k: 0 for k in after}, "stale_stamp": 1, "future_stamp": 1, "out_of_band": 1}
+    assert p.poll() is None
 
 
 def test_terrain_and_reset_services(sim):

@@ -1,0 +1,313 @@
+"""A bounded fuzz test per node (issue #12): random and adversarial messages
+(NaN, inf, wrong lengths, unknown or repeated joint names, extreme values,
+impossible fields, stamps far in the future) into a running node on a ROS
+domain of its own. Then: the process is alive, nothing was applied (no
+output for a bad input; the next good input gives exactly what a fresh core
+gives), each rejection is counted once under its reason (the node's
+~/rejections equals the count of each kind sent), and a re-sent lockstep
+message is answered again with the same output.
+
+Each test sends FUZZ messages (seeded), in a few seconds."""
+import json
+import math
+import os
+import signal
+import subprocess
+import time
+from collections import Counter
+
+import numpy as np
+import pytest
+import rclpy
+from ament_index_python.packages import get_package_prefix
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+from std_srvs.srv import Trigger
+
+from sd2_bringup.launcher import free_domain_id
+from sd2_common.checks import DEFAULT_BANDS
+from sd2_common.robot import JOINT_NAMES
+from sd2_common.ros_utils import LOCKSTEP_QOS, to_stamp
+from sd2_msgs.msg import FootForces, GaitState, JointCommand, PPCorrection
+
+FUZZ = 120
+S = 10**9
+NOW = 100 * S           # the test's /clock
+N = list(JOINT_NAMES)
+
+
+class Harness:
+    """One node process and a test node on a free domain of their own."""
+
+    def __init__(self, pkg, exe, tmp_path, *params):
+        self.domain = free_domain_id(10 + (os.getpid() * 13) % 80)
+        self.log = tmp_path / f"{exe}.log"
+        path = os.path.join(get_package_prefix(pkg), "lib", pkg, exe)
+        cmd = [path, "--ros-args", *sum((["-p", p] for p in params), [])]
+        with open(self.log, "w") as f:
+            self.p = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT,
+                                      env=dict(os.environ, PYTHONUNBUFFERED="1", ROS_DOMAIN_ID=str(self.domain)))
+        self.ctx = rclpy.Context()
+        rclpy.init(context=self.ctx, domain_id=self.domain)
+        self.node = Node("fuzzer", context=self.ctx)
+        self.ex = SingleThreadedExecutor(context=self.ctx)
+        self.ex.add_node(self.node)
+        self.got: dict[str, list] = {}
+        self.clock = self.node.create_publisher(Clock, "/clock", LOCKSTEP_QOS)
+        self.name = exe
+
+    def sub(self, typ, topic):
+        self.got[topic] = []
+        self.node.create_subscription(typ, topic, self.got[topic].append, LOCKSTEP_QOS)
+
+    def pub(self, typ, topic):
+        return self.node.create_publisher(typ, topic, LOCKSTEP_QOS)
+
+    def spin(self, seconds):
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            self.ex.spin_once(timeout_sec=0.02)
+
+    def until(self, cond, timeout=30.0):
+        end = time.monotonic() + timeout
+        while time.monotonic() < end and not cond():
+            self.ex.spin_once(timeout_sec=0.02)
+        return cond()
+
+    def wait_matched(self, publisher, n=1, clock=True):
+        for pub in (publisher, self.clock) if clock else (publisher,):
+            assert self.until(lambda: pub.get_subscription_count() >= n, 60), \
+                f"{self.name} did not come up: {self.log.read_text()[-2000:]}"
+
+    def tick_clock(self, ns=NOW):
+        self.clock.publish(Clock(clock=to_stamp(ns)))
+
+    def rejections(self) -> dict:
+        c = self.node.create_client(Trigger, f"/{self.name}/rejections")
+        assert c.wait_for_service(timeout_sec=20)
+        f = c.call_async(Trigger.Request())
+        assert self.until(f.done, 20)
+        return json.loads(f.result().message)
+
+    def close(self):
+        alive = self.p.poll() is None
+        self.node.destroy_node()
+        rclpy.try_shutdown(context=self.ctx)
+        self.p.send_signal(signal.SIGINT)
+        rc = self.p.wait(timeout=20)
+        assert alive, f"{self.name} crashed: {self.log.read_text()[-2000:]}"
+        assert rc == 0
+
+
+# ---- adversarial joint vectors: (names, values, expected reason)
+def bad_joint_vector(rng, limit):
+    kind = rng.choice(["wrong_length", "unknown_names", "non_finite", "out_of_band"])
+    v = list(rng.uniform(-0.1, 0.1, 8))
+    names = list(N)
+    if kind == "wrong_length":
+        n = int(rng.choice([0, 1, 7, 9, 64]))
+        v = list(rng.uniform(-0.1, 0.1, n))
+        names = (names * 9)[:n] if rng.random() < 0.5 else names
+    elif kind == "unknown_names":
+        j = int(rng.integers(8))
+        names[j] = rng.choice(["knee", "", N[(j + 1) % 8], "left_hip_pitch "])
+    elif kind == "non_finite":
+        v[int(rng.integers(8))] = float(rng.choice([math.nan, math.inf, -math.inf]))
+    else:
+        v[int(rng.integers(8))] = float(rng.choice([1.0, -1.0])) * float(rng.choice([limit * 1.5, 1e6, 1e300]))
+    return names, v, kind
+
+
+def test_fuzz_pi_controller(tmp_path):
+    h = Harness("sd2_control", "pi_controller", tmp_path, "use_sim_time:=true")
+    try:
+        h.sub(JointCommand, "/joint_commands")
+        js, sp = h.pub(JointState, "/joint_states"), h.pub(JointState, "/joint_setpoints")
+        h.wait_matched(js), h.wait_matched(sp)
+        h.tick_clock()
+        h.spin(0.5)
+        rng = np.random.default_rng(12)
+        sent = Counter()
+        limit = max(DEFAULT_BANDS.joint_limit_rad) + DEFAULT_BANDS.joint_margin_rad
+        for k in range(FUZZ):
+            h.tick_clock()              # as the sim does every tick
+            stamp = NOW + k * 28_000_000
+            if rng.random() < 0.2:                          # good values, stamp far ahead
+                names, v, kind = N, [0.0] * 8, "future_stamp"
+                stamp = NOW + int(rng.choice([5, 1000, 10**6])) * S
+            else:
+                names, v, kind = bad_joint_vector(rng, limit)
+            m = JointState(name=names, position=v)
+            m.header.stamp = to_stamp(stamp)
+            (js if rng.random() < 0.5 else sp).publish(m)
+            sent[kind] += 1
+        # a valid pair: the command is the fresh controller's first output
+        q, r = np.linspace(-0.1, 0.1, 8), np.linspace(0.05, -0.05, 8)
+        t = NOW + FUZZ * 28_000_000
+        h.tick_clock(t)
+        h.spin(0.3)
+        for pub, vals in ((sp, r), (js, q)):
+            m = JointState(name=N, position=[float(x) for x in vals])
+            m.header.stamp = to_stamp(t)
+            pub.publish(m)
+        assert h.until(lambda: len(h.got["/joint_commands"]) >= 1)
+        h.spin(0.5)
+        cmds = h.got["/joint_commands"]
+        assert len(cmds) == 1, "a malformed message produced a command"
+        from sd2_control.config import pi_from_params
+        _, pi, _ = pi_from_params({})
+        want = pi.compute(r, q, 0.028)
+        assert np.array_equal(np.array(cmds[0].command), want)
+        # the sim re-sends the state (our command was lost): the same command again
+        m = JointState(name=N, position=[float(x) for x in q])
+        m.header.stamp = to_stamp(t)
+        js.publish(m)
+        assert h.until(lambda: len(h.got["/joint_commands"]) >= 2)
+        assert list(cmds[1].command) == list(cmds[0].command) and cmds[1].header.stamp == cmds[0].header.stamp
+        assert h.rejections() == dict(sent)
+        assert sum(sent.values()) == FUZZ
+    finally:
+        h.close()
+
+
+def test_fuzz_gait_memory(tmp_path):
+    h = Harness("sd2_control", "gait_memory", tmp_path, "use_sim_time:=true")
+    try:
+        h.sub(JointState, "/joint_setpoints")
+        h.sub(GaitState, "/gait_state")
+        js, pc = h.pub(JointState, "/joint_states"), h.pub(PPCorrection, "/pp_corrections")
+        h.wait_matched(js), h.wait_matched(pc)
+        h.tick_clock()
+        h.spin(0.5)
+        rng = np.random.default_rng(13)
+        sent = Counter()
+        for k in range(FUZZ):
+            h.tick_clock()              # as the sim does every tick
+            stamp = NOW
+            if rng.random() < 0.7:         # corrections to PP0, the posture the first setpoint shows
+                names, v, kind = bad_joint_vector(rng, DEFAULT_BANDS.correction_max_rad)
+                m = PPCorrection(mode=0, pp=0, name=names, delta=v)
+                u = rng.random()
+                if u < 0.15:
+                    m.name, m.delta, m.pp, kind = N, [0.01] * 8, int(rng.choice([8, 200])), "bad_field"
+                elif u < 0.3:
+                    m.name, m.delta, m.mode, kind = N, [0.01] * 8, int(rng.choice([2, 255])), "bad_field"
+                elif u < 0.45:
+                    m.name, m.delta, kind = N, [0.01] * 8, "future_stamp"
+                    stamp = NOW + 1000 * S
+            else:
+                names, v, kind = bad_joint_vector(rng, 1.0)
+                m = JointState(name=names, position=v)
+            m.header.stamp = to_stamp(stamp)
+            (pc if isinstance(m, PPCorrection) else js).publish(m)
+            sent[kind] += 1
+        h.spin(1.0)
+        assert h.got["/joint_setpoints"] == [], "a malformed joint state produced a setpoint"
+        m = JointState(name=N, position=[0.0] * 8)
+        m.header.stamp = to_stamp(NOW)
+        js.publish(m)
+        assert h.until(lambda: len(h.got["/joint_setpoints"]) >= 1)
+        from sd2_control.config import gait_from_params
+        _, seq = gait_from_params({})
+        q0, _ = seq.tick()
+        assert np.array_equal(np.array(h.got["/joint_setpoints"][0].position), q0), "a bad correction was applied"
+        js.publish(m)                                # re-sent: the same setpoint and gait state again
+        assert h.until(lambda: len(h.got["/joint_setpoints"]) >= 2 and len(h.got["/gait_state"]) >= 2)
+        a, b = h.got["/joint_setpoints"][:2]
+        assert list(a.position) == list(b.position) and a.header.stamp == b.header.stamp
+        assert h.rejections() == dict(sent)
+    finally:
+        h.close()
+
+
+def test_fuzz_adaptive_unit(tmp_path):
+    h = Harness("sd2_learning", "adaptive_unit", tmp_path, "use_sim_time:=true", "mode:=static")
+    try:
+        h.sub(PPCorrection, "/pp_corrections")
+        ff, gs = h.pub(FootForces, "/foot_forces"), h.pub(GaitState, "/gait_state")
+        h.wait_matched(ff), h.wait_matched(gs)
+        h.tick_clock()
+        h.spin(0.5)
+        rng = np.random.default_rng(14)
+        sent = Counter()
+        for k in range(FUZZ):
+            h.tick_clock()              # as the sim does every tick
+            stamp = NOW + k * 28_000_000
+            if rng.random() < 0.6:
+                f = list(rng.uniform(0, 40, 4))
+                kind = rng.choice(["non_finite", "out_of_band", "future_stamp"])
+                if kind == "non_finite":
+                    f[int(rng.integers(4))] = float(rng.choice([math.nan, math.inf, -math.inf]))
+                elif kind == "out_of_band":
+                    f[int(rng.integers(4))] = float(rng.choice([5000.0, 1e9, -100.0]))
+                else:
+                    stamp = NOW + 1000 * S
+                m = FootForces(left_toe=f[0], left_heel=f[1], right_toe=f[2], right_heel=f[3])
+                pub = ff
+            else:
+                m = GaitState(pp=2, phase=2, setpoint_index=0, setpoints_per_phase=250, setpoint_period=0.028)
+                kind = "bad_field"
+                u = rng.random()
+                if u < 0.25:
+                    m.phase = int(rng.choice([0, 9, 255]))
+                elif u < 0.5:
+                    m.pp = 5
+                elif u < 0.75:
+                    m.setpoint_index = 250 + int(rng.integers(1000))
+                else:
+                    m.setpoint_period = float(rng.choice([math.nan, -0.028, 0.0, 1e9]))
+                    kind = "non_finite" if math.isnan(m.setpoint_period) else "bad_field"
+                pub = gs
+            m.header.stamp = to_stamp(stamp)
+            pub.publish(m)
+            sent[kind] += 1
+        h.spin(1.0)
+        assert h.got["/pp_corrections"] == [], "a malformed reading was answered"
+        m = FootForces(left_toe=20.0, left_heel=20.0, right_toe=20.0, right_heel=20.0)
+        m.header.stamp = to_stamp(NOW)
+        ff.publish(m)
+        assert h.until(lambda: len(h.got["/pp_corrections"]) >= 1)
+        ff.publish(m)                                # re-sent: the same correction again
+        assert h.until(lambda: len(h.got["/pp_corrections"]) >= 2)
+        a, b = h.got["/pp_corrections"][:2]
+        assert a.header.stamp == b.header.stamp == m.header.stamp and list(a.delta) == list(b.delta)
+        assert a.training_step == 0 and not any(a.delta)
+        assert h.rejections() == dict(sent)
+    finally:
+        h.close()
+
+
+def test_fuzz_sim_node(tmp_path):
+    """Lockstep: a bad command never advances the simulation."""
+    h = Harness("sd2_sim", "sim_node", tmp_path)
+    try:
+        h.sub(JointState, "/joint_states")
+        cmd = h.pub(JointCommand, "/joint_commands")
+        h.wait_matched(cmd, clock=False)     # the sim owns the clock
+        start = h.node.create_client(Trigger, "/sim_node/start")
+        assert start.wait_for_service(timeout_sec=30)
+        f = start.call_async(Trigger.Request())
+        assert h.until(f.done) and h.until(lambda: len(h.got["/joint_states"]) >= 1)
+        t0 = h.got["/joint_states"][0].header.stamp
+        rng = np.random.default_rng(15)
+        sent = Counter()
+        for k in range(FUZZ):
+            if rng.random() < 0.15:
+                m = JointCommand(mode=int(rng.choice([1, 7])), name=N, command=[0.0] * 8)
+                kind = "wrong_mode"
+            else:
+                names, v, kind = bad_joint_vector(rng, 12.0)
+                m = JointCommand(mode=0, name=names, command=v)
+            m.header.stamp = t0
+            cmd.publish(m)
+            sent[kind] += 1
+        h.spin(1.0)
+        stamps = {(s.header.stamp.sec, s.header.stamp.nanosec) for s in h.got["/joint_states"]}
+        assert stamps == {(t0.sec, t0.nanosec)}, "a malformed command advanced the simulation"
+        cmd.publish(JointCommand(mode=0, name=N, command=[0.0] * 8, header=h.got["/joint_states"][0].header))
+        assert h.until(lambda: len({s.header.stamp.nanosec for s in h.got["/joint_states"]}) >= 2)
+        assert h.rejections() == dict(sent)
+    finally:
+        h.close()
