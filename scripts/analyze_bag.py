@@ -11,9 +11,7 @@ import argparse
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "ros2_ws" / "src" / "sd2_bringup"))
-
-from sd2_bringup.bag_analysis import analyze, find_bag  # noqa: E402
+from sd2_bringup.bag_analysis import analyze, find_bag
 
 
 def main(argv=None) -> int:

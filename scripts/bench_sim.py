@@ -13,13 +13,12 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "ros2_ws/src/sd2_sim"))
 
-import mujoco  # noqa: E402
-import numpy as np  # noqa: E402
+import mujoco
+import numpy as np
 
-from sd2_common.fileio import replace_section  # noqa: E402
-from sd2_sim import RobotParams, Simulator, Terrain  # noqa: E402
+from sd2_common.fileio import replace_section
+from sd2_sim import RobotParams, Simulator, Terrain
 
 BEGIN, END = "<!-- bench_sim:begin -->", "<!-- bench_sim:end -->"
 

@@ -29,12 +29,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-for _pkg in ("sd2_sim", "sd2_control", "sd2_learning", "sd2_bringup"):
-    _p = str(ROOT / "ros2_ws" / "src" / _pkg)
-    if _p not in sys.path:
-        sys.path.insert(0, _p)
 
-from sd2_common.fileio import replace_section  # noqa: E402
+from sd2_common.fileio import replace_section
 
 BEGIN, END = "<!-- bench_stack:begin -->", "<!-- bench_stack:end -->"
 STEP_TICKS = 2000          # 8 phases x 250 setpoints (docs/conventions.md)

@@ -17,8 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import design_gait as dg  # noqa: E402
+from sd2_bringup import gait_design as dg
 
 # Support range (X/L) per phase 1..8 in the frame of eqs. (1)/(2).
 SUPPORT = {1: (0.0, 1.5), 2: (0.5, 1.5), 3: (0.5, 1.5), 4: (0.5, 2.0),

@@ -18,13 +18,11 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "ros2_ws" / "src" / "sd2_bringup"))
+import yaml
 
-import yaml  # noqa: E402
-
-from sd2_bringup.bag_analysis import find_bag  # noqa: E402
-from sd2_bringup.mcap_bag import find_mcap_files, iter_bag_messages  # noqa: E402
-from sd2_common.discovery import local_discovery  # noqa: E402
+from sd2_bringup.bag_analysis import find_bag
+from sd2_bringup.mcap_bag import find_mcap_files, iter_bag_messages
+from sd2_common.discovery import local_discovery
 
 
 def message_class(type_name: str):

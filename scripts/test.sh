@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
 # The test command: sets the project up if needed (from nothing on a bare
-# machine), then runs the whole test suite. Extra arguments go to pytest.
+# machine), then runs the tests.
+#   bash scripts/test.sh           everything, as CI runs it (.ci/run)
+#   bash scripts/test.sh --fast    the unit tier: no node processes, no long simulations
+# Extra arguments go to pytest (markers: pytest.ini).
 set -eo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$ROOT"
-bash scripts/setup.sh
+args=()
+if [ "${1:-}" = "--fast" ]; then
+  shift
+  args=(-m "not graph and not slow")
+fi
 # shellcheck disable=SC1091
 source scripts/env.sh
-export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}"
-exec python -m pytest -q -p no:cacheprovider tests "$@"
+exec python -m pytest -q -p no:cacheprovider "${args[@]}" tests "$@"

@@ -251,12 +251,21 @@ def test_same_seed_same_decisions_different_seed_differs():
 def test_converged_calls_consume_the_same_random_numbers():
     # The stream position depends only on the call count, so a converged call
     # in between does not shift later choices.
+    # Compared over 40 later steps (one choice of 6 matching by chance is
+    # likely; 40 in a row with a shifted stream is not), on the same plant.
     u1, u2 = AdaptiveUnit(seed=9), AdaptiveUnit(seed=9)
-    u1.step(DF_BAL + 0.1, DF_BAL, PP)  # converged
-    u2.step(DF_BAL + 5.0, DF_BAL, PP + 1)  # a change, at another PP
-    d1 = u1.step(DF_BAL + 5.0, DF_BAL, PP)
-    d2 = u2.step(DF_BAL + 5.0, DF_BAL, PP)
-    assert (d1.joint, d1.direction) == (d2.joint, d2.direction)
+    assert u1.step(DF_BAL + 0.1, DF_BAL, PP).converged
+    assert u2.step(DF_BAL + 5.0, DF_BAL, PP + 1).joint != 0   # a change, at another PP
+    choices = []
+    for u in (u1, u2):
+        plant = Plant(EFFECTIVE, OFFSET, seed=4)
+        seq = []
+        for _ in range(40):
+            d = u.step(plant.df(u.joint_change(PP)), DF_BAL, PP)
+            seq.append((d.joint, d.direction, d.ud))
+        choices.append(seq)
+    assert choices[0] == choices[1]
+    assert len(set(choices[0])) > 2      # the choices do vary: the noise decides them
 
 
 # ----------------------------------------------------------------- disabled

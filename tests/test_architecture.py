@@ -61,6 +61,7 @@ def spin_until(executor, cond, timeout):
     return cond()
 
 
+@pytest.mark.graph
 def test_pi_controller_namespaced_and_remapped(tmp_path):
     """-r __ns:=/robot1 -r joint_commands:=cmd_remapped: the PI listens on
     /robot1/joint_states and /robot1/joint_setpoints and answers on

@@ -12,15 +12,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-PKG = ROOT / "ros2_ws" / "src" / "sd2_bringup"
-sys.path.insert(0, str(PKG))
+from mcap_ros2._dynamic import serialize_dynamic
 
-from mcap_ros2._dynamic import serialize_dynamic  # noqa: E402
-
-from sd2_bringup.bag_analysis import (analyze, mean_xl_per_pp, read_bag,  # noqa: E402
+from sd2_bringup.bag_analysis import (analyze, mean_xl_per_pp, read_bag,
                                       rounds_summary, training_trace, xl_from_forces, xl_trace)
-from sd2_bringup.mcap_bag import BagWriter, MessageDefinitionSource  # noqa: E402
+from sd2_bringup.mcap_bag import BagWriter, MessageDefinitionSource
+
+ROOT = Path(__file__).resolve().parents[1]
 
 SPP = 10            # setpoints per phase (small, to keep the bag tiny)
 PERIOD_NS = 28_000_000
@@ -195,6 +193,7 @@ def test_forces_only_bag_still_gives_xl_and_forces(tmp_path):
     assert all(math.isnan(v) for v in res.mean_xl_pp)    # no gait state: no PP
 
 
+@pytest.mark.slow
 def test_analyze_script(bag, tmp_path):
     script = ROOT / "scripts" / "analyze_bag.py"
     out = subprocess.run([sys.executable, str(script), str(tmp_path / "nothing")],

@@ -7,16 +7,63 @@ import subprocess
 import time
 
 import pytest
+import rclpy
 from ament_index_python.packages import get_package_prefix
+from rcl_interfaces.srv import ListParameters
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+
+pytestmark = pytest.mark.graph
 
 NODES = [("sd2_sim", "sim_node"), ("sd2_control", "pi_controller"), ("sd2_control", "gait_memory"),
          ("sd2_learning", "adaptive_unit"), ("sd2_bringup", "recorder")]
-READY = {"sim_node": "lockstep (waiting for ~/start)", "pi_controller": "PI p=",
-         "gait_memory": "setpoints/phase", "adaptive_unit": "mode static", "recorder": "recording to"}
+
+
+def declared(exe):
+    """The parameters each node must have declared once it is up."""
+    if exe == "sim_node":
+        from sd2_sim.config import SIM_SPECS
+        return set(SIM_SPECS)
+    if exe == "pi_controller":
+        from sd2_control.config import PI_SPECS
+        return set(PI_SPECS)
+    if exe == "gait_memory":
+        from sd2_control.config import GAIT_SPECS
+        return set(GAIT_SPECS)
+    if exe == "adaptive_unit":
+        from sd2_learning.config import AU_SPECS
+        return set(AU_SPECS)
+    return {"bag_dir", "topics", "exclude", "chunk_size", "compression", "queue_depth"}
 
 
 def ros2_run_path(pkg, exe):
     return os.path.join(get_package_prefix(pkg), "lib", pkg, exe)
+
+
+def parameters_when_up(exe, proc, log, timeout=60.0):
+    """Readiness from the graph, not from log text: the node's list_parameters
+    service answers only once its constructor has finished and it spins."""
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    node = Node("exe_probe", context=ctx)
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
+    try:
+        cli = node.create_client(ListParameters, f"/{exe}/list_parameters")
+        end = time.monotonic() + timeout
+        while time.monotonic() < end and not cli.service_is_ready():
+            assert proc.poll() is None, f"{exe} exited early:\n{log.read_text()}"
+            ex.spin_once(timeout_sec=0.1)
+        assert cli.service_is_ready(), f"{exe} never came up:\n{log.read_text()}"
+        fut = cli.call_async(ListParameters.Request())
+        while time.monotonic() < end and not fut.done():
+            ex.spin_once(timeout_sec=0.1)
+        assert fut.done(), f"{exe} did not answer list_parameters"
+        return set(fut.result().result.names)
+    finally:
+        ex.shutdown()
+        node.destroy_node()
+        rclpy.try_shutdown(context=ctx)
 
 
 @pytest.mark.parametrize("pkg,exe", NODES)
@@ -31,11 +78,8 @@ def test_executable_starts_and_stops_on_sigint(pkg, exe, tmp_path):
     with open(log, "w") as f:
         p = subprocess.Popen(args, stdout=f, stderr=subprocess.STDOUT, env=env, cwd=tmp_path)
     try:
-        deadline = time.monotonic() + 30
-        while time.monotonic() < deadline and READY[exe] not in log.read_text():
-            assert p.poll() is None, f"{exe} exited early:\n{log.read_text()}"
-            time.sleep(0.1)
-        assert READY[exe] in log.read_text(), f"{exe} did not report ready:\n{log.read_text()}"
+        names = parameters_when_up(exe, p, log)
+        assert declared(exe) <= names, declared(exe) - names
         p.send_signal(signal.SIGINT)
         rc = p.wait(timeout=15)
     finally:

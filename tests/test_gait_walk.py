@@ -5,20 +5,14 @@ slopes shift X/L at PP2 heel-ward in order, and PP2 holds on 7 deg.
 """
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
 import yaml
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "scripts"))
-
-import design_gait as dg  # noqa: E402
-from sd2_bringup.batch import run_episode  # noqa: E402
-from sd2_control.config import PI_SPECS, load_gait  # noqa: E402
-from sd2_control.gait import Gait  # noqa: E402
+from sd2_bringup import gait_design as dg
+from sd2_bringup.batch import run_episode
+from sd2_control.config import PI_SPECS, load_gait
+from sd2_control.gait import Gait
 
 GAIT = str(dg.GAIT_FILE)
 HOLD_TICKS = 500 + 180          # phases 1-2, then PP2 held for 5 s
@@ -64,6 +58,7 @@ def test_pi_yaml_equals_pi_specs_defaults():
     assert y["control_period"] == 0.028
 
 
+@pytest.mark.slow
 def test_level_walk_two_steps_on_the_design(gait):
     s = run_episode(dg.episode_params(GAIT), max_ticks=4010, stop_steps=2).summary
     assert not s["fell"] and s["steps_completed"] == 2
@@ -74,6 +69,7 @@ def test_level_walk_two_steps_on_the_design(gait):
     assert np.all(np.abs(np.array(s["df_by_pp"]) - gait.df_bal) < 5.0)
 
 
+@pytest.mark.slow
 def test_uphill_shifts_pp2_heelward_in_order(pp2_by_slope):
     level = 1.10
     x3, x5 = (pp2_by_slope[d]["cog_x_over_l_by_pp"][2] for d in (3.0, 5.0))
@@ -81,6 +77,7 @@ def test_uphill_shifts_pp2_heelward_in_order(pp2_by_slope):
     assert x3 < level - 0.12 and x5 < x3 - 0.08, (x3, x5)
 
 
+@pytest.mark.slow
 def test_pp2_holds_on_7_degrees(pp2_by_slope):
     s = pp2_by_slope[7.0]
     assert not s["fell"], s["fall_reason"]

@@ -13,17 +13,12 @@ import pytest
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
-PKG = ROOT / "ros2_ws" / "src" / "sd2_bringup"
-sys.path.insert(0, str(PKG))
-# The message definitions of the installed interfaces live under the venv prefix.
-os.environ["AMENT_PREFIX_PATH"] = os.pathsep.join(
-    p for p in [sys.prefix, os.environ.get("AMENT_PREFIX_PATH", "")] if p)
 
-from mcap.reader import make_reader  # noqa: E402
-from mcap_ros2.decoder import DecoderFactory  # noqa: E402
-from mcap_ros2.reader import read_ros2_messages  # noqa: E402
+from mcap.reader import make_reader
+from mcap_ros2.decoder import DecoderFactory
+from mcap_ros2.reader import read_ros2_messages
 
-from sd2_bringup.mcap_bag import (SEPARATOR, BagWriter, MessageDefinitionSource,  # noqa: E402
+from sd2_bringup.mcap_bag import (SEPARATOR, BagWriter, MessageDefinitionSource,
                                   QosProfile, needs_recovery, parse_msg_dependencies,
                                   qos_profiles_yaml, read_metadata, read_partial, recover_bag)
 
@@ -229,8 +224,7 @@ def test_time_bound_flushes_a_quiet_topic(tmp_path):
 
 # ------------------------------------------------------------------ crash + recovery
 KILLED_WRITER = textwrap.dedent("""
-    import os, signal, sys
-    sys.path.insert(0, {pkg!r})
+    import os, signal
     from sd2_bringup.mcap_bag import BagWriter
     from rclpy.serialization import serialize_message
     from sensor_msgs.msg import JointState
@@ -249,7 +243,7 @@ KILLED_WRITER = textwrap.dedent("""
 @pytest.mark.parametrize("sig", ["SIGKILL", "SIGTERM"])
 def test_killed_writer_leaves_readable_chunks_and_recovers(tmp_path, sig):
     bag = tmp_path / "crashed"
-    script = KILLED_WRITER.format(pkg=str(PKG), bag=str(bag), sig=sig)
+    script = KILLED_WRITER.format(bag=str(bag), sig=sig)
     out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
                          timeout=60, env=dict(os.environ))
     assert out.returncode == -getattr(signal, sig), out.stderr
@@ -294,11 +288,11 @@ PUBLISHER = textwrap.dedent("""
 """)
 
 
+@pytest.mark.graph
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
 def test_recorder_node_records_a_publisher(tmp_path, sig):
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
-               ROS_DOMAIN_ID=str(40 + os.getpid() % 50),
-               PYTHONPATH=os.pathsep.join([str(PKG), os.environ.get("PYTHONPATH", "")]))
+               ROS_DOMAIN_ID=str(40 + os.getpid() % 50))
     bag = tmp_path / "rec"
     n = 200
     rec = subprocess.Popen([sys.executable, "-m", "sd2_bringup.recorder_node", "--ros-args",
@@ -347,6 +341,7 @@ LISTENER = textwrap.dedent("""
 """)
 
 
+@pytest.mark.graph
 def test_replay_bag_republishes_recorded_bytes(tmp_path):
     bag = tmp_path / "replay"
     write_sample_bag(bag, n_js=100, n_clock=0, n_str=40).close()

@@ -18,6 +18,8 @@ from sd2_msgs.srv import ResetRobot, SetTerrain
 from sd2_common.robot import JOINT_NAMES
 from sd2_common.ros_utils import LOCKSTEP_QOS
 
+pytestmark = pytest.mark.graph
+
 
 @pytest.fixture(scope="module")
 def sim(tmp_path_factory):

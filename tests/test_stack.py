@@ -18,6 +18,8 @@ from mcap_ros2.reader import read_ros2_messages
 from sd2_bringup.batch import run_episode
 from sd2_bringup.stack_params import read_params_file
 
+pytestmark = [pytest.mark.graph, pytest.mark.slow]
+
 ROOT = Path(__file__).resolve().parents[1]
 
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Design the level-ground static gait of SD-2 (8 PPs) and measure it.
 
-Usage (project env):  python scripts/design_gait.py [--out PATH] [--no-measure]
+Usage (project env):  python -m sd2_bringup.gait_design [--out PATH] [--no-measure]
 
 1. Numerical IK on the model's kinematics (MuJoCo mj_kinematics, the
    Simulator's own model) for PP0-PP3 from targets: COG X/L per PP (eqs. 1-2
@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,15 +27,13 @@ import mujoco
 import numpy as np
 import yaml
 
-ROOT = Path(__file__).resolve().parents[1]
-for _pkg in ("sd2_sim", "sd2_control", "sd2_learning", "sd2_bringup"):
-    _p = str(ROOT / "ros2_ws" / "src" / _pkg)
-    if _p not in sys.path:
-        sys.path.insert(0, _p)
+from sd2_bringup.batch import run_episode
+from sd2_control.gait import Gait
+from sd2_sim.robot_params import CONTACT_NAMES, RobotParams, mjcf
 
-from sd2_bringup.batch import run_episode  # noqa: E402
-from sd2_control.gait import Gait  # noqa: E402
-from sd2_sim.robot_params import CONTACT_NAMES, RobotParams, mjcf  # noqa: E402
+# The design writes the project's committed files (source tree, not install/):
+# the checkout scripts/env.sh was sourced from.
+ROOT = Path(os.environ.get("SD2_ROOT") or Path.cwd())
 
 GAIT_FILE = ROOT / "ros2_ws/src/sd2_control/config/gait_level.yaml"
 PI_FILE = ROOT / "ros2_ws/src/sd2_control/config/pi_controller.yaml"
