@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
-from sd2_bringup.bag_analysis import analyze, find_bag
+from sd2_bag.mcap_bag import find_bag
+from sd2_bag.report import analyze
 
 
 def main(argv=None) -> int:

@@ -14,9 +14,9 @@ import pytest
 
 from mcap_ros2._dynamic import serialize_dynamic
 
-from sd2_bringup.bag_analysis import (analyze, mean_xl_per_pp, read_bag,
-                                      rounds_summary, training_trace, xl_from_forces, xl_trace)
-from sd2_bringup.mcap_bag import BagWriter, MessageDefinitionSource
+from sd2_bag.analysis import mean_xl_per_pp, read_bag, rounds_summary, training_trace, xl_from_forces, xl_trace
+from sd2_bag.mcap_bag import BagWriter, MessageDefinitionSource
+from sd2_bag.report import analyze
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -16,7 +16,7 @@ from rclpy.node import Node
 pytestmark = pytest.mark.graph
 
 NODES = [("sd2_sim", "sim_node"), ("sd2_control", "pi_controller"), ("sd2_control", "gait_memory"),
-         ("sd2_learning", "adaptive_unit"), ("sd2_bringup", "recorder")]
+         ("sd2_learning", "adaptive_unit"), ("sd2_bag", "recorder")]
 
 
 def declared(exe):

@@ -18,7 +18,7 @@ from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 from mcap_ros2.reader import read_ros2_messages
 
-from sd2_bringup.mcap_bag import (SEPARATOR, BagWriter, MessageDefinitionSource,
+from sd2_bag.mcap_bag import (SEPARATOR, BagWriter, MessageDefinitionSource,
                                   QosProfile, needs_recovery, parse_msg_dependencies,
                                   qos_profiles_yaml, read_metadata, read_partial, recover_bag)
 
@@ -225,7 +225,7 @@ def test_time_bound_flushes_a_quiet_topic(tmp_path):
 # ------------------------------------------------------------------ crash + recovery
 KILLED_WRITER = textwrap.dedent("""
     import os, signal
-    from sd2_bringup.mcap_bag import BagWriter
+    from sd2_bag.mcap_bag import BagWriter
     from rclpy.serialization import serialize_message
     from sensor_msgs.msg import JointState
     w = BagWriter({bag!r}, chunk_size=4096)
@@ -295,7 +295,7 @@ def test_recorder_node_records_a_publisher(tmp_path, sig):
                ROS_DOMAIN_ID=str(40 + os.getpid() % 50))
     bag = tmp_path / "rec"
     n = 200
-    rec = subprocess.Popen([sys.executable, "-m", "sd2_bringup.recorder_node", "--ros-args",
+    rec = subprocess.Popen([sys.executable, "-m", "sd2_bag.recorder_node", "--ros-args",
                             "-p", f"bag_dir:={bag}", "-p", "topics:=[/chatter]"],
                            env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     pub = subprocess.Popen([sys.executable, "-c", PUBLISHER.format(n=n)], env=env,

@@ -123,12 +123,28 @@ def test_sigint_leaves_a_finalised_bag_and_no_processes(tmp_path):
     p = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk",
                           "--steps", "5", "--out", str(out)], cwd=ROOT,
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline:   # wait until the graph is running
-        if (out / "bag").exists() and any((out / "bag").glob("*.mcap")) and \
-                (out / "logs" / "recorder.log").exists() and "messages:" in (out / "logs" / "recorder.log").read_text():
-            break
-        time.sleep(0.5)
+    # Wait on the graph (run_stack uses this process's ROS_DOMAIN_ID): the sim
+    # publishes joint states only after the launcher found every node and the
+    # recorder subscribed, and started it.
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.node import Node
+    from sensor_msgs.msg import JointState
+    from sd2_common.ros_utils import LOCKSTEP_QOS
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    probe = Node("sigint_probe", context=ctx)
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(probe)
+    got = []
+    probe.create_subscription(JointState, "/joint_states", got.append, LOCKSTEP_QOS)
+    deadline = time.monotonic() + 180
+    while time.monotonic() < deadline and not got and p.poll() is None:
+        ex.spin_once(timeout_sec=0.1)
+    ex.shutdown()
+    probe.destroy_node()
+    rclpy.try_shutdown(context=ctx)
+    assert got, "the graph never ran"
     p.send_signal(signal.SIGINT)
     stdout, _ = p.communicate(timeout=120)
     assert p.returncode == 130, stdout

@@ -3,20 +3,21 @@
 <package format="3">
   <name>sd2_bringup</name>
   <version>0.1.0</version>
-  <description>Launch-style stack runner, MCAP recorder in the rosbag2 layout, bag analysis and replay for the SD-2 graph.</description>
+  <description>Stack launcher (every node as its own process), scenarios, batch runner (the cores in one loop), run monitor and gait design for the SD-2 graph.</description>
   <maintainer email="dev@example.com">sd2 developers</maintainer>
   <license>Apache-2.0</license>
 
   <exec_depend>rclpy</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>sd2_bag</exec_depend>
   <exec_depend>sd2_common</exec_depend>
   <exec_depend>sd2_msgs</exec_depend>
   <exec_depend>sd2_sim</exec_depend>
   <exec_depend>sd2_control</exec_depend>
   <exec_depend>sd2_learning</exec_depend>
   <exec_depend>std_srvs</exec_depend>
-  <exec_depend>visualization_msgs</exec_depend>
-  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-mujoco</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>python3-pytest</test_depend>

@@ -1,5 +1,3 @@
-from glob import glob
-
 from setuptools import find_packages, setup
 
 package_name = 'sd2_bringup'
@@ -11,17 +9,11 @@ setup(
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
-        ('share/' + package_name + '/config', glob('config/*.yaml')),
     ],
     install_requires=['setuptools'],
     zip_safe=False,
     maintainer='sd2 developers',
     maintainer_email='dev@example.com',
-    description='Launch-style stack runner, MCAP recorder in the rosbag2 layout, bag analysis and replay for the SD-2 graph.',
+    description='Stack launcher, scenarios, batch runner, run monitor and gait design for the SD-2 graph.',
     license='Apache-2.0',
-    entry_points={
-        'console_scripts': [
-            'recorder = sd2_bringup.recorder_node:main',
-        ],
-    },
 )

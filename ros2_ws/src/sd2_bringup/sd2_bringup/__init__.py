@@ -1,5 +1,7 @@
-"""sd2_bringup: recording (rosbag2-layout MCAP), bag analysis and launch tooling.
+"""sd2_bringup: running the SD-2 graph and its experiments.
 
-The cores (`mcap_bag`, `bag_analysis`) import no ROS module; `recorder_node`
-is the rclpy shell.
+`launcher` (every node as its own process, a scenario, the run folder),
+`scenarios` (what the launcher and the batch runner run), `batch` (the cores
+in one loop, no ROS), `monitor` (the summary numbers of both), `stack_params`
+(parameter files), `gait_design` (the level gait designed on the model).
 """

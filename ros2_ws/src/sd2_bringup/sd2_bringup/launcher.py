@@ -24,6 +24,7 @@ from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 from std_srvs.srv import Trigger
 
+from sd2_bag.mcap_bag import needs_recovery, recover_bag
 from sd2_common import topics
 from sd2_common.discovery import local_discovery
 from sd2_common.ros_utils import LOCKSTEP_QOS, stamp_ns
@@ -32,14 +33,13 @@ from sd2_control.cog import force_difference
 from sd2_control.config import gait_from_params
 from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, GroundTruth
 
-from .mcap_bag import needs_recovery, recover_bag
 from .monitor import RunMonitor
 from .scenarios import Episode
 from .stack_params import write_params_file
 
 EXECUTABLES = {"sim_node": ("sd2_sim", "sim_node"), "pi_controller": ("sd2_control", "pi_controller"),
                "gait_memory": ("sd2_control", "gait_memory"),
-               "adaptive_unit": ("sd2_learning", "adaptive_unit"), "recorder": ("sd2_bringup", "recorder")}
+               "adaptive_unit": ("sd2_learning", "adaptive_unit"), "recorder": ("sd2_bag", "recorder")}
 
 
 class LaunchError(RuntimeError):

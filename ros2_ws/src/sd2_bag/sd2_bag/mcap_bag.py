@@ -32,7 +32,7 @@ from mcap.stream_reader import StreamReader
 from mcap.writer import CompressionType, Writer
 from sd2_common.fileio import atomic_write_text
 
-LIBRARY = "sd2_bringup.mcap_bag (python mcap writer, rosbag2 layout)"
+LIBRARY = "sd2_bag.mcap_bag (python mcap writer, rosbag2 layout)"
 SEPARATOR = "=" * 80
 METADATA_FILE = "metadata.yaml"
 METADATA_VERSION = 9
@@ -552,6 +552,17 @@ class RecoveryReport:
 
 def find_mcap_files(bag_dir: str | os.PathLike) -> List[Path]:
     return sorted(p for p in Path(bag_dir).glob("*.mcap") if p.is_file())
+
+
+def find_bag(path: str | os.PathLike) -> Path:
+    """The bag folder (or .mcap file) for a run folder, a bag folder or a file."""
+    p = Path(path)
+    if p.is_file() and p.suffix == ".mcap":
+        return p
+    for cand in (p / "bag", p):
+        if cand.is_dir() and find_mcap_files(cand):
+            return cand
+    raise FileNotFoundError(f"no rosbag2 MCAP bag in {p} (looked in {p / 'bag'} and {p})")
 
 
 def recover_bag(bag_dir: str | os.PathLike, keep_partial: bool = True,

@@ -1,6 +1,6 @@
 """Recorder node: raw subscriptions to the graph's topics -> rosbag2 MCAP bag.
 
-A thin rclpy shell around :class:`sd2_bringup.mcap_bag.BagWriter`. QoS is
+A thin rclpy shell around :class:`sd2_bag.mcap_bag.BagWriter`. QoS is
 adapted to the publishers as rosbag2 does (reliable / transient local only if
 every publisher offers it); the offered profiles and the type hash go into the
 bag. The log time of a message is this node's clock when the message was
@@ -27,9 +27,9 @@ from rclpy.parameter import Parameter
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSProfile,
                        ReliabilityPolicy)
 from rclpy.signals import SignalHandlerOptions
-
 from sd2_common.discovery import local_discovery
-from sd2_bringup.mcap_bag import DEFAULT_CHUNK_SIZE, BagWriter, QosProfile, qos_profiles_yaml
+
+from sd2_bag.mcap_bag import DEFAULT_CHUNK_SIZE, BagWriter, QosProfile, qos_profiles_yaml
 
 
 def get_message_class(type_name: str):

@@ -1,0 +1,294 @@
+"""Read an sd2 run's bag and turn it into the paper's traces (numbers only;
+figures: `sd2_bag.plots`, the whole report: `sd2_bag.report`).
+
+Reads any rosbag2 MCAP bag folder (or one .mcap file) with the schemas stored
+in it (mcap_ros2's dynamic decoder), so it needs neither ROS nor the project's
+built messages. A damaged tail (recorder killed) is tolerated: every readable
+message is used.
+
+X/L is computed from the strain gauges with the paper's eqs. (1)-(3), the
+right heel being the origin and the feet laid out as the equations assume:
+    A (phases 8, 1, 2, 3): X/L = (1.5 F_lt + 0.5 F_lh + F_rt) / F_tot
+    B (phases 4..7):       X/L = (1.5 F_lt + 0.5 F_lh + 2 F_rt + F_rh) / F_tot
+The phase of a force sample is the one of the latest /gait_state stamped at
+or before it (header stamps, i.e. sim time).
+"""
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+from mcap_ros2.decoder import DecoderFactory
+
+from sd2_bag.mcap_bag import find_bag, find_mcap_files, iter_bag_messages
+from sd2_common import topics
+from sd2_common.topics import resolved
+
+N_PP = 8
+MIN_TOTAL_FORCE = 1.0   # N; below it the feet are unloaded and X/L is undefined
+
+
+# ---------------------------------------------------------------- reading
+@dataclass
+class BagData:
+    path: Path
+    types: Dict[str, str]                                  # topic -> 'pkg/msg/Type'
+    messages: Dict[str, List[Tuple[int, Any]]]             # topic -> [(log_time_ns, msg)]
+    complete: bool = True                                  # False if a damaged tail was skipped
+
+    def count(self, topic: str) -> int:
+        return len(self.messages.get(topic, []))
+
+    @property
+    def start_ns(self) -> int:
+        times = [m[0][0] for m in self.messages.values() if m]
+        return min(times) if times else 0
+
+    @property
+    def end_ns(self) -> int:
+        times = [m[-1][0] for m in self.messages.values() if m]
+        return max(times) if times else 0
+
+
+def read_bag(path: str | os.PathLike, topics: Optional[Sequence[str]] = None) -> BagData:
+    """Decode the messages of a bag (folder or .mcap file), sorted by log time per topic."""
+    bag = find_bag(path)
+    files = [bag] if bag.is_file() else find_mcap_files(bag)
+    factory = DecoderFactory()
+    types: Dict[str, str] = {}
+    messages: Dict[str, List[Tuple[int, Any]]] = {}
+    decoders: Dict[tuple, Any] = {}
+    errors: List[str] = []
+    for schema, ch, rec in iter_bag_messages(files, topics, errors):
+        key = (str(ch.topic), ch.id, schema.id)
+        dec = decoders.get(key)
+        if dec is None:
+            dec = factory.decoder_for(ch.message_encoding, schema)
+            if dec is None:
+                continue
+            decoders[key] = dec
+            types[ch.topic] = schema.name
+        messages.setdefault(ch.topic, []).append((rec.log_time, dec(rec.data)))
+    complete = not errors
+    for lst in messages.values():
+        lst.sort(key=lambda m: m[0])
+    return BagData(bag, types, messages, complete)
+
+
+def stamp_ns(msg: Any) -> int:
+    s = msg.header.stamp
+    return int(s.sec) * 1_000_000_000 + int(s.nanosec)
+
+
+def _times(entries: List[Tuple[int, Any]]) -> np.ndarray:
+    """Header stamps in seconds, or log times if the stamps were never set."""
+    stamps = np.array([stamp_ns(m) for _, m in entries], dtype=np.int64)
+    if len(stamps) and not stamps.any():
+        stamps = np.array([t for t, _ in entries], dtype=np.int64)
+    return stamps.astype(np.float64) * 1e-9
+
+
+# ---------------------------------------------------------------- X/L (eqs. 1-3)
+def xl_from_forces(forces: np.ndarray, phase: np.ndarray) -> np.ndarray:
+    """X/L per sample. forces: (N, 4) [l_toe, l_heel, r_toe, r_heel] N; phase: (N,) 1..8.
+    NaN where the total force is below MIN_TOTAL_FORCE or the phase is unknown."""
+    f = np.asarray(forces, dtype=float)
+    ph = np.asarray(phase)
+    if f.ndim != 2 or f.shape[1] != 4 or ph.shape != (f.shape[0],):
+        raise ValueError(f"forces must be (N, 4) and phase (N,), got {f.shape} and {ph.shape}")
+    flt, flh, frt, frh = f.T
+    tot = f.sum(axis=1)
+    a = 1.5 * flt + 0.5 * flh + frt
+    b = 1.5 * flt + 0.5 * flh + 2.0 * frt + frh
+    use_b = (ph >= 4) & (ph <= 7)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        xl = np.where(use_b, b, a) / tot
+    bad = ~(tot >= MIN_TOTAL_FORCE) | (ph < 1) | (ph > 8) | ~np.isfinite(xl)
+    return np.where(bad, np.nan, xl)
+
+
+@dataclass
+class XLTrace:
+    t: np.ndarray               # s, force stamps
+    forces: np.ndarray          # (N, 4) N
+    xl: np.ndarray              # X/L (NaN where undefined or no gait state yet)
+    phase: np.ndarray           # 1..8, 0 before the first gait state
+    pp: np.ndarray              # 0..7
+    setpoint_index: np.ndarray  # within the phase
+    setpoints_per_phase: np.ndarray
+    step: np.ndarray            # complete steps walked before this sample
+    holding: np.ndarray         # gait held at a PP (static learning)
+    learned: np.ndarray
+    gait_id: List[str]
+
+    @property
+    def setpoint_in_step(self) -> np.ndarray:
+        """0 .. 8*setpoints_per_phase-1 (0..1999 by default)."""
+        return (self.phase - 1) * self.setpoints_per_phase + self.setpoint_index
+
+    @property
+    def xl_cumulative(self) -> np.ndarray:
+        """X/L plus the step count: each step moves the right heel (the origin of
+        eqs. 1-2) forward by one foot length in the equations' foot layout."""
+        return self.xl + self.step
+
+
+def xl_trace(data: BagData) -> Optional[XLTrace]:
+    ff = data.messages.get(resolved(topics.FOOT_FORCES), [])
+    if not ff:
+        return None
+    t = _times(ff)
+    forces = np.array([[m.left_toe, m.left_heel, m.right_toe, m.right_heel] for _, m in ff],
+                      dtype=float)
+    gs = data.messages.get(resolved(topics.GAIT_STATE), [])
+    n = len(ff)
+    phase = np.zeros(n, dtype=int)
+    pp = np.zeros(n, dtype=int)
+    spi = np.zeros(n, dtype=int)
+    spp = np.ones(n, dtype=int)
+    step = np.zeros(n, dtype=int)
+    holding = np.zeros(n, dtype=bool)
+    learned = np.zeros(n, dtype=bool)
+    gait_id = [""] * n
+    if gs:
+        gt = _times(gs)
+        order = np.argsort(gt, kind="stable")
+        gt = gt[order]
+        gmsgs = [gs[i][1] for i in order]
+        # Latest gait state at or before each force sample; a float tolerance of
+        # 1 ns keeps equal stamps together.
+        idx = np.searchsorted(gt, t + 1e-9, side="right") - 1
+        cols = np.array([[g.phase, g.pp, g.setpoint_index, g.setpoints_per_phase, g.step_count,
+                          g.holding, g.learned] for g in gmsgs], dtype=np.int64)
+        ok = idx >= 0
+        sel = cols[idx[ok]]
+        phase[ok], pp[ok], spi[ok], spp[ok], step[ok] = sel[:, 0], sel[:, 1], sel[:, 2], \
+            np.maximum(sel[:, 3], 1), sel[:, 4]
+        holding[ok], learned[ok] = sel[:, 5].astype(bool), sel[:, 6].astype(bool)
+        for k in np.nonzero(ok)[0]:
+            gait_id[k] = gmsgs[idx[k]].gait_id
+    xl = xl_from_forces(forces, phase)
+    return XLTrace(t, forces, xl, phase, pp, spi, spp, step, holding, learned, gait_id)
+
+
+def mean_xl_per_pp(trace: XLTrace, window: int = 1, skip_holding: bool = False) -> List[float]:
+    """Mean X/L at each PP (index 0..7): over the samples in the last `window`
+    setpoints of the phase ending at that PP. NaN for a PP without samples."""
+    if not isinstance(window, int) or window < 1:
+        raise ValueError(f"window must be an int >= 1, got {window!r}")
+    at_end = (trace.phase > 0) & (trace.setpoint_index >= trace.setpoints_per_phase - window)
+    if skip_holding:
+        at_end &= ~trace.holding
+    out = []
+    for k in range(N_PP):
+        v = trace.xl[at_end & (trace.pp == k)]
+        v = v[np.isfinite(v)]
+        out.append(float(v.mean()) if len(v) else math.nan)
+    return out
+
+
+def xl_per_step(trace: XLTrace) -> Dict[int, Tuple[np.ndarray, np.ndarray]]:
+    """step number -> (setpoint index within the step, X/L), samples held at a PP excluded."""
+    out = {}
+    valid = (trace.phase > 0) & ~trace.holding
+    for s in np.unique(trace.step[valid]):
+        m = valid & (trace.step == s)
+        out[int(s)] = (trace.setpoint_in_step[m], trace.xl[m])
+    return out
+
+
+# ---------------------------------------------------------------- training (adaptive unit)
+@dataclass
+class TrainingTrace:
+    t: np.ndarray
+    training_step: np.ndarray
+    round: np.ndarray
+    pp: np.ndarray
+    df: np.ndarray
+    df_bal: np.ndarray
+    df_error: np.ndarray
+    z: np.ndarray
+    joint: np.ndarray
+    direction: np.ndarray
+    dq: np.ndarray
+    w: np.ndarray               # (N, 3)
+    v: np.ndarray               # (N, 12)
+    joint_change: np.ndarray    # (N, 8) rad
+    converged: np.ndarray
+    active: np.ndarray
+    xl: np.ndarray              # X/L of the force reading each step used (NaN if unknown)
+
+
+def _fixed(rows: List[Sequence[float]], width: int) -> np.ndarray:
+    out = np.full((len(rows), width), np.nan)
+    for i, r in enumerate(rows):
+        r = list(r)[:width]
+        out[i, :len(r)] = r
+    return out
+
+
+def training_trace(data: BagData, xl: Optional[XLTrace] = None) -> Optional[TrainingTrace]:
+    au = [(t, m) for t, m in data.messages.get(resolved(topics.ADAPTIVE_UNIT_STATE), []) if m.active]
+    if not au:
+        return None
+    ms = [m for _, m in au]
+    t = _times(au)
+    xl_at = np.full(len(ms), np.nan)
+    if xl is not None and len(xl.t):
+        idx = np.searchsorted(xl.t, t + 1e-9, side="right") - 1
+        ok = idx >= 0
+        xl_at[ok] = xl.xl[idx[ok]]
+    arr = lambda name, dt=float: np.array([getattr(m, name) for m in ms], dtype=dt)  # noqa: E731
+    return TrainingTrace(
+        t=t, training_step=arr("training_step", np.int64), round=arr("round", np.int64),
+        pp=arr("pp", np.int64), df=arr("df"), df_bal=arr("df_bal"), df_error=arr("df_error"),
+        z=arr("z"), joint=arr("joint", np.int64), direction=arr("direction", np.int64),
+        dq=arr("dq"), w=_fixed([m.w for m in ms], 3), v=_fixed([m.v for m in ms], 12),
+        joint_change=_fixed([m.joint_change for m in ms], 8),
+        converged=arr("converged", bool), active=arr("active", bool), xl=xl_at)
+
+
+def rounds_summary(tr: TrainingTrace) -> List[dict]:
+    """Per round: training steps (to the first converged state, else the last
+    step seen), converged flag, PPs trained and the final total joint change."""
+    out = []
+    for r in np.unique(tr.round):
+        m = tr.round == r
+        steps = tr.training_step[m]
+        conv = tr.converged[m]
+        n = int(steps[np.argmax(conv)]) if conv.any() else int(steps.max())
+        jc = tr.joint_change[m][-1]
+        out.append({"round": int(r), "training_steps": n, "converged": bool(conv.any()),
+                    "pps": sorted(int(p) for p in np.unique(tr.pp[m])),
+                    "total_joint_change_rad": float(np.nansum(np.abs(jc))),
+                    "final_xl": float(tr.xl[m][-1])})
+    return out
+
+
+# ---------------------------------------------------------------- setpoints per step
+def setpoint_steps(data: BagData) -> Dict[int, Tuple[np.ndarray, np.ndarray, str]]:
+    """step -> (setpoint index in step, (N, 8) joint setpoints rad, gait_id),
+    each /joint_setpoints message placed by the latest /gait_state at or before it."""
+    sp = data.messages.get(resolved(topics.JOINT_SETPOINTS), [])
+    gs = data.messages.get(resolved(topics.GAIT_STATE), [])
+    if not sp or not gs:
+        return {}
+    st, gt = _times(sp), _times(gs)
+    order = np.argsort(gt, kind="stable")
+    gt = gt[order]
+    g = [gs[i][1] for i in order]
+    idx = np.searchsorted(gt, st + 1e-9, side="right") - 1
+    out: Dict[int, List] = {}
+    for k, i in enumerate(idx):
+        if i < 0 or g[i].holding or len(sp[k][1].position) != 8:
+            continue
+        s = g[i]
+        out.setdefault(int(s.step_count), []).append(
+            ((s.phase - 1) * s.setpoints_per_phase + s.setpoint_index,
+             list(sp[k][1].position), s.gait_id))
+    return {s: (np.array([r[0] for r in rows]), np.array([r[1] for r in rows]), rows[-1][2])
+            for s, rows in out.items()}
