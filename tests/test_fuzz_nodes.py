@@ -32,6 +32,7 @@ from sd2_common.robot import JOINT_NAMES
 from sd2_common.ros_utils import LOCKSTEP_QOS, to_stamp
 from sd2_msgs.msg import FootForces, GaitState, JointCommand, PPCorrection
 
+pytestmark = pytest.mark.graph
 FUZZ = 120
 S = 10**9
 NOW = 100 * S           # the test's /clock

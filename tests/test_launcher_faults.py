@@ -13,6 +13,7 @@ from mcap.reader import make_reader
 
 from sd2_bringup.launcher import LaunchError, choose_domain, free_domain_id, nodes_on_domain
 
+pytestmark = pytest.mark.graph
 ROOT = Path(__file__).resolve().parents[1]
 
 

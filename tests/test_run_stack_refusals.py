@@ -83,6 +83,7 @@ def test_bad_domain_ids(capsys, tmp_path, d):
     assert "--domain-id" in err
 
 
+@pytest.mark.graph
 def test_refusal_from_the_command_line_has_no_traceback(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("pi_controller:\n  ros__parameters:\n    p: [1, 2\n")
