@@ -64,16 +64,17 @@ def test_missing_params_file(capsys, tmp_path):
 
 
 def test_unwritable_or_busy_out_is_refused(capsys, tmp_path):
-    err = refused(capsys, "level-walk", "--steps", "1", "--domain-id", "auto", "--out", "/proc/sd2-no-such-dir")
+    # --join: no look at the domain (no DDS in this tier); the refusal comes first anyway
+    err = refused(capsys, "level-walk", "--steps", "1", "--domain-id", "0", "--join", "--out", "/proc/sd2-no-such-dir")
     assert "/proc/sd2-no-such-dir" in err
     full = tmp_path / "full"
     full.mkdir()
     (full / "x").write_text("")
-    err = refused(capsys, "level-walk", "--domain-id", "auto", "--out", str(full))
+    err = refused(capsys, "level-walk", "--domain-id", "0", "--join", "--out", str(full))
     assert "not empty" in err and str(full) in err
     afile = tmp_path / "afile"
     afile.write_text("")
-    err = refused(capsys, "level-walk", "--domain-id", "auto", "--out", str(afile))
+    err = refused(capsys, "level-walk", "--domain-id", "0", "--join", "--out", str(afile))
     assert "not a folder" in err
 
 

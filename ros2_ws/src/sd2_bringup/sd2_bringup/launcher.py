@@ -369,7 +369,10 @@ class Stack:
             info["recorder_exit"] = codes.get("recorder")
             bag = self.out / "bag"
             if needs_recovery(bag):
-                rep = recover_bag(bag)
+                # The rewritten bag holds every readable message of the damaged
+                # file; what it lacks is unreadable, so no .partial copy is kept
+                # beside it (two .mcap-like files confused readers of bag/).
+                rep = recover_bag(bag, keep_partial=False)
                 info["bag_recovered"] = {"messages": rep.message_count, "error": rep.error}
         self.executor.shutdown()
         self.node.destroy_node()
