@@ -29,14 +29,23 @@ LOCKSTEP_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=200,
 _EMPTY_TYPES = {float: Parameter.Type.DOUBLE_ARRAY, str: Parameter.Type.STRING_ARRAY}
 
 
+READ_ONLY_REASON = "read-only: the node builds its core from it at start; restart the node to change it"
+
+
 def declare_specs(node: Node, specs: Mapping[str, ParamSpec],
-                  empty_list_types: Optional[Mapping[str, type]] = None) -> dict[str, Any]:
-    """Declare every parameter of `specs` (read-only: the cores are built
-    once at start) and return the resolved, validated values."""
+                  empty_list_types: Optional[Mapping[str, type]] = None,
+                  live: Optional[Mapping[str, str]] = None) -> dict[str, Any]:
+    """Declare every parameter of `specs` and return the resolved, validated
+    values. Names in `live` (name -> what a change does) can be set at run
+    time (see on_live_parameters); the others are read-only, with the reason
+    in their descriptor."""
     empty_list_types = empty_list_types or {}
+    live = live or {}
     values: dict[str, Any] = {}
     for name, (default, desc, rng) in specs.items():
-        d = ParameterDescriptor(description=desc, read_only=True)
+        ro = name not in live
+        d = ParameterDescriptor(description=f"{desc} [{READ_ONLY_REASON if ro else 'settable at run time: ' + live[name]}]",
+                                read_only=ro)
         if rng is not None and isinstance(default, float) and not isinstance(default, bool):
             d.floating_point_range = [FloatingPointRange(from_value=float(rng[0]), to_value=float(rng[1]))]
         elif rng is not None and isinstance(default, int) and not isinstance(default, bool):
@@ -59,6 +68,38 @@ def declare_specs(node: Node, specs: Mapping[str, ParamSpec],
         values[name] = v
     check_no_unknown_overrides(node, specs)
     return resolve(specs, values, node.get_name())
+
+
+def on_live_parameters(node: Node, specs: Mapping[str, ParamSpec], values: Mapping[str, Any],
+                       apply: Callable[[dict[str, Any]], None]) -> None:
+    """Run-time changes (`ros2 param set`, set_parameters) of the live
+    parameters: the new set of values is checked as at start (type, range,
+    the core's own checks in `apply`) and applied as a whole, or refused
+    with the reason; nothing changes on a refusal. (Read-only names are
+    refused by rclpy before this is called.)"""
+    from rcl_interfaces.msg import SetParametersResult
+    current = dict(values)
+
+    def callback(params) -> SetParametersResult:
+        cand = dict(current)
+        for prm in params:
+            if prm.name in specs:
+                v = prm.value
+                cand[prm.name] = list(v) if isinstance(v, (list, tuple)) or hasattr(v, "tolist") else v
+        if cand == current:
+            return SetParametersResult(successful=True)
+        try:
+            new = resolve(specs, cand, node.get_name())
+            apply(new)
+        except (ValueError, TypeError) as e:
+            node.get_logger().error(f"parameter change refused: {e}")
+            return SetParametersResult(successful=False, reason=str(e))
+        changed = {k: new[k] for k in new if new[k] != current.get(k)}
+        current.update(new)
+        node.get_logger().info(f"parameters set at run time: {changed}")
+        return SetParametersResult(successful=True)
+
+    node.add_on_set_parameters_callback(callback)
 
 
 def check_no_unknown_overrides(node: Node, specs: Mapping[str, Any]) -> None:

@@ -17,16 +17,22 @@ from sensor_msgs.msg import JointState
 from sd2_common import topics
 from sd2_common import checks
 from sd2_common.robot import JOINT_NAMES
-from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_node, stamp_ns
+from sd2_common.ros_utils import (LOCKSTEP_QOS, Rejections, declare_specs, on_live_parameters,
+                                  spin_node, stamp_ns)
 from sd2_msgs.msg import JointCommand
 
 from .config import PI_SPECS, pi_from_params
 
 
+LIVE = {"p": "the proportional gains from the next command on",
+        "i": "the integral gains from the next command on (the integral so far is kept)"}
+
+
 class PIControllerNode(Node):
     def __init__(self) -> None:
         super().__init__("pi_controller")
-        self.p, self.pi, self.watchdog = pi_from_params(declare_specs(self, PI_SPECS))
+        self.p, self.pi, self.watchdog = pi_from_params(declare_specs(self, PI_SPECS, live=LIVE))
+        on_live_parameters(self, PI_SPECS, self.p, self.set_gains)
         self.dt = float(self.p["control_period"])
         self.lockstep = self.p["lockstep"]
         self.states: dict[int, np.ndarray] = {}
@@ -45,6 +51,13 @@ class PIControllerNode(Node):
             self.create_timer(0.05, self.on_watchdog)
         self.get_logger().info(f"PI p={self.p['p']} i={self.p['i']} clamp "
                                f"[{self.p['u_min']}, {self.p['u_max']}] V, {'lockstep' if self.lockstep else 'paced'}")
+
+    def set_gains(self, values: dict) -> None:
+        """New PI gains at run time: a controller built from the new values
+        (its checks refuse a bad set), carrying on the integral."""
+        p, pi, _ = pi_from_params(values)
+        pi._i_term, pi._last_command = self.pi._i_term.copy(), self.pi._last_command.copy()  # noqa: SLF001
+        self.p, self.pi = p, pi
 
     def _checked(self, topic: str, msg: JointState, measured: bool):
         """(stamp, positions) of a valid message, else None (counted, logged)."""

@@ -10,13 +10,16 @@ static round and at shutdown.
 """
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 from rclpy.node import Node
 
 from sd2_common import topics
 from sd2_common import checks
 from sd2_common.robot import JOINT_NAMES
-from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_node, stamp_ns, to_stamp
+from sd2_common.ros_utils import (LOCKSTEP_QOS, Rejections, declare_specs, on_live_parameters,
+                                  spin_node, stamp_ns, to_stamp)
 from sd2_common.ticks import TickPairer
 from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, PPCorrection
 
@@ -25,10 +28,15 @@ from .config import AU_SPECS, au_from_params
 _MODE = {"static": PPCorrection.MODE_STATIC, "pseudo_dynamic": PPCorrection.MODE_PSEUDO_DYNAMIC}
 
 
+LIVE = {k: "the learning constant from the next training step on"
+        for k in ("c1", "c2", "dq_deg", "eps_units")}
+
+
 class AdaptiveUnitNode(Node):
     def __init__(self) -> None:
         super().__init__("adaptive_unit")
-        self.p, self.driver = au_from_params(declare_specs(self, AU_SPECS))
+        self.p, self.driver = au_from_params(declare_specs(self, AU_SPECS, live=LIVE))
+        on_live_parameters(self, AU_SPECS, self.p, self.set_learning_constants)
         self.lockstep = self.p["lockstep"]
         self.pairer = TickPairer()
         self.latest_state: GaitState | None = None
@@ -46,6 +54,15 @@ class AdaptiveUnitNode(Node):
         self.get_logger().info(
             f"mode {c.mode}, pp {c.pp}, c1={a.c1} c2={a.c2} dq={a.dq_deg} deg eps={a.eps_units} x{a.force_unit_n} N, "
             f"round {self.p['round']}, neurons from {self.p['neurons_in'] or 'zero'}")
+
+    def set_learning_constants(self, values: dict) -> None:
+        """c1, c2, dq and eps at run time (between rounds, or during one):
+        validated as a whole by AUParams before the unit uses them."""
+        au = self.driver.au
+        new = dataclasses.replace(au.params, **{k: values[k] for k in LIVE})
+        new.validate()
+        au.params = new
+        self.p = values
 
     def _stamp_ok(self, topic: str, ns: int) -> bool:
         try:
