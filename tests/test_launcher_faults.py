@@ -114,3 +114,15 @@ def test_sigterm_is_reported_as_terminated(tmp_path):
     assert "interrupted by the user" not in err
     left = subprocess.run(["pgrep", "-f", str(out)], capture_output=True, text=True).stdout.strip()
     assert not left
+
+
+def test_a_node_refuses_a_parameter_it_does_not_declare(tmp_path):
+    """rclpy ignores a --params-file or -p name a node never declares: a
+    typo passed silently. Now the node stops, naming it (exit 2)."""
+    from ament_index_python.packages import get_package_prefix
+    exe = os.path.join(get_package_prefix("sd2_control"), "lib", "sd2_control", "pi_controller")
+    p = subprocess.run([exe, "--ros-args", "-p", "p_gain_typo:=1.0"], capture_output=True, text=True,
+                       timeout=60, env=dict(os.environ))
+    assert p.returncode == 2, p.stdout + p.stderr
+    assert "pi_controller: unknown parameter(s) ['p_gain_typo']" in p.stdout + p.stderr
+    assert "Traceback" not in p.stdout + p.stderr
