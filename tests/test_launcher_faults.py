@@ -70,9 +70,11 @@ def _wait_recording(out: Path, timeout=180.0):
 
 
 def test_kill_9_of_the_launcher_leaves_no_node_and_a_readable_bag(tmp_path):
+    """A static round killed mid-run (as the acceptance check does): no node
+    survives, the bag is finished, and no result file could pass for a good one."""
     out = tmp_path / "killed"
-    p = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk", "--steps", "5",
-                          "--domain-id", "auto", "--out", str(out)], cwd=ROOT,
+    p = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "static", "--slope", "7",
+                          "--seed", "9", "--domain-id", "auto", "--out", str(out)], cwd=ROOT,
                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     _wait_recording(out)
     p.kill()
@@ -86,8 +88,11 @@ def test_kill_9_of_the_launcher_leaves_no_node_and_a_readable_bag(tmp_path):
     if left:
         subprocess.run(["pkill", "-KILL", "-f", str(out)])   # only this test's own run folder
     assert not left, f"node processes outlived the launcher: {left}"
-    for name in ("sim_node", "pi_controller", "gait_memory", "recorder"):
+    for name in ("sim_node", "pi_controller", "gait_memory", "adaptive_unit", "recorder"):
         assert "is gone; " in (out / "logs" / f"{name}.log").read_text(errors="replace"), name
+    # the unfinished round's neuron values are marked, not left as a good result
+    assert not list(out.glob("neurons_*.json")) and not list(out.glob("learned_gaits*.yaml"))
+    assert (out / "neurons_round1.json.failed").exists()
     # the recorder finished the bag itself: metadata written, CRCs valid, counts equal
     meta = yaml.safe_load((out / "bag" / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
     assert not list((out / "bag").glob("*.partial"))

@@ -122,9 +122,10 @@ def test_static_learning_graph_matches_batch(tmp_path):
 def test_sigint_leaves_a_finalised_bag_and_no_processes(tmp_path):
     out = tmp_path / "interrupted"
     p = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk",
-                          "--steps", "5", "--domain-id", "auto", "--out", str(out)], cwd=ROOT,
+                          "--steps", "5", "--join", "--out", str(out)], cwd=ROOT,
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    # Wait on the graph (run_stack uses this process's ROS_DOMAIN_ID): the sim
+    # Wait on the graph (run_stack uses this process's ROS_DOMAIN_ID, --join:
+    # this test's probe node is on it on purpose): the sim
     # publishes joint states only after the launcher found every node and the
     # recorder subscribed, and started it.
     import rclpy

@@ -29,7 +29,7 @@ from std_srvs.srv import Trigger
 from sd2_bag.mcap_bag import needs_recovery, recover_bag
 from sd2_common import topics
 from sd2_common.discovery import local_discovery
-from sd2_common.fileio import atomic_write_text, write_json
+from sd2_common.fileio import FAILED_SUFFIX, atomic_write_text, write_json
 from sd2_common.ros_utils import LOCKSTEP_QOS, stamp_ns
 from sd2_common.ticks import TickPairer
 from sd2_control.cog import force_difference
@@ -491,9 +491,6 @@ def prepare_out_dir(out: Path) -> None:
 
 class Terminated(BaseException):
     """SIGTERM reached the launcher (a job scheduler, `kill`, a timeout)."""
-
-
-FAILED_SUFFIX = ".failed"
 
 
 def write_results(out: Path, summary: dict, neurons_out: Optional[str] = None) -> dict:

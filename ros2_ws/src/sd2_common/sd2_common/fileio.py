@@ -13,6 +13,11 @@ from typing import Any, Optional, Sequence
 import numpy as np
 
 
+FAILED_SUFFIX = ".failed"
+"""Appended to the name of a result a failed run produced (neuron values,
+learned gaits), so that it cannot pass for a good one."""
+
+
 def atomic_write_text(path: str | os.PathLike, text: str) -> None:
     """Write to a temporary file beside `path`, fsync it, rename it over
     `path`: a reader (or a crash) never sees a half-written file."""

@@ -146,6 +146,7 @@ def spin_node(factory: Callable[[], Node], args=None) -> int:
             executor.spin_once(timeout_sec=0.1)
             if parent.gone():
                 node.get_logger().error(f"the launcher (pid {parent.ppid}) is gone; shutting down")
+                node.orphaned = True     # close(): what the node writes now marks the run as failed
                 break
     except (KeyboardInterrupt, ExternalShutdownException):
         pass

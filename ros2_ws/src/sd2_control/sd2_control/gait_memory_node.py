@@ -16,6 +16,7 @@ from std_srvs.srv import Trigger
 
 from sd2_common import topics
 from sd2_common import checks
+from sd2_common.fileio import FAILED_SUFFIX
 from sd2_common.robot import JOINT_NAMES
 from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_node, stamp_ns, to_stamp
 from sd2_msgs.msg import GaitState, PPCorrection
@@ -138,8 +139,11 @@ class GaitMemoryNode(Node):
                 self.get_logger().warn(f"correction rejected by the gait memory ({self.rejected} so far; "
                                        f"{self.seq.memory.counts.rejected})")
 
-    def store_learned(self) -> str:
-        return store_learned_gait(self.seq.memory, self.p["slope_deg"], self.p["learned_gaits_file"])
+    def store_learned(self, failed: bool = False) -> str:
+        """With `failed` (the launcher died mid-run) into learned_gaits_file + '.failed'."""
+        path = self.p["learned_gaits_file"]
+        return store_learned_gait(self.seq.memory, self.p["slope_deg"],
+                                  path + FAILED_SUFFIX if failed and path else path)
 
     def on_store(self, req, res):
         try:
@@ -152,7 +156,7 @@ class GaitMemoryNode(Node):
     def close(self) -> None:
         self.rejections.log_summary()
         try:
-            msg = self.store_learned()
+            msg = self.store_learned(failed=getattr(self, "orphaned", False))
             self.get_logger().info(f"{msg}; {self.applied} corrections applied, {self.rejected} rejected")
         except (OSError, ValueError) as e:
             self.get_logger().error(f"could not store the learned gait: {e}")

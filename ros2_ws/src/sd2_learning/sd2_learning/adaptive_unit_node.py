@@ -20,6 +20,7 @@ from sd2_common import checks
 from sd2_common.robot import JOINT_NAMES
 from sd2_common.ros_utils import (LOCKSTEP_QOS, Rejections, declare_specs, on_live_parameters,
                                   spin_node, stamp_ns, to_stamp)
+from sd2_common.fileio import FAILED_SUFFIX
 from sd2_common.ticks import TickPairer
 from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, PPCorrection
 
@@ -140,16 +141,19 @@ class AdaptiveUnitNode(Node):
             self.get_logger().info(f"round over after {self.driver.steps} training steps: "
                                    f"{'converged' if self.driver.converged else 'NOT converged'}")
 
-    def save(self) -> None:
+    def save(self, failed: bool = False) -> None:
+        """The neuron values to neurons_out; with `failed` (the round was cut
+        short because the launcher died) to neurons_out + '.failed'."""
         if self.p["neurons_out"]:
-            self.driver.au.save(self.p["neurons_out"])
-            self.get_logger().info(f"neuron values written to {self.p['neurons_out']}")
+            path = self.p["neurons_out"] + (FAILED_SUFFIX if failed else "")
+            self.driver.au.save(path)
+            self.get_logger().info(f"neuron values written to {path}")
         self.saved = True
 
     def close(self) -> None:
         self.rejections.log_summary()
         if not self.saved and self.driver.config.mode != "off":
-            self.save()
+            self.save(failed=getattr(self, "orphaned", False))
 
 
 def main(args=None) -> int:
