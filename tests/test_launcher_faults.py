@@ -69,14 +69,22 @@ def _wait_recording(out: Path, timeout=180.0):
     raise AssertionError("the graph never started recording")
 
 
-def test_kill_9_of_the_launcher_leaves_no_node_and_a_readable_bag(tmp_path):
-    """A static round killed mid-run (as the acceptance check does): no node
+@pytest.mark.parametrize("when", ["starting", "running"])
+def test_kill_9_of_the_launcher_leaves_no_node_and_a_readable_bag(tmp_path, when):
+    """A static round killed mid-run (as the acceptance check does), or while
+    its nodes are still starting (importing, building their cores): no node
     survives, the bag is finished, and no result file could pass for a good one."""
     out = tmp_path / "killed"
     p = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "static", "--slope", "7",
                           "--seed", "9", "--domain-id", "auto", "--out", str(out)], cwd=ROOT,
                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    _wait_recording(out)
+    if when == "running":
+        _wait_recording(out)
+    else:
+        deadline = time.monotonic() + 120
+        while not (out / "logs" / "adaptive_unit.log").exists():     # every process spawned
+            assert time.monotonic() < deadline
+            time.sleep(0.05)
     p.kill()
     p.wait()
     deadline, left = time.monotonic() + 10.0, "?"
@@ -92,6 +100,8 @@ def test_kill_9_of_the_launcher_leaves_no_node_and_a_readable_bag(tmp_path):
         assert "is gone; " in (out / "logs" / f"{name}.log").read_text(errors="replace"), name
     # the unfinished round's neuron values are marked, not left as a good result
     assert not list(out.glob("neurons_*.json")) and not list(out.glob("learned_gaits*.yaml"))
+    if when == "starting":
+        return          # the bag may not hold a message yet
     assert (out / "neurons_round1.json.failed").exists()
     # the recorder finished the bag itself: metadata written, CRCs valid, counts equal
     meta = yaml.safe_load((out / "bag" / "metadata.yaml").read_text())["rosbag2_bagfile_information"]

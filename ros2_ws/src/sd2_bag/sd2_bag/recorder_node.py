@@ -198,15 +198,14 @@ def main(args: Optional[List[str]] = None) -> int:
     signal.signal(signal.SIGTERM, on_signal)
     node = None
     executor = SingleThreadedExecutor()
-    parent = ParentWatch()
+    parent = ParentWatch().start()     # SIGTERM to this process when the launcher dies
     try:
         node = RecorderNode()
         executor.add_node(node)
         while not stop["requested"] and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)
-            if parent.gone():
-                node.get_logger().error(f"the launcher (pid {parent.ppid}) is gone; finishing the bag")
-                break
+        if parent.gone():
+            node.get_logger().error(f"the launcher (pid {parent.ppid}) is gone; finishing the bag")
         # Drain: take what has arrived until 0.2 s pass without a new message (max 2 s).
         deadline = time.monotonic() + 2.0
         quiet_since, last = time.monotonic(), node.message_count

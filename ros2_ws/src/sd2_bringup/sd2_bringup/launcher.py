@@ -30,7 +30,7 @@ from sd2_bag.mcap_bag import needs_recovery, recover_bag
 from sd2_common import topics
 from sd2_common.discovery import local_discovery
 from sd2_common.fileio import FAILED_SUFFIX, atomic_write_text, write_json
-from sd2_common.ros_utils import LOCKSTEP_QOS, stamp_ns
+from sd2_common.ros_utils import LAUNCHER_PID_ENV, LOCKSTEP_QOS, stamp_ns
 from sd2_common.ticks import TickPairer
 from sd2_control.cog import force_difference
 from sd2_control.config import gait_from_params
@@ -65,6 +65,7 @@ def executable(package: str, name: str) -> str:
 def child_env() -> dict[str, str]:
     env = local_discovery(dict(os.environ))
     env["PYTHONUNBUFFERED"] = "1"
+    env[LAUNCHER_PID_ENV] = str(os.getpid())    # the nodes stop when this process is gone
     return env
 
 

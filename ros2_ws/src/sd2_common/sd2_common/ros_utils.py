@@ -6,6 +6,7 @@ import math
 import os
 import signal
 import threading
+import time
 from typing import Any, Callable, Mapping, Optional
 
 import rclpy
@@ -138,22 +139,21 @@ def spin_node(factory: Callable[[], Node], args=None) -> int:
     node = None
     executor = SingleThreadedExecutor()
     rc = 0
-    parent = ParentWatch()
+    parent = ParentWatch().start()
     try:
         node = factory()
         executor.add_node(node)
         while rclpy.ok() and not stop["requested"]:
             executor.spin_once(timeout_sec=0.1)
-            if parent.gone():
-                node.get_logger().error(f"the launcher (pid {parent.ppid}) is gone; shutting down")
-                node.orphaned = True     # close(): what the node writes now marks the run as failed
-                break
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except (ValueError, ParameterException, FileNotFoundError) as e:   # bad parameters
         print(f"[error] {e}", flush=True)
         rc = 2
     finally:
+        if node is not None and parent.gone():
+            node.get_logger().error(f"the launcher (pid {parent.ppid}) is gone; shutting down")
+            node.orphaned = True     # close(): what the node writes now marks the run as failed
         if node is not None:
             close = getattr(node, "close", None)
             if close is not None:
@@ -212,18 +212,40 @@ class Rejections:
                                         f"(by topic {self.counter.by_topic})")
 
 
-class ParentWatch:
-    """Did the process that started this one die? (Its children are then
-    re-parented.) A node started by a launcher stops, finishing its files,
-    when the launcher dies however it died, kill -9 included; a node started
-    from a shell or by init (parent pid 1 from the start) is not affected
-    until its parent changes."""
+LAUNCHER_PID_ENV = "SD2_LAUNCHER_PID"
 
-    def __init__(self) -> None:
-        self.ppid = os.getppid()
+
+class ParentWatch:
+    """Did the process that started this one die? A node started by a
+    launcher stops, finishing its files, when the launcher dies however it
+    died (kill -9 included): its parent pid changes when it is re-parented.
+    The launcher names itself in $SD2_LAUNCHER_PID, so a node that was still
+    importing when the launcher died (already re-parented when this starts)
+    stops too. Without it, the parent at start is watched; a node whose
+    parent is init from the start is never stopped by this.
+
+    start() polls in a daemon thread and sends this process SIGTERM (the
+    node's own clean stop) when the parent is gone, so it works while the
+    node is still being built, not only while it spins."""
+
+    def __init__(self, period_s: float = 0.25) -> None:
+        env = os.environ.get(LAUNCHER_PID_ENV, "")
+        self.ppid = int(env) if env.isdigit() else os.getppid()
+        self.period_s = period_s
+        self.fired = False
 
     def gone(self) -> bool:
         return self.ppid != 1 and os.getppid() != self.ppid
+
+    def start(self) -> "ParentWatch":
+        def run() -> None:
+            while not self.gone():
+                time.sleep(self.period_s)
+            self.fired = True
+            print(f"[error] the launcher (pid {self.ppid}) is gone; shutting down", flush=True)
+            os.kill(os.getpid(), signal.SIGTERM)
+        threading.Thread(target=run, name="parent_watch", daemon=True).start()
+        return self
 
 
 def _forced_exit(rc: int) -> None:
