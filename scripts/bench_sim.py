@@ -12,13 +12,13 @@ import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-
 import mujoco
 import numpy as np
 
 from sd2_common.fileio import replace_section
 from sd2_sim import RobotParams, Simulator, Terrain
+
+ROOT = Path(__file__).resolve().parents[1]
 
 BEGIN, END = "<!-- bench_sim:begin -->", "<!-- bench_sim:end -->"
 

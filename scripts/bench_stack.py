@@ -28,9 +28,9 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-
 from sd2_common.fileio import replace_section
+
+ROOT = Path(__file__).resolve().parents[1]
 
 BEGIN, END = "<!-- bench_stack:begin -->", "<!-- bench_stack:end -->"
 STEP_TICKS = 2000          # 8 phases x 250 setpoints (docs/conventions.md)
@@ -39,6 +39,7 @@ STEP_TICKS = 2000          # 8 phases x 250 setpoints (docs/conventions.md)
 @dataclass(frozen=True)
 class Run:
     """One timed walk: ticks simulated, sim seconds, wall seconds."""
+
     name: str
     ticks: int
     sim_s: float

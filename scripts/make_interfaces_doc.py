@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""Regenerate the parameter tables of docs/interfaces.md from the nodes'
-parameter specs (the code the nodes declare them from), between the
-<!-- params:begin --> and <!-- params:end --> markers."""
+"""Regenerate the parameter tables of docs/interfaces.md from the nodes' parameter specs.
+
+The specs are the code the nodes declare their parameters from; the tables
+go between the <!-- params:begin --> and <!-- params:end --> markers.
+"""
 import math
 from pathlib import Path
 

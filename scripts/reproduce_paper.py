@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Run the paper's experiments E0-E6 (docs/reproduction.md) on the simulated
-SD-2 with several seeds and write docs/reproduction.md and its figures.
+"""Run the paper's experiments E0-E6 on the simulated SD-2 with several seeds.
+
+Writes docs/reproduction.md and its figures.
 
     python scripts/reproduce_paper.py              # 10 seeds, all experiments
     python scripts/reproduce_paper.py --seeds 3 --only E1,E3
@@ -63,7 +64,7 @@ def static_round(tmp: Path, slope: float, seed: int, tag: str, neurons_in: str |
 
 
 def winner(joint_changes):
-    """The joint neuron whose joints moved most (by |change|)."""
+    """Return the joint neuron whose joints moved most (by |change|)."""
     jc = np.abs(np.asarray(joint_changes))
     return max(NEURON_JOINTS, key=lambda j: jc[list(NEURON_JOINTS[j])].max())
 
@@ -110,8 +111,12 @@ def xl_trace(rec):
 
 
 class Report:
-    """Rows and sections per experiment; kept in docs/figures/reproduction.json
-    so that `--only E6` re-runs E6 and keeps the others' measured results."""
+    """Rows and sections per experiment.
+
+    Kept in docs/figures/reproduction.json so that `--only E6` re-runs E6
+    and keeps the others' measured results.
+    """
+
     CACHE = ROOT / "docs" / "figures" / "reproduction.json"
     ORDER = ("E0", "Z", "E1", "DOWN", "LIT", "E4", "E5", "E6")
 
@@ -178,8 +183,11 @@ def e1_e2_e3(rep: Report, tmp: Path):
         r37, _, n37, _ = static_round(tmp, 7.0, s, f"c37_{s}", neurons_in=n3)
         c5, mc5, _, _ = static_round(tmp, 5.0, s, f"c5_{s}", neurons_in=n37)
         f5, _, _, _ = static_round(tmp, 5.0, s, f"f5_{s}")
-        res["s3"].append(r3[0]); res["s7"].append(r7[0]); res["c3_7"].append(r37[0])
-        res["c5"].append(c5[0]); res["f5"].append(f5[0])
+        res["s3"].append(r3[0])
+        res["s7"].append(r7[0])
+        res["c3_7"].append(r37[0])
+        res["c5"].append(c5[0])
+        res["f5"].append(f5[0])
         if s == rep.seeds[0]:
             mons = {"s3": m3[0], "s7": m7[0], "c5": mc5[0]}
         print(f"  seed {s}: 3deg {r3[0]['training_steps']}, 7deg {r7[0]['training_steps']}, "
@@ -191,6 +199,7 @@ def e1_e2_e3(rep: Report, tmp: Path):
 
     def steps(k): return [r["training_steps"] for r in res[k]]
     def conv(k): return sum(1 for r in res[k] if r["converged"] and not r["fell"])
+
     def wins(k):
         c = {}
         for r in res[k]:
@@ -201,7 +210,8 @@ def e1_e2_e3(rep: Report, tmp: Path):
     xs = med_range([r["cog_x_over_l_start"] for r in res["s3"]])
     xe = med_range([r["cog_x_over_l_end"] for r in res["s3"]])
     rep.rows.append(("E1", "static, PP2, 3 deg, first round", "1850 steps (5.18 s); X/L 0.85 -> 1.1; joint 1 wins",
-                     f"{med_range(steps('s3'))} steps, converged {conv('s3')}/{n}; X/L {xs} -> {xe}; winner: {wins('s3')}",
+                     f"{med_range(steps('s3'))} steps, converged {conv('s3')}/{n}; X/L {xs} -> {xe}; "
+                     f"winner: {wins('s3')}",
                      f"{n} seeds"))
     rep.rows.append(("E2", "static, PP2, 7 deg, first round", "converges (count not given)",
                      f"{med_range(steps('s7'))} steps, converged {conv('s7')}/{n}; winner: {wins('s7')}", f"{n} seeds"))
@@ -221,8 +231,10 @@ def e1_e2_e3(rep: Report, tmp: Path):
 
 
 def sensitivity(rep: Report, tmp: Path):
-    """What one dq step does to df, against the gauge noise (paper-targets:
-    the size of z per step against the noise decides the step counts)."""
+    """Measure what one dq step does to df, against the gauge noise.
+
+    paper-targets: the size of z per step against the noise decides the step counts.
+    """
     import yaml
     from sd2_bringup.stack_params import load_stack_params
     base = load_gait("")
@@ -249,12 +261,14 @@ def sensitivity(rep: Report, tmp: Path):
         per_step = (out[name][0] - out["none"][0]) * dq / math.radians(1.0)
         rows.append(f"{name}: {per_step:+.3f} N per dq step")
     rep.sensitivity = (sigma, rows)
-    rep.rows.append(("z", "df change per dq = 0.015 deg vs noise (PP2, 3 deg)", "z per step of the order of the noise (inferred)",
-                     "; ".join(rows) + f"; df noise sigma {sigma:.2f} N per setpoint", "held posture +1 deg, 300 setpoints"))
+    rep.rows.append(("z", "df change per dq = 0.015 deg vs noise (PP2, 3 deg)",
+                     "z per step of the order of the noise (inferred)",
+                     "; ".join(rows) + f"; df noise sigma {sigma:.2f} N per setpoint",
+                     "held posture +1 deg, 300 setpoints"))
 
 
 def literal(rep: Report, tmp: Path):
-    """The paper's schedule taken literally: a training step every setpoint."""
+    """Run the paper's schedule taken literally: a training step every setpoint."""
     res = []
     for s in rep.seeds[:5]:
         r, _, _, _ = static_round(tmp, 3.0, s, f"lit_{s}", extra={"adaptive_unit": {
@@ -268,14 +282,19 @@ def literal(rep: Report, tmp: Path):
 
 
 def downhill(rep: Report, tmp: Path):
-    """Static learning at PP2 on a downhill slope (the paper's down pair of
-    direction neurons, ud = 0), fresh neurons and carried from 3 deg uphill."""
+    """Run static learning at PP2 on a downhill slope.
+
+    The paper's down pair of direction neurons (ud = 0), fresh neurons and
+    carried from 3 deg uphill.
+    """
     res, carried = [], []
     for s in rep.seeds:
         r3, _, n3, _ = static_round(tmp, 3.0, s, f"d_up_{s}")
         r, _, _, _ = static_round(tmp, -3.0, s, f"d_{s}")
         c, _, _, _ = static_round(tmp, -3.0, s, f"dc_{s}", neurons_in=n3)
-        res.append(r[0]); carried.append(c[0])
+        res.append(r[0])
+        carried.append(c[0])
+
     def conv(rs): return sum(1 for r in rs if r["converged"] and not r["fell"])
     n = len(res)
     rep.rows.append(("E1-down", "static, PP2, -3 deg (downhill), first round", "(not in the paper)",
@@ -315,8 +334,11 @@ def e4(rep: Report, tmp: Path):
 
 
 def e5(rep: Report, tmp: Path):
-    """20 deg: the slope raised in stages, each stage placed directly in the PP2
-    learned on the previous one (the level gait cannot stand on 20 deg)."""
+    """20 deg.
+
+    The slope raised in stages, each stage placed directly in the PP2 learned
+    on the previous one (the level gait cannot stand on 20 deg).
+    """
     stages = [7.0, 10.0, 13.0, 16.0, 20.0]
     outcome = []
     for s in rep.seeds[:3]:
@@ -373,15 +395,21 @@ def e6(rep: Report, tmp: Path, n_learn: int = 20):
         print(f"  E6 seed {s}: distance per round {[round(x, 3) for x in d]}", flush=True)
     traces, recs = keep
     fig, ax = plt.subplots(figsize=(8, 4))
-    k = lambda a: np.convolve(a, np.ones(25) / 25, mode="same")
+
+    def k(a):
+        return np.convolve(a, np.ones(25) / 25, mode="same")
     ax.plot(k(traces[0]), "k-.", label="round 1: level")
     ax.plot(k(traces[1]), label="round 2: 5 deg, no learning")
     for rnd in (10, 20):
         if len(traces) > rnd + 1:
             ax.plot(k(traces[rnd + 1]), label=f"after {rnd} learning rounds")
-    ax.set_xlabel("setpoint in the step"); ax.set_ylabel("X/L (25-setpoint moving average)")
-    ax.legend(fontsize=8); ax.set_title("E6 (Fig. 14): pseudo-dynamic learning on 5 deg")
-    fig.tight_layout(); fig.savefig(rep.fig("e6_fig14.png"), dpi=110); plt.close(fig)
+    ax.set_xlabel("setpoint in the step")
+    ax.set_ylabel("X/L (25-setpoint moving average)")
+    ax.legend(fontsize=8)
+    ax.set_title("E6 (Fig. 14): pseudo-dynamic learning on 5 deg")
+    fig.tight_layout()
+    fig.savefig(rep.fig("e6_fig14.png"), dpi=110)
+    plt.close(fig)
     if len(recs) > 2:
         sp = recs[2].trace["setpoint"]
         lv = recs[0].trace["setpoint"][:2000]
@@ -391,10 +419,13 @@ def e6(rep: Report, tmp: Path, n_learn: int = 20):
                                                        "right ankle pitch")):
             a_.plot(np.degrees(lv[:, j]), "k", lw=0.6, label="level gait")
             a_.plot(np.degrees(last[:, j]), "C0", lw=1, label="after learning on 5 deg")
-            a_.set_title(name, fontsize=9); a_.set_ylabel("deg")
+            a_.set_title(name, fontsize=9)
+            a_.set_ylabel("deg")
         ax[0, 0].legend(fontsize=7)
         fig.suptitle("E6 (Fig. 15): the gait after pseudo-dynamic learning")
-        fig.tight_layout(); fig.savefig(rep.fig("e6_fig15.png"), dpi=110); plt.close(fig)
+        fig.tight_layout()
+        fig.savefig(rep.fig("e6_fig15.png"), dpi=110)
+        plt.close(fig)
     cols = max(len(d) for d in dists)
     med = [statistics.median([d[i] for d in dists if len(d) > i]) for i in range(cols)]
     rep.rows.append(("E6", "pseudo-dynamic, 5 deg, dq 0.02", "trace approaches the level trace after 10 and 20 rounds",

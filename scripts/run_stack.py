@@ -32,6 +32,8 @@ from sd2_common.fileio import write_json
 local_discovery()
 
 ROOT = Path(__file__).resolve().parents[1]
+
+
 def parse_args(argv=None) -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scenario", choices=SCENARIOS)

@@ -45,12 +45,15 @@ PYVER=$("$VPY" -c 'import sys; print(f"{sys.version_info[0]}.{sys.version_info[1
 
 # 2. Pinned Python dependencies (re-run only when requirements.txt changed).
 REQ_HASH=$(sha256sum requirements.txt | cut -d' ' -f1)
-if [ "$(cat "$VENV/.sd2-req-hash" 2>/dev/null)" != "$REQ_HASH" ]; then
+# One stamp per requirements content: checkouts (git worktrees) that share one
+# .venv do not reinstall each time another one has run.
+REQ_STAMP="$VENV/.sd2-req-$REQ_HASH"
+if [ ! -f "$REQ_STAMP" ]; then
   say "installing pinned dependencies (requirements.txt) ..."
   # The wheels' bootstrapper re-executes python with LD_LIBRARY_PATH; harmless here.
   "$VPY" -m pip install -q --disable-pip-version-check -r requirements.txt >>"$LOG" 2>&1 \
     || { tail -20 "$LOG" >&2; echo "[setup] error: pip install failed (log: $LOG)" >&2; exit 1; }
-  echo "$REQ_HASH" > "$VENV/.sd2-req-hash"
+  touch "$REQ_STAMP"
   rm -f "$VENV/.sd2-cmake-fixed"
 fi
 

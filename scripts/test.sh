@@ -2,7 +2,7 @@
 # The test command: sets the project up if needed (from nothing on a bare
 # machine), then runs the tests.
 #   bash scripts/test.sh           everything, as CI runs it (.ci/run)
-#   bash scripts/test.sh --fast    the unit tier: no node processes, no long simulations
+#   bash scripts/test.sh --fast    the unit tier: no node processes, no long simulations, no linters
 # Extra arguments go to pytest (markers: pytest.ini).
 set -eo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -10,7 +10,7 @@ cd "$ROOT"
 args=()
 if [ "${1:-}" = "--fast" ]; then
   shift
-  args=(-m "not graph and not slow")
+  args=(-m "not graph and not slow and not linter")
 fi
 # shellcheck disable=SC1091
 source scripts/env.sh

@@ -1,5 +1,7 @@
-"""Every test process that starts a node keeps DDS on this machine and on a
-domain of its own (tests may run beside a user's graph)."""
+"""Every test process that starts a node keeps DDS on this machine.
+
+And on a domain of its own (tests may run beside a user's graph).
+"""
 import os
 
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")

@@ -109,7 +109,7 @@ def test_carried_neurons_converge_faster_than_fresh():
 
 # -------------------------------------------------------------- eq. 12 / 13
 def _primed(noise: float = 0.0) -> AdaptiveUnit:
-    """A unit whose choice is certain: joint 2, positive direction, both ud pairs."""
+    """Return a unit whose choice is certain: joint 2, positive direction, both ud pairs."""
     unit = AdaptiveUnit(AUParams(noise_amplitude=noise), seed=0)
     s = unit.state_dict()
     w = np.zeros((8, 3))

@@ -1,6 +1,8 @@
-"""The package rule (robot-side packages never depend on the simulator or on
-bringup) and relative topic names: a node namespaced and remapped with
-`--ros-args` publishes and listens where it is told."""
+"""The package rule (robot-side packages never depend on the simulator or on bringup) and relative topic names.
+
+A node namespaced and remapped with `--ros-args` publishes and listens
+where it is told.
+"""
 import os
 import signal
 import subprocess
@@ -63,9 +65,11 @@ def spin_until(executor, cond, timeout):
 
 @pytest.mark.graph
 def test_pi_controller_namespaced_and_remapped(tmp_path):
-    """-r __ns:=/robot1 -r joint_commands:=cmd_remapped: the PI listens on
-    /robot1/joint_states and /robot1/joint_setpoints and answers on
-    /robot1/cmd_remapped (and nowhere else)."""
+    """-r __ns:=/robot1 -r joint_commands:=cmd_remapped.
+
+    The PI listens on /robot1/joint_states and /robot1/joint_setpoints
+    and answers on /robot1/cmd_remapped (and nowhere else).
+    """
     exe = os.path.join(get_package_prefix("sd2_control"), "lib", "sd2_control", "pi_controller")
     log = tmp_path / "pi.log"
     with open(log, "w") as f:

@@ -1,7 +1,8 @@
 """bag_analysis on a synthetic sd2 bag with known forces and gait states.
 
 The bag is written with BagWriter from the sd2_msgs .msg sources (no built
-sd2_msgs needed) and encoded with mcap_ros2's schema-driven CDR encoder."""
+sd2_msgs needed) and encoded with mcap_ros2's schema-driven CDR encoder.
+"""
 from __future__ import annotations
 
 import math
@@ -158,6 +159,7 @@ def test_training_rounds(bag):
     assert np.isnan(tr.xl).all()
 
 
+@pytest.mark.slow
 def test_analyze_writes_figures_and_summary(bag, tmp_path):
     ref = tmp_path / "ref"
     build_bag(ref / "bag", learned_offset=0.1, rounds=((5, 3),))

@@ -1,5 +1,8 @@
-"""The learning driver (when the adaptive unit trains), the gait sequencer
-(walk, hold a PP) and the run monitor, on hand-made inputs."""
+"""The learning driver, the gait sequencer and the run monitor, on hand-made inputs.
+
+The driver decides when the adaptive unit trains; the sequencer walks and
+holds a PP.
+"""
 import numpy as np
 import pytest
 

@@ -1,6 +1,8 @@
-"""Every node executable is where `ros2 run` looks for it (ament index prefix
-+ lib/<pkg>/<exe>), starts, declares its parameters, and exits cleanly on
-SIGINT. Run in subprocesses, as a user would."""
+"""Every node executable starts, declares its parameters and exits cleanly on SIGINT.
+
+Each is where `ros2 run` looks for it (ament index prefix +
+lib/<pkg>/<exe>). Run in subprocesses, as a user would.
+"""
 import os
 import signal
 import subprocess
@@ -20,7 +22,7 @@ NODES = [("sd2_sim", "sim_node"), ("sd2_control", "pi_controller"), ("sd2_contro
 
 
 def declared(exe):
-    """The parameters each node must have declared once it is up."""
+    """Return the parameters each node must have declared once it is up."""
     if exe == "sim_node":
         from sd2_sim.config import SIM_SPECS
         return set(SIM_SPECS)
@@ -41,8 +43,11 @@ def ros2_run_path(pkg, exe):
 
 
 def parameters_when_up(exe, proc, log, timeout=60.0):
-    """Readiness from the graph, not from log text: the node's list_parameters
-    service answers only once its constructor has finished and it spins."""
+    """Readiness from the graph, not from log text.
+
+    The node's list_parameters service answers only once its constructor
+    has finished and it spins.
+    """
     ctx = rclpy.Context()
     rclpy.init(context=ctx)
     node = Node("exe_probe", context=ctx)

@@ -1,5 +1,8 @@
-"""BagWriter: rosbag2-layout MCAP, read back by independent readers; crash recovery;
-and the recorder node against a real publisher in subprocesses."""
+"""BagWriter: rosbag2-layout MCAP, read back by independent readers.
+
+Also crash recovery, and the recorder node against a real publisher in
+subprocesses.
+"""
 from __future__ import annotations
 
 import os
@@ -11,16 +14,15 @@ from pathlib import Path
 
 import pytest
 import yaml
-
-ROOT = Path(__file__).resolve().parents[1]
-
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 from mcap_ros2.reader import read_ros2_messages
 
 from sd2_bag.mcap_bag import (SEPARATOR, BagWriter, MessageDefinitionSource,
-                                  QosProfile, needs_recovery, parse_msg_dependencies,
-                                  qos_profiles_yaml, read_metadata, read_partial, recover_bag)
+                              QosProfile, needs_recovery, parse_msg_dependencies,
+                              qos_profiles_yaml, read_metadata, read_partial, recover_bag)
+
+ROOT = Path(__file__).resolve().parents[1]
 
 rclpy_serialization = pytest.importorskip("rclpy.serialization")
 from builtin_interfaces.msg import Time  # noqa: E402
@@ -164,8 +166,7 @@ def test_round_trip_with_independent_readers(tmp_path):
         assert msg.position == pytest.approx([0.001 * i + k for k in range(8)])
         assert msg.header.stamp.sec == i // 100 and msg.header.frame_id == "torso"
 
-    strings = [m.ros_msg.data for m in read_ros2_messages(str(bag / "run1_0.mcap"),
-                                                           topics=["/chatter"])]
+    strings = [m.ros_msg.data for m in read_ros2_messages(str(bag / "run1_0.mcap"), topics=["/chatter"])]
     assert strings == [f"hello {i}" for i in range(40)]
     clocks = [m.ros_msg.clock for m in read_ros2_messages(str(bag / "run1_0.mcap"),
                                                           topics=["/clock"])]

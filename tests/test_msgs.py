@@ -1,5 +1,4 @@
-"""Every sd2_msgs interface is built, imports, and survives a CDR round trip
-with its values intact."""
+"""Every sd2_msgs interface is built, imports, and survives a CDR round trip with its values intact."""
 import math
 
 import pytest

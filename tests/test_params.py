@@ -1,6 +1,8 @@
-"""The parameter layer every node, the batch runner and the launcher share:
-the packages' YAML files are valid and equal to the specs' defaults (so a node
-started alone and the launcher see the same robot), bad values are rejected."""
+"""The parameter layer every node, the batch runner and the launcher share.
+
+The packages' YAML files are valid and equal to the specs' defaults (so a node
+started alone and the launcher see the same robot), bad values are rejected.
+"""
 import math
 
 import pytest

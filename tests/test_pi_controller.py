@@ -71,7 +71,7 @@ def test_conditional_integration_freezes_integral_while_saturated():
     assert len(sat) > 300
     # While saturated with e*v > 0 the integral must not move at all.
     first = sat[0]
-    assert np.all(its[first : sat[-1]] == its[first])
+    assert np.all(its[first:sat[-1]] == its[first])
     assert np.all(its[sat] == 0.0)
     assert q.max() - 10.0 < 1e-9  # no overshoot on this plant
     assert abs(q[-1] - 10.0) < 1e-9

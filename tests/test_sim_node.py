@@ -1,6 +1,9 @@
-"""sim_node as a user meets it: a real process in paced mode; bad commands are
-rejected with a log line and a count while the simulation keeps running; the
-terrain and reset services work; ground truth reports the slope."""
+"""sim_node as a user meets it.
+
+A real process in paced mode; bad commands are rejected with a log line and
+a count while the simulation keeps running; the terrain and reset services
+work; ground truth reports the slope.
+"""
 import math
 import os
 import signal

@@ -1,7 +1,9 @@
-"""The whole graph in subprocesses through scripts/run_stack.py: the bag read
-back by an independent reader (mcap + mcap_ros2, with only the schemas in the
-file), lockstep bit-identical to the batch runner, analysis figures, and a
-clean stop on SIGINT."""
+"""The whole graph in subprocesses through scripts/run_stack.py.
+
+The bag read back by an independent reader (mcap + mcap_ros2, with only the
+schemas in the file), lockstep bit-identical to the batch runner, analysis
+figures, and a clean stop on SIGINT.
+"""
 import json
 import signal
 import subprocess
@@ -95,8 +97,11 @@ def test_analysis_makes_figures(level_run, tmp_path):
 
 
 def test_static_learning_graph_matches_batch(tmp_path):
-    """Same seed, same decisions: the adaptive unit in the lockstep graph
-    chooses the same joints and directions as in the batch runner."""
+    """Same seed, same decisions.
+
+    The adaptive unit in the lockstep graph chooses the same joints
+    and directions as in the batch runner.
+    """
     pfile = tmp_path / "short.yaml"
     pfile.write_text("adaptive_unit:\n  ros__parameters:\n    max_training_steps: 120\n")
     out = tmp_path / "static"
@@ -160,8 +165,11 @@ def test_sigint_leaves_a_finalised_bag_and_no_processes(tmp_path):
 
 
 def test_level_gait_on_a_slope_through_the_graph(level_run, tmp_path):
-    """The paper's Fig. 5 through the real nodes: on +5 deg the same gait's
-    X/L at every single-support PP sits toward the heel, by about (h/L) tan 5."""
+    """The paper's Fig. 5 through the real nodes.
+
+    On +5 deg the same gait's X/L at every single-support PP sits toward the
+    heel, by about (h/L) tan 5.
+    """
     out = tmp_path / "slope5"
     p = run_stack("slope-walk", "--slope", "5", "--steps", "1", "--seed", "3", "--out", str(out))
     assert p.returncode == 0, p.stdout + p.stderr
@@ -174,8 +182,7 @@ def test_level_gait_on_a_slope_through_the_graph(level_run, tmp_path):
 
 
 def test_run_stack_avoids_a_domain_in_use(tmp_path):
-    """Two graphs on one machine must not mix: the launcher's default domain
-    skips one where other nodes are seen."""
+    """Two graphs on one machine must not mix: the launcher's default domain skips one where other nodes are seen."""
     import os
     import signal
     import rclpy

@@ -17,7 +17,8 @@ setup(
     zip_safe=False,
     maintainer='sd2 developers',
     maintainer_email='dev@example.com',
-    description='The adaptive unit of Salatian, Yi and Zheng (1997): neural reinforcement learning of slope gaits from toe-heel force differences.',
+    description=('The adaptive unit of Salatian, Yi and Zheng (1997): neural '
+                 'reinforcement learning of slope gaits from toe-heel force differences.'),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [

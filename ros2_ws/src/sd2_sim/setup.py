@@ -18,7 +18,8 @@ setup(
     zip_safe=False,
     maintainer='sd2 developers',
     maintainer_email='dev@example.com',
-    description='MuJoCo model of the SD-2 knee-less biped (9 links, 8 joints, toe/heel strain gauges) and the simulator node.',
+    description=('MuJoCo model of the SD-2 knee-less biped (9 links, 8 joints, toe/heel '
+                 'strain gauges) and the simulator node.'),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [

@@ -1,5 +1,6 @@
-"""Read an sd2 run's bag and turn it into the paper's traces (numbers only;
-figures: `sd2_bag.plots`, the whole report: `sd2_bag.report`).
+"""Read an sd2 run's bag and turn it into the paper's traces (numbers only).
+
+Figures: `sd2_bag.plots`; the whole report: `sd2_bag.report`.
 
 Reads any rosbag2 MCAP bag folder (or one .mcap file) with the schemas stored
 in it (mcap_ros2's dynamic decoder), so it needs neither ROS nor the project's
@@ -94,8 +95,11 @@ def _times(entries: List[Tuple[int, Any]]) -> np.ndarray:
 
 # ---------------------------------------------------------------- X/L (eqs. 1-3)
 def xl_from_forces(forces: np.ndarray, phase: np.ndarray) -> np.ndarray:
-    """X/L per sample. forces: (N, 4) [l_toe, l_heel, r_toe, r_heel] N; phase: (N,) 1..8.
-    NaN where the total force is below MIN_TOTAL_FORCE or the phase is unknown."""
+    """X/L per sample.
+
+    forces: (N, 4) [l_toe, l_heel, r_toe, r_heel] N; phase: (N,) 1..8. NaN where the
+    total force is below MIN_TOTAL_FORCE or the phase is unknown.
+    """
     f = np.asarray(forces, dtype=float)
     ph = np.asarray(phase)
     if f.ndim != 2 or f.shape[1] != 4 or ph.shape != (f.shape[0],):
@@ -132,8 +136,11 @@ class XLTrace:
 
     @property
     def xl_cumulative(self) -> np.ndarray:
-        """X/L plus the step count: each step moves the right heel (the origin of
-        eqs. 1-2) forward by one foot length in the equations' foot layout."""
+        """X/L plus the step count.
+
+        Each step moves the right heel (the origin of eqs. 1-2) forward by one
+        foot length in the equations' foot layout.
+        """
         return self.xl + self.step
 
 
@@ -176,8 +183,11 @@ def xl_trace(data: BagData) -> Optional[XLTrace]:
 
 
 def mean_xl_per_pp(trace: XLTrace, window: int = 1, skip_holding: bool = False) -> List[float]:
-    """Mean X/L at each PP (index 0..7): over the samples in the last `window`
-    setpoints of the phase ending at that PP. NaN for a PP without samples."""
+    """Mean X/L at each PP (index 0..7).
+
+    Over the samples in the last `window` setpoints of the phase ending at
+    that PP. NaN for a PP without samples.
+    """
     if not isinstance(window, int) or window < 1:
         raise ValueError(f"window must be an int >= 1, got {window!r}")
     at_end = (trace.phase > 0) & (trace.setpoint_index >= trace.setpoints_per_phase - window)
@@ -192,7 +202,7 @@ def mean_xl_per_pp(trace: XLTrace, window: int = 1, skip_holding: bool = False) 
 
 
 def xl_per_step(trace: XLTrace) -> Dict[int, Tuple[np.ndarray, np.ndarray]]:
-    """step number -> (setpoint index within the step, X/L), samples held at a PP excluded."""
+    """Map step number -> (setpoint index within the step, X/L), samples held at a PP excluded."""
     out = {}
     valid = (trace.phase > 0) & ~trace.holding
     for s in np.unique(trace.step[valid]):
@@ -253,8 +263,11 @@ def training_trace(data: BagData, xl: Optional[XLTrace] = None) -> Optional[Trai
 
 
 def rounds_summary(tr: TrainingTrace) -> List[dict]:
-    """Per round: training steps (to the first converged state, else the last
-    step seen), converged flag, PPs trained and the final total joint change."""
+    """Per round.
+
+    Training steps (to the first converged state, else the last step seen),
+    converged flag, PPs trained and the final total joint change.
+    """
     out = []
     for r in np.unique(tr.round):
         m = tr.round == r
@@ -271,8 +284,10 @@ def rounds_summary(tr: TrainingTrace) -> List[dict]:
 
 # ---------------------------------------------------------------- setpoints per step
 def setpoint_steps(data: BagData) -> Dict[int, Tuple[np.ndarray, np.ndarray, str]]:
-    """step -> (setpoint index in step, (N, 8) joint setpoints rad, gait_id),
-    each /joint_setpoints message placed by the latest /gait_state at or before it."""
+    """Map step -> (setpoint index in step, (N, 8) joint setpoints rad, gait_id).
+
+    Each /joint_setpoints message is placed by the latest /gait_state at or before it.
+    """
     sp = data.messages.get(resolved(topics.JOINT_SETPOINTS), [])
     gs = data.messages.get(resolved(topics.GAIT_STATE), [])
     if not sp or not gs:

@@ -118,8 +118,11 @@ class MessageDefinitionSource:
             "(is the package's prefix on AMENT_PREFIX_PATH?)")
 
     def full_text(self, type_name: str, max_depth: int = 50) -> str:
-        """The root .msg text, then each dependency (depth first, each once) after
-        a line of 80 '=' and 'MSG: pkg/Type', exactly as rosbag2 concatenates them."""
+        """Return the root .msg text, then each dependency, as rosbag2 concatenates them.
+
+        Dependencies depth first, each once, each after a line of 80 '=' and
+        'MSG: pkg/Type'.
+        """
         seen: set = set()
 
         def append(name: str, depth: int) -> str:
@@ -147,6 +150,7 @@ _LIVELINESS = ("automatic", "manual_by_topic", "system_default", "best_available
 @dataclass(frozen=True)
 class QosProfile:
     """A publisher's offered QoS, policy names as rmw's *_to_str give them."""
+
     history: str = "keep_last"
     depth: int = 10
     reliability: str = "reliable"
@@ -176,8 +180,11 @@ def _duration_yaml(ns: int, indent: str) -> str:
 
 
 def qos_profiles_yaml(profiles: Sequence[QosProfile]) -> str:
-    """The ``offered_qos_profiles`` string rosbag2 Jazzy writes (YAML::Dump of a
-    sequence, policy names as strings, durations as sec/nsec, no final newline)."""
+    """Return the ``offered_qos_profiles`` string rosbag2 Jazzy writes.
+
+    YAML::Dump of a sequence, policy names as strings, durations as sec/nsec,
+    no final newline.
+    """
     items = []
     for p in profiles:
         items.append(
@@ -218,7 +225,7 @@ _QuotedDumper.add_representer(str, _str_representer)
 
 def metadata_dict(topics: Sequence[TopicInfo], relative_file: str, start_ns: int,
                   end_ns: int, compression: str = "") -> dict:
-    """The ``rosbag2_bagfile_information`` mapping (version 9) of a one-file bag."""
+    """Return the ``rosbag2_bagfile_information`` mapping (version 9) of a one-file bag."""
     count = sum(t.message_count for t in topics)
     duration = max(0, end_ns - start_ns) if count else 0
     start = start_ns if count else 0
@@ -258,7 +265,7 @@ def write_metadata(bag_dir: str | os.PathLike, meta: dict) -> Path:
 
 
 def read_metadata(bag_dir: str | os.PathLike) -> dict:
-    """The ``rosbag2_bagfile_information`` mapping of a bag folder."""
+    """Read the ``rosbag2_bagfile_information`` mapping of a bag folder."""
     path = Path(bag_dir) / METADATA_FILE
     with open(path, encoding="utf-8") as f:
         data = yaml.safe_load(f)
@@ -326,8 +333,11 @@ class BagWriter:
     # -- topics
     def add_topic(self, name: str, type_name: str, qos_profiles_yaml: str = "",
                   type_hash: str = "", schema_text: Optional[str] = None) -> None:
-        """Register a topic ('/x', 'pkg/msg/Type'). The schema text comes from the
-        .msg files unless given. Adding a known topic again with the same type is a no-op."""
+        """Register a topic ('/x', 'pkg/msg/Type').
+
+        The schema text comes from the .msg files unless given. Adding a known topic again
+        with the same type is a no-op.
+        """
         if not isinstance(name, str) or not name.startswith("/"):
             raise ValueError(f"topic name must be an absolute name, got {name!r}")
         pkg, ns, typ = split_type_name(type_name)
@@ -402,7 +412,9 @@ class BagWriter:
 
     def flush_if_due(self) -> bool:
         """Close the open chunk if it holds messages older than flush_interval_s.
-        Call it from a timer so a quiet topic does not keep data in memory."""
+
+        Call it from a timer so a quiet topic does not keep data in memory.
+        """
         with self._lock:
             if self._closed or not self._pending_messages:
                 return False
@@ -433,7 +445,9 @@ class BagWriter:
     # -- end
     def close(self) -> Path:
         """Finish the MCAP (summary, footer), fsync it, write metadata.yaml.
-        Returns the metadata path. Calling it twice is harmless."""
+
+        Returns the metadata path. Calling it twice is harmless.
+        """
         with self._lock:
             if self._closed:
                 return self.bag_dir / METADATA_FILE
@@ -464,6 +478,7 @@ class BagWriter:
 @dataclass
 class PartialRead:
     """What a streaming read of a (possibly truncated) MCAP file found."""
+
     schemas: Dict[int, Schema] = field(default_factory=dict)
     channels: Dict[int, Channel] = field(default_factory=dict)
     messages: List[Message] = field(default_factory=list)
@@ -473,9 +488,11 @@ class PartialRead:
 
 def iter_records_tolerant(path: str | os.PathLike, validate_crcs: bool = True
                           ) -> Tuple[Iterator, List[str]]:
-    """Records of an MCAP file in file order; stops quietly at a damaged tail.
+    """Yield the records of an MCAP file in file order; stop quietly at a damaged tail.
+
     Returns (iterator, errors): after iterating, ``errors`` holds the reason
-    reading stopped early (empty if the file was read to its footer)."""
+    reading stopped early (empty if the file was read to its footer).
+    """
     errors: List[str] = []
 
     def gen():
@@ -501,9 +518,11 @@ def iter_records_tolerant(path: str | os.PathLike, validate_crcs: bool = True
 
 def iter_bag_messages(files: Sequence[str | os.PathLike], topics: Optional[Sequence[str]] = None,
                       errors: Optional[List[str]] = None) -> Iterator[Tuple[Schema, Channel, Message]]:
-    """(schema, channel, message) of every readable message of the files, in
-    file order, tolerating a damaged tail (its reason goes into `errors`).
-    Messages on a channel without a known schema are skipped."""
+    """Yield (schema, channel, message) of every readable message of the files.
+
+    In file order, tolerating a damaged tail (its reason goes into `errors`).
+    Messages on a channel without a known schema are skipped.
+    """
     for f in files:
         schemas: Dict[int, Schema] = {}
         channels: Dict[int, Channel] = {}
@@ -555,7 +574,7 @@ def find_mcap_files(bag_dir: str | os.PathLike) -> List[Path]:
 
 
 def find_bag(path: str | os.PathLike) -> Path:
-    """The bag folder (or .mcap file) for a run folder, a bag folder or a file."""
+    """Find the bag folder (or .mcap file) for a run folder, a bag folder or a file."""
     p = Path(path)
     if p.is_file() and p.suffix == ".mcap":
         return p
@@ -612,7 +631,7 @@ def recover_bag(bag_dir: str | os.PathLike, keep_partial: bool = True,
 
 
 def needs_recovery(bag_dir: str | os.PathLike) -> bool:
-    """True if the folder holds an .mcap file but no metadata.yaml."""
+    """Tell whether the folder holds an .mcap file but no metadata.yaml."""
     bag_dir = Path(bag_dir)
     return bool(find_mcap_files(bag_dir)) and not (bag_dir / METADATA_FILE).exists()
 

@@ -1,5 +1,7 @@
-"""Figures of an sd2 run from the traces of `sd2_bag.analysis` (matplotlib,
-headless Agg backend). No ROS here."""
+"""Figures of an sd2 run from the traces of `sd2_bag.analysis` (matplotlib, headless Agg backend).
+
+No ROS here.
+"""
 from __future__ import annotations
 
 from pathlib import Path

@@ -51,7 +51,7 @@ def _policy_name(policy) -> str:
 
 
 def to_bag_qos(profile: QoSProfile) -> QosProfile:
-    """rclpy QoSProfile (as offered by a publisher) -> mcap_bag.QosProfile."""
+    """Convert an rclpy QoSProfile (as offered by a publisher) to mcap_bag.QosProfile."""
     return QosProfile(
         history=_policy_name(profile.history), depth=int(profile.depth),
         reliability=_policy_name(profile.reliability),
@@ -64,7 +64,7 @@ def to_bag_qos(profile: QoSProfile) -> QosProfile:
 
 
 def adapt_request_qos(offered: List[QoSProfile], depth: int) -> QoSProfile:
-    """A subscription QoS compatible with every offering publisher."""
+    """Choose a subscription QoS compatible with every offering publisher."""
     reliable = bool(offered) and all(p.reliability == ReliabilityPolicy.RELIABLE for p in offered)
     latched = bool(offered) and all(
         p.durability == DurabilityPolicy.TRANSIENT_LOCAL for p in offered)

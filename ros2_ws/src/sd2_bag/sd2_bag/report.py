@@ -1,5 +1,7 @@
-"""The whole analysis of a run: figures and summary.txt from its bag
-(`python scripts/analyze_bag.py RUN`). No ROS here."""
+"""The whole analysis of a run: figures and summary.txt from its bag (`python scripts/analyze_bag.py RUN`).
+
+No ROS here.
+"""
 from __future__ import annotations
 
 import math

@@ -1,4 +1,5 @@
 """The graph's cores in one loop, for fast sweeps and the paper's experiments.
+
 No ROS here.
 
 Per tick k, in the order the lockstep graph runs them:
@@ -46,7 +47,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     params: {'sim_node': {...}, 'pi_controller': {...}, 'gait_memory': {...},
     'adaptive_unit': {...}} exactly as in the nodes' YAML files.
     Stops on a fall, after stop_steps complete steps, when a static round
-    is over, or after max_ticks. record=True keeps per-tick arrays."""
+    is over, or after max_ticks. record=True keeps per-tick arrays.
+    """
     gm_p, seq = gait_from_params(params.get("gait_memory"))
     setup = sim_setup(params.get("sim_node"), q0_default=seq.memory.current_gait.pps[0])
     sim = Simulator(setup.robot, seed=setup.seed)
@@ -100,9 +102,11 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
 
 
 def run_scenario(episodes, progress=None, record: bool = False) -> list[EpisodeResult]:
-    """The episodes of a scenario (sd2_bringup.scenarios.episodes) in one
-    process, as the launcher runs them as processes: /clock continues,
-    neurons are carried by file, a fall ends the scenario."""
+    """Run the episodes of a scenario (sd2_bringup.scenarios.episodes) in one process.
+
+    As the launcher runs them as processes: /clock continues, neurons are
+    carried by file, a fall ends the scenario.
+    """
     results: list[EpisodeResult] = []
     t = 0.0
     for ep in episodes:

@@ -44,10 +44,12 @@ class Pose:
     """A posture seen from the left (stance) foot lying flat on level ground.
 
     Design frame: x forward, y left, z up; the left heel contact at
-    (0.5 L, 0, 0), so the right heel of eq. (1) is at x = 0."""
+    (0.5 L, 0, 0), so the right heel of eq. (1) is at x = 0.
+    """
+
     com: np.ndarray            # (3,)
     spheres: np.ndarray        # (6, 3) sphere bottoms, CONTACT_NAMES order
-    right_foot_rot: np.ndarray # (3, 3) right foot orientation
+    right_foot_rot: np.ndarray  # (3, 3) right foot orientation
     torso_rot: np.ndarray      # (3, 3)
 
     def x_over_l(self, L: float) -> float:
@@ -122,6 +124,7 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], q0: np.ndarray, free: Se
 @dataclass(frozen=True)
 class GaitTargets:
     """Design targets, eq. (1) frame (right heel at 0 in phases 8, 1, 2, 3)."""
+
     x_over_l: tuple[float, float, float, float] = (0.75, 1.001, 1.071, 1.081)
     """True-COG IK targets. The design values (X_OVER_L_DESIGN: PP0 centre of the
     two-foot area 0.75; PP1 over the left foot centre 1.0; PP2 the paper's best
@@ -170,6 +173,7 @@ def design_first_half(kin: DesignKinematics, t: GaitTargets = GaitTargets()) -> 
     # the feet, so the COG goes forward by bending the torso (hip pitch pair
     # against ankle pitch); torso roll stays zero.
     y1, y2, y3 = (-m for m in t.medial_offset)
+
     def r1(q):
         p = kin.pose(q)
         return np.concatenate([right_foot_at(p, 0.0), cog(p, t.x_over_l[1], y1), torso(p)[1:]])
@@ -203,7 +207,6 @@ def describe(kin: DesignKinematics, q: np.ndarray) -> dict:
             "right_min_z": p.spheres[3:, 2].min(), "right_heel": p.spheres[4].tolist()}
 
 
-
 # ---------------------------------------------------------------- measuring
 def episode_params(gait_file: str, slope_deg: float = 0.0, hold_pp: int = -1, seed: int = 0,
                    pi: Optional[dict] = None, sim: Optional[dict] = None) -> dict:
@@ -218,15 +221,18 @@ def episode_params(gait_file: str, slope_deg: float = 0.0, hold_pp: int = -1, se
 
 def support_margins(params: dict, max_ticks: int, stop_steps: Optional[int] = None,
                     window: int = 5) -> dict:
-    """Ground-truth support margins (m) over a run, from a replica of
-    run_episode's loop (same cores, same order, same seeds: the same run).
+    """Measure the ground-truth support margins (m) over a run.
+
+    From a replica of run_episode's loop (same cores, same order, same seeds:
+    the same run).
 
     'raw' is GroundTruth.support_margin: the hull of the contacts loaded at
     that instant. The 0.1 mm raised third point chatters (loaded one tick,
     not the next) while the COG sits 8 mm medial of the toe-heel line, which
     makes the raw hull collapse to the toe-heel segment for single ticks;
     'window' uses the hull of the contacts loaded in any of the last `window`
-    ticks (0.14 s), the area the robot is actually standing on."""
+    ticks (0.14 s), the area the robot is actually standing on.
+    """
     from sd2_control.config import gait_from_params, pi_from_params
     from sd2_sim.config import sim_setup
     from sd2_sim.simulator import Simulator, _convex_hull, support_margin
@@ -256,7 +262,7 @@ def support_margins(params: dict, max_ticks: int, stop_steps: Optional[int] = No
 
 def measure(gait_file: str, pi: Optional[dict] = None, sim: Optional[dict] = None,
             level_steps: int = 10, hold_s: float = 60.0, seed: int = 0) -> dict:
-    """The robustness numbers of docs/gait.md (run_episode, default sensor noise)."""
+    """Measure the robustness numbers of docs/gait.md (run_episode, default sensor noise)."""
     from sd2_bringup.batch import run_episode
     n_step = 2000
     res: dict = {}
@@ -295,7 +301,8 @@ def report(res: dict) -> str:
              "  df  " + " ".join(f"{v:5.1f}" for v in res["level"]["df_by_pp"])]
     for k, e in res.items():
         if k.startswith(("+", "-")):
-            lines.append(f"{k} deg: hold fell={e['hold_fell']} held {e['hold_s']:.1f} s, X/L PP2={f(e['x_over_l_by_pp'][2])}"
+            lines.append(f"{k} deg: hold fell={e['hold_fell']} held {e['hold_s']:.1f} s, "
+                         f"X/L PP2={f(e['x_over_l_by_pp'][2])}"
                          + (f"; 1-step walk fell={e['walk_fell']} steps={e['walk_steps']} X/L "
                             + " ".join(f(v) for v in e["walk_x_over_l_by_pp"]) if "walk_fell" in e else "")
                          + (f" ({e['fall_reason']})" if e["hold_fell"] else ""))

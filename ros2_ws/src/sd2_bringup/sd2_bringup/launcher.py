@@ -1,7 +1,9 @@
-"""The stack launcher behind scripts/run_stack.py: starts every node as its
-own process (as `ros2 launch` would: the executable from the ament index, a
-merged parameter file), waits until the graph is connected, runs a scenario,
-watches it, stops everything, and writes the run folder.
+"""The stack launcher behind scripts/run_stack.py.
+
+Starts every node as its own process (as `ros2 launch` would: the executable
+from the ament index, a merged parameter file), waits until the graph is
+connected, runs a scenario, watches it, stops everything, and writes the run
+folder.
 
 The watching node (`stack_monitor`) feeds the same RunMonitor the batch
 runner uses, so summary.json means the same thing for both.
@@ -47,7 +49,7 @@ class LaunchError(RuntimeError):
 
 
 def executable(package: str, name: str) -> str:
-    """What `ros2 run package name` runs: <prefix>/lib/<package>/<name>."""
+    """Return what `ros2 run package name` runs: <prefix>/lib/<package>/<name>."""
     from ament_index_python.packages import PackageNotFoundError, get_package_prefix
     try:
         prefix = get_package_prefix(package)
@@ -96,8 +98,10 @@ class ProcessGroup:
         return [p for p in self.procs if not p.alive()]
 
     def stop(self, names: Optional[set[str]] = None, timeout: float = 10.0) -> dict[str, int]:
-        """SIGINT (what Ctrl-C sends a launch file's children), then SIGTERM,
-        then SIGKILL for anything still there. Returns exit codes."""
+        """SIGINT (what Ctrl-C sends a launch file's children), then SIGTERM, then SIGKILL for anything still there.
+
+        Returns exit codes.
+        """
         sel = [p for p in self.procs if names is None or p.name in names]
         for p in sel:
             if p.alive():
@@ -120,8 +124,11 @@ class ProcessGroup:
 
 
 class StackMonitor(Node):
-    """Watches the graph for the launcher: pairs the forces of t with the gait
-    state of t - period (as the adaptive unit does) and feeds RunMonitor."""
+    """Watches the graph for the launcher.
+
+    Pairs the forces of t with the gait state of t - period (as the
+    adaptive unit does) and feeds RunMonitor.
+    """
 
     def __init__(self, monitor: RunMonitor) -> None:
         super().__init__("stack_monitor")
@@ -168,8 +175,7 @@ class StackMonitor(Node):
         self._drain_au()
 
     def _drain_au(self) -> None:
-        """A training step is judged on the forces of its stamp: wait until
-        those have been handed to the monitor."""
+        """Hand training steps to the monitor once the forces of their stamp have been handed to it."""
         while self.au_pending and stamp_ns(self.au_pending[0].header.stamp) <= self.pairer.last_ns:
             m = self.au_pending.pop(0)
             ns = stamp_ns(m.header.stamp)
@@ -242,8 +248,7 @@ class Stack:
             raise LaunchError(f"{p.name} exited with code {p.popen.returncode}:\n  " + "\n  ".join(tail))
 
     def wait_connected(self, topics_subs: dict[str, int], timeout: float = 60.0) -> None:
-        """Until every topic has at least the given number of subscribers and
-        the sim's start service answers."""
+        """Until every topic has at least the given number of subscribers and the sim's start service answers."""
         end = time.monotonic() + timeout
         while True:
             self._check_children()
@@ -300,7 +305,7 @@ class Stack:
         return {"stop_reason": reason, "exit_codes": codes, "bad_exits": bad}
 
     def _wait_recorder_topics(self, want: dict[str, int], timeout: float = 20.0) -> None:
-        """The recorder subscribes to a topic once it has seen its publisher."""
+        """Wait until the recorder subscribed to every topic (it does once it has seen a publisher)."""
         end = time.monotonic() + timeout
         while time.monotonic() < end:
             self._check_children()
@@ -320,7 +325,8 @@ class Stack:
             elapsed = time.monotonic() - self.wall0
             rtf = (m.sim_time / elapsed) if elapsed > 0 else 0.0
             au = self.node.au_last
-            train = f"train {au.training_step} df {au.df:+.1f} N (bal {au.df_bal:+.1f})" if au is not None else f"df {self.node.df:+.1f} N"
+            train = (f"train {au.training_step} df {au.df:+.1f} N (bal {au.df_bal:+.1f})" if au is not None
+                     else f"df {self.node.df:+.1f} N")
             self.progress.show(f"[{ep.label or 'run'}] t={m.sim_time:7.2f} s  rtf {rtf:5.2f}  "
                                f"step {m.steps_completed}  {train}")
             if self.node.fell or m.fell:
@@ -355,9 +361,12 @@ class Stack:
 
 
 def free_domain_id(start: int, tries: int = 20, listen_s: float = 1.0) -> int:
-    """A ROS_DOMAIN_ID on which no other node is seen, so that two runs on one
-    machine never mix their topics (same-domain runs did: a level walk was
-    stopped by a concurrent run's fall). Tries start, start+1, ... (10..99)."""
+    """Find a ROS_DOMAIN_ID on which no other node is seen.
+
+    So that two runs on one machine never mix their topics (same-domain runs
+    did: a level walk was stopped by a concurrent run's fall). Tries start,
+    start+1, ... (10..99).
+    """
     for k in range(tries):
         d = 10 + (start - 10 + k) % 90
         ctx = rclpy.Context()

@@ -1,4 +1,6 @@
-"""What a run measured, from the stream every tick produces. No ROS here.
+"""What a run measured, from the stream every tick produces.
+
+No ROS here.
 
 The batch runner feeds it directly; the stack launcher feeds it from the
 topics (/foot_forces, /gait_state, /ground_truth, /adaptive_unit/state), so
@@ -68,8 +70,11 @@ class RunMonitor:
 
     def on_tick(self, t: float, gauges: Sequence[float], gs_prev, fell: bool = False,
                 fall_reason: str = "", support_margin: Optional[float] = None) -> None:
-        """gauges at time t; gs_prev the gait state of the setpoint the robot
-        was executing (emitted at t - period), None before the first."""
+        """Take one tick: the gauges at time t.
+
+        `gs_prev` is the gait state of the setpoint the robot was executing
+        (emitted at t - period), None before the first.
+        """
         self.ticks += 1
         self.sim_time = t
         if fell and not self.fell:
@@ -99,8 +104,10 @@ class RunMonitor:
         return r
 
     def on_training_step(self, t: float, gauges: Sequence[float], phase: int, decision) -> None:
-        """One adaptive-unit decision (sd2_learning Decision or the
-        AdaptiveUnitState message) made on the forces `gauges` at time t."""
+        """Take one adaptive-unit decision made on the forces `gauges` at time t.
+
+        `decision` is an sd2_learning Decision or an AdaptiveUnitState message.
+        """
         if not self.rounds:
             self.start_round(1, int(decision.pp), t)
         r = self.rounds[-1]
@@ -136,8 +143,7 @@ class RunMonitor:
         return [_mean(x) for x in self._df_by_pp]
 
     def df_trace(self) -> Optional[np.ndarray]:
-        """Mean df at every (phase, setpoint) of the walk, or None if a
-        setpoint was never seen."""
+        """Mean df at every (phase, setpoint) of the walk, or None if a setpoint was never seen."""
         if np.any(self._df_trace_n == 0):
             return None
         return self._df_trace / self._df_trace_n

@@ -1,6 +1,8 @@
-"""The scenarios of scripts/run_stack.py as episodes: which parameters each
-start of the robot's nodes gets. The stack launcher runs them as processes,
-the batch runner (reproduce_paper.py) in one loop. No ROS here."""
+"""The scenarios of scripts/run_stack.py as episodes: which parameters each start of the robot's nodes gets.
+
+The stack launcher runs them as processes, the batch runner
+(reproduce_paper.py) in one loop. No ROS here.
+"""
 from __future__ import annotations
 
 import argparse
@@ -16,6 +18,7 @@ SCENARIOS = ("level-walk", "slope-walk", "static", "pseudo-dynamic", "course")
 @dataclass
 class Episode:
     """One start-to-stop of the robot's nodes (the recorder keeps running)."""
+
     params: dict
     stop_steps: Optional[int] = None     # complete steps
     stop_on_au_done: bool = False
@@ -27,7 +30,7 @@ class Episode:
 
 
 def scenario_args(scenario: str, **kw) -> argparse.Namespace:
-    """The options of run_stack.py with their defaults, for callers in Python."""
+    """Return the options of run_stack.py with their defaults, for callers in Python."""
     d = dict(steps=None, slope=None, pp=2, rounds=1, neurons_in=None, neurons_out=None,
              course_start=0.3, seed=0, mode="lockstep", rtf=1.0, params=None)
     d.update(kw)
@@ -68,8 +71,10 @@ def layer(params: dict, **nodes) -> dict:
 
 
 def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
-    """The scenario as a list of episodes (each one start of the robot's nodes);
-    time_offset is filled in as the run goes so /clock only moves forward."""
+    """List the scenario's episodes, each one start of the robot's nodes.
+
+    `time_offset` is filled in as the run goes so /clock only moves forward.
+    """
     base = load_stack_params(a.params, base_overrides(a))
     lock = a.mode == "lockstep"
     if a.scenario in ("level-walk", "slope-walk"):
@@ -117,5 +122,3 @@ def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
                                  "neurons_out": str(out / "neurons_course.json")})
         yield Episode(p, stop_steps=steps, label="course", learning=True, round_number=1,
                       max_sim_time=steps * STEP_TIME + 60)
-
-

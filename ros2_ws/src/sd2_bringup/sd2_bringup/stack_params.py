@@ -1,7 +1,10 @@
-"""The graph's parameters: the packages' YAML files, then a user's --params
-file, then the scenario's overrides, in `node_name: ros__parameters:` form.
-The stack launcher hands the merged file to every node; the batch runner
-reads the same dicts. No ROS here."""
+"""The graph's parameters.
+
+The packages' YAML files, then a user's --params file, then the scenario's
+overrides, in `node_name: ros__parameters:` form. The stack launcher hands
+the merged file to every node; the batch runner reads the same dicts. No
+ROS here.
+"""
 from __future__ import annotations
 
 import copy
@@ -22,7 +25,7 @@ NODES = {
 
 
 def package_config(package: str, name: str) -> Path:
-    """A package's config file: the installed share/ copy, else the source tree."""
+    """Find a package's config file: the installed share/ copy, else the source tree."""
     try:
         from ament_index_python.packages import get_package_share_directory
         p = Path(get_package_share_directory(package)) / "config" / name

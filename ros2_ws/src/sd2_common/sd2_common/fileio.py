@@ -1,7 +1,9 @@
-"""Files that are either complete or not there: every file the project writes
-(gaits, neuron values, summaries, parameter files, bag metadata) goes through
-`atomic_write_text`. JSON has no NaN: `nan_to_none` / `none_to_nan` are the
-one conversion. No ROS here."""
+"""Files that are either complete or not there.
+
+Every file the project writes (gaits, neuron values, summaries, parameter
+files, bag metadata) goes through `atomic_write_text`. JSON has no NaN:
+`nan_to_none` / `none_to_nan` are the one conversion. No ROS here.
+"""
 from __future__ import annotations
 
 import json
@@ -14,8 +16,10 @@ import numpy as np
 
 
 def atomic_write_text(path: str | os.PathLike, text: str) -> None:
-    """Write to a temporary file beside `path`, fsync it, rename it over
-    `path`: a reader (or a crash) never sees a half-written file."""
+    """Write to a temporary file beside `path`, fsync it, rename it over `path`.
+
+    A reader (or a crash) never sees a half-written file.
+    """
     path = os.fspath(path)
     folder = os.path.dirname(os.path.abspath(path))
     fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.", suffix=".tmp", dir=folder)
@@ -33,9 +37,11 @@ def atomic_write_text(path: str | os.PathLike, text: str) -> None:
 
 def replace_section(path: str | os.PathLike, begin: str, end: str, text: str,
                     default: str = "# Benchmarks\n") -> None:
-    """Put `text` (which starts with `begin` and ends with `end`) in place of
-    the part of the file between those markers, or append it; atomically.
-    The benchmark and documentation scripts each own one such section."""
+    """Replace the part of a file between two markers by `text`, or append it; atomically.
+
+    `text` starts with `begin` and ends with `end`. The benchmark and
+    documentation scripts each own one such section.
+    """
     import re
     doc = open(path, encoding="utf-8").read() if os.path.exists(path) else default
     if begin in doc and end in doc:
@@ -46,8 +52,11 @@ def replace_section(path: str | os.PathLike, begin: str, end: str, text: str,
 
 
 def nan_to_none(x: Any) -> Any:
-    """JSON has no NaN (or inf): None instead, in nested dicts, lists, tuples
-    and numpy arrays; numpy scalars become Python numbers."""
+    """JSON has no NaN (or inf).
+
+    None instead, in nested dicts, lists, tuples and numpy arrays; numpy
+    scalars become Python numbers.
+    """
     if isinstance(x, np.ndarray):
         x = x.tolist()
     elif isinstance(x, (np.floating, np.integer)):
@@ -62,12 +71,12 @@ def nan_to_none(x: Any) -> Any:
 
 
 def none_to_nan(values: Optional[Sequence[Optional[float]]]) -> Optional[np.ndarray]:
-    """The inverse for a vector read back from JSON/YAML: None -> NaN."""
+    """Invert nan_to_none for a vector read back from JSON/YAML: None -> NaN."""
     if values is None:
         return None
     return np.array([math.nan if x is None else float(x) for x in values], dtype=float)
 
 
 def write_json(path: str | os.PathLike, data: Any, indent: int = 2) -> None:
-    """`data` as JSON (NaN -> null), atomically."""
+    """Write `data` as JSON (NaN -> null), atomically."""
     atomic_write_text(path, json.dumps(nan_to_none(data), indent=indent, allow_nan=False) + "\n")

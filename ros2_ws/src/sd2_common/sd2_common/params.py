@@ -1,6 +1,8 @@
-"""Parameters of the graph as plain dicts: one place that says each node's
-parameter names, types and defaults, used by the nodes (declare_parameter),
-the batch runner and the stack launcher alike. No ROS here.
+"""Parameters of the graph as plain dicts.
+
+One place that says each node's parameter names, types and defaults, used
+by the nodes (declare_parameter), the batch runner and the stack launcher
+alike. No ROS here.
 
 A parameter spec is (default, description, range or None). Ranges are
 (lo, hi) and are checked here too, so a bad YAML fails the same way in the
@@ -17,8 +19,7 @@ ParamSpec = tuple[Any, str, "tuple[float, float] | None"]
 
 def dataclass_specs(cls, ranges: Mapping[str, tuple[float, float]] | None = None,
                     skip: tuple[str, ...] = ()) -> dict[str, ParamSpec]:
-    """Parameter specs from a dataclass's fields and defaults (tuples become
-    lists, i.e. ROS array parameters)."""
+    """Parameter specs from a dataclass's fields and defaults (tuples become lists, i.e. ROS array parameters)."""
     ranges = ranges or {}
     out: dict[str, ParamSpec] = {}
     for f in fields(cls):
@@ -62,7 +63,9 @@ def _coerce(name: str, default: Any, value: Any) -> Any:
 def resolve(specs: Mapping[str, ParamSpec], values: Mapping[str, Any] | None,
             node: str = "") -> dict[str, Any]:
     """Defaults overlaid with `values`, type-checked and range-checked.
-    Unknown names are an error (a typo in YAML must not pass silently)."""
+
+    Unknown names are an error (a typo in YAML must not pass silently).
+    """
     values = dict(values or {})
     unknown = sorted(set(values) - set(specs) - {"use_sim_time"})
     if unknown:

@@ -1,5 +1,7 @@
-"""The robot's joint order (docs/conventions.md): every 8-vector in the
-project uses it. No ROS here."""
+"""The robot's joint order (docs/conventions.md): every 8-vector in the project uses it.
+
+No ROS here.
+"""
 from __future__ import annotations
 
 from typing import Sequence
@@ -18,12 +20,13 @@ N_JOINTS = len(JOINT_NAMES)
 
 def by_joint_name(names: Sequence[str], values: Sequence[float], what: str = "values",
                   unnamed_ok: bool = False) -> np.ndarray:
-    """The 8 values of a message that names its joints, in the conventions order.
+    """Return the 8 values of a message that names its joints, in the conventions order.
 
     `names` must be the robot's 8 joints, each once, in any order (with
     `unnamed_ok`, an empty `names` means the values are in the conventions
     order already). Raises ValueError saying what is wrong: other names, a
-    wrong length, a non-finite value."""
+    wrong length, a non-finite value.
+    """
     names = list(names)
     v = np.asarray(list(values), dtype=float)
     if v.shape != (N_JOINTS,):

@@ -1,5 +1,8 @@
-"""The little rclpy glue every sd2 node shares: parameters declared from the
-cores' specs (with descriptors and ranges), stamps, QoS, and main()."""
+"""The little rclpy glue every sd2 node shares.
+
+Parameters declared from the cores' specs (with descriptors and ranges),
+stamps, QoS, and main().
+"""
 from __future__ import annotations
 
 import math
@@ -31,8 +34,10 @@ _EMPTY_TYPES = {float: Parameter.Type.DOUBLE_ARRAY, str: Parameter.Type.STRING_A
 
 def declare_specs(node: Node, specs: Mapping[str, ParamSpec],
                   empty_list_types: Optional[Mapping[str, type]] = None) -> dict[str, Any]:
-    """Declare every parameter of `specs` (read-only: the cores are built
-    once at start) and return the resolved, validated values."""
+    """Declare every parameter of `specs` and return the resolved, validated values.
+
+    Read-only: the cores are built once at start.
+    """
     empty_list_types = empty_list_types or {}
     values: dict[str, Any] = {}
     for name, (default, desc, rng) in specs.items():
@@ -69,12 +74,15 @@ def to_stamp(ns: int) -> Time:
 
 
 def spin_node(factory: Callable[[], Node], args=None) -> int:
-    """main() of every node: spin until Ctrl-C (SIGINT) or SIGTERM, then
-    close, destroy the node and shut down cleanly (exit 0).
+    """Run a node: the main() of every node.
+
+    Spin until Ctrl-C (SIGINT) or SIGTERM, then close, destroy the
+    node and shut down cleanly (exit 0).
 
     The signals only set a flag that the spin loop checks: letting rclpy's
     own handler shut the context down while the executor is taking a message
-    makes the take fail with a RuntimeError instead of a clean exit."""
+    makes the take fail with a RuntimeError instead of a clean exit.
+    """
     local_discovery()
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     stop = {"requested": False}

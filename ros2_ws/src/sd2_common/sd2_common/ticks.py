@@ -1,19 +1,23 @@
-"""Pairing the foot forces of t with the gait state emitted at t - period,
-from messages that arrive in any order: the adaptive unit judges a tick on
-that pair, and the launcher's monitor must see the same pairs. No ROS here."""
+"""Pairing the foot forces of t with the gait state emitted at t - period, from messages that arrive in any order.
+
+The adaptive unit judges a tick on that pair, and the launcher's monitor
+must see the same pairs. No ROS here.
+"""
 from __future__ import annotations
 
 from typing import Optional
 
 
 class TickPairer:
-    """Pairs the foot forces of t with the gait state emitted at t - period,
-    as on_tick wants them, from messages that arrive in any order (the
+    """Pair the foot forces of t with the gait state emitted at t - period.
+
+    As on_tick wants them, from messages that arrive in any order (the
     adaptive-unit node and the stack launcher both listen to the graph).
 
     The first force stamp after start (or reset) has no gait state before it;
     every later one waits until the state of t - period has arrived. A stamp
-    is handed out once: re-sent or older forces are ignored."""
+    is handed out once: re-sent or older forces are ignored.
+    """
 
     def __init__(self, keep_ns: int = 1_000_000_000) -> None:
         self.keep_ns = keep_ns
@@ -21,7 +25,7 @@ class TickPairer:
         self.last_ns = -1
 
     def reset(self) -> None:
-        """A new simulation: its first tick has no gait state before it."""
+        """Start a new simulation: its first tick has no gait state before it."""
         self._forces: dict[int, object] = {}
         self._states: dict[int, tuple[object, int]] = {}
         self._first_ns: Optional[int] = None
@@ -30,7 +34,7 @@ class TickPairer:
         self._states[ns] = (state, period_ns)
 
     def add_forces(self, ns: int, forces) -> bool:
-        """False for a stamp already handed out (or older)."""
+        """Add the forces of a stamp; False for a stamp already handed out (or older)."""
         if ns <= self.last_ns:
             return False
         if self._first_ns is None:

@@ -1,5 +1,7 @@
-"""The graph's topic and service names, relative, so that every node can be
-namespaced (`-r __ns:=/robot1`) and remapped (`-r joint_commands:=...`).
+"""The graph's topic and service names, relative.
+
+So every node can be namespaced (`-r __ns:=/robot1`) and remapped
+(`-r joint_commands:=...`).
 
 `/clock` is the one absolute name: rclpy's time source listens on `/clock`
 whatever the node's namespace. In the bag (and in analysis code reading it)
@@ -26,7 +28,7 @@ GAIT_STORE_LEARNED = "gait_memory/store_learned"
 
 
 def resolved(name: str, namespace: str = "/") -> str:
-    """A relative name as it appears in `namespace` ('/': the root)."""
+    """Resolve a relative name as it appears in `namespace` ('/': the root)."""
     if name.startswith("/"):
         return name
     return namespace.rstrip("/") + "/" + name

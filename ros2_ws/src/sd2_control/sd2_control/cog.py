@@ -54,7 +54,7 @@ def phase_to_pp(phase: int) -> int:
 
 
 def equation_for_phase(phase: int) -> str:
-    """'A' (eq. 1) for phases 8, 1, 2, 3; 'B' (eq. 2) for phases 4-7."""
+    """Return 'A' (eq. 1) for phases 8, 1, 2, 3; 'B' (eq. 2) for phases 4-7."""
     return "B" if 4 <= _check_phase(phase) <= 7 else "A"
 
 
@@ -88,6 +88,6 @@ def cog_x_over_l(
 
 
 def force_difference(forces: ForceLike) -> float:
-    """df = (F_lh + F_rh) - (F_lt + F_rt), eq. (4): heels minus toes over both feet, N."""
+    """Return df = (F_lh + F_rh) - (F_lt + F_rt), eq. (4): heels minus toes over both feet, N."""
     f = _check_forces(forces)
     return float((f[1] + f[3]) - (f[0] + f[2]))

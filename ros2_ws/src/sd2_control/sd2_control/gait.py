@@ -72,8 +72,9 @@ class Gait:
     ``df_bal`` (N, per PP) and ``x_over_l_design`` may hold NaN for PPs not
     recorded yet. ``df_bal_trace`` (N, shape (8, setpoints_per_phase), row k =
     phase k+1) is the optional level-ground df at every setpoint, for
-    learning that compares against the level walk along a phase. ``slope_deg`` is NaN when unknown (the designed level gait
-    uses 0.0 or NaN as its designer sees fit).
+    learning that compares against the level walk along a phase. ``slope_deg``
+    is NaN when unknown (the designed level gait uses 0.0 or NaN as its
+    designer sees fit).
     """
 
     name: str
@@ -153,8 +154,11 @@ class Gait:
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> "Gait":
-        """Inverse of to_dict. Accepts ``pps_deg`` alone (hand-written files);
-        if both are given they must agree, so an edit to one is never silently lost."""
+        """Inverse of to_dict.
+
+        Accepts ``pps_deg`` alone (hand-written files); if both are given they must
+        agree, so an edit to one is never silently lost.
+        """
         names = d.get("joint_names")
         if names is not None and tuple(names) != JOINT_NAMES:
             raise ValueError(f"joint_names {names} differ from the project order {JOINT_NAMES}")
@@ -215,7 +219,9 @@ class _CorrectionCounts:
 
 
 class GaitMemory:
-    """Stored gaits (one designed level gait, learned gaits keyed by slope), a
+    """The paper's gait memory.
+
+    Stored gaits (one designed level gait, learned gaits keyed by slope), a
     working copy being walked and corrected, and the position in the walk.
 
     Position semantics: ``advance()`` emits the setpoint at the current
@@ -270,7 +276,7 @@ class GaitMemory:
         return list(self._gaits)
 
     def get(self, name: str) -> Gait:
-        """A copy of a stored gait."""
+        """Return a copy of a stored gait."""
         if name not in self._gaits:
             raise ValueError(f"no gait named {name!r}; have {self.gait_names}")
         return self._gaits[name].copy()
@@ -281,7 +287,7 @@ class GaitMemory:
 
     @property
     def current_gait(self) -> Gait:
-        """A copy of the working gait (with the corrections stored so far)."""
+        """Return a copy of the working gait (with the corrections stored so far)."""
         return self._current.copy()
 
     @property
@@ -291,8 +297,11 @@ class GaitMemory:
         return None if d is None else d.copy()
 
     def select(self, name: str, reset_walk: bool = False) -> None:
-        """Walk with a copy of stored gait ``name``. The current phase continues
-        from the posture reached; a pending pseudo-dynamic offset is dropped."""
+        """Walk with a copy of stored gait ``name``.
+
+        The current phase continues from the posture reached; a pending
+        pseudo-dynamic offset is dropped.
+        """
         self._current = self.get(name)
         self._current_source = name
         self._offset[:] = 0.0
@@ -300,8 +309,10 @@ class GaitMemory:
             self.reset_walk()
 
     def select_for_slope(self, slope_deg: float, tol_deg: Optional[float] = None) -> str:
-        """Use the learned gait nearest to ``slope_deg`` if within tol, else the
-        level gait (paper end of section 3.3). Returns the selected name."""
+        """Use the learned gait nearest to ``slope_deg`` if within tol, else the level gait (paper end of section 3.3).
+
+        Returns the selected name.
+        """
         if not math.isfinite(slope_deg):
             raise ValueError(f"slope_deg must be finite, got {slope_deg}")
         tol = self.config.slope_tol_deg if tol_deg is None else tol_deg
@@ -315,8 +326,10 @@ class GaitMemory:
         return best
 
     def store_learned(self, slope_deg: float, name: Optional[str] = None) -> str:
-        """Save the working gait (stored corrections; not a pending offset) as a
-        learned gait for ``slope_deg``; the walk goes on with it. Returns its name."""
+        """Save the working gait as a learned gait for ``slope_deg``; return its name.
+
+        The stored corrections, not a pending offset; the walk goes on with it.
+        """
         if not math.isfinite(slope_deg):
             raise ValueError(f"slope_deg must be finite, got {slope_deg}")
         name = name or f"slope_{slope_deg:+.1f}deg"
@@ -330,8 +343,10 @@ class GaitMemory:
         return name
 
     def record_df_bal(self, pp: int, df: Union[float, ArrayLike]) -> float:
-        """Store the mean of the level-ground df samples for ``pp`` into the
-        level gait (and the working copy if it is the level gait). Returns it."""
+        """Store the mean of the level-ground df samples for ``pp`` into the level gait; return it.
+
+        The working copy gets it too if it is the level gait.
+        """
         pp = _check_int(pp, 0, 7, "pp")
         samples = np.atleast_1d(np.asarray(df, dtype=float))
         if samples.ndim != 1 or samples.size == 0 or not np.all(np.isfinite(samples)):
@@ -365,12 +380,12 @@ class GaitMemory:
 
     @property
     def holding(self) -> Optional[int]:
-        """The held PP, or None while walking."""
+        """Return the held PP, or None while walking."""
         return self._hold_pp
 
     @property
     def offset(self) -> np.ndarray:
-        """The pseudo-dynamic offset D of the current phase (rad)."""
+        """Return the pseudo-dynamic offset D of the current phase (rad)."""
         return self._offset.copy()
 
     def reset_walk(self) -> None:
@@ -383,9 +398,11 @@ class GaitMemory:
         self._offset = np.zeros(N_JOINTS)
 
     def hold(self, pp: int) -> None:
-        """Static learning: every advance() emits PP ``pp`` (with its static
-        corrections). The setpoint jumps if the robot is not at PP pp; call it
-        when PP pp has just been reached. A pending offset is dropped."""
+        """Hold PP ``pp`` for static learning: every advance() emits it (with its static corrections).
+
+        The setpoint jumps if the robot is not at PP pp; call it when PP pp
+        has just been reached. A pending offset is dropped.
+        """
         self._hold_pp = _check_int(pp, 0, 7, "pp")
         self._offset[:] = 0.0
 

@@ -1,5 +1,4 @@
-"""gait_memory: the paper's memory of programmed and learned gaits (a thin
-shell on GaitMemory / GaitSequencer).
+"""gait_memory: the paper's memory of programmed and learned gaits (a thin shell on GaitMemory / GaitSequencer).
 
 One setpoint per /joint_states stamp: /joint_setpoints (positions) and
 /gait_state. /pp_corrections from the adaptive unit are applied first; in
@@ -26,7 +25,7 @@ _MODES = {PPCorrection.MODE_STATIC: "static", PPCorrection.MODE_PSEUDO_DYNAMIC: 
 
 
 def correction_delta(msg: PPCorrection) -> np.ndarray | None:
-    """The correction as 8 values in the conventions order; None if malformed."""
+    """Return the correction as 8 values in the conventions order; None if malformed."""
     try:
         d = by_joint_name(msg.name, msg.delta, "delta")
     except ValueError:

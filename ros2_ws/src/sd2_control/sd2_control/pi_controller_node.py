@@ -23,8 +23,11 @@ from .config import PI_SPECS, pi_from_params
 
 
 def positions(msg: JointState) -> np.ndarray | None:
-    """8 positions in the conventions order, or None if the message does not
-    name exactly the robot's joints or holds a non-finite value."""
+    """Return the 8 positions in the conventions order, or None.
+
+    None if the message does not name exactly the robot's joints or holds a
+    non-finite value.
+    """
     try:
         return by_joint_name(msg.name, msg.position, "positions")
     except ValueError:

@@ -1,6 +1,8 @@
-"""The gait memory as the gait_memory node and the batch runner drive it:
-walk, optionally stop and hold a PP for static learning, take corrections.
-No ROS here."""
+"""The gait memory as the gait_memory node and the batch runner drive it.
+
+Walk, optionally stop and hold a PP for static learning, take corrections.
+No ROS here.
+"""
 
 from __future__ import annotations
 
@@ -27,8 +29,11 @@ class SequencerConfig:
 
 
 def store_learned_gait(memory: GaitMemory, slope_deg: float, path: str) -> str:
-    """Paper, end of section 3.3: store the corrected gait with the slope it
-    was learned on (when the slope is known) in `path`; say what was done."""
+    """Paper, end of section 3.3.
+
+    Store the corrected gait with the slope it was learned on (when the
+    slope is known) in `path`; say what was done.
+    """
     import math
     if not path or math.isnan(slope_deg) or memory.counts.accepted == 0:
         return "nothing to store (needs learned_gaits_file, a known slope_deg and applied corrections)"
@@ -38,8 +43,11 @@ def store_learned_gait(memory: GaitMemory, slope_deg: float, path: str) -> str:
 
 
 class GaitSequencer:
-    """One `tick` per setpoint: apply the adaptive unit's correction for t
-    (if any), then emit the setpoint for t and its gait state."""
+    """One `tick` per setpoint.
+
+    Apply the adaptive unit's correction for t (if any), then emit the
+    setpoint for t and its gait state.
+    """
 
     def __init__(self, memory: GaitMemory, config: Optional[SequencerConfig] = None) -> None:
         self.memory = memory

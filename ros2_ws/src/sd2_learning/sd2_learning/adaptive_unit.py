@@ -196,8 +196,11 @@ class AdaptiveUnit:
         self._change = np.zeros((self.params.n_pp, N_JOINTS))
 
     def new_round(self) -> None:
-        """Start a new round: forget the pending change, df_old and the step
-        counter and the round's accumulated changes; keep all neuron values."""
+        """Start a new round.
+
+        Forget the pending change, df_old and the step counter and the
+        round's accumulated changes; keep all neuron values.
+        """
         self._round += 1
         self._reset_round_state()
 
@@ -258,8 +261,11 @@ class AdaptiveUnit:
         return self._ud
 
     def _reward(self, p: _Pending, error_u: float, z_u: float) -> None:
-        """STEP 10, eqs. 12-13. s = 1 below the threshold, 0 from it on, so a
-        saturated neuron is neither rewarded nor penalised again."""
+        """STEP 10, eqs. 12-13.
+
+        s = 1 below the threshold, 0 from it on, so a saturated neuron is
+        neither rewarded nor penalised again.
+        """
         c = self.params
         s1 = 1.0 if self._v[p.pp, p.ud, p.jn, p.h] < c.s1_threshold else 0.0
         s2 = 1.0 if self._w[p.pp, p.jn] < c.s2_threshold else 0.0
@@ -268,8 +274,11 @@ class AdaptiveUnit:
 
     def step(self, df: float, df_bal: float, pp: int,
              disabled: Collection[int] = ()) -> Decision:
-        """One training step at `pp` with the force difference `df` (N, eq. 4)
-        measured after the previous step's change. Returns what was done."""
+        """Make one training step at `pp`; return what was done.
+
+        `df` (N, eq. 4) is the force difference measured after the previous
+        step's change.
+        """
         df = _finite("df", df)
         df_bal = _finite("df_bal", df_bal)
         pp = self._check_pp(pp)
@@ -323,8 +332,11 @@ class AdaptiveUnit:
 
     # ------------------------------------------------------------ persistence
     def state_dict(self) -> dict[str, Any]:
-        """Neuron values, params, seed and round (not the RNG state or the
-        within-round state: a loaded unit starts a fresh round)."""
+        """Return neuron values, params, seed and round as a dict.
+
+        Not the RNG state or the within-round state: a loaded unit starts a
+        fresh round.
+        """
         return {
             "format": STATE_FORMAT,
             "params": self.params.to_dict(),
@@ -335,9 +347,11 @@ class AdaptiveUnit:
         }
 
     def load_state_dict(self, d: Mapping[str, Any]) -> None:
-        """Restore neuron values and round into this unit; its params, seed
-        and RNG stay (so trained neurons can be reused with, e.g., another dq).
-        Starts a fresh round state."""
+        """Restore neuron values and round into this unit.
+
+        Its params, seed and RNG stay (so trained neurons can be reused with,
+        e.g., another dq). Starts a fresh round state.
+        """
         if not isinstance(d, Mapping) or d.get("format") != STATE_FORMAT:
             raise ValueError(f"not an adaptive-unit state (format {STATE_FORMAT!r} expected)")
         n = self.params.n_pp
@@ -356,13 +370,16 @@ class AdaptiveUnit:
         self._reset_round_state()
 
     def save(self, path: str | os.PathLike[str]) -> None:
-        """Write the state as JSON atomically (temp file in the same folder,
-        fsync, os.replace), so a reader never sees a half-written file."""
+        """Write the state as JSON atomically.
+
+        Temp file in the same folder, fsync, os.replace: a reader never sees a
+        half-written file.
+        """
         atomic_write_text(path, json.dumps(self.state_dict(), indent=1))
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> "AdaptiveUnit":
-        """A new unit with the file's params, seed, round and neuron values."""
+        """Create a unit with the file's params, seed, round and neuron values."""
         d = cls._read(path)
         unit = cls(AUParams.from_dict(d["params"]), seed=d["seed"])
         unit.load_state_dict(d)

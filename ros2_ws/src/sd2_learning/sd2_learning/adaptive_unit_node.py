@@ -1,5 +1,4 @@
-"""adaptive_unit: the paper's adaptive unit as a node (a thin shell on
-AdaptiveUnit + LearningDriver).
+"""adaptive_unit: the paper's adaptive unit as a node (a thin shell on AdaptiveUnit + LearningDriver).
 
 /foot_forces + /gait_state -> /pp_corrections and /adaptive_unit/state.
 The forces of time t are judged against the gait state emitted at t - period

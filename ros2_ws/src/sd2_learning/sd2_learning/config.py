@@ -30,8 +30,11 @@ AU_SPECS: dict[str, ParamSpec] = {
 
 
 def round_seed(seed: int, rnd: int) -> int:
-    """Each round's selection noise comes from its own stream: round r of
-    seed s is the same whether the rounds run in one process or many."""
+    """Each round's selection noise comes from its own stream.
+
+    Round r of seed s is the same whether the rounds run in one
+    process or many.
+    """
     return int(np.random.SeedSequence([seed, rnd]).generate_state(1)[0] & 0x7FFFFFFF)
 
 

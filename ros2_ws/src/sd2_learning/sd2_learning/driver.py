@@ -1,4 +1,6 @@
-"""When and on what the adaptive unit trains (paper section 4). No ROS here.
+"""When and on what the adaptive unit trains (paper section 4).
+
+No ROS here.
 
 The `AdaptiveUnit` knows STEPS 0-11; this driver knows the experiment: in
 static learning it waits until the gait memory holds the chosen PP and the
@@ -27,8 +29,8 @@ SWING_ANKLE_NEURON = {"left": 2, "right": 3}
 
 @dataclass(frozen=True)
 class GaitPosition:
-    """The fields of a gait state the driver needs (sd2_msgs/GaitState or
-    sd2_control.gait.GaitStateData both fit)."""
+    """The fields of a gait state the driver needs (sd2_msgs/GaitState or sd2_control.gait.GaitStateData both fit)."""
+
     pp: int
     phase: int
     setpoint_index: int
@@ -111,8 +113,7 @@ class LearningDriver:
         self.steps = 0
 
     def on_tick(self, gauges: Sequence[float], gs_prev) -> TickResult:
-        """One setpoint: foot forces at t, gait state emitted at t - period
-        (None before the first setpoint)."""
+        """One setpoint: foot forces at t, gait state emitted at t - period (None before the first setpoint)."""
         if self.config.mode == "off" or self.done or gs_prev is None:
             return TickResult(None)
         g = GaitPosition.of(gs_prev)
@@ -175,7 +176,9 @@ class LearningDriver:
         return TickResult(dec, pp if dec.joint else -1, "pseudo_dynamic", False)
 
     def single_support_pp(self, pp: int) -> bool:
-        """PP pp (end of phase pp, PP0 = end of phase 8) has one foot in the air:
-        a leg swings in that phase and in the next."""
+        """PP pp (end of phase pp, PP0 = end of phase 8) has one foot in the air.
+
+        A leg swings in that phase and in the next.
+        """
         phase = pp if pp else 8
         return self.swing_leg[phase - 1] != "none" and self.swing_leg[phase % 8] != "none"

@@ -177,7 +177,8 @@ class RobotParams:
             if getattr(self, name) <= 0:
                 raise ValueError(f"RobotParams.{name} must be > 0, got {getattr(self, name)}")
         for name in ("pot_noise_std", "gauge_noise_std", "gauge_resolution",
-                     "joint_damping", "joint_frictionloss", "third_point_medial", "third_point_raise", "third_point_back",
+                     "joint_damping", "joint_frictionloss", "third_point_medial", "third_point_raise",
+                     "third_point_back",
                      "contact_load_threshold"):
             if getattr(self, name) < 0:
                 raise ValueError(f"RobotParams.{name} must be >= 0, got {getattr(self, name)}")
@@ -229,7 +230,7 @@ class RobotParams:
 
     @property
     def pot_resolution(self) -> float:
-        """rad per ADC count (0 = no quantisation)."""
+        """Return rad per ADC count (0 = no quantisation)."""
         return 0.0 if self.pot_bits == 0 else math.radians(self.pot_range_deg) / 2 ** self.pot_bits
 
     @property
@@ -247,7 +248,7 @@ class RobotParams:
         return (np.asarray(torque, float) + self.emf_damping * np.asarray(qvel, float)) / self.volt_gain
 
     def noise_free(self) -> "RobotParams":
-        """Same robot with ideal sensors (no noise, no bias, no quantisation)."""
+        """Return the same robot with ideal sensors (no noise, no bias, no quantisation)."""
         return replace(self, pot_noise_std=0.0, pot_bits=0, gauge_noise_std=0.0,
                        gauge_resolution=0.0, gauge_bias=(0.0, 0.0, 0.0, 0.0))
 
@@ -302,7 +303,7 @@ def _leg_xml(p: RobotParams, side: str) -> str:
             </body>
           </body>
         </body>
-      </body>"""
+      </body>"""  # noqa: E501 (MJCF text)
 
 
 def mjcf(p: RobotParams | None = None) -> str:
@@ -379,7 +380,7 @@ def mjcf(p: RobotParams | None = None) -> str:
     {actuators}
   </actuator>
 </mujoco>
-"""
+"""  # noqa: E501 (MJCF text)
 
 
 if __name__ == "__main__":  # python -m sd2_sim.robot_params > model/sd2.xml

@@ -154,7 +154,7 @@ class SimNode(Node):
         return m
 
     def markers(self, stamp) -> MarkerArray:
-        """The links as shapes in the world frame (Foxglove / RViz 3D view)."""
+        """Return the links as shapes in the world frame (Foxglove / RViz 3D view)."""
         arr = MarkerArray()
         for sh in robot_shapes(self.sim.model, self.sim.data):
             m = Marker()
@@ -177,7 +177,7 @@ class SimNode(Node):
 
     # ---- commands
     def _parse(self, msg: JointCommand) -> np.ndarray | None:
-        """The command as 8 values in the conventions order, or None (logged, counted)."""
+        """Return the command as 8 values in the conventions order, or None (logged, counted)."""
         err = None
         if msg.mode != self.mode:
             err = f"mode {msg.mode} but the actuators are in {self.setup.robot.actuator_mode} mode"

@@ -1,4 +1,6 @@
-"""The SD-2 simulator core: MuJoCo physics, sensors, terrain, ground truth. No ROS.
+"""The SD-2 simulator core: MuJoCo physics, sensors, terrain, ground truth.
+
+No ROS.
 
 One `step` advances one control period (28 ms by default) holding the
 command, as `control_period / timestep` MuJoCo steps done inside C.
@@ -11,11 +13,12 @@ from dataclasses import dataclass
 
 os.environ.setdefault("MUJOCO_GL", "egl")   # headless rendering; read when mujoco loads
 import mujoco  # noqa: E402
-import numpy as np
+import numpy as np  # noqa: E402
+from sd2_common.robot import JOINT_NAMES  # noqa: E402
 
-from .robot_params import CONTACT_NAMES, JOINT_NAMES, RobotParams, mjcf
-from .sensors import Potentiometers, StrainGauges
-from .terrain import Terrain
+from .robot_params import CONTACT_NAMES, RobotParams, mjcf  # noqa: E402
+from .sensors import Potentiometers, StrainGauges  # noqa: E402
+from .terrain import Terrain  # noqa: E402
 
 STANCES = ("auto", "left", "right")
 
@@ -23,6 +26,7 @@ STANCES = ("auto", "left", "right")
 @dataclass(frozen=True)
 class Observation:
     """What the robot's own sensors and drivers report after a step."""
+
     t: float
     q: np.ndarray          # rad (8), potentiometer readings
     qd: np.ndarray         # rad/s (8)
@@ -35,6 +39,7 @@ class Observation:
 @dataclass(frozen=True)
 class GroundTruth:
     """Simulator-only truth for analysis (mirrors sd2_msgs/GroundTruth.msg)."""
+
     t: float
     slope_deg: float
     com: np.ndarray                 # (3,) world
@@ -57,6 +62,7 @@ class GroundTruth:
 @dataclass(frozen=True)
 class PostureKinematics:
     """Result of `Simulator.com_and_feet` (kinematics only, no physics)."""
+
     stance: str                     # foot placed flat: 'left' or 'right'
     com: np.ndarray                 # (3,) world
     cog_x_slope: float
@@ -66,7 +72,8 @@ class PostureKinematics:
     clearance: np.ndarray           # (6,) m, height of each sphere bottom above the ground
     left_heel_x_slope: float
     right_heel_x_slope: float
-    support_polygon: np.ndarray     # (N, 3) hull of the touching spheres (clearance < self.params.third_point_raise + 1e-5)
+    support_polygon: np.ndarray     # (N, 3) hull of the touching spheres
+    #                                 (clearance < self.params.third_point_raise + 1e-5)
     support_margin: float
 
 
@@ -164,15 +171,18 @@ class Simulator:
         return self.params.control_period
 
     def joint_positions(self) -> np.ndarray:
-        """True joint angles (rad, conventions order); ground truth, not a sensor."""
+        """Return the true joint angles (rad, conventions order); ground truth, not a sensor."""
         return self.data.qpos[self._qadr].copy()
 
     # ---- terrain
     def set_terrain(self, terrain: Terrain) -> None:
-        """Move the ground boxes to `terrain` now. The robot's state (pose,
-        velocities, time, commands) is left untouched: if the new ground cuts
-        through the feet, the contact solver pushes them out on the next step;
-        call reset() to place the robot on the new ground instead."""
+        """Move the ground boxes to `terrain` now.
+
+        The robot's state (pose, velocities, time, commands) is left
+        untouched: if the new ground cuts through the feet, the contact solver
+        pushes them out on the next step; call reset() to place the robot on
+        the new ground instead.
+        """
         if not isinstance(terrain, Terrain):
             raise ValueError(f"terrain must be a Terrain, got {type(terrain).__name__}")
         m = self.model
@@ -225,14 +235,16 @@ class Simulator:
 
     def reset(self, terrain: Terrain, q: np.ndarray | None = None, x: float = 0.0,
               seed: int | None = None, stance: str = "auto") -> Observation:
-        """Place the robot at rest on `terrain` with joint angles q (None = home,
-        all zeros: straight legs, feet flat). The whole body is rotated with the
-        slope so the stance foot lies flat on the surface (body perpendicular to
-        it); the lowest sphere touches it; the midpoint of the two feet is at
-        ground distance x, y = 0. stance 'auto' flattens the left foot unless
-        the right foot would then sink into the ground. Commands are zeroed
-        (holding the posture is the controller's job). seed restarts the
-        sensor-noise generator; None continues the current stream."""
+        """Place the robot at rest on `terrain` with joint angles q (None = home, all zeros: straight legs, feet flat).
+
+        The whole body is rotated with the slope so the stance foot lies flat on
+        the surface (body perpendicular to it); the lowest sphere touches it;
+        the midpoint of the two feet is at ground distance x, y = 0. stance
+        'auto' flattens the left foot unless the right foot would then sink into
+        the ground. Commands are zeroed (holding the posture is the controller's
+        job). seed restarts the sensor-noise generator; None continues the
+        current stream.
+        """
         q = np.zeros(8) if q is None else self._check_vec(q, "q")
         if not isinstance(terrain, Terrain):
             raise ValueError(f"terrain must be a Terrain, got {type(terrain).__name__}")
@@ -262,7 +274,9 @@ class Simulator:
 
     def step(self, command: np.ndarray) -> Observation:
         """Hold `command` (V, or N m in torque mode) for one control period.
-        Out-of-range commands are clipped to the actuator range by MuJoCo."""
+
+        Out-of-range commands are clipped to the actuator range by MuJoCo.
+        """
         cmd = self._check_vec(command, "command")
         self.data.ctrl[self._act] = cmd
         mujoco.mj_step(self.model, self.data, nstep=self.params.substeps)
@@ -272,7 +286,7 @@ class Simulator:
         return self._observe()
 
     def _update_contacts(self) -> None:
-        """True normal force per contact sphere, and the non-foot ground-contact check."""
+        """Update the true normal force per contact sphere and the non-foot ground-contact check."""
         m, d = self.model, self.data
         forces = np.zeros(6)
         f6 = np.zeros(6)
@@ -344,10 +358,12 @@ class Simulator:
     # ---- kinematics helper for gait design
     def com_and_feet(self, q: np.ndarray, stance: str = "auto", terrain: Terrain | None = None,
                      x: float = 0.0) -> PostureKinematics:
-        """COG and foot contact points of posture q with the stance foot flat on
-        `terrain` (default: the current one) at ground distance x, placed as
-        reset() would. Kinematics only; the simulation state is not touched.
-        For X/L per the paper's eqs. (1)-(2): (cog_x_slope - right_heel_x_slope) / L."""
+        """Return the COG and foot contact points of posture q with the stance foot flat.
+
+        On `terrain` (default: the current one) at ground distance x, placed as
+        reset() would. Kinematics only; the simulation state is not touched. For X/L per the paper's eqs.
+        (1)-(2): (cog_x_slope - right_heel_x_slope) / L.
+        """
         q = self._check_vec(q, "q")
         if stance not in STANCES:
             raise ValueError(f"stance must be one of {STANCES}, got {stance!r}")
@@ -358,7 +374,8 @@ class Simulator:
             com = self._kin.subtree_com[self._torso].copy()
             cog_s, cog_y = terrain.project_vertical(com)
             bottoms, along, clearance = self._sphere_bottoms(self._kin)
-            poly, margin = self._polygon(along, np.array([cog_s, cog_y]), clearance < self.params.third_point_raise + 1e-5)
+            touching = clearance < self.params.third_point_raise + 1e-5
+            poly, margin = self._polygon(along, np.array([cog_s, cog_y]), touching)
         finally:
             self.terrain = saved
         return PostureKinematics(stance=used, com=com, cog_x_slope=cog_s, cog_y=cog_y,
@@ -370,8 +387,11 @@ class Simulator:
     # ---- rendering
     def render(self, width: int = 640, height: int = 480, camera: str | None = None,
                azimuth: float = 145.0, elevation: float = -12.0, distance: float = 2.4) -> np.ndarray:
-        """RGB image (height, width, 3). camera: a model camera name, or None
-        for a free camera looking at the COG from azimuth/elevation/distance."""
+        """RGB image (height, width, 3).
+
+        camera: a model camera name, or None for a free camera looking at the
+        COG from azimuth/elevation/distance.
+        """
         if self._renderer is None or (self._renderer.width, self._renderer.height) != (width, height):
             if self._renderer is not None:
                 self._renderer.close()

@@ -1,6 +1,8 @@
-"""The robot's geometry as simple shapes in the world frame, for 3D views
-(the sim node turns them into visualization_msgs/MarkerArray), and GIF
-writing of rendered frames. No ROS here."""
+"""The robot's geometry as simple shapes in the world frame, and GIF writing.
+
+The shapes are for 3D views (the sim node turns them into
+visualization_msgs/MarkerArray); the GIF holds rendered frames. No ROS here.
+"""
 from __future__ import annotations
 
 import os
