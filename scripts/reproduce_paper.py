@@ -35,7 +35,6 @@ from sd2_control.config import load_gait  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 NEURON_JOINTS = {1: (0, 4), 2: (2,), 3: (6,)}
 NEURON_NAME = {1: "hip pitch pair (torso)", 2: "left ankle pitch", 3: "right ankle pitch"}
-PERIOD = 0.028
 
 
 def med_range(xs):

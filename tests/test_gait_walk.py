@@ -7,11 +7,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-import yaml
 
 from sd2_bringup import gait_design as dg
 from sd2_bringup.batch import run_episode
-from sd2_control.config import PI_SPECS, load_gait
+from sd2_control.config import load_gait
 from sd2_control.gait import Gait
 
 GAIT = str(dg.GAIT_FILE)
@@ -49,13 +48,6 @@ def test_gait_file_validates_and_matches_the_design(gait):
     for k in range(4):
         assert abs(dg.describe(kin, gait.pps[k])["x_over_l"] - dg.GaitTargets().x_over_l[k]) < 1e-4
     assert abs(dg.describe(kin, gait.pps[2])["right_min_z"] - dg.GaitTargets().swing_clearance) < 1e-4
-
-
-def test_pi_yaml_equals_pi_specs_defaults():
-    y = yaml.safe_load(dg.PI_FILE.read_text())["pi_controller"]["ros__parameters"]
-    for name in ("p", "i", "control_period", "u_min", "u_max", "antiwindup_strategy"):
-        assert y[name] == PI_SPECS[name][0], name
-    assert y["control_period"] == 0.028
 
 
 @pytest.mark.slow

@@ -28,9 +28,10 @@ from mcap_ros2.decoder import DecoderFactory
 from sd2_bag.mcap_bag import find_bag, find_mcap_files, iter_bag_messages
 from sd2_common import topics
 from sd2_common.topics import resolved
+from sd2_control.cog import DEFAULT_MIN_TOTAL_FORCE, x_over_l_array
 
 N_PP = 8
-MIN_TOTAL_FORCE = 1.0   # N; below it the feet are unloaded and X/L is undefined
+MIN_TOTAL_FORCE = DEFAULT_MIN_TOTAL_FORCE   # N; below it the feet are unloaded and X/L is undefined
 
 
 # ---------------------------------------------------------------- reading
@@ -93,26 +94,22 @@ def _times(entries: List[Tuple[int, Any]]) -> np.ndarray:
     return stamps.astype(np.float64) * 1e-9
 
 
+def latest_at(ref_t: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Return the index of the latest `ref_t` at or before each `t` (1 ns tolerance), -1 if none.
+
+    Both in seconds, `ref_t` sorted: how a sample is placed by the state in force when it was taken.
+    """
+    return np.searchsorted(ref_t, np.asarray(t) + 1e-9, side="right") - 1
+
+
 # ---------------------------------------------------------------- X/L (eqs. 1-3)
 def xl_from_forces(forces: np.ndarray, phase: np.ndarray) -> np.ndarray:
-    """X/L per sample.
+    """Return X/L per sample: forces (N, 4) [l_toe, l_heel, r_toe, r_heel] N; phase (N,) 1..8.
 
-    forces: (N, 4) [l_toe, l_heel, r_toe, r_heel] N; phase: (N,) 1..8. NaN where the
-    total force is below MIN_TOTAL_FORCE or the phase is unknown.
+    sd2_control.cog's eqs. (1)-(3); NaN where the total force is below
+    MIN_TOTAL_FORCE or the phase is unknown.
     """
-    f = np.asarray(forces, dtype=float)
-    ph = np.asarray(phase)
-    if f.ndim != 2 or f.shape[1] != 4 or ph.shape != (f.shape[0],):
-        raise ValueError(f"forces must be (N, 4) and phase (N,), got {f.shape} and {ph.shape}")
-    flt, flh, frt, frh = f.T
-    tot = f.sum(axis=1)
-    a = 1.5 * flt + 0.5 * flh + frt
-    b = 1.5 * flt + 0.5 * flh + 2.0 * frt + frh
-    use_b = (ph >= 4) & (ph <= 7)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        xl = np.where(use_b, b, a) / tot
-    bad = ~(tot >= MIN_TOTAL_FORCE) | (ph < 1) | (ph > 8) | ~np.isfinite(xl)
-    return np.where(bad, np.nan, xl)
+    return x_over_l_array(forces, phase, MIN_TOTAL_FORCE)
 
 
 @dataclass
@@ -168,7 +165,7 @@ def xl_trace(data: BagData) -> Optional[XLTrace]:
         gmsgs = [gs[i][1] for i in order]
         # Latest gait state at or before each force sample; a float tolerance of
         # 1 ns keeps equal stamps together.
-        idx = np.searchsorted(gt, t + 1e-9, side="right") - 1
+        idx = latest_at(gt, t)
         cols = np.array([[g.phase, g.pp, g.setpoint_index, g.setpoints_per_phase, g.step_count,
                           g.holding, g.learned] for g in gmsgs], dtype=np.int64)
         ok = idx >= 0
@@ -249,7 +246,7 @@ def training_trace(data: BagData, xl: Optional[XLTrace] = None) -> Optional[Trai
     t = _times(au)
     xl_at = np.full(len(ms), np.nan)
     if xl is not None and len(xl.t):
-        idx = np.searchsorted(xl.t, t + 1e-9, side="right") - 1
+        idx = latest_at(xl.t, t)
         ok = idx >= 0
         xl_at[ok] = xl.xl[idx[ok]]
     arr = lambda name, dt=float: np.array([getattr(m, name) for m in ms], dtype=dt)  # noqa: E731
@@ -296,7 +293,7 @@ def setpoint_steps(data: BagData) -> Dict[int, Tuple[np.ndarray, np.ndarray, str
     order = np.argsort(gt, kind="stable")
     gt = gt[order]
     g = [gs[i][1] for i in order]
-    idx = np.searchsorted(gt, st + 1e-9, side="right") - 1
+    idx = latest_at(gt, st)
     out: Dict[int, List] = {}
     for k, i in enumerate(idx):
         if i < 0 or g[i].holding or len(sp[k][1].position) != 8:

@@ -36,7 +36,6 @@ from sd2_sim.robot_params import CONTACT_NAMES, RobotParams, mjcf
 ROOT = Path(os.environ.get("SD2_ROOT") or Path.cwd())
 
 GAIT_FILE = ROOT / "ros2_ws/src/sd2_control/config/gait_level.yaml"
-PI_FILE = ROOT / "ros2_ws/src/sd2_control/config/pi_controller.yaml"
 
 
 @dataclass(frozen=True)

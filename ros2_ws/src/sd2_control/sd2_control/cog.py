@@ -15,6 +15,8 @@ from typing import Sequence, Union
 
 import numpy as np
 
+from sd2_common.arrays import checked_array
+
 ForceLike = Union[Sequence[float], np.ndarray]
 
 # Position (in L) of each gauge, order [lt, lh, rt, rh].
@@ -33,12 +35,7 @@ def _check_phase(phase: int) -> int:
 
 
 def _check_forces(forces: ForceLike) -> np.ndarray:
-    f = np.asarray(forces, dtype=float)
-    if f.shape != (4,):
-        raise ValueError(f"forces must be [left_toe, left_heel, right_toe, right_heel], got shape {f.shape}")
-    if not np.all(np.isfinite(f)):
-        raise ValueError(f"forces must be finite, got {f.tolist()}")
-    return f
+    return checked_array(forces, (4,), "forces [left_toe, left_heel, right_toe, right_heel]")
 
 
 def pp_to_phase(pp: int) -> int:
@@ -85,6 +82,26 @@ def cog_x_over_l(
 ) -> float:
     """COG projection X/L (foot lengths from the right heel); NaN if the robot is in the air."""
     return cog_projection(forces, phase, min_total_force).x_over_l
+
+
+def x_over_l_array(forces: np.ndarray, phases: np.ndarray,
+                   min_total_force: float = DEFAULT_MIN_TOTAL_FORCE) -> np.ndarray:
+    """Apply eqs. (1)-(3) to N samples at once (bag analysis).
+
+    forces: (N, 4) in the order above, N; phases: (N,) 1..8. X/L is NaN where
+    the feet carry < min_total_force or the phase is not 1..8.
+    """
+    f = np.asarray(forces, dtype=float)
+    ph = np.asarray(phases)
+    if f.ndim != 2 or f.shape[1] != 4 or ph.shape != (f.shape[0],):
+        raise ValueError(f"forces must be (N, 4) and phase (N,), got {f.shape} and {ph.shape}")
+    use_b = (ph >= 4) & (ph <= 7)
+    pos = np.where(use_b[:, None], _POSITIONS["B"], _POSITIONS["A"])
+    tot = f.sum(axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        xl = (pos * f).sum(axis=1) / tot
+    bad = ~(tot >= min_total_force) | (ph < 1) | (ph > 8) | ~np.isfinite(xl)
+    return np.where(bad, np.nan, xl)
 
 
 def force_difference(forces: ForceLike) -> float:

@@ -16,6 +16,7 @@ from typing import Any, Iterable, Optional, Sequence, Union
 import numpy as np
 import yaml
 
+from sd2_common.arrays import checked_array as _vector
 from sd2_common.fileio import atomic_write_text, nan_to_none, none_to_nan
 from sd2_common.robot import JOINT_NAMES, N_JOINTS
 
@@ -35,16 +36,6 @@ def _check_int(value: Any, lo: int, hi: int, name: str) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not lo <= value <= hi:
         raise ValueError(f"{name} must be an int in {lo}..{hi}, got {value!r}")
     return int(value)
-
-
-def _vector(value: ArrayLike, shape: tuple[int, ...], name: str, allow_nan: bool = False) -> np.ndarray:
-    arr = np.array(value, dtype=float)  # always a copy
-    if arr.shape != shape:
-        raise ValueError(f"{name} must have shape {shape}, got {arr.shape}")
-    bad = np.isinf(arr) if allow_nan else ~np.isfinite(arr)
-    if np.any(bad):
-        raise ValueError(f"{name} must be finite{' (NaN allowed)' if allow_nan else ''}, got {arr.tolist()}")
-    return arr
 
 
 def mirror_pp(q: ArrayLike) -> np.ndarray:

@@ -106,21 +106,15 @@ class PIController:
         self.tracking_time_constant = tt
         self._inv_tt[integrating] = 1.0 / tt[integrating]
         self._i_term = np.zeros(n)
-        self._last_command = np.zeros(n)
 
     @property
     def i_term(self) -> np.ndarray:
         """Integral contribution to the command (copy), command units."""
         return self._i_term.copy()
 
-    @property
-    def last_command(self) -> np.ndarray:
-        return self._last_command.copy()
-
     def reset(self) -> None:
-        """Clear the integral and the last command."""
+        """Clear the integral."""
         self._i_term[:] = 0.0
-        self._last_command[:] = 0.0
 
     def compute(self, setpoint: ArrayLike, measured: ArrayLike, dt: float) -> np.ndarray:
         """One control step; returns the clamped (n,) command. See the class docstring."""
@@ -145,7 +139,6 @@ class PIController:
             frozen = (u != v) & (e * v > 0.0)
             integ = np.where(frozen, self._i_term, integ)
         self._i_term = np.clip(integ, self.i_clamp_min, self.i_clamp_max)
-        self._last_command = u
         return u.copy()
 
 

@@ -13,8 +13,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields, replace
 
-import numpy as np
-
 from sd2_common.robot import JOINT_NAMES
 
 # Contact spheres, in the order of GroundTruth.contact_forces.
@@ -220,11 +218,6 @@ class RobotParams:
         return self.gear_ratio ** 2 * self.motor_kt * self.motor_ke / self.motor_resistance
 
     @property
-    def no_load_speed(self) -> float:
-        """rad/s at the joint with 12 V and no load."""
-        return self.max_voltage / (self.motor_ke * self.gear_ratio)
-
-    @property
     def armature(self) -> float:
         return self.rotor_inertia * self.gear_ratio ** 2
 
@@ -237,15 +230,6 @@ class RobotParams:
     def hip_pitch_height(self) -> float:
         return (self.ankle_pitch_height + self.ankle_link_length + self.leg_length
                 + self.hip_link_length)
-
-    @property
-    def total_mass(self) -> float:
-        return self.torso_mass + 2 * (self.hip_link_mass + self.leg_mass
-                                      + self.ankle_link_mass + self.foot_mass)
-
-    def voltage_for(self, torque: np.ndarray, qvel: np.ndarray) -> np.ndarray:
-        """Voltage that makes the motor model produce `torque` at `qvel` (no clamp)."""
-        return (np.asarray(torque, float) + self.emf_damping * np.asarray(qvel, float)) / self.volt_gain
 
     def noise_free(self) -> "RobotParams":
         """Return the same robot with ideal sensors (no noise, no bias, no quantisation)."""

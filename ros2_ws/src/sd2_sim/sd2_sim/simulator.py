@@ -14,7 +14,8 @@ from dataclasses import dataclass
 os.environ.setdefault("MUJOCO_GL", "egl")   # headless rendering; read when mujoco loads
 import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
-from sd2_common.robot import JOINT_NAMES  # noqa: E402
+from sd2_common.arrays import checked_array  # noqa: E402
+from sd2_common.robot import JOINT_NAMES, N_JOINTS  # noqa: E402
 
 from .robot_params import CONTACT_NAMES, RobotParams, mjcf  # noqa: E402
 from .sensors import Potentiometers, StrainGauges  # noqa: E402
@@ -265,12 +266,7 @@ class Simulator:
     # ---- stepping
     @staticmethod
     def _check_vec(v: np.ndarray, name: str) -> np.ndarray:
-        a = np.asarray(v, dtype=float)
-        if a.shape != (8,):
-            raise ValueError(f"{name} must have 8 values (conventions joint order), got shape {a.shape}")
-        if not np.all(np.isfinite(a)):
-            raise ValueError(f"{name} must be finite, got {a.tolist()}")
-        return a
+        return checked_array(v, (N_JOINTS,), f"{name} (conventions joint order)")
 
     def step(self, command: np.ndarray) -> Observation:
         """Hold `command` (V, or N m in torque mode) for one control period.
