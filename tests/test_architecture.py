@@ -37,6 +37,19 @@ def test_robot_side_packages_do_not_depend_on_the_simulator(pkg):
     assert depends(pkg) & SIM_SIDE == set(), depends(pkg)
 
 
+def test_nothing_depends_on_bringup():
+    others = [p.name for p in SRC.iterdir() if (p / "package.xml").exists() and p.name != "sd2_bringup"]
+    assert len(others) >= 6
+    assert [p for p in others if "sd2_bringup" in depends(p)] == []
+
+
+def test_the_package_graph_in_the_docs_is_current():
+    root = SRC.parents[1]
+    p = subprocess.run([sys.executable, str(root / "scripts" / "package_graph.py"), "--check"],
+                       capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stdout + p.stderr
+
+
 def test_robot_side_modules_import_without_mujoco_or_the_simulator():
     code = f"""
 import importlib, pkgutil, sys
