@@ -210,7 +210,8 @@ def test_run_stack_avoids_a_domain_in_use(tmp_path):
         probe.destroy_node()
         rclpy.try_shutdown(context=ctx)
         assert seen, "pi_controller not seen on its domain in 60 s"
-        assert free_domain_id(busy, listen_s=2.0) != busy
+        # A fresh participant needs time to discover the busy one: 5 s (2 s failed at a load average of 22).
+        assert free_domain_id(busy, listen_s=5.0) != busy
     finally:
         p.send_signal(signal.SIGINT)
         p.wait(timeout=15)
