@@ -36,6 +36,8 @@ from sd2_common.discovery import local_discovery
 local_discovery()
 
 ROOT = Path(__file__).resolve().parents[1]
+
+
 def parse_args(argv=None) -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scenario", choices=SCENARIOS)

@@ -13,8 +13,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields, replace
 
-import numpy as np
-
 from sd2_common.robot import JOINT_NAMES
 
 # Contact spheres, in the order of GroundTruth.contact_forces.
@@ -177,7 +175,8 @@ class RobotParams:
             if getattr(self, name) <= 0:
                 raise ValueError(f"RobotParams.{name} must be > 0, got {getattr(self, name)}")
         for name in ("pot_noise_std", "gauge_noise_std", "gauge_resolution",
-                     "joint_damping", "joint_frictionloss", "third_point_medial", "third_point_raise", "third_point_back",
+                     "joint_damping", "joint_frictionloss", "third_point_medial", "third_point_raise",
+                     "third_point_back",
                      "contact_load_threshold"):
             if getattr(self, name) < 0:
                 raise ValueError(f"RobotParams.{name} must be >= 0, got {getattr(self, name)}")
@@ -219,17 +218,12 @@ class RobotParams:
         return self.gear_ratio ** 2 * self.motor_kt * self.motor_ke / self.motor_resistance
 
     @property
-    def no_load_speed(self) -> float:
-        """rad/s at the joint with 12 V and no load."""
-        return self.max_voltage / (self.motor_ke * self.gear_ratio)
-
-    @property
     def armature(self) -> float:
         return self.rotor_inertia * self.gear_ratio ** 2
 
     @property
     def pot_resolution(self) -> float:
-        """rad per ADC count (0 = no quantisation)."""
+        """Return rad per ADC count (0 = no quantisation)."""
         return 0.0 if self.pot_bits == 0 else math.radians(self.pot_range_deg) / 2 ** self.pot_bits
 
     @property
@@ -237,17 +231,8 @@ class RobotParams:
         return (self.ankle_pitch_height + self.ankle_link_length + self.leg_length
                 + self.hip_link_length)
 
-    @property
-    def total_mass(self) -> float:
-        return self.torso_mass + 2 * (self.hip_link_mass + self.leg_mass
-                                      + self.ankle_link_mass + self.foot_mass)
-
-    def voltage_for(self, torque: np.ndarray, qvel: np.ndarray) -> np.ndarray:
-        """Voltage that makes the motor model produce `torque` at `qvel` (no clamp)."""
-        return (np.asarray(torque, float) + self.emf_damping * np.asarray(qvel, float)) / self.volt_gain
-
     def noise_free(self) -> "RobotParams":
-        """Same robot with ideal sensors (no noise, no bias, no quantisation)."""
+        """Return the same robot with ideal sensors (no noise, no bias, no quantisation)."""
         return replace(self, pot_noise_std=0.0, pot_bits=0, gauge_noise_std=0.0,
                        gauge_resolution=0.0, gauge_bias=(0.0, 0.0, 0.0, 0.0))
 
@@ -302,7 +287,7 @@ def _leg_xml(p: RobotParams, side: str) -> str:
             </body>
           </body>
         </body>
-      </body>"""
+      </body>"""  # noqa: E501 (MJCF text)
 
 
 def mjcf(p: RobotParams | None = None) -> str:
@@ -379,7 +364,7 @@ def mjcf(p: RobotParams | None = None) -> str:
     {actuators}
   </actuator>
 </mujoco>
-"""
+"""  # noqa: E501 (MJCF text)
 
 
 if __name__ == "__main__":  # python -m sd2_sim.robot_params > model/sd2.xml
