@@ -92,7 +92,8 @@ def test_paced_commands_stale_future_or_out_of_band_are_not_applied(sim):
     before = counts()
     now = states[-1].header.stamp
     for stamp, u in ((to_stamp(0), 12.0), (to_stamp((now.sec + 1000) * 10**9), 12.0), (now, 1e6)):
-        pub.publish(JointCommand(mode=0, name=list(JOINT_NAMES), command=[u] * 8, header=states[-1].header.__class__(stamp=stamp)))
+        header = states[-1].header.__class__(stamp=stamp)
+        pub.publish(JointCommand(mode=0, name=list(JOINT_NAMES), command=[u] * 8, header=header))
     assert spin_until(node, lambda: log.read_text().count("stamp") >= 2 and "outside" in log.read_text())
     after = counts()
     added = {k: after.get(k, 0) - before.get(k, 0) for k in after}

@@ -111,7 +111,6 @@ class PIControllerNode(Node):
             self.pi.reset()
             self.publish(self.get_clock().now().nanoseconds, np.zeros(8))
 
-
     def close(self) -> None:
         self.rejections.log_summary()
 
