@@ -51,10 +51,12 @@ def stamp(ns: int) -> dict:
 
 def build_bag(bag: Path, learned_offset: float = 0.0, rounds=((30, 25), (10, 8)),
               state_lead_ns: int = 1_000_000, last_inactive: bool = False) -> None:
-    """state_lead_ns: how long before its setpoint's force reading a gait
-    state is stamped. In the graph it is one period: the state stamped t is
-    executed until the forces of t + period are read, and the next state
-    carries the same stamp as those forces."""
+    """state_lead_ns: how long before its setpoint's force reading a gait state is stamped.
+
+    In the graph it is one period: the state stamped t is executed until the forces
+    of t + period are read, and the next state carries the same stamp as those
+    forces.
+    """
     src = MessageDefinitionSource(
         prefixes=[sys.prefix],
         package_msg_dirs={"sd2_msgs": ROOT / "ros2_ws" / "src" / "sd2_msgs" / "msg"})
@@ -151,10 +153,12 @@ def test_trace_phases_and_mean_xl_per_pp(bag):
 
 
 def test_graph_stamping_pairs_forces_with_the_state_before_them(tmp_path):
-    """As in the graph (and as the launcher's monitor pairs them): the forces
-    of t belong to the gait state stamped t - period, not to the state
-    stamped t that answers them. Paired the other way (main before #12),
-    every end-of-phase reading was counted at the next PP."""
+    """As in the graph (and as the launcher's monitor pairs them).
+
+    The forces of t belong to the gait state stamped t - period, not to the state
+    stamped t that answers them. Paired the other way (main before #12), every
+    end-of-phase reading was counted at the next PP.
+    """
     build_bag(tmp_path / "bag", state_lead_ns=PERIOD_NS)
     tr = xl_trace(read_bag(tmp_path))
     means = mean_xl_per_pp(tr)
@@ -164,8 +168,10 @@ def test_graph_stamping_pairs_forces_with_the_state_before_them(tmp_path):
 
 
 def test_the_converging_step_published_inactive_is_counted(tmp_path):
-    """The adaptive unit publishes the step that converges with active =
-    False; the analysis dropped it and said one step fewer, not converged."""
+    """The adaptive unit publishes the step that converges with active = False.
+
+    The analysis dropped it and said one step fewer, not converged.
+    """
     build_bag(tmp_path / "bag", rounds=((12, 12), (7, 99)), last_inactive=True)
     data = read_bag(tmp_path)
     rounds = rounds_summary(training_trace(data, xl_trace(data)))

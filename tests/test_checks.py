@@ -1,5 +1,7 @@
-"""The validation layer every node uses (sd2_common.checks): each reason,
-the bands from the robot's parameters, the stamp rule (issue #12)."""
+"""The validation layer every node uses (sd2_common.checks).
+
+Each reason, the bands from the robot's parameters, the stamp rule (issue #12).
+"""
 import math
 
 import numpy as np
@@ -20,12 +22,16 @@ def reason(fn, *a, **kw):
 
 
 def test_default_bands_are_the_default_robots():
-    """pi_controller, gait_memory and adaptive_unit do not load the simulator:
-    their default bands must be the ones sim_node derives from RobotParams."""
+    """pi_controller, gait_memory and adaptive_unit do not load the simulator.
+
+    Their default bands must be the ones sim_node derives from RobotParams.
+    """
     assert Bands.from_robot(RobotParams()) == Bands()
     b = Bands()
     assert b.command_limit == 12.0
-    assert b.gauge_max_n == pytest.approx(4 * RobotParams().total_mass * 9.81)
+    r = RobotParams()
+    mass = r.torso_mass + 2 * (r.hip_link_mass + r.leg_mass + r.ankle_link_mass + r.foot_mass)
+    assert mass == pytest.approx(12.3) and b.gauge_max_n == pytest.approx(4 * mass * 9.81)
     assert b.joint_limit_rad[1] == pytest.approx(math.radians(30.0))
     torque = Bands.from_robot(RobotParams(actuator_mode="torque"))
     assert torque.command_limit == pytest.approx(RobotParams().max_torque)

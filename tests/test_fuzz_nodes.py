@@ -1,13 +1,14 @@
-"""A bounded fuzz test per node (issue #12): random and adversarial messages
-(NaN, inf, wrong lengths, unknown or repeated joint names, extreme values,
-impossible fields, stamps far in the future) into a running node on a ROS
-domain of its own. Then: the process is alive, nothing was applied (no
-output for a bad input; the next good input gives exactly what a fresh core
-gives), each rejection is counted once under its reason (the node's
-~/rejections equals the count of each kind sent), and a re-sent lockstep
-message is answered again with the same output.
+"""A bounded fuzz test per node (issue #12).
 
-Each test sends FUZZ messages (seeded), in a few seconds."""
+Random and adversarial messages (NaN, inf, wrong lengths, unknown or repeated joint
+names, extreme values, impossible fields, stamps far in the future) into a running node
+on a ROS domain of its own. Then: the process is alive, nothing was applied (no output
+for a bad input; the next good input gives exactly what a fresh core gives), each
+rejection is counted once under its reason (the node's ~/rejections equals the count of
+each kind sent), and a re-sent lockstep message is answered again with the same output.
+
+Each test sends FUZZ messages (seeded), in a few seconds.
+"""
 import json
 import math
 import os

@@ -1,5 +1,7 @@
-"""The launcher against faults from outside (issue #12): a ROS domain that
-another graph already uses, and a launcher killed with SIGKILL."""
+"""The launcher against faults from outside (issue #12).
+
+A ROS domain that another graph already uses, and a launcher killed with SIGKILL.
+"""
 import os
 import signal
 import subprocess
@@ -19,7 +21,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 @pytest.fixture(scope="module")
 def busy_domain():
-    """A sim_node (lockstep: idle until ~/start) alone on a domain of its own."""
+    """Start a sim_node (lockstep: idle until ~/start) alone on a domain of its own."""
     from ament_index_python.packages import get_package_prefix
     exe = os.path.join(get_package_prefix("sd2_sim"), "lib", "sd2_sim", "sim_node")
     d = free_domain_id(10 + (os.getpid() * 7) % 80)
@@ -71,9 +73,11 @@ def _wait_recording(out: Path, timeout=180.0):
 
 @pytest.mark.parametrize("when", ["starting", "running"])
 def test_kill_9_of_the_launcher_leaves_no_node_and_a_readable_bag(tmp_path, when):
-    """A static round killed mid-run (as the acceptance check does), or while
-    its nodes are still starting (importing, building their cores): no node
-    survives, the bag is finished, and no result file could pass for a good one."""
+    """Kill -9 a static round mid-run (as the acceptance check does), or while its nodes start.
+
+    While its nodes are still starting (importing, building their cores): no node
+    survives, the bag is finished, and no result file could pass for a good one.
+    """
     out = tmp_path / "killed"
     p = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "static", "--slope", "7",
                           "--seed", "9", "--domain-id", "auto", "--out", str(out)], cwd=ROOT,
@@ -132,8 +136,12 @@ def test_sigterm_is_reported_as_terminated(tmp_path):
 
 
 def test_a_node_refuses_a_parameter_it_does_not_declare(tmp_path):
-    """rclpy ignores a --params-file or -p name a node never declares: a
-    typo passed silently. Now the node stops, naming it (exit 2)."""
+    """Refuse an undeclared name.
+
+    The rclpy layer ignores a --params-file or -p name a node never declares: a typo passed silently.
+
+    Now the node stops, naming it (exit 2).
+    """
     from ament_index_python.packages import get_package_prefix
     exe = os.path.join(get_package_prefix("sd2_control"), "lib", "sd2_control", "pi_controller")
     p = subprocess.run([exe, "--ros-args", "-p", "p_gain_typo:=1.0"], capture_output=True, text=True,

@@ -1,7 +1,9 @@
-"""Parameters at run time (issue #12): the PI gains and the learning
-constants can be set on a running node (set_parameters, as `ros2 param
-set` does), are checked as on start and refused with the reason; every
-other parameter is read-only, with the reason in its descriptor."""
+"""Parameters at run time (issue #12).
+
+The PI gains and the learning constants can be set on a running node (set_parameters, as
+`ros2 param set` does), are checked as on start and refused with the reason; every other
+parameter is read-only, with the reason in its descriptor.
+"""
 import os
 import signal
 import subprocess

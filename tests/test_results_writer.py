@@ -1,6 +1,8 @@
-"""The one writer of a run's results (launcher.write_results, issue #12 case
-7): a failed run leaves no neuron or learned-gait file that could pass for
-a good one, and never writes --neurons-out."""
+"""The one writer of a run's results (launcher.write_results, issue #12 case 7).
+
+A failed run leaves no neuron or learned-gait file that could pass for a good one, and
+never writes --neurons-out.
+"""
 import json
 
 import pytest

@@ -1,6 +1,8 @@
-"""run_stack.py refuses bad input before anything starts: a clear one-line
-error naming what is wrong, exit code 2, no traceback, and no run folder
-left behind that would block reusing --out (issue #12, cases 6, 8, 9)."""
+"""run_stack.py refuses bad input before anything starts.
+
+A clear one-line error naming what is wrong, exit code 2, no traceback, and no run
+folder left behind that would block reusing --out (issue #12, cases 6, 8, 9).
+"""
 import importlib.util
 import subprocess
 import sys

@@ -71,8 +71,11 @@ def test_bad_commands_are_rejected_and_the_sim_keeps_running(sim):
 
 
 def test_paced_commands_stale_future_or_out_of_band_are_not_applied(sim):
-    """Issue #12: a 12 V command stamped t = 0 arriving later was applied and
-    the robot fell; one of 1e6 V was accepted. Each is refused, by reason."""
+    """Issue #12.
+
+    A 12 V command stamped t = 0 arriving later was applied and the robot fell; one
+    of 1e6 V was accepted. Each is refused, by reason.
+    """
     import json
     from std_srvs.srv import Trigger
     from sd2_common.ros_utils import to_stamp

@@ -143,11 +143,13 @@ class XLTrace:
 
 
 def xl_trace(data: BagData) -> Optional[XLTrace]:
-    """X/L and gait position of every force reading, each paired with its
-    gait state by the rule the adaptive unit and the launcher's monitor use
-    (sd2_common.ticks.judging_state): the forces of t with the state emitted
-    at t - period; no state (phase 0) for the first tick of a simulation or
-    when that state is missing. A re-sent force stamp counts once."""
+    """Give X/L and the gait position of every force reading.
+
+    Each reading is each paired with its gait state by the rule the adaptive unit
+    and the launcher's monitor use (sd2_common.ticks.judging_state): the forces of t
+    with the state emitted at t - period; no state (phase 0) for the first tick of a
+    simulation or when that state is missing. A re-sent force stamp counts once.
+    """
     ff_all = data.messages.get(resolved(topics.FOOT_FORCES), [])
     if not ff_all:
         return None

@@ -313,8 +313,10 @@ class Stack:
         return {"stop_reason": reason, "exit_codes": codes, "bad_exits": bad}
 
     def collect_rejections(self, timeout: float = 3.0) -> None:
-        """Each node's count of rejected messages per reason (its
-        ~/rejections service), added up over the episodes."""
+        """Add up each node's count of rejected messages per reason.
+
+        From its ~/rejections service, added up over the episodes.
+        """
         futs = {n: c.call_async(Trigger.Request()) for n, c in self.node.rejection_clients.items()
                 if c.service_is_ready()}
         end = time.monotonic() + timeout
@@ -388,8 +390,7 @@ class Stack:
 
 
 def nodes_on_domain(domain: int, listen_s: float = 1.0) -> list[str]:
-    """Names of the nodes seen on ROS_DOMAIN_ID `domain` within listen_s (this
-    probe's own node excluded)."""
+    """List the nodes seen on ROS_DOMAIN_ID `domain` within listen_s (this probe's own node excluded)."""
     ctx = rclpy.Context()
     rclpy.init(context=ctx, domain_id=domain, signal_handler_options=SignalHandlerOptions.NO)
     try:
@@ -409,9 +410,12 @@ def nodes_on_domain(domain: int, listen_s: float = 1.0) -> list[str]:
 
 
 def free_domain_id(start: int, tries: int = 20, listen_s: float = 3.0) -> int:
-    """A ROS_DOMAIN_ID on which no other node is seen, so that two runs on one
-    machine never mix their topics (same-domain runs did: a level walk was
-    stopped by a concurrent run's fall). Tries start, start+1, ... (10..99)."""
+    """Find a ROS_DOMAIN_ID on which no other node is seen.
+
+    So that two runs on one machine never mix their topics (same-domain runs did: a
+    level walk was stopped by a concurrent run's fall). Tries start, start+1, ...
+    (10..99).
+    """
     for k in range(tries):
         d = 10 + (start - 10 + k) % 90
         if not nodes_on_domain(d, listen_s):
@@ -427,7 +431,7 @@ DOMAIN_LISTEN_S = 5.0
 
 
 def domain_arg(text: str) -> str:
-    """argparse type of --domain-id: 'auto' or an integer 0..232."""
+    """Parse --domain-id (an argparse type): 'auto' or an integer 0..232."""
     if text == "auto":
         return text
     try:
@@ -441,7 +445,7 @@ def domain_arg(text: str) -> str:
 
 
 def positive_int(text: str) -> int:
-    """argparse type of counts such as --steps: an integer >= 1."""
+    """Parse a count such as --steps (an argparse type): an integer >= 1."""
     try:
         n = int(text)
     except ValueError:
@@ -453,11 +457,13 @@ def positive_int(text: str) -> int:
 
 def choose_domain(requested: Optional[str], join: bool = False, env: Optional[dict] = None,
                   listen_s: float = DOMAIN_LISTEN_S) -> int:
-    """The graph's ROS_DOMAIN_ID, as ROS users expect it: --domain-id, else
-    $ROS_DOMAIN_ID, else 0 (so `ros2 topic echo` in another shell sees the
-    graph). A domain on which other nodes are already seen is refused (a
-    second graph there answered the first one's joint states and knocked
-    its robot over) unless `join`; 'auto' searches for a free domain."""
+    """Choose the graph's ROS_DOMAIN_ID as ROS users expect it.
+
+    --domain-id, else $ROS_DOMAIN_ID, else 0 (so `ros2 topic echo` in another shell
+    sees the graph). A domain on which other nodes are already seen is refused (a
+    second graph there answered the first one's joint states and knocked its robot
+    over) unless `join`; 'auto' searches for a free domain.
+    """
     env = os.environ if env is None else env
     if requested == "auto":
         return free_domain_id(start=10 + os.getpid() % 90)
@@ -501,11 +507,13 @@ class Terminated(BaseException):
 
 
 def write_results(out: Path, summary: dict, neurons_out: Optional[str] = None) -> dict:
-    """The one writer of a run's results: summary.json always; the trained
-    neuron values to `neurons_out` only if the run succeeded (status ok, no
-    fall). A failed run leaves nothing that could pass for a good result:
-    its neuron and learned-gait files in the run folder get the suffix
-    '.failed' and summary.json lists them. Returns what was done."""
+    """Write a run's results (the one writer).
+
+    Summary.json always; the trained neuron values to `neurons_out` only if the run
+    succeeded (status ok, no fall). A failed run leaves nothing that could pass for
+    a good result: its neuron and learned-gait files in the run folder get the
+    suffix '.failed' and summary.json lists them. Returns what was done.
+    """
     ok = summary.get("status") == "ok" and not summary.get("fell")
     done: dict[str, Any] = {"neurons_out": None, "marked_failed": []}
     produced = sorted(list(out.glob("neurons_*.json")) + list(out.glob("learned_gaits*.yaml")),

@@ -40,8 +40,10 @@ def package_config(package: str, name: str) -> Path:
 
 
 def read_params_file(path: os.PathLike | str) -> dict[str, dict[str, Any]]:
-    """{node: {param: value}} from a ROS 2 parameter file. A file that cannot
-    be read or is not valid YAML is a ValueError naming the file."""
+    """Read {node: {param: value}} from a ROS 2 parameter file.
+
+    A file that cannot be read or is not valid YAML is a ValueError naming the file.
+    """
     try:
         with open(path) as f:
             data = yaml.safe_load(f) or {}
@@ -66,8 +68,10 @@ def read_params_file(path: os.PathLike | str) -> dict[str, dict[str, Any]]:
 
 
 def check_sections(params: Mapping[str, Any], source: str) -> None:
-    """Every section must be one of the graph's nodes (or '**'): a section
-    for a node that does not exist would be ignored silently."""
+    """Check that every section is one of the graph's nodes (or '**').
+
+    A section for a node that does not exist would be ignored silently.
+    """
     unknown = sorted(n for n in params if n.lstrip("/") not in NODES and n.lstrip("/") != "**")
     if unknown:
         raise ValueError(f"{source}: unknown node section(s) {unknown}; the nodes are {sorted(NODES)}")
@@ -102,7 +106,7 @@ def write_params_file(params: Mapping[str, Mapping[str, Any]], path: os.PathLike
 
 
 def node_specs() -> dict[str, dict]:
-    """Each node's parameter specs (the tables its node declares from)."""
+    """Return each node's parameter specs (the tables its node declares from)."""
     from sd2_control.config import GAIT_SPECS, PI_SPECS
     from sd2_learning.config import AU_SPECS
     from sd2_sim.config import SIM_SPECS
@@ -111,9 +115,11 @@ def node_specs() -> dict[str, dict]:
 
 
 def check_stack_params(params: Mapping[str, Mapping[str, Any]], source: str = "parameters") -> None:
-    """Names, types and ranges of every node's parameters, before any node
-    starts: an unknown name or node, or a bad value, is a ValueError that
-    names the node and the parameter (the nodes check again on start)."""
+    """Check the names, types and ranges of every node's parameters, before any node starts.
+
+    An unknown name or node, or a bad value, is a ValueError that names the node and
+    the parameter (the nodes check again on start).
+    """
     from sd2_common.params import resolve
     check_sections(params, source)
     specs = node_specs()

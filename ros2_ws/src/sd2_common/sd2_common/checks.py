@@ -1,4 +1,6 @@
-"""One validation layer for every message a node takes in: shape, joint
+"""One validation layer for every message a node takes in.
+
+Shape, joint
 names, finiteness, physical plausibility bands taken from the robot's
 parameters, and stamps neither older than a timeout nor ahead of the clock.
 A check either returns the clean values or raises `Rejected` with a reason
@@ -31,18 +33,21 @@ class Rejected(ValueError):
 # ---- bands
 @dataclass(frozen=True)
 class Bands:
-    """What a message can plausibly hold on this robot. The defaults are
-    those of sd2_sim.robot_params.RobotParams() (tests/test_checks.py holds
-    them equal); sim_node builds its bands from its own RobotParams.
+    """What a message can plausibly hold on this robot.
 
-    joint_limit_rad: per joint, |q| above which no state or setpoint can be
-    (the joint ranges); joint_margin_rad: how far a measured position may
-    pass its limit (contact overshoot, pot noise). command_limit: |u| the
-    amplifier can give (V, or N m in torque mode). gauge_max_n: one gauge
-    reading, N: 4 x the robot's weight (120.7 N) leaves room for impacts;
-    gauge_min_n: below zero only by noise and bias. correction_max_rad: one
-    training step's change of a PP angle (the adaptive unit's dq is at most
-    5 deg, its parameter range)."""
+    The defaults are those of sd2_sim.robot_params.RobotParams()
+    (tests/test_checks.py holds them equal); sim_node builds its bands from its own
+    RobotParams.
+
+    joint_limit_rad: per joint, |q| above which no state or setpoint can be (the
+    joint ranges); joint_margin_rad: how far a measured position may pass its limit
+    (contact overshoot, pot noise). command_limit: |u| the amplifier can give (V, or
+    N m in torque mode). gauge_max_n: one gauge reading, N: 4 x the robot's weight
+    (120.7 N) leaves room for impacts; gauge_min_n: below zero only by noise and
+    bias. correction_max_rad: one training step's change of a PP angle (the adaptive
+    unit's dq is at most 5 deg, its parameter range).
+    """
+
     joint_limit_rad: tuple = tuple(math.radians(d) for d in (45.0, 30.0, 45.0, 30.0) * 2)
     joint_margin_rad: float = math.radians(5.0)
     command_limit: float = 12.0
@@ -52,13 +57,17 @@ class Bands:
 
     @classmethod
     def from_robot(cls, robot) -> "Bands":
-        """From an object with RobotParams' fields (duck-typed: sd2_common
-        does not import the simulator)."""
+        """From an object with RobotParams' fields (duck-typed: sd2_common does not import the simulator)."""
         per_side = (robot.hip_pitch_range_deg, robot.hip_roll_range_deg,
                     robot.ankle_pitch_range_deg, robot.ankle_roll_range_deg)
         cmd = robot.max_voltage if robot.actuator_mode == "voltage" else robot.max_torque
         return cls(joint_limit_rad=tuple(math.radians(d) for d in per_side * 2),
-                   command_limit=float(cmd), gauge_max_n=4 * robot.total_mass * robot.gravity)
+                   command_limit=float(cmd), gauge_max_n=4 * _mass(robot) * robot.gravity)
+
+
+def _mass(robot) -> float:
+    """Return the robot's total mass, kg: the torso and two legs of four links."""
+    return robot.torso_mass + 2 * (robot.hip_link_mass + robot.leg_mass + robot.ankle_link_mass + robot.foot_mass)
 
 
 DEFAULT_BANDS = Bands()
@@ -88,7 +97,7 @@ def check_stamp(ns: int, now_ns: Optional[int], max_age_s: Optional[float] = STA
 
 def joint_vector(names: Sequence[str], values: Sequence[float], what: str,
                  limit: Optional[Sequence[float] | float] = None, unnamed_ok: bool = False) -> np.ndarray:
-    """The 8 values of a named-joint message in the conventions order."""
+    """Return the 8 values of a named-joint message in the conventions order."""
     names = list(names)
     v = np.asarray(list(values), dtype=float)
     if v.shape != (N_JOINTS,):
@@ -111,13 +120,13 @@ def joint_vector(names: Sequence[str], values: Sequence[float], what: str,
 
 
 def joint_positions(names, values, what: str, bands: Bands = DEFAULT_BANDS, measured: bool = True) -> np.ndarray:
-    """A joint state (measured: may pass a limit by the margin) or a setpoint."""
+    """Check a joint state (measured: may pass a limit by the margin) or a setpoint."""
     lim = np.asarray(bands.joint_limit_rad) + (bands.joint_margin_rad if measured else 0.0)
     return joint_vector(names, values, what, lim)
 
 
 def joint_command(names, values, bands: Bands = DEFAULT_BANDS) -> np.ndarray:
-    """An actuator command; a small tolerance over the clamp for rounding."""
+    """Check an actuator command (a small tolerance over the clamp for rounding)."""
     return joint_vector(names, values, "command", bands.command_limit * (1 + 1e-9), unnamed_ok=True)
 
 
@@ -145,7 +154,7 @@ def gauges(values: Sequence[float], bands: Bands = DEFAULT_BANDS) -> np.ndarray:
 
 def gait_position(pp: int, phase: int, setpoint_index: int, setpoints_per_phase: int,
                   setpoint_period: float) -> None:
-    """The fields of a gait state that the adaptive unit and the monitor use."""
+    """Check the fields of a gait state that the adaptive unit and the monitor use."""
     if not 1 <= int(phase) <= 8 or int(pp) != int(phase) % 8:
         raise Rejected("bad_field", f"gait state phase {phase}, pp {pp} (want phase 1..8, pp = phase mod 8)")
     if int(setpoints_per_phase) < 1 or not 0 <= int(setpoint_index) < int(setpoints_per_phase):

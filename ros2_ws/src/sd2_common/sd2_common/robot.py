@@ -23,8 +23,9 @@ def by_joint_name(names: Sequence[str], values: Sequence[float], what: str = "va
     """Return the 8 values of a message that names its joints, in the conventions order.
 
     `names` must be the robot's 8 joints, each once, in any order (with
-    `unnamed_ok`, an empty `names` means the values are in the conventions
-    order already). Raises ValueError saying what is wrong: other names, a
-    wrong length, a non-finite value."""
+    `unnamed_ok`, an empty `names` means the values are in the conventions order
+    already). Raises ValueError saying what is wrong: other names, a wrong length, a
+    non-finite value.
+    """
     from .checks import joint_vector     # the one implementation (raises checks.Rejected, a ValueError)
     return joint_vector(names, values, what, unnamed_ok=unnamed_ok)

@@ -50,8 +50,8 @@ def declare_specs(node: Node, specs: Mapping[str, ParamSpec],
     values: dict[str, Any] = {}
     for name, (default, desc, rng) in specs.items():
         ro = name not in live
-        d = ParameterDescriptor(description=f"{desc} [{READ_ONLY_REASON if ro else 'settable at run time: ' + live[name]}]",
-                                read_only=ro)
+        note = READ_ONLY_REASON if ro else "settable at run time: " + live[name]
+        d = ParameterDescriptor(description=f"{desc} [{note}]", read_only=ro)
         if rng is not None and isinstance(default, float) and not isinstance(default, bool):
             d.floating_point_range = [FloatingPointRange(from_value=float(rng[0]), to_value=float(rng[1]))]
         elif rng is not None and isinstance(default, int) and not isinstance(default, bool):
@@ -78,11 +78,12 @@ def declare_specs(node: Node, specs: Mapping[str, ParamSpec],
 
 def on_live_parameters(node: Node, specs: Mapping[str, ParamSpec], values: Mapping[str, Any],
                        apply: Callable[[dict[str, Any]], None]) -> None:
-    """Run-time changes (`ros2 param set`, set_parameters) of the live
-    parameters: the new set of values is checked as at start (type, range,
-    the core's own checks in `apply`) and applied as a whole, or refused
-    with the reason; nothing changes on a refusal. (Read-only names are
-    refused by rclpy before this is called.)"""
+    """Check and apply run-time changes (`ros2 param set`, set_parameters) of the live parameters.
+
+    The new set of values is checked as at start (type, range, the core's own checks
+    in `apply`) and applied as a whole, or refused with the reason; nothing changes
+    on a refusal. (Read-only names are refused by rclpy before this is called.)
+    """
     from rcl_interfaces.msg import SetParametersResult
     current = dict(values)
 
@@ -109,8 +110,10 @@ def on_live_parameters(node: Node, specs: Mapping[str, ParamSpec], values: Mappi
 
 
 def check_no_unknown_overrides(node: Node, specs: Mapping[str, Any]) -> None:
-    """A --params-file or -p name this node does not declare would be
-    ignored by rclpy without a word: refuse it, naming it and the node."""
+    """Refuse a --params-file or -p name this node does not declare.
+
+    It would be ignored by rclpy without a word: refuse it, naming it and the node.
+    """
     given = set(getattr(node, "_parameter_overrides", {}) or {})
     unknown = sorted(given - set(specs) - {"use_sim_time"})
     if unknown:
@@ -185,10 +188,13 @@ TEARDOWN_TIMEOUT_S = 5.0
 
 
 class Rejections:
-    """The node side of sd2_common.checks: every rejected message is counted
-    per reason and logged with its reason; `~/rejections` (std_srvs/Trigger)
-    answers the counts as JSON {reason: count}, which the launcher puts in
-    summary.json (`rejected_messages`); close() logs them."""
+    """The node side of sd2_common.checks.
+
+    Every rejected message is counted per reason and logged with its reason;
+    `~/rejections` (std_srvs/Trigger) answers the counts as JSON {reason: count},
+    which the launcher puts in summary.json (`rejected_messages`); close() logs
+    them.
+    """
 
     def __init__(self, node: Node) -> None:
         from std_srvs.srv import Trigger
@@ -224,17 +230,19 @@ LAUNCHER_PID_ENV = "SD2_LAUNCHER_PID"
 
 
 class ParentWatch:
-    """Did the process that started this one die? A node started by a
-    launcher stops, finishing its files, when the launcher dies however it
-    died (kill -9 included): its parent pid changes when it is re-parented.
-    The launcher names itself in $SD2_LAUNCHER_PID, so a node that was still
-    importing when the launcher died (already re-parented when this starts)
-    stops too. Without it, the parent at start is watched; a node whose
-    parent is init from the start is never stopped by this.
+    """Watch whether the process that started this one died.
 
-    start() polls in a daemon thread and sends this process SIGTERM (the
-    node's own clean stop) when the parent is gone, so it works while the
-    node is still being built, not only while it spins."""
+    A node started by a launcher stops, finishing its files, when the launcher dies
+    however it died (kill -9 included): its parent pid changes when it is
+    re-parented. The launcher names itself in $SD2_LAUNCHER_PID, so a node that was
+    still importing when the launcher died (already re-parented when this starts)
+    stops too. Without it, the parent at start is watched; a node whose parent is
+    init from the start is never stopped by this.
+
+    start() polls in a daemon thread and sends this process SIGTERM (the node's own
+    clean stop) when the parent is gone, so it works while the node is still being
+    built, not only while it spins.
+    """
 
     def __init__(self, period_s: float = 0.25) -> None:
         env = os.environ.get(LAUNCHER_PID_ENV, "")

@@ -10,11 +10,13 @@ from typing import Optional, Sequence
 
 
 def judging_state(stamps: Sequence[int], periods: Sequence[int], ns: int) -> tuple[int, bool]:
-    """The pairing rule, for the live pairer below and for a recorded bag
-    (bag_analysis): the index of the latest gait state stamped before the
-    forces of `ns` (-1: none), and whether it is the state of ns - period
-    (its stamp + its period >= ns), i.e. the setpoint the robot was
-    executing when the forces were read. `stamps` sorted ascending."""
+    """Apply the pairing rule, for the live pairer below and for a recorded bag (bag_analysis).
+
+    The index of the latest gait state stamped before the forces of `ns` (-1: none),
+    and whether it is the state of ns - period (its stamp + its period >= ns), i.e.
+    the setpoint the robot was executing when the forces were read. `stamps` sorted
+    ascending.
+    """
     i = bisect_left(stamps, ns) - 1
     if i < 0:
         return -1, False

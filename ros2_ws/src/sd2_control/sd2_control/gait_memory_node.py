@@ -27,8 +27,10 @@ _MODES = {PPCorrection.MODE_STATIC: "static", PPCorrection.MODE_PSEUDO_DYNAMIC: 
 
 
 def correction_delta(msg: PPCorrection) -> tuple[int, np.ndarray, str]:
-    """(pp, delta in the conventions order, mode name) of a correction;
-    raises checks.Rejected saying what is wrong."""
+    """Return (pp, delta in the conventions order, mode name) of a correction.
+
+    Raises checks.Rejected saying what is wrong.
+    """
     d = checks.correction(msg.name, msg.delta, msg.pp, msg.mode, tuple(_MODES))
     return int(msg.pp), d, _MODES[msg.mode]
 

@@ -53,8 +53,11 @@ class PIControllerNode(Node):
                                f"[{self.p['u_min']}, {self.p['u_max']}] V, {'lockstep' if self.lockstep else 'paced'}")
 
     def set_gains(self, values: dict) -> None:
-        """New PI gains at run time: a controller built from the new values
-        (its checks refuse a bad set), carrying on the integral."""
+        """Set new PI gains at run time.
+
+        A controller built from the new values (its checks refuse a bad set),
+        carrying on the integral.
+        """
         p, pi, _ = pi_from_params(values)
         pi._i_term, pi._last_command = self.pi._i_term.copy(), self.pi._last_command.copy()  # noqa: SLF001
         self.p, self.pi = p, pi

@@ -56,8 +56,10 @@ class AdaptiveUnitNode(Node):
             f"round {self.p['round']}, neurons from {self.p['neurons_in'] or 'zero'}")
 
     def set_learning_constants(self, values: dict) -> None:
-        """c1, c2, dq and eps at run time (between rounds, or during one):
-        validated as a whole by AUParams before the unit uses them."""
+        """Set c1, c2, dq and eps at run time (between rounds, or during one).
+
+        Validated as a whole by AUParams before the unit uses them.
+        """
         au = self.driver.au
         new = dataclasses.replace(au.params, **{k: values[k] for k in LIVE})
         new.validate()
@@ -141,8 +143,11 @@ class AdaptiveUnitNode(Node):
                                    f"{'converged' if self.driver.converged else 'NOT converged'}")
 
     def save(self, failed: bool = False) -> None:
-        """The neuron values to neurons_out; with `failed` (the round was cut
-        short because the launcher died) to neurons_out + '.failed'."""
+        """Write the neuron values to neurons_out.
+
+        with `failed` (the round was cut short because the launcher died) to
+        neurons_out + '.failed'.
+        """
         if self.p["neurons_out"]:
             path = self.p["neurons_out"] + (FAILED_SUFFIX if failed else "")
             self.driver.au.save(path)

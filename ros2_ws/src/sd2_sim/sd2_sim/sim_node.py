@@ -181,10 +181,12 @@ class SimNode(Node):
 
     # ---- commands
     def _parse(self, msg: JointCommand) -> np.ndarray | None:
-        """The command as 8 values in the conventions order, or None (logged,
-        counted): mode, names, length, finiteness, the amplifier's band, and
-        in paced mode a stamp neither older than the command timeout nor
-        ahead of the sim's clock."""
+        """Return the command as 8 values in the conventions order, or None (logged, counted).
+
+        Mode, names, length, finiteness, the amplifier's band, and in paced mode
+        a stamp neither older than the command timeout nor ahead of the sim's
+        clock.
+        """
         try:
             if msg.mode != self.mode:
                 raise checks.Rejected("wrong_mode", f"mode {msg.mode} but the actuators are in "
