@@ -8,8 +8,10 @@
     python scripts/run_stack.py course --slope 5 --steps 4
 
 Every node runs as its own process, with its package's YAML parameters, then
---params FILE, then the scenario's settings. Output in --out DIR (default
-runs/<time>-<scenario>/): summary.json, params*.yaml, logs/, bag/ (rosbag2
+--params FILE, then the scenario's settings. `--backend batch` runs the same
+episodes through the batch runner instead (the same cores in one loop, no
+DDS; bit-identical to the lockstep graph) and writes the same summary.json
+(no bag yet). Output in --out DIR (default runs/<time>-<scenario>/): summary.json, params*.yaml, logs/, bag/ (rosbag2
 layout, MCAP). Exit 0 on success, 1 on a failure (message on stderr), 130 on
 Ctrl-C (the bag is still finalised).
 """
@@ -17,7 +19,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import shutil
 import signal
 import sys
 import time
@@ -26,7 +27,8 @@ from pathlib import Path
 
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 
-from sd2_bringup.launcher import LaunchError, Stack, clean_nans, free_domain_id, write_json  # noqa: E402
+from sd2_bringup.backends import BACKENDS, copy_neurons_out, run_batch, scenario_summary, write_json  # noqa: E402
+from sd2_bringup.launcher import LaunchError, Progress, Stack, free_domain_id  # noqa: E402
 from sd2_bringup.scenarios import SCENARIOS, episodes  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -43,6 +45,9 @@ def parse_args(argv=None) -> argparse.Namespace:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--out", default=None, help="run folder (default runs/<time>-<scenario>)")
     ap.add_argument("--mode", choices=("lockstep", "paced"), default="lockstep")
+    ap.add_argument("--backend", choices=BACKENDS, default="graph",
+                    help="graph: every node a process on DDS; batch: the same cores in one loop "
+                         "(lockstep only; no bag or video yet)")
     ap.add_argument("--rtf", type=float, default=1.0, help="paced: real-time factor")
     ap.add_argument("--params", default=None, help="ROS 2 parameter file with overrides (node_name: ros__parameters:)")
     ap.add_argument("--no-record", action="store_true", help="do not record a bag")
@@ -63,14 +68,32 @@ def parse_args(argv=None) -> argparse.Namespace:
         ap.error("pseudo-dynamic needs --rounds >= 3 (round 1 level, 2 slope unlearned, learning from 3)")
     if a.neurons_in and not os.path.exists(a.neurons_in):
         ap.error(f"--neurons-in {a.neurons_in} does not exist")
+    if a.backend == "batch" and a.mode != "lockstep":
+        ap.error("--backend batch runs in lockstep only (there is no wall clock to pace)")
+    if a.backend == "batch" and a.video:
+        ap.error("--video needs --backend graph")
     return a
+
+
+def run_batch_backend(a, out: Path):
+    """--backend batch: the scenario through the batch runner (progress on a TTY)."""
+    prog = Progress(sys.stderr.isatty())
+
+    def show(k, m):
+        el = time.monotonic() - prog.wall0
+        prog.show(f"[batch] t={m.sim_time:7.2f} s  rtf {m.sim_time / el if el > 0 else 0:5.1f}  "
+                  f"step {m.steps_completed}  training steps {sum(r.training_steps for r in m.rounds)}")
+    try:
+        return run_batch(a, out, progress=show)
+    finally:
+        prog.done()
 
 
 def main(argv=None) -> int:
     a = parse_args(argv)
     if a.domain_id is not None:
         os.environ["ROS_DOMAIN_ID"] = str(a.domain_id)
-    elif "ROS_DOMAIN_ID" not in os.environ:
+    elif "ROS_DOMAIN_ID" not in os.environ and a.backend == "graph":
         os.environ["ROS_DOMAIN_ID"] = str(free_domain_id(start=10 + os.getpid() % 90))
     out = Path(a.out) if a.out else ROOT / "runs" / f"{datetime.now():%Y%m%d-%H%M%S}-{a.scenario}"
     if out.exists() and any(out.iterdir()):
@@ -79,14 +102,18 @@ def main(argv=None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     wall0 = time.monotonic()
     stack = None
+    m = None
     results, status, error = [], "ok", ""
 
     def on_sigterm(signum, frame):
         raise KeyboardInterrupt
     signal.signal(signal.SIGTERM, on_sigterm)
     try:
-        stack = Stack(out, record=not a.no_record, wall_timeout=a.timeout)
-        for ep in episodes(a, out):
+        if a.backend == "batch":
+            m, results = run_batch_backend(a, out)
+        else:
+            stack = Stack(out, record=not a.no_record, wall_timeout=a.timeout)
+        for ep in (episodes(a, out) if stack is not None else ()):
             ep.params["sim_node"]["time_offset"] = (stack.monitor.sim_time + 0.028) if results else 0.0
             if a.video:
                 ep.params["sim_node"]["video_path"] = str(out / f"run{len(results) + 1}.gif")
@@ -104,25 +131,13 @@ def main(argv=None) -> int:
     finally:
         info = stack.close() if stack is not None else {}
     wall = time.monotonic() - wall0
-    m = stack.monitor if stack is not None else None
-    summary = {
-        "scenario": a.scenario, "seed": a.seed, "mode": a.mode,
-        "slope_deg": (a.slope if a.slope is not None else
-                      {"level-walk": 0.0, "slope-walk": 5.0, "static": 3.0}.get(a.scenario, 5.0)),
-        "status": status, "error": error,
-        "wall_time_s": wall,
-        "episodes": results, **info,
-    }
+    m = stack.monitor if stack is not None else m
+    summary = scenario_summary(a, a.backend, status, error, wall, results, info, m)
     if m is not None:
-        s = m.summary()
-        summary.update(s)
-        summary["real_time_factor"] = s["sim_time_s"] / wall if wall > 0 else 0.0
-    if a.neurons_out and stack is not None:
-        last = sorted(out.glob("neurons_*.json"), key=os.path.getmtime)
-        if last:
-            shutil.copyfile(last[-1], a.neurons_out)
-    write_json(out / "summary.json", clean_nans(summary))
-    print(f"run folder: {out} (graph on ROS_DOMAIN_ID={os.environ['ROS_DOMAIN_ID']})")
+        copy_neurons_out(a, out)
+    write_json(out / "summary.json", summary)
+    print(f"run folder: {out}" + (f" (graph on ROS_DOMAIN_ID={os.environ['ROS_DOMAIN_ID']})"
+                                  if a.backend == "graph" else " (batch backend)"))
     if m is not None:
         xl = ", ".join("-" if x is None else f"{x:.3f}" for x in summary.get("cog_x_over_l_by_pp", []))
         print(f"{a.scenario}: sim {summary.get('sim_time_s', 0):.1f} s in {wall:.1f} s wall "

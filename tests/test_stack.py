@@ -17,6 +17,7 @@ from mcap_ros2.reader import read_ros2_messages
 
 from sd2_bringup.batch import run_episode
 from sd2_bringup.stack_params import read_params_file
+from sd2_sim.ros_utils import stamp_ns
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -92,19 +93,63 @@ def test_analysis_makes_figures(level_run, tmp_path):
     assert all((tmp_path / x).stat().st_size > 5000 for x in pngs)
 
 
+SAME_IN_BOTH = ("scenario", "seed", "mode", "slope_deg", "status", "fell", "fall_reason", "steps_completed",
+                "cog_x_over_l_by_pp", "cog_x_over_l_by_step", "df_by_pp")
+
+
+def assert_same_summary(graph: dict, batch: dict) -> None:
+    """The two backends' summary.json: same keys; same numbers (min support
+    margin needs /ground_truth, which only the graph computes; ticks and sim
+    time at the stop depend on when the launcher sees the end)."""
+    assert graph["backend"] == "graph" and batch["backend"] == "batch"
+    assert set(batch) <= set(graph), set(batch) - set(graph)
+    for k in SAME_IN_BOTH:
+        assert graph[k] == batch[k], (k, graph[k], batch[k])
+    assert [(e["label"], e["stop_reason"]) for e in graph["episodes"]] == \
+        [(e["label"], e["stop_reason"]) for e in batch["episodes"]]
+    assert len(graph["rounds"]) == len(batch["rounds"])
+    times = ("sim_time_start_s", "sim_time_end_s")   # may lag a tick per round: when the launcher saw the end
+    for i, (rg, rb) in enumerate(zip(graph["rounds"], batch["rounds"])):
+        assert {k: v for k, v in rg.items() if k not in times} == {k: v for k, v in rb.items() if k not in times}
+        for k in times:
+            assert abs(rg[k] - rb[k]) <= 0.028 * (i + 1) + 1e-9, (k, rg[k], rb[k])
+    assert abs(graph["ticks"] - batch["ticks"]) <= 2 * max(1, len(graph["episodes"]))
+
+
+def test_level_walk_on_the_batch_backend(level_run, tmp_path):
+    """run_stack --backend batch: the same walk, the same summary.json."""
+    out = tmp_path / "level_batch"
+    p = run_stack("level-walk", "--steps", "1", "--seed", "3", "--backend", "batch", "--out", str(out))
+    assert p.returncode == 0, p.stdout + p.stderr
+    g, b = (json.loads((d / "summary.json").read_text()) for d in (level_run, out))
+    assert_same_summary(g, b)
+    assert b["steps_completed"] == 1 and not b["fell"]
+    assert (out / "params_walk.yaml").read_text() == (level_run / "params_walk.yaml").read_text()
+
+
 def test_static_learning_graph_matches_batch(tmp_path):
     """Same seed, same decisions: the adaptive unit in the lockstep graph
-    chooses the same joints and directions as in the batch runner."""
+    chooses the same joints and directions as in the batch runner; the batch
+    backend of run_stack gives the same rounds and the same learned PPs."""
     pfile = tmp_path / "short.yaml"
     pfile.write_text("adaptive_unit:\n  ros__parameters:\n    max_training_steps: 120\n")
     out = tmp_path / "static"
-    p = run_stack("static", "--slope", "3", "--pp", "2", "--rounds", "1", "--seed", "7",
-                  "--params", str(pfile), "--out", str(out))
+    args = ("static", "--slope", "3", "--pp", "2", "--rounds", "2", "--seed", "7", "--params", str(pfile))
+    p = run_stack(*args, "--out", str(out))
+    assert p.returncode == 0, p.stdout + p.stderr
+    p = run_stack(*args, "--backend", "batch", "--out", str(tmp_path / "static_batch"))
     assert p.returncode == 0, p.stdout + p.stderr
     s = json.loads((out / "summary.json").read_text())
+    assert_same_summary(s, json.loads((tmp_path / "static_batch" / "summary.json").read_text()))
+    for r in (1, 2):      # the learned gait (final PPs) each round stored
+        g, b = (yaml.safe_load((d / f"learned_gaits_round{r}.yaml").read_text())
+                for d in (out, tmp_path / "static_batch"))
+        assert g == b and g
+    assert s["rounds"][1]["training_steps"] > 0
     assert s["rounds"] and s["rounds"][0]["training_steps"] > 0
     graph = [(m.training_step, m.joint, m.direction, m.df)
-             for m in bag_messages(out, ["/adaptive_unit/state"])["/adaptive_unit/state"]]
+             for m in bag_messages(out, ["/adaptive_unit/state"])["/adaptive_unit/state"]
+             if stamp_ns(m.header.stamp) * 1e-9 <= s["rounds"][0]["sim_time_end_s"] + 1e-6]
     params = read_params_file(out / "params_round1.yaml")
     # The graph stored its learned gait there at the end; the replay must start,
     # as the graph did, before any gait was learned.

@@ -35,18 +35,21 @@ class EpisodeResult:
     driver: Any
     memory: Any
     trace: dict = field(default_factory=dict)
+    stop_reason: str = ""     # as the launcher's: fell, steps, converged, max_training_steps, max_sim_time
 
 
 def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
                 stop_steps: Optional[int] = None, record: bool = False,
                 progress: Optional[Callable[[int, RunMonitor], None]] = None,
-                round_number: int = 1) -> EpisodeResult:
+                round_number: int = 1, monitor: Optional[RunMonitor] = None) -> EpisodeResult:
     """One episode (a walk, or one static-learning round) of the cores.
 
     params: {'sim_node': {...}, 'pi_controller': {...}, 'gait_memory': {...},
     'adaptive_unit': {...}} exactly as in the nodes' YAML files.
-    Stops on a fall, after stop_steps complete steps, when a static round
-    is over, or after max_ticks. record=True keeps per-tick arrays."""
+    Stops on a fall, after stop_steps complete steps (of this episode's
+    gait), when a static round is over, or after max_ticks. record=True keeps
+    per-tick arrays. monitor: a RunMonitor to go on feeding (a scenario of
+    several episodes, as the launcher's one monitor sees them); default a new one."""
     gm_p, seq = gait_from_params(params.get("gait_memory"))
     setup = sim_setup(params.get("sim_node"), q0_default=seq.memory.current_gait.pps[0])
     sim = Simulator(setup.robot, seed=setup.seed)
@@ -55,18 +58,26 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     au_p, driver = au_from_params(params.get("adaptive_unit"))
     dt = float(pi_p["control_period"])
     t0 = float(setup.params["time_offset"])
+    # Time as the graph stamps it: integer ns, offset + k * period (no float drift).
+    offset_ns = int(round(t0 * 1e9))
+    period_ns = int(round(setup.robot.control_period * 1e9))
     n = seq.memory.setpoints_per_phase
-    monitor = RunMonitor(n)
+    monitor = RunMonitor(n) if monitor is None else monitor
     if driver.config.mode == "static":
         monitor.start_round(round_number, driver.config.pp, t0)
     elif driver.config.mode == "pseudo_dynamic":
         monitor.start_round(round_number, -1, t0)
     rec: dict[str, list] = {k: [] for k in ("t", "gauges", "q", "setpoint", "phase", "index", "joint", "z")}
     gs_prev = None
+    stop_reason = "max_sim_time"
     for k in range(max_ticks):
-        t = t0 + obs.t
+        t = (offset_ns + k * period_ns) * 1e-9
         monitor.on_tick(t, obs.gauges, gs_prev, obs.fell, obs.fall_reason)
-        if obs.fell or driver.done or (stop_steps is not None and monitor.steps_completed >= stop_steps):
+        if obs.fell:
+            stop_reason = "fell"
+            break
+        if stop_steps is not None and gs_prev is not None and gs_prev.step_count >= stop_steps:
+            stop_reason = "steps"
             break
         res = driver.on_tick(obs.gauges, gs_prev)
         dec = res.decision
@@ -74,6 +85,11 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
             monitor.on_training_step(t, obs.gauges, gs_prev.phase, dec)
         q_sp, gs = seq.tick(res.correction_pp, dec.delta if dec is not None else None,
                             res.correction_mode or "static")
+        if driver.done:
+            # The round's last training step: its correction is in the gait
+            # memory; the launcher stops the graph on this step's message.
+            stop_reason = "converged" if driver.converged else "max_training_steps"
+            break
         cmd = pi.compute(q_sp, obs.q, dt)
         if record:
             rec["t"].append(t)
@@ -96,20 +112,23 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     summary = monitor.summary()
     summary["slope_deg"] = setup.terrain.slope_deg
     trace = {k: np.asarray(v) for k, v in rec.items()} if record else {}
-    return EpisodeResult(summary, monitor, driver, seq.memory, trace)
+    return EpisodeResult(summary, monitor, driver, seq.memory, trace, stop_reason)
 
 
-def run_scenario(episodes, progress=None, record: bool = False) -> list[EpisodeResult]:
+def run_scenario(episodes, progress=None, record: bool = False,
+                 monitor: Optional[RunMonitor] = None) -> list[EpisodeResult]:
     """The episodes of a scenario (sd2_bringup.scenarios.episodes) in one
     process, as the launcher runs them as processes: /clock continues,
-    neurons are carried by file, a fall ends the scenario."""
+    neurons are carried by file, a fall ends the scenario. With `monitor`,
+    every episode feeds that one RunMonitor (the launcher's summary)."""
     results: list[EpisodeResult] = []
     t = 0.0
     for ep in episodes:
         ep.params["sim_node"]["time_offset"] = (t + 0.028) if results else 0.0
         max_ticks = int(ep.max_sim_time / 0.028) + 2
         r = run_episode(ep.params, max_ticks=max_ticks, stop_steps=ep.stop_steps,
-                        round_number=max(ep.round_number, 1), progress=progress, record=record)
+                        round_number=max(ep.round_number, 1), progress=progress, record=record,
+                        monitor=monitor)
         results.append(r)
         t = r.monitor.sim_time
         if r.summary["fell"]:

@@ -8,7 +8,6 @@ runner uses, so summary.json means the same thing for both.
 """
 from __future__ import annotations
 
-import json
 import math
 import os
 import signal
@@ -285,8 +284,8 @@ class Stack:
         self.wait_connected(want)
         if self.record:
             self._wait_recorder_topics(want)
-        if ep.learning:
-            self.monitor.start_round(ep.round_number, ep.pp, self.monitor.sim_time)
+        if ep.learning:   # the round starts at the episode's first tick (as in the batch runner)
+            self.monitor.start_round(ep.round_number, ep.pp, float(ep.params["sim_node"].get("time_offset", 0.0)))
         self.node.au_done = False
         self.node.pairer.reset()      # a new sim: its first tick has no gait state before it
         fut = self.node.start_client.call_async(Trigger.Request())
@@ -378,27 +377,3 @@ def free_domain_id(start: int, tries: int = 20, listen_s: float = 1.0) -> int:
         if not others:
             return d
     raise LaunchError(f"no free ROS_DOMAIN_ID found in {tries} tries; pass --domain-id")
-
-
-def write_json(path: Path, data: dict) -> None:
-    atomic_write_text(path, json.dumps(data, indent=2, allow_nan=False, default=_json_default) + "\n")
-
-
-def _json_default(o):
-    import numpy as np
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    if isinstance(o, (np.floating, np.integer)):
-        return o.item()
-    raise TypeError(f"not JSON serialisable: {type(o)}")
-
-
-def clean_nans(x):
-    """JSON has no NaN: None instead."""
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    if isinstance(x, dict):
-        return {k: clean_nans(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [clean_nans(v) for v in x]
-    return x

@@ -1,0 +1,119 @@
+"""What a scenario run writes, whichever backend ran it, and the batch
+backend itself. No ROS here.
+
+run_stack.py runs a scenario either on the ROS graph (launcher.Stack: each
+node a process) or with `--backend batch` through `run_batch`: the same
+episodes (scenarios.episodes), the same cores in one loop
+(batch.run_scenario), one RunMonitor for the whole run as the launcher has.
+Both end in `scenario_summary`, so summary.json has the same keys and
+meanings; scripts/sweep.py calls `run_batch` for every cell.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import shutil
+import time
+from pathlib import Path
+from typing import Any, Callable, Optional
+
+from sd2_control.config import gait_from_params
+from sd2_sim.fileio import atomic_write_text
+
+from .batch import run_scenario
+from .monitor import RunMonitor
+from .scenarios import episodes
+from .stack_params import write_params_file
+
+BACKENDS = ("graph", "batch")
+DEFAULT_SLOPE = {"level-walk": 0.0, "slope-walk": 5.0, "static": 3.0}
+
+
+def write_json(path: Path, data: dict) -> None:
+    atomic_write_text(path, json.dumps(data, indent=2, allow_nan=False, default=_json_default) + "\n")
+
+
+def _json_default(o):
+    import numpy as np
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, (np.floating, np.integer)):
+        return o.item()
+    raise TypeError(f"not JSON serialisable: {type(o)}")
+
+
+def clean_nans(x):
+    """JSON has no NaN: None instead."""
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    if isinstance(x, dict):
+        return {k: clean_nans(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [clean_nans(v) for v in x]
+    return x
+
+
+def scenario_summary(a, backend: str, status: str, error: str, wall: float, results: list[dict],
+                     info: dict, monitor: Optional[RunMonitor]) -> dict[str, Any]:
+    """summary.json of a run (a = run_stack's options)."""
+    summary = {
+        "scenario": a.scenario, "seed": a.seed, "mode": a.mode, "backend": backend,
+        "slope_deg": a.slope if a.slope is not None else DEFAULT_SLOPE.get(a.scenario, 5.0),
+        "status": status, "error": error,
+        "wall_time_s": wall,
+        "episodes": results, **info,
+    }
+    if monitor is not None:
+        s = monitor.summary()
+        summary.update(s)
+        summary["real_time_factor"] = s["sim_time_s"] / wall if wall > 0 else 0.0
+    return clean_nans(summary)
+
+
+def copy_neurons_out(a, out: Path) -> None:
+    """--neurons-out: the last neuron file the run wrote."""
+    if a.neurons_out:
+        last = sorted(out.glob("neurons_*.json"), key=os.path.getmtime)
+        if last:
+            shutil.copyfile(last[-1], a.neurons_out)
+
+
+def prepare_episode(ep) -> Path:
+    """What the launcher does before it starts an episode's nodes: the robot
+    in the home posture of the gait it will walk (PP0), unless given."""
+    if not ep.params["sim_node"].get("initial_positions"):
+        _, seq = gait_from_params(ep.params["gait_memory"])
+        ep.params["sim_node"]["initial_positions"] = [float(x) for x in seq.memory.current_gait.pps[0]]
+    return ep
+
+
+def run_batch(a, out: Path, progress: Optional[Callable] = None) -> tuple[RunMonitor, list[dict]]:
+    """The scenario's episodes through the batch runner; params files as the
+    launcher writes them. Returns the monitor and one dict per episode
+    (label, stop_reason) as the launcher's `episodes` list."""
+    monitor = RunMonitor()
+    eps = []
+    for ep in episodes(a, out):
+        prepare_episode(ep)
+        write_params_file(ep.params, out / f"params{('_' + ep.label) if ep.label else ''}.yaml")
+        eps.append(ep)
+    res = run_scenario(eps, progress=progress, monitor=monitor)
+    return monitor, [{"label": ep.label, "stop_reason": r.stop_reason} for ep, r in zip(eps, res)]
+
+
+def run_batch_to_folder(a, out: Path) -> dict[str, Any]:
+    """One batch run into `out` (summary.json, params*.yaml, neuron files):
+    what `run_stack.py --backend batch` writes, for callers without a CLI
+    (scripts/sweep.py). Returns the summary."""
+    out.mkdir(parents=True, exist_ok=True)
+    wall0 = time.monotonic()
+    monitor, results, status, error = None, [], "ok", ""
+    try:
+        monitor, results = run_batch(a, out)
+    except (ValueError, FileNotFoundError) as e:
+        status, error = "error", str(e)
+    summary = scenario_summary(a, "batch", status, error, time.monotonic() - wall0, results, {}, monitor)
+    copy_neurons_out(a, out)
+    write_json(out / "summary.json", summary)
+    return summary
