@@ -36,7 +36,7 @@ def _check_forces(forces: ForceLike) -> np.ndarray:
     f = np.asarray(forces, dtype=float)
     if f.shape != (4,):
         raise ValueError(f"forces must be [left_toe, left_heel, right_toe, right_heel], got shape {f.shape}")
-    if not np.all(np.isfinite(f)):
+    if not np.isfinite(f).all():
         raise ValueError(f"forces must be finite, got {f.tolist()}")
     return f
 
@@ -89,5 +89,5 @@ def cog_x_over_l(
 
 def force_difference(forces: ForceLike) -> float:
     """df = (F_lh + F_rh) - (F_lt + F_rt), eq. (4): heels minus toes over both feet, N."""
-    f = _check_forces(forces)
-    return float((f[1] + f[3]) - (f[0] + f[2]))
+    lt, lh, rt, rh = _check_forces(forces).tolist()   # Python floats: the same IEEE sums, faster
+    return (lh + rh) - (lt + rt)

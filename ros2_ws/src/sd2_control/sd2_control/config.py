@@ -1,16 +1,16 @@
 """pi_controller and gait_memory parameters -> cores. No ROS here."""
 from __future__ import annotations
 
+import copy
 import math
 import os
 from typing import Any, Mapping
 
 import numpy as np
-import yaml
 
 from sd2_sim.params import ParamSpec, resolve
 
-from .gait import Gait, GaitMemory
+from .gait import Gait, GaitMemory, load_yaml
 from .pi_controller import ANTIWINDUP_STRATEGIES, InputWatchdog, PIController
 from .sequencer import GaitSequencer, SequencerConfig
 
@@ -57,10 +57,21 @@ def default_gait_file() -> str:
         raise FileNotFoundError("no gait_level.yaml found (set gait_file)") from None
 
 
+_PARSED: dict[tuple, dict] = {}   # (path, mtime, size) -> parsed document
+
+
 def load_gait(path: str = "") -> Gait:
-    path = path or default_gait_file()
-    with open(path) as f:
-        d = yaml.safe_load(f)
+    """A gait file as a new Gait. The parsed document is kept per process
+    (keyed by path, mtime and size): a sweep's episodes load the same level
+    gait many times, and its df_bal trace takes longer to parse than a walk's
+    first hundred ticks take to run."""
+    path = os.path.realpath(path or default_gait_file())
+    st = os.stat(path)
+    key = (path, st.st_mtime_ns, st.st_size)
+    if key not in _PARSED:
+        with open(path) as f:
+            _PARSED[key] = load_yaml(f)
+    d = copy.deepcopy(_PARSED[key])
     return Gait.from_dict(d.get("gait", d))
 
 

@@ -19,6 +19,16 @@ import yaml
 from .cog import pp_to_phase
 from sd2_sim.fileio import atomic_write_text
 
+# libyaml's parser when PyYAML has it (the same Python objects, ~10x faster:
+# a gait file with its df_bal trace took 0.3 s to parse in pure Python, twice
+# per episode and once per node start).
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+def load_yaml(text_or_stream) -> Any:
+    """yaml.safe_load, with libyaml when available."""
+    return yaml.load(text_or_stream, Loader=_YAML_LOADER)  # noqa: S506 - a safe loader
+
 JOINT_NAMES: tuple[str, ...] = (
     "left_hip_pitch", "left_hip_roll", "left_ankle_pitch", "left_ankle_roll",
     "right_hip_pitch", "right_hip_roll", "right_ankle_pitch", "right_ankle_roll",
@@ -519,7 +529,7 @@ class GaitMemory:
     def load(cls, path: Union[str, Path]) -> "GaitMemory":
         path = Path(path)
         text = path.read_text(encoding="utf-8")
-        data = json.loads(text) if _fmt(path) == "json" else yaml.safe_load(text)
+        data = json.loads(text) if _fmt(path) == "json" else load_yaml(text)
         return cls.from_dict(data)
 
 

@@ -133,18 +133,18 @@ class PIController:
                 f"setpoint and measured must have shape ({self.n_joints},), got {r.shape} and {y.shape}"
             )
         e = r - y
-        if not np.all(np.isfinite(e)):
+        if not np.isfinite(e).all():
             # State untouched: a bad sample must not poison the integral.
             raise ValueError(f"non-finite error: setpoint={r.tolist()} measured={y.tolist()}")
         v = self.p * e + self._i_term
-        u = np.clip(v, self.u_min, self.u_max)
+        u = np.minimum(np.maximum(v, self.u_min), self.u_max)   # np.clip, without its Python wrapper
         integ = self._i_term + dt * self.i * e
         if self.antiwindup_strategy == "back_calculation":
             integ = integ + dt * (u - v) * self._inv_tt
         elif self.antiwindup_strategy == "conditional_integration":
             frozen = (u != v) & (e * v > 0.0)
             integ = np.where(frozen, self._i_term, integ)
-        self._i_term = np.clip(integ, self.i_clamp_min, self.i_clamp_max)
+        self._i_term = np.minimum(np.maximum(integ, self.i_clamp_min), self.i_clamp_max)
         self._last_command = u
         return u.copy()
 

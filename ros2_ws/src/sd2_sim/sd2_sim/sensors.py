@@ -10,7 +10,7 @@ import numpy as np
 
 
 def _quantise(x: np.ndarray, resolution: float) -> np.ndarray:
-    return x if resolution <= 0 else np.round(x / resolution) * resolution
+    return x if resolution <= 0 else (x / resolution).round() * resolution
 
 
 class Potentiometers:

@@ -147,6 +147,7 @@ class Simulator:
         self._renderer: mujoco.Renderer | None = None
         self._fell, self._fall_reason = False, ""
         self._forces = np.zeros(6)
+        self._gauge_slots = np.array([0, 1, 3, 4])    # contact spheres under the toe/heel gauges
         self.terrain = Terrain.level()
         self.reset(Terrain.level())
 
@@ -256,7 +257,7 @@ class Simulator:
         a = np.asarray(v, dtype=float)
         if a.shape != (8,):
             raise ValueError(f"{name} must have 8 values (conventions joint order), got shape {a.shape}")
-        if not np.all(np.isfinite(a)):
+        if not np.isfinite(a).all():
             raise ValueError(f"{name} must be finite, got {a.tolist()}")
         return a
 
@@ -277,13 +278,14 @@ class Simulator:
         forces = np.zeros(6)
         f6 = np.zeros(6)
         bad = ""
-        for i in range(d.ncon):
-            g1, g2 = int(d.contact.geom1[i]), int(d.contact.geom2[i])
+        con = d.contact       # one view of the contact arrays, not one per access
+        slot, ground = self._slot, self._ground
+        for i, (g1, g2) in enumerate(zip(con.geom1.tolist(), con.geom2.tolist())):
             mujoco.mj_contactForce(m, d, i, f6)
             for g, other in ((g1, g2), (g2, g1)):
-                if g in self._slot:
-                    forces[self._slot[g]] += f6[0]
-                elif other in self._ground and g not in self._ground and not bad:
+                if g in slot:
+                    forces[slot[g]] += f6[0]
+                elif other in ground and g not in ground and not bad:
                     bad = f"ground contact with {mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or g}"
         self._forces = forces
         if not self._fell:
@@ -296,14 +298,14 @@ class Simulator:
 
     def _torso_tilt(self) -> float:
         z_axis = self.data.xmat[self._torso].reshape(3, 3)[:, 2]
-        normal = self.terrain.frame_at_x(float(self.data.subtree_com[self._torso][0]))[2]
-        return math.acos(float(np.clip(np.dot(z_axis, normal), -1.0, 1.0)))
+        normal = self.terrain.normal_at_x(float(self.data.subtree_com[self._torso][0]))
+        return math.acos(min(max(float(np.dot(z_axis, normal)), -1.0), 1.0))
 
     def _observe(self) -> Observation:
         self._update_contacts()
         d = self.data
         q = self._pots.measure(d.qpos[self._qadr], self._rng)
-        gauges = self._gauges.measure(self._forces[[0, 1, 3, 4]], self._rng)
+        gauges = self._gauges.measure(self._forces[self._gauge_slots], self._rng)
         return Observation(t=float(d.time), q=q, qd=d.qvel[self._dadr].copy(),
                            effort=d.actuator_force[self._act].copy(), gauges=gauges,
                            fell=self._fell, fall_reason=self._fall_reason)

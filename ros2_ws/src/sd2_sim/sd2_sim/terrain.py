@@ -70,8 +70,15 @@ class Terrain:
         x0 = self._x0() if self._on_slope_piece(x) else 0.0
         origin = np.array([x0, 0.0, 0.0])
         along = np.array([math.cos(th), 0.0, math.sin(th)])
-        normal = np.array([-math.sin(th), 0.0, math.cos(th)])
-        return origin, along, normal, x0
+        return origin, along, self._normal(th), x0
+
+    def normal_at_x(self, x: float) -> np.ndarray:
+        """Unit surface normal of the piece under world x (frame_at_x()[2])."""
+        return self._normal(self.slope_at_x(x))
+
+    @staticmethod
+    def _normal(th: float) -> np.ndarray:
+        return np.array([-math.sin(th), 0.0, math.cos(th)])
 
     def x_of_along(self, s: float) -> float:
         """World x of the surface point at ground distance s."""
