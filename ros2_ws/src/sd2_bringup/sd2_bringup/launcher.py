@@ -268,6 +268,7 @@ class Stack:
             ep.params["sim_node"]["initial_positions"] = [float(x) for x in seq.memory.current_gait.pps[0]]
         pfile = self.out / f"params{('_' + ep.label) if ep.label else ''}.yaml"
         write_params_file(ep.params, pfile)
+        wall_launch = time.monotonic()
         if self.record and self.recorder is None:
             self.start_recorder(pfile)
         for name in self.NODES:
@@ -294,10 +295,18 @@ class Stack:
             self.spin_for(0.05)
             if time.monotonic() - t_start > 10:
                 raise LaunchError("sim_node did not answer ~/start")
+        wall_first_tick = time.monotonic()
+        sim_t0 = self.monitor.sim_time
         reason = self._watch(ep)
+        wall_stop = time.monotonic()
         codes = self.group.stop(set(self.NODES))
         bad = {n: c for n, c in codes.items() if c not in (0, -2, 130)}
-        return {"stop_reason": reason, "exit_codes": codes, "bad_exits": bad}
+        # startup: node processes started -> graph connected and the first tick
+        # published; running: first tick -> stop seen (the lockstep loop alone).
+        return {"stop_reason": reason, "exit_codes": codes, "bad_exits": bad,
+                "startup_wall_s": wall_first_tick - wall_launch, "running_wall_s": wall_stop - wall_first_tick,
+                "running_sim_s": self.monitor.sim_time - sim_t0,
+                "stop_wall_s": time.monotonic() - wall_stop}
 
     def _wait_recorder_topics(self, want: dict[str, int], timeout: float = 20.0) -> None:
         """The recorder subscribes to a topic once it has seen its publisher."""

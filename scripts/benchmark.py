@@ -1,0 +1,225 @@
+#!/usr/bin/env python3
+"""The project's speed figures, measured in one run on this machine.
+
+    python scripts/benchmark.py --quick --json bench.json    # about a minute on a quiet machine
+    python scripts/benchmark.py                              # full: more repeats; docs/benchmarks.md + figure
+
+Figures (keys of --json):
+  raw_physics_steps_per_s      mj_step(nstep=28) of the robot standing on 3 deg, per CPU second
+  batch_ticks_per_s            sd2_bringup.batch.run_episode of a level walk (sensors, PI, gait, monitor),
+                               28 ms ticks per CPU second, after one warm-up episode (caches, imports)
+  batch_to_raw_physics_ratio   batch_ticks_per_s * 28 / raw_physics_steps_per_s: the share of the
+                               batch runner's time that is physics
+  graph_lockstep_rtf_running   run_stack.py level-walk (lockstep, no bag): sim time / wall time of the
+                               running graph, first tick to stop (summary.json episodes[0])
+  graph_lockstep_rtf_recording the same with the MCAP recorder on
+  graph_lockstep_rtf_walk_recording  a whole one-step walk with recording, start-up and stop included
+                               (summary.json real_time_factor)
+  graph_startup_s              node processes started -> graph connected and first tick (recording run)
+  sweep_speedup_jobs2          wall time of a 4-cell sweep (slope-walk, 1 step) with --jobs 1 / --jobs 2
+
+Raw physics and the batch runner are timed in CPU seconds of this process
+(time.process_time), alternating, so that other jobs on a shared machine
+slow neither more than the other; the graph and the sweep are timed on the
+wall clock (several processes). All figures come from the same run.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+
+import mujoco  # noqa: E402
+import numpy as np  # noqa: E402
+
+from sd2_sim import RobotParams, Simulator, Terrain  # noqa: E402
+from sd2_sim.fileio import atomic_write_text, replace_section  # noqa: E402
+
+BEGIN, END = "<!-- benchmark:begin -->", "<!-- benchmark:end -->"
+WALK = {"sim_node": {"slope_deg": 0.0, "seed": 0}, "adaptive_unit": {"mode": "off"}}
+STEP_TICKS = 2000
+
+
+def raw_physics(ticks: int) -> float:
+    """mj_step steps per CPU second, 28 substeps per call, robot standing on 3 deg (contacts active)."""
+    p = RobotParams()
+    sim = Simulator(p, seed=0)
+    sim.reset(Terrain.slope(3.0))
+    m, d = sim.model, sim.data
+    t0 = time.process_time()
+    for _ in range(ticks):
+        mujoco.mj_step(m, d, nstep=p.substeps)
+    return ticks * p.substeps / (time.process_time() - t0)
+
+
+def batch_ticks(steps: int) -> float:
+    """run_episode ticks per CPU second: a level walk of `steps` steps."""
+    from sd2_bringup.batch import run_episode
+    t0 = time.process_time()
+    r = run_episode(WALK, max_ticks=steps * STEP_TICKS + 10, stop_steps=steps)
+    cpu = time.process_time() - t0
+    if r.summary["fell"] or r.summary["steps_completed"] < steps:
+        raise SystemExit("benchmark: the batch walk did not complete")
+    return r.summary["ticks"] / cpu
+
+
+def physics_vs_batch(repeats: int, steps: int) -> dict:
+    from sd2_bringup.batch import run_episode
+    run_episode(WALK, max_ticks=5)            # warm-up: imports, gait file parsed once per process
+    raws, batches = [], []
+    for _ in range(repeats):
+        raws.append(raw_physics(steps * STEP_TICKS // 2))
+        batches.append(batch_ticks(steps))
+    raws.append(raw_physics(steps * STEP_TICKS // 2))
+    raw, batch = float(np.median(raws)), float(np.median(batches))
+    return {"raw_physics_steps_per_s": raw, "batch_ticks_per_s": batch,
+            "batch_to_raw_physics_ratio": batch * RobotParams().substeps / raw,
+            "raw_physics_samples": raws, "batch_samples": batches}
+
+
+def graph_walk(steps: int, record: bool, workdir: Path, extra: tuple = ()) -> dict:
+    out = workdir / f"graph_{steps}_{'rec' if record else 'norec'}_{time.monotonic_ns()}"
+    cmd = [sys.executable, str(ROOT / "scripts/run_stack.py"), "level-walk", "--steps", str(steps),
+           "--out", str(out), *(() if record else ("--no-record",)), *extra]
+    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise SystemExit(f"benchmark: {' '.join(cmd)} exited {p.returncode}:\n{p.stderr[-2000:]}")
+    s = json.loads((out / "summary.json").read_text())
+    if s["fell"] or s["steps_completed"] < steps:
+        raise SystemExit("benchmark: the graph walk did not complete")
+    ep = s["episodes"][0]
+    return {"rtf_walk": s["real_time_factor"], "wall_s": s["wall_time_s"], "sim_s": s["sim_time_s"],
+            "rtf_running": ep["running_sim_s"] / ep["running_wall_s"], "startup_s": ep["startup_wall_s"],
+            "stop_s": ep["stop_wall_s"]}
+
+
+def sweep_speedup(workdir: Path, seeds: int) -> dict:
+    """The same small sweep with --jobs 1 and --jobs 2 (fresh folders), wall clock."""
+    walls = {}
+    for jobs in (1, 2):
+        out = workdir / f"sweep_jobs{jobs}"
+        cmd = [sys.executable, str(ROOT / "scripts/sweep.py"), "slope-walk", "--slopes", "0,3",
+               "--seeds", str(seeds), "--steps", "1", "--jobs", str(jobs), "--no-plot", "--out", str(out)]
+        t0 = time.monotonic()
+        p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+        walls[jobs] = time.monotonic() - t0
+        if p.returncode != 0:
+            raise SystemExit(f"benchmark: {' '.join(cmd)} exited {p.returncode}:\n{p.stderr[-2000:]}")
+    same = (workdir / "sweep_jobs1/results.csv").read_text().splitlines()
+    other = (workdir / "sweep_jobs2/results.csv").read_text().splitlines()
+    strip = lambda lines: [ln.rsplit(",", 1)[0] for ln in lines]   # noqa: E731 - all but wall_time_s
+    if strip(same) != strip(other):
+        raise SystemExit("benchmark: --jobs 1 and --jobs 2 gave different tables")
+    return {"sweep_cells": 2 * seeds, "sweep_wall_jobs1_s": walls[1], "sweep_wall_jobs2_s": walls[2],
+            "sweep_speedup_jobs2": walls[1] / walls[2]}
+
+
+def load() -> str:
+    try:
+        return ", ".join(f"{x:.1f}" for x in os.getloadavg())
+    except OSError:
+        return "n/a"
+
+
+def section(r: dict, quick: bool) -> str:
+    rows = [
+        ("raw physics: mj_step, 28 substeps per call", f"{r['raw_physics_steps_per_s']:,.0f} steps/CPU-s",
+         f"{r['raw_physics_steps_per_s'] * 1e-3:.1f}"),
+        ("batch runner: run_episode, level walk", f"{r['batch_ticks_per_s']:,.0f} ticks/CPU-s",
+         f"{r['batch_ticks_per_s'] * 0.028:.1f}"),
+        ("graph, lockstep, running, no bag", "", f"{r['graph_lockstep_rtf_running']:.2f}"),
+        ("graph, lockstep, running, recording MCAP", "", f"{r['graph_lockstep_rtf_recording']:.2f}"),
+        ("graph, lockstep, one-step walk incl. start-up and stop, recording", "",
+         f"{r['graph_lockstep_rtf_walk_recording']:.2f}"),
+    ]
+    return "\n".join([
+        BEGIN, "## All figures from one run: scripts/benchmark.py", "",
+        f"`scripts/benchmark.py{' --quick' if quick else ''}` on {platform.machine()}, Python "
+        f"{platform.python_version()}, MuJoCo {mujoco.__version__}, {os.cpu_count()} cores shared with other "
+        f"jobs (load average {r['load_before']} before, {r['load_after']} after). Physics and batch runner in "
+        "CPU seconds of one process, alternating (median of "
+        f"{len(r['batch_samples'])}); graph and sweep on the wall clock, so they vary with the load.", "",
+        "| what | rate | real-time factor |", "|---|---|---|",
+        *[f"| {a} | {b} | {c} |" for a, b, c in rows], "",
+        f"- batch runner / raw physics: **{r['batch_to_raw_physics_ratio']:.3f}** "
+        f"(samples: raw {', '.join(f'{x:,.0f}' for x in r['raw_physics_samples'])}; "
+        f"batch {', '.join(f'{x:,.0f}' for x in r['batch_samples'])})",
+        f"- graph start-up (node processes started to the first tick, recording): "
+        f"**{r['graph_startup_s']:.2f} s**; stop {r['graph_stop_s']:.2f} s",
+        f"- sweep of {r['sweep_cells']} one-step walks: {r['sweep_wall_jobs1_s']:.1f} s with --jobs 1, "
+        f"{r['sweep_wall_jobs2_s']:.1f} s with --jobs 2: speed-up **{r['sweep_speedup_jobs2']:.2f}**",
+        "", "![benchmark](figures/benchmark.png)", END])
+
+
+def figure(r: dict, path: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    names = ["raw physics", "batch runner", "graph running", "graph running\n+ MCAP", "graph 1-step walk\n+ MCAP"]
+    rtf = [r["raw_physics_steps_per_s"] * 1e-3, r["batch_ticks_per_s"] * 0.028, r["graph_lockstep_rtf_running"],
+           r["graph_lockstep_rtf_recording"], r["graph_lockstep_rtf_walk_recording"]]
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.bar(names, rtf, color=["0.5", "C0", "C1", "C1", "C2"])
+    for i, v in enumerate(rtf):
+        ax.text(i, v, f"{v:.1f}", ha="center", va="bottom", fontsize=8)
+    ax.set_ylabel("real-time factor")
+    ax.set_title(f"sd2 speed (batch/raw {r['batch_to_raw_physics_ratio']:.2f}, "
+                 f"sweep x{r['sweep_speedup_jobs2']:.2f} on 2 jobs)", fontsize=9)
+    ax.tick_params(axis="x", labelsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--quick", action="store_true", help="fewer repeats (about a minute)")
+    ap.add_argument("--json", default=None, help="write the figures here")
+    ap.add_argument("--no-write", action="store_true", help="do not touch docs/ (default without --quick: write)")
+    a = ap.parse_args(argv)
+    if not os.environ.get("AMENT_PREFIX_PATH"):
+        ap.error("the ROS environment is not set: run `source scripts/env.sh` first")
+    r: dict = {"quick": a.quick, "load_before": load()}
+    r.update(physics_vs_batch(repeats=3 if a.quick else 7, steps=1))
+    print(f"raw physics {r['raw_physics_steps_per_s']:,.0f} steps/CPU-s, batch {r['batch_ticks_per_s']:,.0f} "
+          f"ticks/CPU-s: ratio {r['batch_to_raw_physics_ratio']:.3f}", flush=True)
+    with tempfile.TemporaryDirectory(prefix="sd2_bench_") as td:
+        tmp = Path(td)
+        runs = 1 if a.quick else 3
+        rec = [graph_walk(1, True, tmp) for _ in range(runs)]
+        norec = [graph_walk(1, False, tmp) for _ in range(runs)]
+        med = lambda xs: float(np.median(xs))   # noqa: E731
+        r.update(graph_lockstep_rtf_running=med([x["rtf_running"] for x in norec]),
+                 graph_lockstep_rtf_recording=med([x["rtf_running"] for x in rec]),
+                 graph_lockstep_rtf_walk_recording=med([x["rtf_walk"] for x in rec]),
+                 graph_startup_s=med([x["startup_s"] for x in rec]),
+                 graph_stop_s=med([x["stop_s"] for x in rec]),
+                 graph_runs={"recording": rec, "no_recording": norec})
+        print(f"graph: running RTF {r['graph_lockstep_rtf_running']:.2f} (no bag), "
+              f"{r['graph_lockstep_rtf_recording']:.2f} (recording); one-step walk RTF "
+              f"{r['graph_lockstep_rtf_walk_recording']:.2f}; start-up {r['graph_startup_s']:.2f} s", flush=True)
+        r.update(sweep_speedup(tmp, seeds=2 if a.quick else 4))
+        print(f"sweep: {r['sweep_wall_jobs1_s']:.1f} s (jobs 1) / {r['sweep_wall_jobs2_s']:.1f} s (jobs 2) = "
+              f"{r['sweep_speedup_jobs2']:.2f}", flush=True)
+    r["load_after"] = load()
+    if a.json:
+        atomic_write_text(a.json, json.dumps(r, indent=1) + "\n")
+        print(f"wrote {a.json}")
+    if not a.quick and not a.no_write:
+        figure(r, ROOT / "docs/figures/benchmark.png")
+        replace_section(ROOT / "docs/benchmarks.md", BEGIN, END, section(r, a.quick))
+        print("wrote docs/benchmarks.md and docs/figures/benchmark.png")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
