@@ -42,7 +42,7 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 from sd2_sim import RobotParams, Simulator, Terrain  # noqa: E402
-from sd2_sim.fileio import atomic_write_text, replace_section  # noqa: E402
+from sd2_common.fileio import atomic_write_text, replace_section  # noqa: E402
 
 BEGIN, END = "<!-- benchmark:begin -->", "<!-- benchmark:end -->"
 WALK = {"sim_node": {"slope_deg": 0.0, "seed": 0}, "adaptive_unit": {"mode": "off"}}

@@ -25,11 +25,13 @@ import time
 from datetime import datetime
 from pathlib import Path
 
-os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+from sd2_bringup.backends import BACKENDS, copy_neurons_out, run_batch, scenario_summary
+from sd2_bringup.launcher import LaunchError, Progress, Stack, free_domain_id
+from sd2_bringup.scenarios import SCENARIOS, episodes
+from sd2_common.discovery import local_discovery
+from sd2_common.fileio import write_json
 
-from sd2_bringup.backends import BACKENDS, copy_neurons_out, run_batch, scenario_summary, write_json  # noqa: E402
-from sd2_bringup.launcher import LaunchError, Progress, Stack, free_domain_id  # noqa: E402
-from sd2_bringup.scenarios import SCENARIOS, episodes  # noqa: E402
+local_discovery()
 
 ROOT = Path(__file__).resolve().parents[1]
 def parse_args(argv=None) -> argparse.Namespace:

@@ -9,6 +9,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.slow     # whole static rounds in the batch runner
+
 ROOT = Path(__file__).resolve().parents[1]
 
 

@@ -10,8 +10,6 @@ meanings; scripts/sweep.py calls `run_batch` for every cell.
 """
 from __future__ import annotations
 
-import json
-import math
 import os
 import shutil
 import time
@@ -19,7 +17,7 @@ from pathlib import Path
 from typing import Any, Callable, Optional
 
 from sd2_control.config import gait_from_params
-from sd2_sim.fileio import atomic_write_text
+from sd2_common.fileio import nan_to_none, write_json
 
 from .batch import run_scenario
 from .monitor import RunMonitor
@@ -28,30 +26,6 @@ from .stack_params import write_params_file
 
 BACKENDS = ("graph", "batch")
 DEFAULT_SLOPE = {"level-walk": 0.0, "slope-walk": 5.0, "static": 3.0}
-
-
-def write_json(path: Path, data: dict) -> None:
-    atomic_write_text(path, json.dumps(data, indent=2, allow_nan=False, default=_json_default) + "\n")
-
-
-def _json_default(o):
-    import numpy as np
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    if isinstance(o, (np.floating, np.integer)):
-        return o.item()
-    raise TypeError(f"not JSON serialisable: {type(o)}")
-
-
-def clean_nans(x):
-    """JSON has no NaN: None instead."""
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    if isinstance(x, dict):
-        return {k: clean_nans(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [clean_nans(v) for v in x]
-    return x
 
 
 def scenario_summary(a, backend: str, status: str, error: str, wall: float, results: list[dict],
@@ -68,7 +42,7 @@ def scenario_summary(a, backend: str, status: str, error: str, wall: float, resu
         s = monitor.summary()
         summary.update(s)
         summary["real_time_factor"] = s["sim_time_s"] / wall if wall > 0 else 0.0
-    return clean_nans(summary)
+    return nan_to_none(summary)
 
 
 def copy_neurons_out(a, out: Path) -> None:

@@ -171,7 +171,7 @@ def row_of(cell: Cell, summary: dict) -> dict:
 
 
 def write_csv(path: Path, rows: list[dict], columns: Sequence[str] = COLUMNS) -> None:
-    from sd2_sim.fileio import atomic_write_text
+    from sd2_common.fileio import atomic_write_text
     buf = io.StringIO()
     w = csv.DictWriter(buf, fieldnames=list(columns), lineterminator="\n")
     w.writeheader()
@@ -185,7 +185,7 @@ def run_sweep(cells: Sequence[Cell], out: Path, jobs: Optional[int] = None,
     """Every cell whose OUT/runs/<cell>/summary.json is missing, then
     OUT/results.csv (rows sorted by slope, seed). Returns the rows."""
     import json
-    from sd2_sim.fileio import atomic_write_text
+    from sd2_common.fileio import atomic_write_text
     runs = out / "runs"
     runs.mkdir(parents=True, exist_ok=True)
     todo = [c for c in cells if not (runs / c.name / "summary.json").exists()]

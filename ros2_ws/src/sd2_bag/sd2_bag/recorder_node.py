@@ -1,6 +1,6 @@
 """Recorder node: raw subscriptions to the graph's topics -> rosbag2 MCAP bag.
 
-A thin rclpy shell around :class:`sd2_bringup.mcap_bag.BagWriter`. QoS is
+A thin rclpy shell around :class:`sd2_bag.mcap_bag.BagWriter`. QoS is
 adapted to the publishers as rosbag2 does (reliable / transient local only if
 every publisher offers it); the offered profiles and the type hash go into the
 bag. The log time of a message is this node's clock when the message was
@@ -12,7 +12,6 @@ process are taken and written, then the bag is finished; exit code 0.
 from __future__ import annotations
 
 import importlib
-import os
 import re
 import signal
 import sys
@@ -28,8 +27,9 @@ from rclpy.parameter import Parameter
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSProfile,
                        ReliabilityPolicy)
 from rclpy.signals import SignalHandlerOptions
+from sd2_common.discovery import local_discovery
 
-from sd2_bringup.mcap_bag import DEFAULT_CHUNK_SIZE, BagWriter, QosProfile, qos_profiles_yaml
+from sd2_bag.mcap_bag import DEFAULT_CHUNK_SIZE, BagWriter, QosProfile, qos_profiles_yaml
 
 
 def get_message_class(type_name: str):
@@ -183,7 +183,7 @@ class RecorderNode(Node):
 
 
 def main(args: Optional[List[str]] = None) -> int:
-    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    local_discovery()
     # Own signal handling: on SIGINT/SIGTERM we stop spinning but keep the
     # context alive, so messages already in the process can still be taken.
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
