@@ -4,10 +4,15 @@ SD-2 with several seeds and write docs/reproduction.md and its figures.
 
     python scripts/reproduce_paper.py              # 10 seeds, all experiments
     python scripts/reproduce_paper.py --seeds 3 --only E1,E3
+    python scripts/reproduce_paper.py --jobs 2            # the independent runs on 2 worker processes
+    python scripts/reproduce_paper.py --ray [ADDRESS]     # ... or as Ray tasks (docs/scaling.md)
 
 The experiments run the same cores as the ROS graph, in one loop (the batch
 runner, bit-identical to the lockstep graph), through the same scenario
-definitions as scripts/run_stack.py.
+definitions as scripts/run_stack.py. The runs of different seeds (and of E0's
+slopes, Z's postures) are independent: they go through the sweep engine
+(sd2_bringup.sweep.parallel_map), which returns them in order, so the report
+does not depend on --jobs.
 """
 from __future__ import annotations
 
@@ -27,6 +32,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from sd2_bringup.batch import run_episode, run_scenario  # noqa: E402
+from sd2_bringup.sweep import LOCAL_RAY, parallel_map  # noqa: E402
 from sd2_bringup.scenarios import episodes, scenario_args  # noqa: E402
 from sd2_control.cog import cog_x_over_l  # noqa: E402
 from sd2_control.config import load_gait  # noqa: E402
@@ -35,6 +41,12 @@ ROOT = Path(__file__).resolve().parents[1]
 NEURON_JOINTS = {1: (0, 4), 2: (2,), 3: (6,)}
 NEURON_NAME = {1: "hip pitch pair (torso)", 2: "left ankle pitch", 3: "right ankle pitch"}
 PERIOD = 0.028
+POOL = {"jobs": 1, "ray": None}     # set by main(): how pmap runs independent runs
+
+
+def pmap(fn, items):
+    """[fn(x) for x in items] on the sweep engine's workers, in order."""
+    return parallel_map(fn, items, POOL["jobs"], POOL["ray"])
 
 
 def med_range(xs):
@@ -143,15 +155,20 @@ class Report:
         os.replace(tmp, self.CACHE)
 
 
+def _e0_slope(job):
+    tmp, slope = job
+    a = scenario_args("level-walk" if slope == 0 else "slope-walk", slope=slope, steps=1, seed=0)
+    ep = next(episodes(a, tmp / f"e0_{slope}"))
+    r = run_episode(ep.params, max_ticks=2100, stop_steps=1, record=True)
+    return xl_trace(r.trace), (r.summary["cog_x_over_l_by_pp"][2], r.summary["fell"])
+
+
 def e0(rep: Report, tmp: Path):
     """Level gait vs slopes, no learning (Fig. 5)."""
     traces, pp2 = {}, {}
-    for slope in (0.0, 3.0, 5.0, 7.0, -3.0):
-        a = scenario_args("level-walk" if slope == 0 else "slope-walk", slope=slope, steps=1, seed=0)
-        ep = next(episodes(a, tmp / f"e0_{slope}"))
-        r = run_episode(ep.params, max_ticks=2100, stop_steps=1, record=True)
-        traces[slope] = xl_trace(r.trace)
-        pp2[slope] = (r.summary["cog_x_over_l_by_pp"][2], r.summary["fell"])
+    slopes = (0.0, 3.0, 5.0, 7.0, -3.0)
+    for slope, (tr, v) in zip(slopes, pmap(_e0_slope, [(tmp, s) for s in slopes])):
+        traces[slope], pp2[slope] = tr, v
     fig, ax = plt.subplots(figsize=(8, 4))
     ax.plot(traces[0.0], "k-.", lw=1, label="level")
     ax.plot(traces[5.0], "C0-", lw=1, label="+5 deg")
@@ -169,19 +186,25 @@ def e0(rep: Report, tmp: Path):
                         f"X/L at PP2 measured from the gauges: {m}.\n")
 
 
+def _e1_seed(job):
+    tmp, s, keep = job
+    r3, m3, n3, _ = static_round(tmp, 3.0, s, f"s3_{s}")
+    r7, m7, _, _ = static_round(tmp, 7.0, s, f"s7_{s}")
+    r37, _, n37, _ = static_round(tmp, 7.0, s, f"c37_{s}", neurons_in=n3)
+    c5, mc5, _, _ = static_round(tmp, 5.0, s, f"c5_{s}", neurons_in=n37)
+    f5, _, _, _ = static_round(tmp, 5.0, s, f"f5_{s}")
+    return r3, r7, r37, c5, f5, ({"s3": m3[0], "s7": m7[0], "c5": mc5[0]} if keep else None)
+
+
 def e1_e2_e3(rep: Report, tmp: Path):
     res = {k: [] for k in ("s3", "s7", "c3_7", "c5", "f5")}
     mons = {}
-    for s in rep.seeds:
-        r3, m3, n3, _ = static_round(tmp, 3.0, s, f"s3_{s}")
-        r7, m7, _, _ = static_round(tmp, 7.0, s, f"s7_{s}")
-        r37, _, n37, _ = static_round(tmp, 7.0, s, f"c37_{s}", neurons_in=n3)
-        c5, mc5, _, _ = static_round(tmp, 5.0, s, f"c5_{s}", neurons_in=n37)
-        f5, _, _, _ = static_round(tmp, 5.0, s, f"f5_{s}")
+    runs = pmap(_e1_seed, [(tmp, s, s == rep.seeds[0]) for s in rep.seeds])
+    for s, (r3, r7, r37, c5, f5, m) in zip(rep.seeds, runs):
         res["s3"].append(r3[0]); res["s7"].append(r7[0]); res["c3_7"].append(r37[0])
         res["c5"].append(c5[0]); res["f5"].append(f5[0])
         if s == rep.seeds[0]:
-            mons = {"s3": m3[0], "s7": m7[0], "c5": mc5[0]}
+            mons = m
         print(f"  seed {s}: 3deg {r3[0]['training_steps']}, 7deg {r7[0]['training_steps']}, "
               f"5deg carried {c5[0]['training_steps']} fresh {f5[0]['training_steps']}", flush=True)
     plot_training(mons["s3"], rep.fig("e1_fig8.png"), "E1 (Fig. 8): first round at PP2 on 3 deg")
@@ -253,13 +276,16 @@ def sensitivity(rep: Report, tmp: Path):
                      "; ".join(rows) + f"; df noise sigma {sigma:.2f} N per setpoint", "held posture +1 deg, 300 setpoints"))
 
 
+def _literal_seed(job):
+    tmp, s = job
+    r, _, _, _ = static_round(tmp, 3.0, s, f"lit_{s}", extra={"adaptive_unit": {
+        "train_every": 1, "df_window": 1, "disable_swing_ankle": False, "max_training_steps": 6000}})
+    return r[0]
+
+
 def literal(rep: Report, tmp: Path):
     """The paper's schedule taken literally: a training step every setpoint."""
-    res = []
-    for s in rep.seeds[:5]:
-        r, _, _, _ = static_round(tmp, 3.0, s, f"lit_{s}", extra={"adaptive_unit": {
-            "train_every": 1, "df_window": 1, "disable_swing_ankle": False, "max_training_steps": 6000}})
-        res.append(r[0])
+    res = pmap(_literal_seed, [(tmp, s) for s in rep.seeds[:5]])
     conv = sum(1 for r in res if r["converged"] and not r["fell"])
     fell = sum(1 for r in res if r["fell"])
     rep.rows.append(("E1-literal", "as E1, a training step every setpoint, swing ankle enabled",
@@ -267,15 +293,20 @@ def literal(rep: Report, tmp: Path):
                      f"{med_range([r['training_steps'] for r in res])}", f"{len(res)} seeds, max 6000 steps"))
 
 
+def _downhill_seed(job):
+    tmp, s = job
+    r3, _, n3, _ = static_round(tmp, 3.0, s, f"d_up_{s}")
+    r, _, _, _ = static_round(tmp, -3.0, s, f"d_{s}")
+    c, _, _, _ = static_round(tmp, -3.0, s, f"dc_{s}", neurons_in=n3)
+    return r[0], c[0]
+
+
 def downhill(rep: Report, tmp: Path):
     """Static learning at PP2 on a downhill slope (the paper's down pair of
     direction neurons, ud = 0), fresh neurons and carried from 3 deg uphill."""
     res, carried = [], []
-    for s in rep.seeds:
-        r3, _, n3, _ = static_round(tmp, 3.0, s, f"d_up_{s}")
-        r, _, _, _ = static_round(tmp, -3.0, s, f"d_{s}")
-        c, _, _, _ = static_round(tmp, -3.0, s, f"dc_{s}", neurons_in=n3)
-        res.append(r[0]); carried.append(c[0])
+    for r, c in pmap(_downhill_seed, [(tmp, s) for s in rep.seeds]):
+        res.append(r); carried.append(c)
     def conv(rs): return sum(1 for r in rs if r["converged"] and not r["fell"])
     n = len(res)
     rep.rows.append(("E1-down", "static, PP2, -3 deg (downhill), first round", "(not in the paper)",
@@ -286,14 +317,19 @@ def downhill(rep: Report, tmp: Path):
                      f"{n} seeds"))
 
 
+def _e4_seed(job):
+    tmp, s, keep = job
+    rounds, mons, _, _ = static_round(tmp, 3.0, s, f"e4_{s}", rounds=5)
+    return rounds, (mons[-1] if keep else None)
+
+
 def e4(rep: Report, tmp: Path):
     per_round = []   # seed -> list of round dicts
     last_mon = None
-    for s in rep.seeds:
-        rounds, mons, _, _ = static_round(tmp, 3.0, s, f"e4_{s}", rounds=5)
+    for s, (rounds, mon) in zip(rep.seeds, pmap(_e4_seed, [(tmp, s, s == rep.seeds[0]) for s in rep.seeds])):
         per_round.append(rounds)
         if s == rep.seeds[0]:
-            last_mon = mons[-1]
+            last_mon = mon
     plot_training(last_mon, rep.fig("e4_fig12.png"), "E4 (Fig. 12): fifth round, 3 deg")
     lines = []
     for i in range(5):
@@ -314,35 +350,42 @@ def e4(rep: Report, tmp: Path):
                         + "\n".join(lines) + "\n")
 
 
+E5_STAGES = [7.0, 10.0, 13.0, 16.0, 20.0]
+
+
+def _e5_seed(job):
+    tmp, s = job
+    gait_file = ""
+    neurons = None
+    log = []
+    for i, slope in enumerate(E5_STAGES):
+        extra = {}
+        if gait_file:
+            q0 = load_gait(gait_file).pps[2]
+            extra = {"gait_memory": {"gait_file": gait_file, "hold_from_start": True},
+                     "adaptive_unit": {"gait_file": gait_file, "settle_setpoints": 36},
+                     "sim_node": {"initial_positions": [float(x) for x in q0]}}
+        rounds, mons, n_out, res = static_round(tmp, slope, s, f"e5_{s}_{i}", neurons_in=neurons, extra=extra)
+        r = rounds[0]
+        log.append((slope, r["training_steps"], r["converged"], r["fell"]))
+        if r["fell"] or not r["converged"]:
+            break
+        neurons = n_out
+        g = res[0].memory.current_gait
+        gait_file = str(tmp / f"e5_{s}_{i}" / "learned_pp2.yaml")
+        import yaml
+        d = g.to_dict()
+        with open(gait_file, "w") as f:
+            yaml.safe_dump(d, f)
+    return log
+
+
 def e5(rep: Report, tmp: Path):
     """20 deg: the slope raised in stages, each stage placed directly in the PP2
     learned on the previous one (the level gait cannot stand on 20 deg)."""
-    stages = [7.0, 10.0, 13.0, 16.0, 20.0]
-    outcome = []
-    for s in rep.seeds[:3]:
-        gait_file = ""
-        neurons = None
-        log = []
-        for i, slope in enumerate(stages):
-            extra = {}
-            if gait_file:
-                q0 = load_gait(gait_file).pps[2]
-                extra = {"gait_memory": {"gait_file": gait_file, "hold_from_start": True},
-                         "adaptive_unit": {"gait_file": gait_file, "settle_setpoints": 36},
-                         "sim_node": {"initial_positions": [float(x) for x in q0]}}
-            rounds, mons, n_out, res = static_round(tmp, slope, s, f"e5_{s}_{i}", neurons_in=neurons, extra=extra)
-            r = rounds[0]
-            log.append((slope, r["training_steps"], r["converged"], r["fell"]))
-            if r["fell"] or not r["converged"]:
-                break
-            neurons = n_out
-            g = res[0].memory.current_gait
-            gait_file = str(tmp / f"e5_{s}_{i}" / "learned_pp2.yaml")
-            import yaml
-            d = g.to_dict()
-            with open(gait_file, "w") as f:
-                yaml.safe_dump(d, f)
-        outcome.append(log)
+    stages = E5_STAGES
+    outcome = pmap(_e5_seed, [(tmp, s) for s in rep.seeds[:3]])
+    for s, log in zip(rep.seeds, outcome):
         print(f"  E5 seed {s}: {log}", flush=True)
     reached = [max((st for st, _, c, f in log if c and not f), default=None) for log in outcome]
     rep.rows.append(("E5", "trained robot on 20 deg", "stabilised quickly",
@@ -354,24 +397,32 @@ def e5(rep: Report, tmp: Path):
                         "\n".join(f"- seed {s}: {log}" for s, log in zip(rep.seeds, outcome)) + "\n")
 
 
+def _e6_seed(job):
+    tmp, s, n_learn, keep = job
+    a = scenario_args("pseudo-dynamic", slope=5.0, rounds=n_learn + 2, seed=s)
+    (tmp / f"e6_{s}").mkdir(parents=True, exist_ok=True)
+    recs = run_scenario(list(episodes(a, tmp / f"e6_{s}")), record=True)
+    level = xl_trace(recs[0].trace)[:2000]
+    traces = [level, xl_trace(recs[1].trace)[:2000]] if len(recs) > 1 else [level]
+    if len(recs) > 2:
+        x = xl_trace(recs[2].trace)
+        traces += [x[i * 2000:(i + 1) * 2000] for i in range(len(x) // 2000)]
+    d = [float(np.nanmean(np.abs(tr - level[:len(tr)]))) for tr in traces]
+    # what the figures need of the first seed's runs: the setpoints (the traces above)
+    setpoints = [r.trace["setpoint"] for r in recs] if keep else None
+    return d, (traces if keep else None), setpoints
+
+
 def e6(rep: Report, tmp: Path, n_learn: int = 20):
     dists = []
     keep = None
-    for s in rep.seeds[:5]:
-        a = scenario_args("pseudo-dynamic", slope=5.0, rounds=n_learn + 2, seed=s)
-        (tmp / f"e6_{s}").mkdir(parents=True, exist_ok=True)
-        recs = run_scenario(list(episodes(a, tmp / f"e6_{s}")), record=True)
-        level = xl_trace(recs[0].trace)[:2000]
-        traces = [level, xl_trace(recs[1].trace)[:2000]] if len(recs) > 1 else [level]
-        if len(recs) > 2:
-            x = xl_trace(recs[2].trace)
-            traces += [x[i * 2000:(i + 1) * 2000] for i in range(len(x) // 2000)]
-        d = [float(np.nanmean(np.abs(tr - level[:len(tr)]))) for tr in traces]
+    seeds = rep.seeds[:5]
+    for s, (d, traces, setpoints) in zip(seeds, pmap(_e6_seed, [(tmp, s, n_learn, s == seeds[0]) for s in seeds])):
         dists.append(d)
         if keep is None:
-            keep = (traces, recs)
+            keep = (traces, setpoints)
         print(f"  E6 seed {s}: distance per round {[round(x, 3) for x in d]}", flush=True)
-    traces, recs = keep
+    traces, setpoints = keep
     fig, ax = plt.subplots(figsize=(8, 4))
     k = lambda a: np.convolve(a, np.ones(25) / 25, mode="same")
     ax.plot(k(traces[0]), "k-.", label="round 1: level")
@@ -382,9 +433,9 @@ def e6(rep: Report, tmp: Path, n_learn: int = 20):
     ax.set_xlabel("setpoint in the step"); ax.set_ylabel("X/L (25-setpoint moving average)")
     ax.legend(fontsize=8); ax.set_title("E6 (Fig. 14): pseudo-dynamic learning on 5 deg")
     fig.tight_layout(); fig.savefig(rep.fig("e6_fig14.png"), dpi=110); plt.close(fig)
-    if len(recs) > 2:
-        sp = recs[2].trace["setpoint"]
-        lv = recs[0].trace["setpoint"][:2000]
+    if len(setpoints) > 2:
+        sp = setpoints[2]
+        lv = setpoints[0][:2000]
         last = sp[-2000:] if len(sp) >= 2000 else sp
         fig, ax = plt.subplots(2, 2, figsize=(9, 5), sharex=True)
         for a_, j, name in zip(ax.flat, (0, 2, 4, 6), ("left hip pitch", "left ankle pitch", "right hip pitch",
@@ -436,7 +487,14 @@ def main(argv=None) -> int:
                          "LIT (paper-literal schedule), E4, E5, E6")
     ap.add_argument("--notes", default=str(ROOT / "docs" / "reproduction_notes.md"),
                     help="markdown inserted after the table (discussion)")
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="worker processes for the independent runs (default 1: this process; 0: all cores)")
+    ap.add_argument("--ray", nargs="?", const=LOCAL_RAY, default=None, metavar="ADDRESS",
+                    help="the independent runs as Ray tasks: a local instance, or the cluster at ADDRESS")
     a = ap.parse_args(argv)
+    if a.jobs < 0:
+        ap.error("--jobs must be >= 0")
+    POOL.update(jobs=a.jobs or None, ray=a.ray)
     rep = Report(list(range(a.seeds)))
     only = {x.strip().upper() for x in a.only.split(",")}
     t0 = time.monotonic()
