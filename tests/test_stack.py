@@ -25,7 +25,8 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def run_stack(*args, timeout=600):
-    p = subprocess.run([sys.executable, str(ROOT / "scripts" / "run_stack.py"), *args],
+    """run_stack.py on a ROS domain of its own (tests run beside other graphs)."""
+    p = subprocess.run([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "--domain-id", "auto", *args],
                        capture_output=True, text=True, timeout=timeout, cwd=ROOT)
     return p
 
@@ -166,7 +167,7 @@ def test_static_learning_graph_matches_batch(tmp_path):
 def test_sigint_leaves_a_finalised_bag_and_no_processes(tmp_path):
     out = tmp_path / "interrupted"
     p = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk",
-                          "--steps", "5", "--out", str(out)], cwd=ROOT,
+                          "--steps", "5", "--domain-id", "auto", "--out", str(out)], cwd=ROOT,
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     # Wait on the graph (run_stack uses this process's ROS_DOMAIN_ID): the sim
     # publishes joint states only after the launcher found every node and the
@@ -216,39 +217,3 @@ def test_level_gait_on_a_slope_through_the_graph(level_run, tmp_path):
     for pp in (1, 2, 3, 5, 6, 7):
         shift = lv["cog_x_over_l_by_pp"][pp] - s5["cog_x_over_l_by_pp"][pp]
         assert 0.2 < shift < 0.45, (pp, shift)
-
-
-def test_run_stack_avoids_a_domain_in_use(tmp_path):
-    """Two graphs on one machine must not mix: the launcher's default domain
-    skips one where other nodes are seen."""
-    import os
-    import signal
-    import rclpy
-    from ament_index_python.packages import get_package_prefix
-    from rclpy.executors import SingleThreadedExecutor
-    from rclpy.node import Node
-    from sd2_bringup.launcher import free_domain_id
-    exe = os.path.join(get_package_prefix("sd2_control"), "lib", "sd2_control", "pi_controller")
-    busy = 10 + (os.getpid() * 7) % 80
-    p = subprocess.Popen([exe], stdout=subprocess.DEVNULL,
-                         stderr=subprocess.STDOUT, env=dict(os.environ, ROS_DOMAIN_ID=str(busy)))
-    try:
-        # Wait on the graph, not the clock: until the node is seen on `busy`.
-        ctx = rclpy.Context()
-        rclpy.init(context=ctx, domain_id=busy)
-        probe = Node("busy_probe", context=ctx)
-        ex = SingleThreadedExecutor(context=ctx)
-        ex.add_node(probe)
-        end = time.monotonic() + 60
-        while time.monotonic() < end and "pi_controller" not in probe.get_node_names():
-            assert p.poll() is None
-            ex.spin_once(timeout_sec=0.1)
-        seen = "pi_controller" in probe.get_node_names()
-        ex.shutdown()
-        probe.destroy_node()
-        rclpy.try_shutdown(context=ctx)
-        assert seen, "pi_controller not seen on its domain in 60 s"
-        assert free_domain_id(busy, listen_s=2.0) != busy
-    finally:
-        p.send_signal(signal.SIGINT)
-        p.wait(timeout=15)

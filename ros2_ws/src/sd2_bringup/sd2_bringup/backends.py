@@ -10,14 +10,13 @@ meanings; scripts/sweep.py calls `run_batch` for every cell.
 """
 from __future__ import annotations
 
-import os
-import shutil
+import json
 import time
 from pathlib import Path
 from typing import Any, Callable, Optional
 
 from sd2_control.config import gait_from_params
-from sd2_common.fileio import nan_to_none, write_json
+from sd2_common.fileio import nan_to_none
 
 from .batch import run_scenario
 from .monitor import RunMonitor
@@ -45,14 +44,6 @@ def scenario_summary(a, backend: str, status: str, error: str, wall: float, resu
     return nan_to_none(summary)
 
 
-def copy_neurons_out(a, out: Path) -> None:
-    """--neurons-out: the last neuron file the run wrote."""
-    if a.neurons_out:
-        last = sorted(out.glob("neurons_*.json"), key=os.path.getmtime)
-        if last:
-            shutil.copyfile(last[-1], a.neurons_out)
-
-
 def prepare_episode(ep) -> Path:
     """What the launcher does before it starts an episode's nodes: the robot
     in the home posture of the gait it will walk (PP0), unless given."""
@@ -62,16 +53,17 @@ def prepare_episode(ep) -> Path:
     return ep
 
 
-def run_batch(a, out: Path, progress: Optional[Callable] = None) -> tuple[RunMonitor, list[dict]]:
-    """The scenario's episodes through the batch runner; params files as the
-    launcher writes them. Returns the monitor and one dict per episode
-    (label, stop_reason) as the launcher's `episodes` list."""
+def run_batch(a, out: Path, progress: Optional[Callable] = None,
+              eps: Optional[list] = None) -> tuple[RunMonitor, list[dict]]:
+    """The scenario's episodes (default: scenarios.episodes(a, out))
+    through the batch runner; params files as the launcher writes them.
+    Returns the monitor and one dict per episode (label, stop_reason) as the
+    launcher's `episodes` list."""
     monitor = RunMonitor()
-    eps = []
-    for ep in episodes(a, out):
+    eps = list(episodes(a, out)) if eps is None else eps
+    for ep in eps:
         prepare_episode(ep)
         write_params_file(ep.params, out / f"params{('_' + ep.label) if ep.label else ''}.yaml")
-        eps.append(ep)
     res = run_scenario(eps, progress=progress, monitor=monitor)
     return monitor, [{"label": ep.label, "stop_reason": r.stop_reason} for ep, r in zip(eps, res)]
 
@@ -88,6 +80,6 @@ def run_batch_to_folder(a, out: Path) -> dict[str, Any]:
     except (ValueError, FileNotFoundError) as e:
         status, error = "error", str(e)
     summary = scenario_summary(a, "batch", status, error, time.monotonic() - wall0, results, {}, monitor)
-    copy_neurons_out(a, out)
-    write_json(out / "summary.json", summary)
-    return summary
+    from .launcher import write_results     # the one results writer (imports rclpy; no node is made)
+    write_results(out, summary, a.neurons_out)
+    return json.loads((out / "summary.json").read_text())
