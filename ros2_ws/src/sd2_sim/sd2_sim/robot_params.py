@@ -231,6 +231,12 @@ class RobotParams:
         return (self.ankle_pitch_height + self.ankle_link_length + self.leg_length
                 + self.hip_link_length)
 
+    @property
+    def total_mass(self) -> float:
+        """Return the robot's mass (kg): torso and both legs."""
+        return self.torso_mass + 2 * (self.hip_link_mass + self.leg_mass
+                                      + self.ankle_link_mass + self.foot_mass)
+
     def noise_free(self) -> "RobotParams":
         """Return the same robot with ideal sensors (no noise, no bias, no quantisation)."""
         return replace(self, pot_noise_std=0.0, pot_bits=0, gauge_noise_std=0.0,
