@@ -82,7 +82,7 @@ def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
         prev = a.neurons_in or ""
         for r in range(1, a.rounds + 1):
             nout = str(out / f"neurons_round{r}.json")
-            p = layer(base, sim_node=terrain(slope),
+            p = layer(base, sim_node={**terrain(slope), "round": r},
                       gait_memory={"hold_pp": a.pp, "wait_for_corrections": lock, "slope_deg": slope,
                                    "learned_gaits_file": str(out / f"learned_gaits_round{r}.yaml")},
                       adaptive_unit={"mode": "static", "pp": a.pp, "round": r,
@@ -93,12 +93,12 @@ def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
             prev = nout
     elif a.scenario == "pseudo-dynamic":
         slope = a.slope if a.slope is not None else 5.0
-        yield Episode(layer(base, sim_node=terrain(0.0)), stop_steps=1, label="round1_level",
+        yield Episode(layer(base, sim_node={**terrain(0.0), "round": 1}), stop_steps=1, label="round1_level",
                       max_sim_time=STEP_TIME + 60)
-        yield Episode(layer(base, sim_node=terrain(slope)), stop_steps=1, label="round2_slope",
+        yield Episode(layer(base, sim_node={**terrain(slope), "round": 2}), stop_steps=1, label="round2_slope",
                       max_sim_time=STEP_TIME + 60)
         steps = a.rounds - 2
-        p = layer(base, sim_node=terrain(slope),
+        p = layer(base, sim_node={**terrain(slope), "round": 3},
                   gait_memory={"wait_for_corrections": lock, "slope_deg": slope,
                                "learned_gaits_file": str(out / "learned_gaits.yaml")},
                   adaptive_unit={**PSEUDO_DYNAMIC, "round": 3,

@@ -7,7 +7,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from sd2_control.config import load_gait
-from sd2_sim.params import ParamSpec, dataclass_specs, resolve
+from sd2_sim.params import ParamSpec, dataclass_specs, resolve, round_seed
 
 from .adaptive_unit import AdaptiveUnit, AUParams
 from .driver import MODES, DriverConfig, LearningDriver
@@ -20,7 +20,7 @@ AU_SPECS: dict[str, ParamSpec] = {
     **dataclass_specs(DriverConfig, ranges={
         "pp": (0, 7), "settle_setpoints": (0, 100000), "max_training_steps": (1, 10**7),
         "train_every": (1, 1000), "df_window": (1, 1000)}),
-    "seed": (0, "selection-noise seed", (0, 2**31 - 1)),
+    "seed": (0, "run seed; the selection noise of round r uses round_seed(seed, r)", (0, 2**31 - 1)),
     "round": (1, "training round number (neurons carried between rounds by file)", (1, 100000)),
     "neurons_in": ("", "JSON of neuron values to start from (empty: all zero, paper STEP 1)", None),
     "neurons_out": ("", "JSON the neuron values are written to at the end of the round", None),
@@ -29,18 +29,12 @@ AU_SPECS: dict[str, ParamSpec] = {
 }
 
 
-def round_seed(seed: int, rnd: int) -> int:
-    """Each round's selection noise comes from its own stream: round r of
-    seed s is the same whether the rounds run in one process or many."""
-    return int(np.random.SeedSequence([seed, rnd]).generate_state(1)[0] & 0x7FFFFFFF)
-
-
 def au_from_params(values: Mapping[str, Any] | None) -> tuple[dict, LearningDriver]:
     p = resolve(AU_SPECS, values, "adaptive_unit")
     if p["mode"] not in MODES:
         raise ValueError(f"adaptive_unit: mode must be one of {MODES}")
     au_params = AUParams(**{k: p[k] for k in AUParams.__dataclass_fields__ if k in p})
-    au = AdaptiveUnit(au_params, seed=round_seed(p["seed"], p["round"]))
+    au = AdaptiveUnit(au_params, seed=round_seed(p["seed"], p["round"], "adaptive_unit"))
     if p["neurons_in"]:
         if not os.path.exists(p["neurons_in"]):
             raise FileNotFoundError(f"adaptive_unit: neurons_in {p['neurons_in']} does not exist")

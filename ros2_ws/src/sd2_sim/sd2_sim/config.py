@@ -6,7 +6,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from .params import ParamSpec, dataclass_specs, resolve
+from .params import ParamSpec, dataclass_specs, resolve, round_seed
 from .robot_params import RobotParams
 from .terrain import KINDS, MAX_SLOPE_DEG, Terrain
 
@@ -20,7 +20,8 @@ SIM_SPECS: dict[str, ParamSpec] = {
     "course_start": (0.3, "m along x where the course turns into the slope", (-10.0, 100.0)),
     "start_x": (0.0, "m, where along the ground the robot stands at reset", (-100.0, 100.0)),
     "initial_positions": ([], "rad, 8 joint angles at reset (empty: zeros; the launcher passes the gait's PP0)", None),
-    "seed": (0, "sensor-noise seed", (0, 2**31 - 1)),
+    "seed": (0, "run seed; the sensor noise of round r uses round_seed(seed, r)", (0, 2**31 - 1)),
+    "round": (1, "round number of the run (a fresh sensor-noise stream per round)", (1, 100000)),
     "lockstep": (True, "advance only when the command for the current time arrived", None),
     "real_time_factor": (1.0, "paced mode: sim seconds per wall second", (0.01, 100.0)),
     "time_offset": (0.0, "s added to sim time in every stamp (continues /clock across rounds)", (0.0, 1e7)),
@@ -74,4 +75,5 @@ def sim_setup(values: Mapping[str, Any] | None, q0_default: np.ndarray | None = 
         q0 = np.asarray(q0_default, float)
     else:
         q0 = np.zeros(8)
-    return SimSetup(p, robot_params_from(p), terrain_from(p), q0, float(p["start_x"]), int(p["seed"]))
+    seed = round_seed(p["seed"], p["round"], "sim_node")
+    return SimSetup(p, robot_params_from(p), terrain_from(p), q0, float(p["start_x"]), seed)

@@ -82,3 +82,20 @@ def resolve(specs: Mapping[str, ParamSpec], values: Mapping[str, Any] | None,
                     raise ValueError(f"{node}: parameter {name}={x} outside [{rng[0]}, {rng[1]}]")
         out[name] = v
     return out
+
+
+# Random streams derived from a run's seed, one per consumer (round_seed).
+SEED_STREAMS = ("adaptive_unit", "sim_node")
+
+
+def round_seed(seed: int, rnd: int, stream: str) -> int:
+    """The seed `stream` uses in round `rnd` of a run with `seed`:
+    SeedSequence([seed, rnd, index of stream in SEED_STREAMS]), first word,
+    31 bits. Every round gets fresh sensor and selection noise, the two
+    streams are independent, and round r of seed s is the same whether the
+    rounds run in one process (batch runner) or in fresh processes (graph)."""
+    import numpy as np
+    if stream not in SEED_STREAMS:
+        raise ValueError(f"stream must be one of {SEED_STREAMS}, got {stream!r}")
+    words = np.random.SeedSequence([int(seed), int(rnd), SEED_STREAMS.index(stream)]).generate_state(1)
+    return int(words[0] & 0x7FFFFFFF)
