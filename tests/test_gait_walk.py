@@ -59,7 +59,7 @@ def test_gait_file_validates_and_matches_the_design(gait):
 
 def test_pi_yaml_equals_pi_specs_defaults():
     y = yaml.safe_load(dg.PI_FILE.read_text())["pi_controller"]["ros__parameters"]
-    for name in ("p", "i", "control_period", "u_min", "u_max", "antiwindup_strategy"):
+    for name in ("p", "i", "control_period", "u_min", "u_max", "antiwindup_strategy", "deadband", "settle_periods"):
         assert y[name] == PI_SPECS[name][0], name
     assert y["control_period"] == 0.028
 

@@ -159,3 +159,82 @@ def test_watchdog_decisions():
         InputWatchdog(timeout=0.0)
     with pytest.raises(ValueError):
         wd.check(math.nan, 0.0, 0.0)
+
+
+# ---- in-position deadband (docs/servo.md) ----------------------------------
+
+COUNT = 0.01   # rad per count of the toy plant's quantised sensor
+
+
+def simulate_quantised(ctrl: PIController, setpoints, K: float = 1.0, load: float = 3.0,
+                       friction: float = 0.01, substeps: int = 28):
+    """Geared drive qdot = K (u - load) that sticks while |u - load| <= friction
+    (the gearbox's dry friction, in volts), read by a quantised sensor (round to
+    COUNT): the PI only ever sees whole counts."""
+    q = 0.0
+    qs, ys, us = [], [], []
+    for r in setpoints:
+        y = round(q / COUNT) * COUNT
+        u = ctrl.compute(np.array([r]), np.array([y]), DT)[0]
+        drive = u - load
+        drive = 0.0 if abs(drive) <= friction else drive - math.copysign(friction, drive)
+        for _ in range(substeps):
+            q += DT / substeps * K * drive
+        qs.append(q); ys.append(y); us.append(u)
+    return np.array(qs), np.array(ys), np.array(us)
+
+
+def test_quantised_plant_limit_cycles_with_the_plain_pi_and_settles_with_the_deadband():
+    r = np.full(3000, 0.3 * COUNT)       # a setpoint between two counts: the reading can never equal it
+    plain = PIController(n_joints=1, p=20.0, i=10.0)
+    inpos = PIController(n_joints=1, p=20.0, i=10.0, deadband=COUNT, settle_periods=8)
+    _, y0, u0 = simulate_quantised(plain, r)
+    q1, y1, u1 = simulate_quantised(inpos, r)
+    tail = slice(2000, None)             # after 56 s
+    # Plain PI: the integral hunts between counts forever; the reading flips and
+    # the command jumps by p * count = 0.2 V at every flip (a limit cycle).
+    assert np.count_nonzero(np.diff(y0[tail])) > 20
+    assert np.ptp(u0[tail]) > 0.2
+    # Deadband: the joint comes to rest within one count and nothing moves any more.
+    assert np.count_nonzero(np.diff(y1[tail])) == 0
+    assert np.ptp(u1[tail]) == 0.0 and np.ptp(q1[tail]) == 0.0
+    assert abs(y1[-1] - r[-1]) <= COUNT
+    assert abs(u1[-1] - 3.0) <= 0.01     # the integral holds the load (within the friction)
+
+
+def test_deadband_leaves_a_moving_setpoint_to_the_plain_pi():
+    ramp = np.linspace(0.0, 0.5, 400)    # 1.25 counts per period: always moving
+    plain = PIController(n_joints=1, p=20.0, i=10.0)
+    inpos = PIController(n_joints=1, p=20.0, i=10.0, deadband=COUNT, settle_periods=8)
+    _, _, u0 = simulate_quantised(plain, ramp)
+    _, _, u1 = simulate_quantised(inpos, ramp)
+    assert np.array_equal(u0[8:], u1[8:])   # identical once the history is 8 periods long
+    # ... and 0 deadband is exactly the control_toolbox law.
+    zero = PIController(n_joints=1, p=20.0, i=10.0, deadband=0.0)
+    _, _, u2 = simulate_quantised(zero, ramp)
+    assert np.array_equal(u0, u2)
+
+
+def test_sub_count_setpoint_steps_move_the_joint_in_whole_counts():
+    """dq = a fifth of a count every 4 periods (the adaptive unit's static
+    schedule): the joint stands still until the setpoint has left the band, then
+    moves by one count at a time."""
+    steps = np.repeat(np.arange(60) * 0.2 * COUNT, 4)
+    r = np.concatenate([np.zeros(400), steps + 0.0])
+    inpos = PIController(n_joints=1, p=20.0, i=10.0, deadband=COUNT, settle_periods=8)
+    _, y, _ = simulate_quantised(inpos, r)
+    moves = np.diff(y[400:]) / COUNT
+    assert set(np.round(moves[moves != 0]).astype(int)) <= {1}   # only whole counts, forward
+    at = np.flatnonzero(moves)
+    # 60 fifths = 12 counts of setpoint: 12 one-count moves (measured: every 19-21
+    # periods, i.e. one per 5 dq steps), the reading within one count of the setpoint.
+    assert len(at) == 12
+    assert np.all((np.diff(at) >= 16) & (np.diff(at) <= 24))
+    assert abs(y[-1] - r[-1]) <= COUNT + 1e-12
+
+
+def test_deadband_validation():
+    with pytest.raises(ValueError):
+        PIController(p=1.0, i=1.0, deadband=-0.1)
+    with pytest.raises(ValueError):
+        PIController(p=1.0, i=1.0, deadband=0.01, settle_periods=0)

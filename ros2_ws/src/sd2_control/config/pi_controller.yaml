@@ -9,4 +9,6 @@ pi_controller:
     u_max: 12.0
     antiwindup_strategy: back_calculation
     tracking_time_constant: 0.0
+    deadband: [0.0012783, 0.0012783, 0.0012783, 0.0012783, 0.0012783, 0.0012783, 0.0012783, 0.0012783]
+    settle_periods: 8
     control_period: 0.028

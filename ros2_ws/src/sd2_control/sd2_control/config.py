@@ -27,6 +27,13 @@ PI_SPECS: dict[str, ParamSpec] = {
     "u_max": (12.0, "command clamp, V (the amplifier's +12 V)", (0.0, 1e3)),
     "antiwindup_strategy": ("back_calculation", f"one of {ANTIWINDUP_STRATEGIES}", None),
     "tracking_time_constant": (0.0, "s, back-calculation T_t (0: p/i)", (0.0, 100.0)),
+    # In-position deadband (docs/servo.md): one potentiometer count (300 deg /
+    # 4096 = 1.278 mrad) on every joint, once its setpoint has stayed within it
+    # for 8 periods (224 ms). Holding a posture the loop then stops hunting
+    # between counts and feeding their noise into the motors: df sigma at PP2
+    # 4.6 N -> ~1.3 N; walking (setpoints moving) is the plain PI.
+    "deadband": ([0.0012783] * 8, "rad, in-position dead zone on the error (1 or 8 values; 0: plain PI)", (0.0, 0.1)),
+    "settle_periods": (8, "periods the setpoint must stay within deadband before the dead zone applies", (1, 1000)),
     "control_period": (0.028, "s, dt of the PI law (= the setpoint period)", (0.0005, 1.0)),
     "joint_state_timeout": (0.5, "s without joint states before commanding zero", (0.001, 60.0)),
     "lockstep": (True, "answer each joint state with the command for its stamp", None),
@@ -69,14 +76,15 @@ def pi_from_params(values: Mapping[str, Any] | None) -> tuple[dict, PIController
     if p["antiwindup_strategy"] not in ANTIWINDUP_STRATEGIES:
         raise ValueError(f"pi_controller: antiwindup_strategy must be one of {ANTIWINDUP_STRATEGIES}")
     gains = {}
-    for k in ("p", "i"):
+    for k in ("p", "i", "deadband"):
         v = np.asarray(p[k], float)
         if v.shape not in ((1,), (8,)):
             raise ValueError(f"pi_controller: {k} needs 1 or 8 values, got {len(v)}")
         gains[k] = v if v.shape == (8,) else float(v[0])
     tt = p["tracking_time_constant"] or None
     pi = PIController(8, p=gains["p"], i=gains["i"], u_min=p["u_min"], u_max=p["u_max"],
-                      antiwindup_strategy=p["antiwindup_strategy"], tracking_time_constant=tt)
+                      antiwindup_strategy=p["antiwindup_strategy"], tracking_time_constant=tt,
+                      deadband=gains["deadband"], settle_periods=p["settle_periods"])
     return p, pi, InputWatchdog(timeout=p["joint_state_timeout"])
 
 

@@ -45,6 +45,16 @@ class PIController:
         none:                    I' = I_k + dt * i * e_k
         I_{k+1} = clip(I', i_clamp_min, i_clamp_max)
 
+    In-position deadband (``deadband`` d > 0, rad per joint): where the
+    setpoint has moved by less than d over the last ``settle_periods`` calls
+    (the joint is holding a posture), e_k above is replaced by the dead-zone
+    error ``sign(e_k) * max(|e_k| - d, 0)`` in both the command and the
+    integral: a reading within d of the setpoint changes neither the torque
+    nor the integral, so the loop stops hunting between potentiometer counts
+    and stops feeding their noise into the motor. While the setpoint moves
+    (a walk) the law is the plain PI above. With d = 0 (default) the law is
+    exactly control_toolbox's.
+
     As in control_toolbox, the integral is updated after the command, so e_k
     enters the command from step k+1 on. Joints with ``i == 0`` never
     integrate. The default tracking time constant is ``T_t = p / i`` (the
@@ -67,6 +77,8 @@ class PIController:
         i_clamp_max: ArrayLike = math.inf,
         antiwindup_strategy: str = "back_calculation",
         tracking_time_constant: Optional[ArrayLike] = None,
+        deadband: ArrayLike = 0.0,
+        settle_periods: int = 8,
     ) -> None:
         if not isinstance(n_joints, (int, np.integer)) or isinstance(n_joints, bool) or n_joints < 1:
             raise ValueError(f"n_joints must be a positive int, got {n_joints!r}")
@@ -105,6 +117,13 @@ class PIController:
                 raise ValueError(f"tracking_time_constant must be > 0, got {tt.tolist()}")
         self.tracking_time_constant = tt
         self._inv_tt[integrating] = 1.0 / tt[integrating]
+        self.deadband = _per_joint(deadband, n, "deadband")
+        if np.any(self.deadband < 0.0):
+            raise ValueError(f"deadband must be >= 0, got {self.deadband.tolist()}")
+        if not isinstance(settle_periods, (int, np.integer)) or isinstance(settle_periods, bool) or settle_periods < 1:
+            raise ValueError(f"settle_periods must be an int >= 1, got {settle_periods!r}")
+        self.settle_periods = int(settle_periods)
+        self._setpoints: list[np.ndarray] = []   # the last settle_periods + 1 setpoints
         self._i_term = np.zeros(n)
         self._last_command = np.zeros(n)
 
@@ -118,9 +137,10 @@ class PIController:
         return self._last_command.copy()
 
     def reset(self) -> None:
-        """Clear the integral and the last command."""
+        """Clear the integral, the last command and the setpoint history."""
         self._i_term[:] = 0.0
         self._last_command[:] = 0.0
+        self._setpoints = []
 
     def compute(self, setpoint: ArrayLike, measured: ArrayLike, dt: float) -> np.ndarray:
         """One control step; returns the clamped (n,) command. See the class docstring."""
@@ -136,6 +156,11 @@ class PIController:
         if not np.all(np.isfinite(e)):
             # State untouched: a bad sample must not poison the integral.
             raise ValueError(f"non-finite error: setpoint={r.tolist()} measured={y.tolist()}")
+        if np.any(self.deadband > 0.0):
+            self._setpoints = (self._setpoints + [r.copy()])[-(self.settle_periods + 1):]
+            holding = (len(self._setpoints) > self.settle_periods) & (np.abs(r - self._setpoints[0]) < self.deadband)
+            d = np.where(holding, self.deadband, 0.0)
+            e = np.sign(e) * np.maximum(np.abs(e) - d, 0.0)
         v = self.p * e + self._i_term
         u = np.clip(v, self.u_min, self.u_max)
         integ = self._i_term + dt * self.i * e
