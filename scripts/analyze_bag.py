@@ -9,11 +9,9 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "ros2_ws" / "src" / "sd2_bringup"))
-
-from sd2_bringup.bag_analysis import analyze, find_bag  # noqa: E402
+from sd2_bag.mcap_bag import find_bag
+from sd2_bag.report import analyze
 
 
 def main(argv=None) -> int:

@@ -1,4 +1,4 @@
-"""A fresh noise seed per round, derived from the run's seed (sd2_sim.params.round_seed)."""
+"""A fresh noise seed per round, derived from the run's seed (sd2_common.params.round_seed)."""
 from __future__ import annotations
 
 import numpy as np
@@ -7,7 +7,7 @@ from sd2_bringup.batch import run_scenario
 from sd2_bringup.scenarios import episodes, scenario_args
 from sd2_learning.config import au_from_params
 from sd2_sim.config import sim_setup
-from sd2_sim.params import SEED_STREAMS, round_seed
+from sd2_common.params import SEED_STREAMS, round_seed
 
 
 def test_round_seed_is_a_fixed_function_of_seed_round_and_stream():

@@ -8,6 +8,7 @@ runner uses, so summary.json means the same thing for both.
 """
 from __future__ import annotations
 
+import argparse
 import json
 import math
 import os
@@ -25,21 +26,23 @@ from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 from std_srvs.srv import Trigger
 
+from sd2_bag.mcap_bag import needs_recovery, recover_bag
+from sd2_common import topics
+from sd2_common.discovery import local_discovery
+from sd2_common.fileio import atomic_write_text, write_json
+from sd2_common.ros_utils import LOCKSTEP_QOS, stamp_ns
+from sd2_common.ticks import TickPairer
 from sd2_control.cog import force_difference
 from sd2_control.config import gait_from_params
-from sd2_learning.driver import TickPairer
 from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, GroundTruth
-from sd2_sim.ros_utils import LOCKSTEP_QOS, stamp_ns
 
-from .mcap_bag import needs_recovery, recover_bag
 from .monitor import RunMonitor
 from .scenarios import Episode
 from .stack_params import write_params_file
-from sd2_sim.fileio import atomic_write_text
 
 EXECUTABLES = {"sim_node": ("sd2_sim", "sim_node"), "pi_controller": ("sd2_control", "pi_controller"),
                "gait_memory": ("sd2_control", "gait_memory"),
-               "adaptive_unit": ("sd2_learning", "adaptive_unit"), "recorder": ("sd2_bringup", "recorder")}
+               "adaptive_unit": ("sd2_learning", "adaptive_unit"), "recorder": ("sd2_bag", "recorder")}
 
 
 class LaunchError(RuntimeError):
@@ -60,8 +63,7 @@ def executable(package: str, name: str) -> str:
 
 
 def child_env() -> dict[str, str]:
-    env = dict(os.environ)
-    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    env = local_discovery(dict(os.environ))
     env["PYTHONUNBUFFERED"] = "1"
     return env
 
@@ -135,11 +137,13 @@ class StackMonitor(Node):
         self.au_pending: list[AdaptiveUnitState] = []
         self.au_done = False
         self.df = math.nan
-        self.create_subscription(GaitState, "/gait_state", self.on_gait, LOCKSTEP_QOS)
-        self.create_subscription(FootForces, "/foot_forces", self.on_forces, LOCKSTEP_QOS)
-        self.create_subscription(GroundTruth, "/ground_truth", self.on_gt, LOCKSTEP_QOS)
-        self.create_subscription(AdaptiveUnitState, "/adaptive_unit/state", self.on_au, LOCKSTEP_QOS)
-        self.start_client = self.create_client(Trigger, "/sim_node/start")
+        self.create_subscription(GaitState, topics.GAIT_STATE, self.on_gait, LOCKSTEP_QOS)
+        self.create_subscription(FootForces, topics.FOOT_FORCES, self.on_forces, LOCKSTEP_QOS)
+        self.create_subscription(GroundTruth, topics.GROUND_TRUTH, self.on_gt, LOCKSTEP_QOS)
+        self.create_subscription(AdaptiveUnitState, topics.ADAPTIVE_UNIT_STATE, self.on_au, LOCKSTEP_QOS)
+        self.start_client = self.create_client(Trigger, topics.SIM_START)
+        self.rejection_clients = {n: self.create_client(Trigger, topics.rejections_service(n))
+                                  for n in Stack.NODES}
 
     def on_gt(self, m: GroundTruth) -> None:
         if m.fell and not self.fell:
@@ -228,6 +232,7 @@ class Stack:
         self.recorder: Optional[Proc] = None
         self.wall0 = time.monotonic()
         self.interrupted = False
+        self.rejected: dict[str, dict[str, int]] = {}     # node -> reason -> messages
 
     # ---- graph plumbing
     def spin_for(self, seconds: float) -> None:
@@ -275,13 +280,13 @@ class Stack:
             extra = () if name == "sim_node" else ("-p", "use_sim_time:=true")
             self.group.start(name, pfile, extra)
         learning = ep.params["adaptive_unit"].get("mode", "off") != "off"
-        want = {"/joint_states": 2, "/foot_forces": 2 if learning else 1, "/joint_commands": 1,
-                "/joint_setpoints": 1, "/gait_state": 2 if learning else 1}
+        want = {topics.JOINT_STATES: 2, topics.FOOT_FORCES: 2 if learning else 1, topics.JOINT_COMMANDS: 1,
+                topics.JOINT_SETPOINTS: 1, topics.GAIT_STATE: 2 if learning else 1}
         if learning:
-            want["/pp_corrections"] = 1
+            want[topics.PP_CORRECTIONS] = 1
         if self.record:
             want = {t: n + 1 for t, n in want.items()}
-            want["/ground_truth"] = 2
+            want[topics.GROUND_TRUTH] = 2
         self.wait_connected(want)
         if self.record:
             self._wait_recorder_topics(want)
@@ -296,9 +301,26 @@ class Stack:
             if time.monotonic() - t_start > 10:
                 raise LaunchError("sim_node did not answer ~/start")
         reason = self._watch(ep)
+        self.collect_rejections()
         codes = self.group.stop(set(self.NODES))
         bad = {n: c for n, c in codes.items() if c not in (0, -2, 130)}
         return {"stop_reason": reason, "exit_codes": codes, "bad_exits": bad}
+
+    def collect_rejections(self, timeout: float = 3.0) -> None:
+        """Each node's count of rejected messages per reason (its
+        ~/rejections service), added up over the episodes."""
+        futs = {n: c.call_async(Trigger.Request()) for n, c in self.node.rejection_clients.items()
+                if c.service_is_ready()}
+        end = time.monotonic() + timeout
+        while time.monotonic() < end and not all(f.done() for f in futs.values()):
+            self.executor.spin_once(timeout_sec=0.05)
+        for n, f in futs.items():
+            if not f.done() or f.result() is None:
+                self.rejected.setdefault(n, {})["(no answer)"] = 1
+                continue
+            counts = self.rejected.setdefault(n, {})
+            for reason, k in json.loads(f.result().message).items():
+                counts[reason] = self.rejected.get(n, {}).get(reason, 0) + int(k)
 
     def _wait_recorder_topics(self, want: dict[str, int], timeout: float = 20.0) -> None:
         """The recorder subscribes to a topic once it has seen its publisher."""
@@ -341,13 +363,16 @@ class Stack:
     def close(self) -> dict:
         self.progress.done()
         self.group.stop(set(self.NODES))
-        info: dict[str, Any] = {}
+        info: dict[str, Any] = {"rejected_messages": self.rejected}
         if self.recorder is not None:
             codes = self.group.stop({"recorder"}, timeout=15.0)
             info["recorder_exit"] = codes.get("recorder")
             bag = self.out / "bag"
             if needs_recovery(bag):
-                rep = recover_bag(bag)
+                # The rewritten bag holds every readable message of the damaged
+                # file; what it lacks is unreadable, so no .partial copy is kept
+                # beside it (two .mcap-like files confused readers of bag/).
+                rep = recover_bag(bag, keep_partial=False)
                 info["bag_recovered"] = {"messages": rep.message_count, "error": rep.error}
         self.executor.shutdown()
         self.node.destroy_node()
@@ -355,50 +380,141 @@ class Stack:
         return info
 
 
-def free_domain_id(start: int, tries: int = 20, listen_s: float = 1.0) -> int:
+def nodes_on_domain(domain: int, listen_s: float = 1.0) -> list[str]:
+    """Names of the nodes seen on ROS_DOMAIN_ID `domain` within listen_s (this
+    probe's own node excluded)."""
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, domain_id=domain, signal_handler_options=SignalHandlerOptions.NO)
+    try:
+        node = Node("sd2_domain_probe", context=ctx)
+        ex = SingleThreadedExecutor(context=ctx)
+        ex.add_node(node)
+        end = time.monotonic() + listen_s
+        others: list[str] = []
+        while time.monotonic() < end and not others:
+            ex.spin_once(timeout_sec=0.1)
+            others = sorted({n for n, _ in node.get_node_names_and_namespaces() if n != "sd2_domain_probe"})
+        ex.shutdown()
+        node.destroy_node()
+    finally:
+        rclpy.try_shutdown(context=ctx)
+    return others
+
+
+def free_domain_id(start: int, tries: int = 20, listen_s: float = 3.0) -> int:
     """A ROS_DOMAIN_ID on which no other node is seen, so that two runs on one
     machine never mix their topics (same-domain runs did: a level walk was
     stopped by a concurrent run's fall). Tries start, start+1, ... (10..99)."""
     for k in range(tries):
         d = 10 + (start - 10 + k) % 90
-        ctx = rclpy.Context()
-        rclpy.init(context=ctx, domain_id=d, signal_handler_options=SignalHandlerOptions.NO)
-        try:
-            node = Node("sd2_domain_probe", context=ctx)
-            ex = SingleThreadedExecutor(context=ctx)
-            ex.add_node(node)
-            end = time.monotonic() + listen_s
-            while time.monotonic() < end:
-                ex.spin_once(timeout_sec=0.1)
-            others = [n for n, _ in node.get_node_names_and_namespaces() if n != "sd2_domain_probe"]
-            ex.shutdown()
-            node.destroy_node()
-        finally:
-            rclpy.try_shutdown(context=ctx)
-        if not others:
+        if not nodes_on_domain(d, listen_s):
             return d
     raise LaunchError(f"no free ROS_DOMAIN_ID found in {tries} tries; pass --domain-id")
 
 
-def write_json(path: Path, data: dict) -> None:
-    atomic_write_text(path, json.dumps(data, indent=2, allow_nan=False, default=_json_default) + "\n")
+MAX_DOMAIN_ID = 232     # ROS 2: 0..232 (0..101 keep clear of Linux's ephemeral ports)
+# Discovery on loopback: a process's first probe sees a node in ~0.05 s, a
+# later probe in the same process only after 2.2-3.1 s (measured on the
+# loaded 2-core machine); a probe stops as soon as it sees a node.
+DOMAIN_LISTEN_S = 5.0
 
 
-def _json_default(o):
-    import numpy as np
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    if isinstance(o, (np.floating, np.integer)):
-        return o.item()
-    raise TypeError(f"not JSON serialisable: {type(o)}")
+def domain_arg(text: str) -> str:
+    """argparse type of --domain-id: 'auto' or an integer 0..232."""
+    if text == "auto":
+        return text
+    try:
+        d = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--domain-id must be 'auto' or an integer 0..{MAX_DOMAIN_ID}, "
+                                         f"got {text!r}") from None
+    if not 0 <= d <= MAX_DOMAIN_ID:
+        raise argparse.ArgumentTypeError(f"--domain-id must be within 0..{MAX_DOMAIN_ID}, got {d}")
+    return str(d)
 
 
-def clean_nans(x):
-    """JSON has no NaN: None instead."""
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    if isinstance(x, dict):
-        return {k: clean_nans(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [clean_nans(v) for v in x]
-    return x
+def positive_int(text: str) -> int:
+    """argparse type of counts such as --steps: an integer >= 1."""
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {n}")
+    return n
+
+
+def choose_domain(requested: Optional[str], join: bool = False, env: Optional[dict] = None,
+                  listen_s: float = DOMAIN_LISTEN_S) -> int:
+    """The graph's ROS_DOMAIN_ID, as ROS users expect it: --domain-id, else
+    $ROS_DOMAIN_ID, else 0 (so `ros2 topic echo` in another shell sees the
+    graph). A domain on which other nodes are already seen is refused (a
+    second graph there answered the first one's joint states and knocked
+    its robot over) unless `join`; 'auto' searches for a free domain."""
+    env = os.environ if env is None else env
+    if requested == "auto":
+        return free_domain_id(start=10 + os.getpid() % 90)
+    if requested is not None:
+        d = int(requested)
+    else:
+        text = env.get("ROS_DOMAIN_ID", "").strip()
+        try:
+            d = int(text) if text else 0
+        except ValueError:
+            raise LaunchError(f"$ROS_DOMAIN_ID={text!r} is not an integer domain id") from None
+        if not 0 <= d <= MAX_DOMAIN_ID:
+            raise LaunchError(f"$ROS_DOMAIN_ID={d} is outside 0..{MAX_DOMAIN_ID}")
+    if not join:
+        others = nodes_on_domain(d, listen_s)
+        if others:
+            shown = ", ".join(others[:6]) + (", ..." if len(others) > 6 else "")
+            raise LaunchError(f"ROS domain {d} is in use: nodes {shown} are already running there. "
+                              f"Stop them, pick another domain (--domain-id N or --domain-id auto), "
+                              f"or pass --join to run beside them")
+    return d
+
+
+def prepare_out_dir(out: Path) -> None:
+    """Create the run folder; refuse one that holds files or cannot be made."""
+    if out.exists() and not out.is_dir():
+        raise LaunchError(f"--out {out} exists and is not a folder")
+    if out.exists() and any(out.iterdir()):
+        raise LaunchError(f"--out {out} exists and is not empty")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        probe = out / ".write_test"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as e:
+        raise LaunchError(f"--out {out}: cannot create a run folder there ({e.strerror})") from None
+
+
+class Terminated(BaseException):
+    """SIGTERM reached the launcher (a job scheduler, `kill`, a timeout)."""
+
+
+FAILED_SUFFIX = ".failed"
+
+
+def write_results(out: Path, summary: dict, neurons_out: Optional[str] = None) -> dict:
+    """The one writer of a run's results: summary.json always; the trained
+    neuron values to `neurons_out` only if the run succeeded (status ok, no
+    fall). A failed run leaves nothing that could pass for a good result:
+    its neuron and learned-gait files in the run folder get the suffix
+    '.failed' and summary.json lists them. Returns what was done."""
+    ok = summary.get("status") == "ok" and not summary.get("fell")
+    done: dict[str, Any] = {"neurons_out": None, "marked_failed": []}
+    produced = sorted(list(out.glob("neurons_*.json")) + list(out.glob("learned_gaits*.yaml")),
+                      key=os.path.getmtime)
+    if ok:
+        last = [p for p in produced if p.name.startswith("neurons_")]
+        if neurons_out and last:
+            atomic_write_text(neurons_out, last[-1].read_text(encoding="utf-8"))
+            done["neurons_out"] = str(neurons_out)
+    else:
+        for p in produced:
+            p.replace(p.with_name(p.name + FAILED_SUFFIX))
+            done["marked_failed"].append(p.name + FAILED_SUFFIX)
+    summary = dict(summary, results=done)
+    write_json(out / "summary.json", summary)
+    return done

@@ -12,6 +12,8 @@ import math
 from dataclasses import fields
 from typing import Any, Mapping
 
+import numpy as np
+
 ParamSpec = tuple[Any, str, "tuple[float, float] | None"]
 
 
@@ -94,7 +96,6 @@ def round_seed(seed: int, rnd: int, stream: str) -> int:
     31 bits. Every round gets fresh sensor and selection noise, the two
     streams are independent, and round r of seed s is the same whether the
     rounds run in one process (batch runner) or in fresh processes (graph)."""
-    import numpy as np
     if stream not in SEED_STREAMS:
         raise ValueError(f"stream must be one of {SEED_STREAMS}, got {stream!r}")
     words = np.random.SeedSequence([int(seed), int(rnd), SEED_STREAMS.index(stream)]).generate_state(1)
