@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from sd2_bringup.batch import run_scenario
 from sd2_bringup.scenarios import episodes, scenario_args
@@ -44,6 +45,7 @@ def _two_rounds(tmp_path, seed):
     return [r.trace["gauges"] for r in res], [r.monitor.training_trace for r in res]
 
 
+@pytest.mark.slow
 def test_rounds_differ_and_the_same_seed_gives_the_same_bits(tmp_path):
     g1, t1 = _two_rounds(tmp_path / "a", seed=9)
     g2, t2 = _two_rounds(tmp_path / "b", seed=9)
