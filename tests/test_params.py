@@ -9,7 +9,7 @@ from sd2_bringup.stack_params import NODES, load_stack_params, merge, package_co
 from sd2_control.config import GAIT_SPECS, PI_SPECS
 from sd2_learning.config import AU_SPECS, au_from_params
 from sd2_sim.config import SIM_SPECS, sim_setup
-from sd2_common.params import resolve
+from sd2_common.params import resolve, round_seed
 
 SPECS = {"sim_node": SIM_SPECS, "pi_controller": PI_SPECS, "gait_memory": GAIT_SPECS,
          "adaptive_unit": AU_SPECS}
@@ -57,5 +57,6 @@ def test_layers_merge_in_order(tmp_path):
     assert p["sim_node"]["slope_deg"] == 4.0 and p["sim_node"]["seed"] == 9
     assert all(p[n]["lockstep"] is False for n in NODES)
     s = sim_setup(p["sim_node"])
-    assert s.terrain.kind == "slope" and s.terrain.slope_deg == 4.0 and s.seed == 9
+    assert s.terrain.kind == "slope" and s.terrain.slope_deg == 4.0
+    assert s.params["seed"] == 9 and s.seed == round_seed(9, 1, "sim_node")   # round 1 of seed 9
     assert merge({"a": {"x": 1}}, {"a": {"x": 2}})["a"]["x"] == 2
