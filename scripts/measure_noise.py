@@ -13,11 +13,14 @@ project's default in-position deadband. Reported: sigma of df per setpoint
 (median over the seeds).
 
 Part 2 (sub-count dq): PP2 held on 3 deg, then the stance (left) ankle pitch
-setpoint steps by dq = 0.015 deg every 4 setpoints (the static learning
+setpoint steps by +dq or by -dq (dq = 0.015 deg) every 4 setpoints (the static learning
 schedule) for 200 steps. Reported from the true joint angle (simulator
 ground truth): how often and by how much the joint moves, and what the
 adaptive unit's reinforcement z (change of the 2-setpoint mean df between
 training steps) looks like on steps where the joint moved and where it did not.
+
+Also reported: sigma of z at the held posture (consecutive 2-setpoint means,
+4 setpoints apart: the driver's default schedule).
 
 Deterministic: seeded sensor noise, fixed schedule.
 """
@@ -61,7 +64,7 @@ def postures():
     return (("PP2 on +3 deg", g.pps[2], 3.0), ("PP2 on level", g.pps[2], 0.0), ("home on level", np.zeros(8), 0.0))
 
 
-def hold(q0, slope, robot: dict, pi: dict, seed: int, ticks: int, ramp_joint: int = -1):
+def hold(q0, slope, robot: dict, pi: dict, seed: int, ticks: int, ramp_joint: int = -1, sign: float = 1.0):
     """Hold q0 (setpoint q0 from the first tick). ramp_joint >= 0: after SETTLE
     ticks that joint's setpoint steps by DQ every 4 ticks. Returns per tick
     (df, true angle of ramp_joint or nan, setpoint of ramp_joint), fell."""
@@ -73,7 +76,7 @@ def hold(q0, slope, robot: dict, pi: dict, seed: int, ticks: int, ramp_joint: in
     df, qj, spj = [], [], []
     for k in range(ticks):
         if ramp_joint >= 0 and k >= SETTLE and (k - SETTLE) % 4 == 0:
-            sp[ramp_joint] += DQ
+            sp[ramp_joint] += sign * DQ
         obs = sim.step(ctrl.compute(sp, obs.q, dt))
         df.append(force_difference(obs.gauges))
         qj.append(sim.joint_positions()[ramp_joint] if ramp_joint >= 0 else math.nan)
@@ -83,19 +86,30 @@ def hold(q0, slope, robot: dict, pi: dict, seed: int, ticks: int, ramp_joint: in
     return np.array(df), np.array(qj), np.array(spj), obs.fell
 
 
+def z_sigma(df: np.ndarray) -> float:
+    """sigma of z at a held posture with the driver's default schedule: the
+    change between consecutive training steps (every 4 setpoints) of the mean
+    df of the last 2 setpoints. Slow drift hardly enters it, white noise does."""
+    w = np.array([df[k + 2:k + 4].mean() for k in range(0, len(df) - 3, 4)])
+    return float(np.std(np.diff(w)))
+
+
 def budget():
     rows = []
     for pname, q0, slope in postures():
         for sname, robot in SOURCES:
-            cells = []
+            cells, zcells = [], []
             for _, pi in PIS:
-                sig = []
+                sig, zsig = [], []
                 for seed in SEEDS:
                     df, _, _, fell = hold(q0, slope, robot, pi, seed, SETTLE + N)
                     sig.append(math.nan if fell else float(np.std(df[SETTLE:])))
+                    zsig.append(math.nan if fell else z_sigma(df[SETTLE:]))
                 cells.append(statistics.median(sig))
-            rows.append((pname, sname, *cells))
-            print(f"  {pname:14s} {sname:36s} plain {cells[0]:5.2f} N   deadband {cells[1]:5.2f} N", flush=True)
+                zcells.append(statistics.median(zsig))
+            rows.append((pname, sname, *cells, *zcells))
+            print(f"  {pname:14s} {sname:36s} plain {cells[0]:5.2f} N   deadband {cells[1]:5.2f} N   "
+                  f"z: {zcells[0]:5.2f} / {zcells[1]:5.2f} N", flush=True)
     return rows
 
 
@@ -103,18 +117,19 @@ def sub_count():
     """dq steps on the stance ankle, plain PI vs deadband, seed 1."""
     g = load_gait("")
     out = {}
-    for name, pi in PIS:
+    for (pname, pi), sign in ((p, sg) for p in PIS for sg in (1.0, -1.0)):
+        name = f"{pname}, {'+' if sign > 0 else '-'}dq"
         n_steps = 200
-        df, q, sp, fell = hold(g.pps[2], 3.0, {}, pi, 1, SETTLE + 4 * n_steps, ramp_joint=2)
+        df, q, sp, fell = hold(g.pps[2], 3.0, {}, pi, 1, SETTLE + 4 * n_steps, ramp_joint=2, sign=sign)
         q, sp, df = q[SETTLE:], sp[SETTLE:], df[SETTLE:]
         # per training step k: the true angle at its end and the 2-setpoint mean df (the driver's window)
         qk = q[3::4]
         dfk = np.array([df[4 * k + 2:4 * k + 4].mean() for k in range(n_steps)])
         dqk = np.diff(qk)
         moved = np.abs(dqk) > 0.5 * COUNT
-        z = -np.diff(dfk)                 # z = df_old' - df_new' = df_new - df_old with df' = df_bal - df
+        z = np.diff(dfk)                  # z = df_old' - df_new' = df_new - df_old, with df' = df_bal - df
         lag = (sp[3::4] - qk) / COUNT
-        slope_df = float(np.polyfit(qk - qk[0], dfk, 1)[0]) * DQ   # N per dq of true motion
+        slope_df = float(np.polyfit(qk - qk[0], dfk, 1)[0]) * DQ * sign   # N per +dq of true motion
         out[name] = {
             "fell": fell,
             "true_move_deg": math.degrees(qk[-1] - qk[0]), "setpoint_move_deg": math.degrees(sp[-1] - sp[0]),
@@ -136,13 +151,16 @@ def section(rows, sub) -> str:
     lines = [BEGIN, "",
              f"Written by `scripts/measure_noise.py` (seeds {', '.join(map(str, SEEDS))}, {N} setpoints after "
              f"{SETTLE} of settling; median over the seeds of sigma(df) per setpoint, N).", "",
-             "| posture | sensors | plain PI | deadband (default) |", "|---|---|---|---|"]
-    lines += [f"| {p} | {s} | {a:.2f} | {b:.2f} |" for p, s, a, b in rows]
-    lines += ["", f"Sub-count dq: PP2 held on +3 deg, stance ankle pitch setpoint + {math.degrees(DQ):.3f} deg "
+             "sigma(z): z of a held posture under the default schedule (change of the 2-setpoint mean df "
+             "between training steps 4 setpoints apart), what the adaptive unit sees when nothing changes.", "",
+             "| posture | sensors | sigma df, plain PI | sigma df, deadband (default) | sigma z, plain PI | "
+             "sigma z, deadband |", "|---|---|---|---|---|---|"]
+    lines += [f"| {p} | {s} | {a:.2f} | {b:.2f} | {c:.2f} | {d:.2f} |" for p, s, a, b, c, d in rows]
+    lines += ["", f"Sub-count dq: PP2 held on +3 deg, stance ankle pitch setpoint +- {math.degrees(DQ):.3f} deg "
               f"(= {DQ / COUNT:.2f} count) every 4 setpoints, 200 steps, seed 1; true angle from the simulator; "
               "z = change of the 2-setpoint mean df between training steps (the driver's window).", "",
-              "| PI | joint moved (deg, setpoint moved) | steps with a move | move size (counts) | steps between moves | "
-              "setpoint - joint (counts) | df per dq of joint motion (N) | z on steps with a move, mean +- sd (N) | "
+              "| PI, ramp | joint moved (deg, setpoint moved) | steps with a move > 0.5 count | move size (counts) | steps between moves | "
+              "setpoint - joint (counts) | df per +dq of joint motion (N) | z on steps with a move, mean +- sd (N) | "
               "z on other steps (N) | z all steps (N) |",
               "|---|---|---|---|---|---|---|---|---|---|"]
     for name, d in sub.items():
