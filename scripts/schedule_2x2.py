@@ -5,9 +5,9 @@
     python scripts/schedule_2x2.py --seeds 3 --no-write
     python scripts/schedule_2x2.py --cells 0,1 & python scripts/schedule_2x2.py --cells 2,3   # in parallel
 
-Each cell's runs are kept in docs/figures/schedule_2x2.json (per cell, with
-the seeds it ran); the section is written once all four cells are there for
-the same seeds.
+Each round's result is kept in docs/figures/schedule_2x2.json as soon as it
+is measured (delete the file to measure again); the section is written once
+every cell has every seed.
 
 E1 = static learning at PP2 on +3 deg, first round, fresh neurons. Factors:
 a training step every setpoint (train_every 1, df_window 1: the paper's
@@ -51,28 +51,35 @@ def med_range(xs) -> str:
 CACHE = ROOT / "docs" / "figures" / "schedule_2x2.json"
 
 
-def run(seeds, cells) -> list[dict]:
-    out = []
+def _load() -> dict:
+    return json.loads(CACHE.read_text()) if CACHE.exists() else {}
+
+
+def run(seeds, cells) -> None:
+    """Run the missing (cell, seed) rounds; each result goes into CACHE at once,
+    so an interrupted sweep resumes where it stopped and cells can run in
+    parallel processes."""
     with tempfile.TemporaryDirectory() as td:
         tmp = Path(td)
         for label, au in (CELLS[i] for i in cells):
-            res = []
             for s in seeds:
+                if str(s) in _load().get(label, {}):
+                    continue
                 r, _, _, _ = static_round(tmp, 3.0, s, f"{label[:20]}_{s}".replace(" ", "_"),
                                           extra={"adaptive_unit": {**au, "max_training_steps": MAX_STEPS}})
                 r = r[0]
-                res.append({"seed": s, "steps": int(r["training_steps"]), "fell": bool(r["fell"]),
-                            "converged": bool(r["converged"]) and not r["fell"],
-                            "xl_end": r["cog_x_over_l_end"]})
-                print(f"  {label}: seed {s} {res[-1]}", flush=True)
-            out.append({"label": label, "au": au, "runs": res})
-    return out
+                res = {"seed": s, "steps": int(r["training_steps"]), "fell": bool(r["fell"]),
+                       "converged": bool(r["converged"]) and not r["fell"], "xl_end": r["cog_x_over_l_end"]}
+                store = _load()          # re-read: another process may have added its runs
+                store.setdefault(label, {})[str(s)] = res
+                atomic_write_text(CACHE, json.dumps(store, indent=1, sort_keys=True))
+                print(f"  {label}: seed {s} {res}", flush=True)
 
 
-def section(cells, seeds, wall) -> str:
+def section(cells, seeds, wall=0.0) -> str:
     n = len(seeds)
     lines = [BEGIN, "",
-             f"Written by `scripts/schedule_2x2.py` ({n} seeds: {seeds[0]}-{seeds[-1]}; the slowest cell took {wall:.0f} s on a shared machine). "
+             f"Written by `scripts/schedule_2x2.py` ({n} seeds: {seeds[0]}-{seeds[-1]}). "
              f"E1: PP2, +3 deg, first round, fresh neurons; cap {MAX_STEPS} training steps. Steps: median [range] over "
              "all seeds (a fallen round counts with the steps it reached, and as a failure).", "",
              "| schedule | converged | fell | not converged by the cap | training steps, all seeds | steps, converged rounds |",
@@ -102,22 +109,18 @@ def main(argv=None) -> int:
     seeds = list(range(a.seeds))
     which = [int(x) for x in a.cells.split(",")]
     t0 = time.monotonic()
-    cells = run(seeds, which)
-    wall = time.monotonic() - t0
-    if a.no_write:
-        print(section(cells, seeds, wall) if len(cells) == len(CELLS) else cells)
+    run(seeds, which)
+    store = _load()
+    cells = [{"label": label, "runs": [store.get(label, {}).get(str(s)) for s in seeds]} for label, _ in CELLS]
+    if any(r is None for c in cells for r in c["runs"]):
+        print(f"cells {which} done ({time.monotonic() - t0:.0f} s); the section is written when every cell has all seeds")
         return 0
-    store = json.loads(CACHE.read_text()) if CACHE.exists() else {}
-    for c in cells:
-        store[c["label"]] = {**c, "seeds": seeds, "wall_s": wall}
-    atomic_write_text(CACHE, json.dumps(store, indent=1))
-    have = [store.get(label) for label, _ in CELLS]
-    if all(h is not None and h["seeds"] == seeds for h in have):
-        text = section(have, seeds, max(h["wall_s"] for h in have))
+    text = section(cells, seeds, time.monotonic() - t0)
+    if a.no_write:
+        print(text)
+    else:
         replace_section(DOC, BEGIN, END, text, default="# The servo loop\n")
         print(f"wrote {DOC}")
-    else:
-        print(f"kept cells {which} in {CACHE}; the section is written when all cells have run")
     return 0
 
 
