@@ -129,7 +129,7 @@ def sub_count():
         moved = np.abs(dqk) > 0.5 * COUNT
         z = np.diff(dfk)                  # z = df_old' - df_new' = df_new - df_old, with df' = df_bal - df
         lag = (sp[3::4] - qk) / COUNT
-        slope_df = float(np.polyfit(qk - qk[0], dfk, 1)[0]) * DQ * sign   # N per +dq of true motion
+        slope_df = float(np.polyfit(qk - qk[0], dfk, 1)[0]) * DQ   # N per +dq of true joint motion
         out[name] = {
             "fell": fell,
             "true_move_deg": math.degrees(qk[-1] - qk[0]), "setpoint_move_deg": math.degrees(sp[-1] - sp[0]),
