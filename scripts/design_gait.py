@@ -123,20 +123,36 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], q0: np.ndarray, free: Se
 @dataclass(frozen=True)
 class GaitTargets:
     """Design targets, eq. (1) frame (right heel at 0 in phases 8, 1, 2, 3)."""
-    x_over_l: tuple[float, float, float, float] = (0.75, 1.001, 1.071, 1.081)
+    x_over_l: tuple[float, float, float, float] = (0.75, 1.003, 1.067, 1.048)
     """True-COG IK targets. The design values (X_OVER_L_DESIGN: PP0 centre of the
     two-foot area 0.75; PP1 over the left foot centre 1.0; PP2 the paper's best
     stability for phase 2, 1.1; PP3 the COG still over the left foot, 1.1) are
     what the gauges should read with eqs. (1)-(3); the unsensed third point,
     a quarter foot behind the centre, carries part of the single-support load,
-    so the gauges read the COG ahead of where it is. These targets were found
-    by `design_gait.py --calibrate 1` (one pass: target += design - reading)."""
-    medial_offset: tuple[float, float, float] = (0.008, 0.008, 0.008)
-    """m, COG this far medial of the left toe-heel line at PP1, PP2, PP3."""
+    so the gauges read the COG ahead of where it is, and at PP3 eq. (1) puts
+    the landed right foot's load a foot length behind it. These targets were
+    found by `design_gait.py --calibrate 1` (one pass: target += design - reading)."""
+    medial_offset: tuple[float, float, float] = (0.015, 0.010, 0.025)
+    """m, COG this far medial of the left toe-heel line at PP1, PP2, PP3. Was
+    8 mm at all three: in the double-support PPs 1 and 3 the right foot then
+    carried almost nothing and the raised third point nothing, so the robot
+    balanced on the left toe-heel line; holding the slope-corrected PP3 on
+    +5 deg it rolled outward and fell in 3 of 3 seeds (PP1 on +10: 2 of 3).
+    PP3: 25 mm. PP1: 15 mm, not 25: phase 2 lifts the swing foot from its
+    first setpoint, and on 7 deg (COG near the heel, where the toe-heel-third
+    triangle is narrow) 25 mm left the COG outside the triangle when the right
+    foot unloaded (fell in phase 2 at 11.3 s, PP2 hold on 7 deg). PP2 (single
+    support on the toe-heel-third triangle): 10 mm (was 8). Measured holds in
+    docs/slope-feasibility.md."""
     swing_clearance: float = 0.04
     """m, lowest swing-foot sphere above the ground at PP2."""
-    swing_heel_x_over_l: float = 1.0
-    """Right heel x / L at PP2: above its landing spot (L-2L), so phase 3 mostly lowers it."""
+    swing_heel_x_over_l: float = 0.5
+    """Right heel x / L at PP2: beside the stance heel (0.5 L). Was 1.0 (above its
+    landing spot L-2L): then the swing ankle sat 0.5 L ahead of the stance
+    ankle, and leaning the robot forward on the stance ankle (the single-support
+    correction uphill) lowered the swing foot: 40 -> 2.4 mm above a 20 deg slope
+    with the sole kept parallel (docs/slope-feasibility.md). Beside the stance
+    foot the lean hardly lowers it; phase 3 moves it forward while lowering."""
 
 
 def design_first_half(kin: DesignKinematics, t: GaitTargets = GaitTargets()) -> np.ndarray:
@@ -309,17 +325,19 @@ X_OVER_L_DESIGN = (0.75, 1.0, 1.1, 1.1, 1.25, 1.5, 1.6, 1.6)
 NOTES = """Designed by scripts/design_gait.py: numerical IK (damped Gauss-Newton,
 finite differences) on the MuJoCo model's kinematics with the left foot flat.
 PP0: double support, left foot 0.5 L ahead of the right, rolls 0, torso
-upright (X/L 0.75 by symmetry). PP1: COG 8 mm medial of the left toe-heel
-line, right foot still flat in place; the closed chain keeps the hips midway
-between the feet, so X/L 1.0 comes from bending the torso forward (21 deg).
-PP2: single support on the left foot, gauges read X/L 1.1, torso upright, right
-foot flat, 4 cm above its landing spot (right heel at x = L). PP3: right foot
-flat at L-2L, COG still over the left foot (gauges 1.1, torso 14 deg back).
+upright (X/L 0.75 by symmetry). PP1: COG 15 mm medial of the left toe-heel
+line (the right foot carries real load), right foot still flat in place; the
+closed chain keeps the hips midway between the feet, so X/L 1.0 comes from
+bending the torso forward (10 deg). PP2: single support on the left foot, COG
+10 mm medial, gauges read X/L 1.1, torso upright, right foot flat, 4 cm up,
+beside the left foot (right heel at x = 0.5 L). PP3: right foot flat at L-2L,
+COG 25 mm medial over the left foot (gauges 1.1, torso 8 deg back).
 IK targets of the true COG (GaitTargets.x_over_l) are calibrated so that the
-gauges read the design X/L (the unsensed third point carries load). PP4-7:
-mirror images (Gait.from_half). df_bal_n and df_bal_trace_n: mean df per PP
-(last 5 setpoints of the phase) and per setpoint over a 10-step level walk in
-the batch runner, default sensor noise, seed 0, default PI gains."""
+gauges read the design X/L (the unsensed third point and, at PP3, the landed
+right foot carry load eq. (1) misplaces). PP4-7: mirror images
+(Gait.from_half). df_bal_n and df_bal_trace_n: mean df per PP (last 5
+setpoints of the phase) and per setpoint over a 10-step level walk in the
+batch runner, default sensor noise, seed 0, default PI gains."""
 
 
 def design_gait(params: Optional[RobotParams] = None, targets: GaitTargets = GaitTargets()) -> Gait:
@@ -349,14 +367,14 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     ap.add_argument("--no-measure", action="store_true", help="IK only, no batch-runner walk")
     ap.add_argument("--numbers", type=Path, default=ROOT / "docs/figures/gait_measured.yaml",
                     help="where to write the measured numbers")
-    ap.add_argument("--medial", type=float, default=GaitTargets.medial_offset[0],
-                    help="m, COG medial of the stance toe-heel line at PP1-PP3")
+    ap.add_argument("--medial", type=float, nargs=3, default=list(GaitTargets.medial_offset),
+                    help="m, COG medial of the stance toe-heel line at PP1, PP2, PP3")
     ap.add_argument("--clearance", type=float, default=GaitTargets.swing_clearance,
                     help="m, swing foot above its landing spot at PP2")
     ap.add_argument("--calibrate", type=int, default=0,
                     help="passes that shift the IK targets of PP1-PP3 so the gauges read the design X/L")
     a = ap.parse_args(argv)
-    targets = GaitTargets(medial_offset=(a.medial,) * 3, swing_clearance=a.clearance)
+    targets = GaitTargets(medial_offset=tuple(a.medial), swing_clearance=a.clearance)
     gait = design_gait(targets=targets)
     for _ in range(a.calibrate):
         # The unsensed third point (behind the foot centre) carries part of the
@@ -367,7 +385,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         got = measure_level_pp(str(a.out))
         xt = list(targets.x_over_l)
         for k in (1, 2, 3):
-            xt[k] += X_OVER_L_DESIGN[k] - got[k]
+            xt[k] = round(xt[k] + X_OVER_L_DESIGN[k] - got[k], 4)   # 4 decimals: GaitTargets defaults
         targets = GaitTargets(x_over_l=tuple(xt), medial_offset=targets.medial_offset,
                               swing_clearance=targets.swing_clearance,
                               swing_heel_x_over_l=targets.swing_heel_x_over_l)

@@ -43,14 +43,14 @@ def foot_centre_offset(gt) -> float:
 def test_joint_names_and_model_file(sim):
     assert sim.joint_names == JOINT_NAMES and len(JOINT_NAMES) == 8
     assert MODEL_XML.read_text() == mjcf(RobotParams()), "regenerate model/sd2.xml"
-    assert math.isclose(sim.model.body_mass.sum(), 12.3, rel_tol=1e-9)
+    assert math.isclose(sim.model.body_mass.sum(), 12.4, rel_tol=1e-9)
 
 
 def test_home_posture_geometry(sim):
     k = sim.com_and_feet(np.zeros(8), terrain=Terrain.level())
-    # h/L 3.43 (L = 0.19): below paper-targets' 4.0-4.3 band so that the staggered
-    # PP0 of the level gait stands on 7 deg (robot_params.foot_length).
-    assert 3.3 <= k.com[2] / L <= 3.6
+    # h/L 3.29 (h 0.658 m, L = 0.20): below paper-targets' 4.0-4.3 band so that the
+    # staggered PP0 of the level gait stands on 7 deg (robot_params.foot_length).
+    assert 3.2 <= k.com[2] / L <= 3.4
     assert np.allclose(k.clearance[[0, 1, 3, 4]], 0.0, atol=1e-9)
     assert np.allclose(k.clearance[[2, 5]], sim.params.third_point_raise, atol=1e-9)
     assert abs(k.contact_along[0, 0] - k.contact_along[1, 0] - L) < 1e-9  # toe-heel = L
@@ -201,7 +201,7 @@ def test_course_terrain_and_set_terrain(sim):
     obs = hold(sim, np.zeros(8), 30)
     gt = sim.ground_truth()
     assert not obs.fell and gt.slope_deg == 5.0
-    assert abs(gt.cog_x_slope - 1.5 + 0.652 * math.tan(math.radians(5))) < 0.01
+    assert abs(gt.cog_x_slope - 1.5 + 0.658 * math.tan(math.radians(5))) < 0.01
     assert abs(gt.torso_pitch + math.radians(5)) < 0.01   # body perpendicular to the slope
     # Switching terrain under the robot keeps its state; it then stands on the new ground.
     sim.reset(Terrain.level())

@@ -30,14 +30,15 @@ ACTUATOR_MODES = ("voltage", "torque")
 @dataclass(frozen=True)
 class RobotParams:
     # ---- geometry (m). Sole = bottom of the contact spheres, home posture.
-    foot_length: float = 0.19
-    """L, toe-to-heel contact distance. With the COG 0.652 m up, h/L = 3.43.
-    Was 0.16 (h/L 4.07); raised for the level gait's PP0 on 7 deg: its feet are
-    staggered by 0.5 L, so the rear edge of the support area is the diagonal
-    heel-heel line, and with L = 0.16 the 7 deg shift (h tan 7 = 0.080 m) put
-    the COG exactly on it (fell in the first second). With 0.19 the level gait
-    holds PP2 on 7 deg (X/L 0.65) and PP2 shifts from 1.11 to 0.91 on 3 deg
-    (paper 0.85); measured in docs/gait.md."""
+    foot_length: float = 0.20
+    """L, toe-to-heel contact distance. With the COG 0.658 m up, h/L = 3.29.
+    Was 0.16 (h/L 4.07), then 0.19: the level gait's PP0 staggers the feet by
+    0.5 L, so the rear edge of its support area is the diagonal heel-heel line,
+    and the 7 deg shift h tan 7 must stay inside it (L = 0.16: exactly on it,
+    fell in the first second). The taller torso of the torso-authority change
+    (leg_length, torso_com_height) raised h; with L = 0.19 and 0.36 m legs
+    (h 0.695) PP0 fell on 7 deg at 2.1 s; with 0.20 and 0.32 m legs the level
+    gait holds PP2 on 7 deg (measured in docs/gait.md)."""
     contact_radius: float = 0.004
     """Small spheres approximate the paper's point contacts (Fig. 3)."""
     third_point_medial: float = 0.07
@@ -64,37 +65,59 @@ class RobotParams:
     """Ankle pitch axis above the sole (foot body origin)."""
     ankle_link_length: float = 0.03
     """Ankle roll axis above the ankle pitch axis (chain leg-roll-link-pitch-foot)."""
-    leg_length: float = 0.52
-    """Ankle roll axis to hip roll axis; sets the ~1 m total height."""
+    leg_length: float = 0.32
+    """Ankle roll axis to hip roll axis (hip pitch axis 0.43 m above the sole).
+    Was 0.52: knee-less double support is a closed chain that keeps the hips
+    midway between the feet, so the COG moves only by bending the torso, and
+    on a slope theta the bend must satisfy r sin(beta - theta) = sin(theta) (H
+    + mu_l'/mu_t) (docs/slope-feasibility.md). With H = 0.63 the torso
+    authority K = (H + mu_l'/mu_t)/r was 3.86: K sin 20 > 1, no bend could
+    restore PP0-1, PP3 on 20 deg and PP1/PP3 failed on +-10. Shorter legs
+    (with the taller torso below) give K = 1.27 (K sin 20 = 0.43); 0.36 gave
+    1.39 but raised the COG so far that PP0 fell on 7 deg (see foot_length)."""
     hip_link_length: float = 0.03
     """Hip roll axis to the (collinear) hip pitch axis."""
     hip_half_width: float = 0.085
     """Lateral distance of each leg from the midline; the COG moves this far
     to reach single support; leaves 2 cm between the sole plates."""
-    torso_size: tuple[float, float, float] = (0.16, 0.26, 0.36)
-    """Torso box (x, y, z); its bottom sits 0.02 m above the hip pitch axis."""
-    torso_com_height: float = 0.22
-    """Torso COM above the hip pitch axis: puts the whole COG at 0.652 m and
-    makes a hip-pitch pair change move the COG by ~0.13 m/rad (torso bending)."""
-    leg_com_from_top: float = 0.18
+    torso_size: tuple[float, float, float] = (0.16, 0.26, 0.64)
+    """Torso box (x, y, z); its bottom sits 0.02 m above the hip pitch axis.
+    Was 0.36 tall; 0.64 makes room for the higher COM below (1.13 m total)."""
+    torso_com_height: float = 0.40
+    """Torso COM above the hip pitch axis (computer and batteries high in the
+    box, so above the box centre 0.34). Was 0.22. The torso's lever r sets the
+    authority of the hip-pitch pair, the only joint that moves the COG in double
+    support: 0.29 m of COG per rad (was 0.13); with the shorter legs K = 1.27, so
+    20 deg needs a 45.5 deg bend at PP0 (measured, docs/slope-feasibility.md) and
+    the level gait's PP1 needs 10.0 deg of torso instead of 20.8. The whole COG
+    is 0.658 m up (h/L 3.29)."""
+    leg_com_from_top: float = 0.15
     """Leg COM below the hip roll axis (motor masses near the top)."""
 
-    # ---- masses (kg). Total 12.3 kg, inside the 10-15 kg brief.
-    torso_mass: float = 7.5
-    """Torso carries the 4 hip motors and the frame: 61 % of the mass, so
-    bending the torso moves the COG noticeably."""
-    hip_link_mass: float = 0.4
-    leg_mass: float = 1.3
-    """Includes the two ankle motors and gearboxes."""
-    ankle_link_mass: float = 0.3
+    # ---- masses (kg). Total 12.4 kg, inside the 10-15 kg brief.
+    torso_mass: float = 9.0
+    """Torso carries the 4 hip motors, the frame, computer and batteries: 73 %
+    of the mass (was 7.5 kg, 61 %). A heavier torso and lighter legs lower K
+    (mu_l'/mu_t 0.22 -> 0.077 m), so bending the torso moves the COG more."""
+    hip_link_mass: float = 0.3
+    """Was 0.4; lighter legs, see torso_mass."""
+    leg_mass: float = 0.8
+    """Includes the two ankle motors and gearboxes (shorter leg: was 1.3)."""
+    ankle_link_mass: float = 0.2
+    """Was 0.3; lighter legs, see torso_mass."""
     foot_mass: float = 0.4
 
     # ---- joints
-    hip_pitch_range_deg: float = 45.0
-    hip_roll_range_deg: float = 30.0
+    hip_pitch_range_deg: float = 70.0
+    """Was 45: the torso route on 20 deg needs a 45.5 deg bend on top of the
+    level gait's PP1 (left hip pitch -17.8 deg): -63.3 deg (measured)."""
+    hip_roll_range_deg: float = 40.0
+    """Was 30: the shorter leg lifts the swing foot less per degree; the swing
+    hip roll is 34.1 deg at PP2 for 4 cm of clearance."""
     ankle_pitch_range_deg: float = 45.0
-    ankle_roll_range_deg: float = 30.0
-    """Symmetric limits; wide enough for 20 deg slopes, inside the 300 deg pot."""
+    """Symmetric; the stance ankle leans the robot 21.5 deg on 20 deg."""
+    ankle_roll_range_deg: float = 40.0
+    """Was 30; follows hip_roll_range_deg (the ankle roll mirrors the hip roll)."""
     joint_damping: float = 0.5
     """N m s/rad, gearbox viscous loss (back-EMF damping is in the actuator)."""
     joint_frictionloss: float = 0.2
@@ -155,11 +178,12 @@ class RobotParams:
     timestep: float = 0.001
     control_period: float = 0.028
     """One Simulator.step = one setpoint period of the paper (28 ms)."""
-    fall_tilt_deg: float = 60.0
+    fall_tilt_deg: float = 75.0
     """Torso tilt from the ground normal that counts as a fall. The adaptive
-    unit may bend the torso on purpose (hip pitch pair: 15 deg and more on a
-    7 deg slope, plus the slope and the PP's own lean), so 30 deg flagged
-    stable postures; a real fall also shows as a non-foot contact."""
+    unit bends the torso on purpose: restoring PP1 on 20 deg tilts it 55 deg
+    from the slope normal (measured, docs/slope-feasibility.md), so 60 (before:
+    30, then 60) would flag a stable posture; a real fall also shows as a
+    non-foot contact."""
     gravity: float = 9.81
 
     def __post_init__(self) -> None:

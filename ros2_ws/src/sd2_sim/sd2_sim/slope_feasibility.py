@@ -280,7 +280,8 @@ def hold(q: np.ndarray, pp: int, slope_deg: float, seconds: float = 3.0, seed: i
             _, along, _ = sim._sphere_bottoms(sim.data)   # noqa: SLF001 - measurement only
             ms.append(support_margin(_convex_hull(along[used]), np.array([gt.cog_x_slope, gt.cog_y]))
                       if used.any() else -math.inf)
-            xs.append((gt.cog_x_slope - gt.left_heel_x_slope) / p.foot_length + 0.5)
+            xs.append(true_x_over_l(gt.cog_x_slope, gt.left_heel_x_slope, gt.right_heel_x_slope, pp,
+                                    p.foot_length))
             gs.append(cog_x_over_l(obs.gauges, phase))
     nan = math.nan
     return HoldResult(fell=obs.fell, fall_reason=obs.fall_reason,

@@ -37,76 +37,76 @@
          must collide at compile time, or MuJoCo leaves them out of the BVH. -->
     <geom name="ground_level" class="ground" size="100 10 0.5" pos="0 0 -0.5"/>
     <geom name="ground_slope" class="ground" size="100 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <body name="torso" pos="0 0 0.63">
+    <body name="torso" pos="0 0 0.43">
       <freejoint name="root"/>
-      <inertial pos="0 0 0.22" mass="7.5"
-                diaginertia="0.12325 0.097 0.05825"/>
-      <geom name="torso" class="link" type="box" size="0.08 0.13 0.18"
-            pos="0 0 0.2" rgba="0.8 0.55 0.2 1"/>
+      <inertial pos="0 0 0.4" mass="9"
+                diaginertia="0.3579 0.3264 0.0699"/>
+      <geom name="torso" class="link" type="box" size="0.08 0.13 0.32"
+            pos="0 0 0.34" rgba="0.8 0.55 0.2 1"/>
       <geom name="hip_bar" class="link" type="capsule" size="0.02"
             fromto="0 -0.085 0 0 0.085 0"/>
-      <site name="front_mark" pos="0.08 0 0.272" size="0.02" rgba="1 1 1 1"/>
+      <site name="front_mark" pos="0.08 0 0.468" size="0.02" rgba="1 1 1 1"/>
       <camera name="three_quarter" pos="1.6 -1.3 0.55" xyaxes="0.63 0.78 0 -0.2 0.16 0.97" mode="trackcom"/>
 
       <body name="left_hip_link" pos="0 0.085 0">
-        <joint name="left_hip_pitch" class="pitch" range="-0.785398 0.785398"/>
-        <inertial pos="0 0 -0.015" mass="0.4"
-                  diaginertia="0.00024 0.00024 0.00024"/>
+        <joint name="left_hip_pitch" class="pitch" range="-1.22173 1.22173"/>
+        <inertial pos="0 0 -0.015" mass="0.3"
+                  diaginertia="0.00018 0.00018 0.00018"/>
         <geom class="link" type="cylinder" size="0.03 0.03" euler="0 90 0" rgba="0.3 0.3 0.35 1"/>
         <body name="left_leg" pos="0 0 -0.03">
-          <joint name="left_hip_roll" class="roll" range="-0.523599 0.523599"/>
-          <inertial pos="0 0 -0.18" mass="1.3"
-                    diaginertia="0.0295642 0.0295642 0.000541667"/>
-          <geom class="link" type="capsule" size="0.022" fromto="0 0 -0.03 0 0 -0.49"/>
+          <joint name="left_hip_roll" class="roll" range="-0.698132 0.698132"/>
+          <inertial pos="0 0 -0.15" mass="0.8"
+                    diaginertia="0.00699333 0.00699333 0.000333333"/>
+          <geom class="link" type="capsule" size="0.022" fromto="0 0 -0.03 0 0 -0.29"/>
           <geom class="link" type="cylinder" size="0.03 0.03" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
-          <body name="left_ankle_link" pos="0 0 -0.52">
-            <joint name="left_ankle_roll" class="roll" range="-0.523599 0.523599"/>
-            <inertial pos="0 0 -0.015" mass="0.3"
-                      diaginertia="0.000125 0.000125 0.000125"/>
+          <body name="left_ankle_link" pos="0 0 -0.32">
+            <joint name="left_ankle_roll" class="roll" range="-0.698132 0.698132"/>
+            <inertial pos="0 0 -0.015" mass="0.2"
+                      diaginertia="8.33333e-05 8.33333e-05 8.33333e-05"/>
             <geom class="link" type="cylinder" size="0.025 0.025" euler="0 90 0" rgba="0.3 0.3 0.35 1"/>
             <body name="left_foot" pos="0 0 -0.03">
               <joint name="left_ankle_pitch" class="pitch" range="-0.785398 0.785398"/>
               <inertial pos="0 0 -0.025" mass="0.4"
-                        diaginertia="0.000254167 0.00132013 0.00154763"/>
+                        diaginertia="0.000254167 0.00145547 0.00168297"/>
               <geom class="link" type="cylinder" size="0.025 0.025" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
               <geom name="left_sole_plate" class="plate" type="box"
-                    size="0.099 0.0425 0.01"
+                    size="0.104 0.0425 0.01"
                     pos="0 -0.0325 -0.025"/>
-              <geom name="left_toe" class="contact" pos="0.095 0 -0.046" rgba="0.9 0.2 0.2 1"/>
-              <geom name="left_heel" class="contact" pos="-0.095 0 -0.046" rgba="0.2 0.2 0.9 1"/>
-              <geom name="left_third" class="contact" pos="-0.0475 -0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
+              <geom name="left_toe" class="contact" pos="0.1 0 -0.046" rgba="0.9 0.2 0.2 1"/>
+              <geom name="left_heel" class="contact" pos="-0.1 0 -0.046" rgba="0.2 0.2 0.9 1"/>
+              <geom name="left_third" class="contact" pos="-0.05 -0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
             </body>
           </body>
         </body>
       </body>
 
       <body name="right_hip_link" pos="0 -0.085 0">
-        <joint name="right_hip_pitch" class="pitch" range="-0.785398 0.785398"/>
-        <inertial pos="0 0 -0.015" mass="0.4"
-                  diaginertia="0.00024 0.00024 0.00024"/>
+        <joint name="right_hip_pitch" class="pitch" range="-1.22173 1.22173"/>
+        <inertial pos="0 0 -0.015" mass="0.3"
+                  diaginertia="0.00018 0.00018 0.00018"/>
         <geom class="link" type="cylinder" size="0.03 0.03" euler="0 90 0" rgba="0.3 0.3 0.35 1"/>
         <body name="right_leg" pos="0 0 -0.03">
-          <joint name="right_hip_roll" class="roll" range="-0.523599 0.523599"/>
-          <inertial pos="0 0 -0.18" mass="1.3"
-                    diaginertia="0.0295642 0.0295642 0.000541667"/>
-          <geom class="link" type="capsule" size="0.022" fromto="0 0 -0.03 0 0 -0.49"/>
+          <joint name="right_hip_roll" class="roll" range="-0.698132 0.698132"/>
+          <inertial pos="0 0 -0.15" mass="0.8"
+                    diaginertia="0.00699333 0.00699333 0.000333333"/>
+          <geom class="link" type="capsule" size="0.022" fromto="0 0 -0.03 0 0 -0.29"/>
           <geom class="link" type="cylinder" size="0.03 0.03" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
-          <body name="right_ankle_link" pos="0 0 -0.52">
-            <joint name="right_ankle_roll" class="roll" range="-0.523599 0.523599"/>
-            <inertial pos="0 0 -0.015" mass="0.3"
-                      diaginertia="0.000125 0.000125 0.000125"/>
+          <body name="right_ankle_link" pos="0 0 -0.32">
+            <joint name="right_ankle_roll" class="roll" range="-0.698132 0.698132"/>
+            <inertial pos="0 0 -0.015" mass="0.2"
+                      diaginertia="8.33333e-05 8.33333e-05 8.33333e-05"/>
             <geom class="link" type="cylinder" size="0.025 0.025" euler="0 90 0" rgba="0.3 0.3 0.35 1"/>
             <body name="right_foot" pos="0 0 -0.03">
               <joint name="right_ankle_pitch" class="pitch" range="-0.785398 0.785398"/>
               <inertial pos="0 0 -0.025" mass="0.4"
-                        diaginertia="0.000254167 0.00132013 0.00154763"/>
+                        diaginertia="0.000254167 0.00145547 0.00168297"/>
               <geom class="link" type="cylinder" size="0.025 0.025" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
               <geom name="right_sole_plate" class="plate" type="box"
-                    size="0.099 0.0425 0.01"
+                    size="0.104 0.0425 0.01"
                     pos="0 0.0325 -0.025"/>
-              <geom name="right_toe" class="contact" pos="0.095 0 -0.046" rgba="0.9 0.2 0.2 1"/>
-              <geom name="right_heel" class="contact" pos="-0.095 0 -0.046" rgba="0.2 0.2 0.9 1"/>
-              <geom name="right_third" class="contact" pos="-0.0475 0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
+              <geom name="right_toe" class="contact" pos="0.1 0 -0.046" rgba="0.9 0.2 0.2 1"/>
+              <geom name="right_heel" class="contact" pos="-0.1 0 -0.046" rgba="0.2 0.2 0.9 1"/>
+              <geom name="right_third" class="contact" pos="-0.05 0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
             </body>
           </body>
         </body>
