@@ -1,6 +1,6 @@
 """Recorder node: raw subscriptions to the graph's topics -> rosbag2 MCAP bag.
 
-A thin rclpy shell around :class:`sd2_bringup.mcap_bag.BagWriter`. QoS is
+A thin rclpy shell around :class:`sd2_bag.mcap_bag.BagWriter`. QoS is
 adapted to the publishers as rosbag2 does (reliable / transient local only if
 every publisher offers it); the offered profiles and the type hash go into the
 bag. The log time of a message is this node's clock when the message was
@@ -12,7 +12,6 @@ process are taken and written, then the bag is finished; exit code 0.
 from __future__ import annotations
 
 import importlib
-import os
 import re
 import signal
 import sys
@@ -28,8 +27,9 @@ from rclpy.parameter import Parameter
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSProfile,
                        ReliabilityPolicy)
 from rclpy.signals import SignalHandlerOptions
-
-from sd2_bringup.mcap_bag import DEFAULT_CHUNK_SIZE, BagWriter, QosProfile, qos_profiles_yaml
+from sd2_common.discovery import local_discovery
+from sd2_bag.mcap_bag import DEFAULT_CHUNK_SIZE, BagWriter, QosProfile, qos_profiles_yaml
+from sd2_common.ros_utils import ParentWatch
 
 
 def get_message_class(type_name: str):
@@ -183,7 +183,7 @@ class RecorderNode(Node):
 
 
 def main(args: Optional[List[str]] = None) -> int:
-    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    local_discovery()
     # Own signal handling: on SIGINT/SIGTERM we stop spinning but keep the
     # context alive, so messages already in the process can still be taken.
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
@@ -198,11 +198,15 @@ def main(args: Optional[List[str]] = None) -> int:
     signal.signal(signal.SIGTERM, on_signal)
     node = None
     executor = SingleThreadedExecutor()
+    parent = ParentWatch()
     try:
         node = RecorderNode()
         executor.add_node(node)
         while not stop["requested"] and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)
+            if parent.gone():
+                node.get_logger().error(f"the launcher (pid {parent.ppid}) is gone; finishing the bag")
+                break
         # Drain: take what has arrived until 0.2 s pass without a new message (max 2 s).
         deadline = time.monotonic() + 2.0
         quiet_since, last = time.monotonic(), node.message_count
