@@ -112,7 +112,8 @@ def test_slope_shifts_load_to_heels_uphill_and_toes_downhill(sim):
 
 
 def test_home_posture_tips_over_on_steep_slope(sim):
-    sim.reset(Terrain.slope(8.0))
+    # Feet side by side: static limit atan((L/2) / h) = atan(0.1 / 0.658) = 8.6 deg.
+    sim.reset(Terrain.slope(9.0))
     obs = hold(sim, np.zeros(8), 80)
     assert obs.fell and "tilt" in obs.fall_reason
     assert sim.ground_truth().fell

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from sd2_control.config import load_gait
-from sd2_sim.slope_feasibility import (DOUBLE_SUPPORT_PPS, SlopeFeasibility, hold,
+from sd2_bringup.slope_feasibility import (DOUBLE_SUPPORT_PPS, SlopeFeasibility, hold,
                                        posture_corrections)
 
 
@@ -41,6 +41,7 @@ def test_double_support_ankle_is_refused(feas, gait):
         feas.correction(gait.pps[1], 1, 5.0, method="ankle")
 
 
+@pytest.mark.slow
 def test_corrected_pp1_stands_on_20_degrees(feas, gait):
     c = feas.correction(gait.pps[1], 1, 20.0, "torso")
     level = hold(gait.pps[1], 1, 0.0, seconds=2.0, seed=0)

@@ -25,129 +25,129 @@ level_holds:
 - pp: 1
   seed: 0
   fell: false
-  true_x_over_l: 1.0069863907034229
-  gauge_x_over_l: 1.0099056816486731
-  margin_min_m: -0.008124437421142537
+  true_x_over_l: 1.003682038703288
+  gauge_x_over_l: 1.0046842524561679
+  margin_min_m: 0.014631708935022213
 - pp: 1
   seed: 1
   fell: false
-  true_x_over_l: 1.0077454040686664
-  gauge_x_over_l: 1.0079298613981647
-  margin_min_m: -0.008103372466805649
+  true_x_over_l: 1.0036467382054992
+  gauge_x_over_l: 1.0060193911699225
+  margin_min_m: 0.014563490025685081
 - pp: 1
   seed: 2
   fell: false
-  true_x_over_l: 1.0068059092505866
-  gauge_x_over_l: 1.0037301619267989
-  margin_min_m: 0.007320070775758697
+  true_x_over_l: 1.00341711664118
+  gauge_x_over_l: 1.0039938395788042
+  margin_min_m: 0.014803250816150436
 - pp: 2
   seed: 0
   fell: false
-  true_x_over_l: 1.0707415539930338
-  gauge_x_over_l: 1.120088528571362
-  margin_min_m: 0.008511431757488096
+  true_x_over_l: 1.0668878210796602
+  gauge_x_over_l: 1.1275603641593144
+  margin_min_m: 0.01037711857670107
 - pp: 2
   seed: 1
   fell: false
-  true_x_over_l: 1.0708884995596657
-  gauge_x_over_l: 1.1171975078431882
-  margin_min_m: 0.008280656526938693
+  true_x_over_l: 1.0673795586581432
+  gauge_x_over_l: 1.1264396108879193
+  margin_min_m: 0.010396248420857372
 - pp: 2
   seed: 2
   fell: false
-  true_x_over_l: 1.0700496609142165
-  gauge_x_over_l: 1.1195108373880889
-  margin_min_m: 0.008330912220572442
+  true_x_over_l: 1.0667002377060395
+  gauge_x_over_l: 1.129183848945631
+  margin_min_m: 0.010460262702113992
 - pp: 3
   seed: 0
   fell: false
-  true_x_over_l: 1.1183745773708587
-  gauge_x_over_l: 1.0739332893613596
-  margin_min_m: 0.007862403301938665
+  true_x_over_l: 1.0476223982474258
+  gauge_x_over_l: 0.9031068174282854
+  margin_min_m: 0.02460413276390094
 - pp: 3
   seed: 1
   fell: false
-  true_x_over_l: 1.119145141177706
-  gauge_x_over_l: 1.0822817348486178
-  margin_min_m: 0.0073197932472116155
+  true_x_over_l: 1.0484236003723566
+  gauge_x_over_l: 0.9033841764752748
+  margin_min_m: 0.02450479307294028
 - pp: 3
   seed: 2
   fell: false
-  true_x_over_l: 1.1186687498187475
-  gauge_x_over_l: 1.120813254314402
-  margin_min_m: -0.10159030133816462
+  true_x_over_l: 1.0480107656979067
+  gauge_x_over_l: 0.9024266815391881
+  margin_min_m: 0.024600123215796115
 - pp: 4
   seed: 0
   fell: false
-  true_x_over_l: 1.2497165232798628
+  true_x_over_l: 1.2495003858956126
   gauge_x_over_l: 1.2508527924625321
   margin_min_m: 0.08478397150361323
 - pp: 4
   seed: 1
   fell: false
-  true_x_over_l: 1.250504235366597
+  true_x_over_l: 1.250114836528271
   gauge_x_over_l: 1.2504290930937179
   margin_min_m: 0.08479455326452491
 - pp: 4
   seed: 2
   fell: false
-  true_x_over_l: 1.2499102338861805
+  true_x_over_l: 1.249440136502688
   gauge_x_over_l: 1.2496850770260555
   margin_min_m: 0.08483408874097963
 - pp: 5
   seed: 0
   fell: false
-  true_x_over_l: 1.5068953136406702
-  gauge_x_over_l: 1.5099002246972921
-  margin_min_m: 0.0072556505008131355
+  true_x_over_l: 1.502795310613494
+  gauge_x_over_l: 1.5048325229605808
+  margin_min_m: 0.014802140426962027
 - pp: 5
   seed: 1
   fell: false
-  true_x_over_l: 1.5080109760926181
-  gauge_x_over_l: 1.5138386247984086
-  margin_min_m: 0.007450442185740788
+  true_x_over_l: 1.5037842776950983
+  gauge_x_over_l: 1.5051341076211255
+  margin_min_m: 0.014948072129921695
 - pp: 5
   seed: 2
   fell: false
-  true_x_over_l: 1.5068488081299511
-  gauge_x_over_l: 1.5051475777942027
-  margin_min_m: 0.007304286134990617
+  true_x_over_l: 1.5030083224423252
+  gauge_x_over_l: 1.5020969063347027
+  margin_min_m: 0.014754328398400064
 - pp: 6
   seed: 0
   fell: false
-  true_x_over_l: 1.0693991552822775
-  gauge_x_over_l: 1.61628921916761
-  margin_min_m: 0.008238464746381296
+  true_x_over_l: 1.5660524196098595
+  gauge_x_over_l: 1.6282393794849548
+  margin_min_m: 0.010269608616286674
 - pp: 6
   seed: 1
   fell: false
-  true_x_over_l: 1.0715066796988184
-  gauge_x_over_l: 1.620045596807026
-  margin_min_m: 0.008595282215434952
+  true_x_over_l: 1.5679510703028252
+  gauge_x_over_l: 1.630751933398458
+  margin_min_m: 0.010630384572403126
 - pp: 6
   seed: 2
   fell: false
-  true_x_over_l: 1.0715217554448815
-  gauge_x_over_l: 1.6162855614721612
-  margin_min_m: 0.008655231100127768
+  true_x_over_l: 1.5666753786987468
+  gauge_x_over_l: 1.6223162838667056
+  margin_min_m: 0.010544849686577368
 - pp: 7
   seed: 0
   fell: false
-  true_x_over_l: 0.6181408969369181
-  gauge_x_over_l: 1.5812680008261462
-  margin_min_m: 0.007585855387300649
+  true_x_over_l: 1.5471308505166537
+  gauge_x_over_l: 1.4039416134096885
+  margin_min_m: 0.024375574441389523
 - pp: 7
   seed: 1
-  fell: true
-  true_x_over_l: 0.621274454792656
-  gauge_x_over_l: 1.7661440904049128
-  margin_min_m: -0.5443723990766848
+  fell: false
+  true_x_over_l: 1.5483661007054912
+  gauge_x_over_l: 1.4017149896421468
+  margin_min_m: 0.024582377747857095
 - pp: 7
   seed: 2
   fell: false
-  true_x_over_l: 0.6189834617783796
-  gauge_x_over_l: 1.5719838133502837
-  margin_min_m: 0.00761353411532837
+  true_x_over_l: 1.5477750050496555
+  gauge_x_over_l: 1.4014555060761766
+  margin_min_m: 0.024622679827371582
 corrections:
 - slope_deg: -10.0
   pp: 0
@@ -190,117 +190,117 @@ corrections:
 - slope_deg: -10.0
   pp: 1
   method: torso
-  reference_x_over_l: 1.007168968225916
-  uncorrected_x_over_l: 1.5712103097047603
-  x_over_l: 1.0071689682259162
-  d_hip_pair_deg: 22.341352533838535
+  reference_x_over_l: 1.003299988203997
+  uncorrected_x_over_l: 1.5692278730833453
+  x_over_l: 1.0032999882039972
+  d_hip_pair_deg: 22.405379505340417
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 12.137146202064526
+  torso_tilt_deg: 12.356301348211447
   swing_clearance_m: null
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.007142959116933
-    gauge_x_over_l: 1.0101750508161027
-    margin_min_m: 0.007669444021509951
-    margin_ratio: -0.943996934674081
-    level_margin_min_m: -0.008124437421142537
+    true_x_over_l: 1.0031523104801805
+    gauge_x_over_l: 1.0037859077117672
+    margin_min_m: 0.015039881767177795
+    margin_ratio: 1.0278964565224904
+    level_margin_min_m: 0.014631708935022213
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0081431897431752
-    gauge_x_over_l: 1.003028154098244
-    margin_min_m: 0.0072956414425003864
-    margin_ratio: -0.900321621940245
-    level_margin_min_m: -0.008103372466805649
+    true_x_over_l: 1.0033124891817424
+    gauge_x_over_l: 1.0037414791499286
+    margin_min_m: 0.014534725884661665
+    margin_ratio: 0.9980249142909642
+    level_margin_min_m: 0.014563490025685081
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0067588222374844
-    gauge_x_over_l: 1.0122714716912844
-    margin_min_m: 0.007160821347396382
-    margin_ratio: 0.9782448239585757
-    level_margin_min_m: 0.007320070775758697
+    true_x_over_l: 1.0030623874809863
+    gauge_x_over_l: 1.0012351677378601
+    margin_min_m: 0.014820206875049775
+    margin_ratio: 1.0011454280623848
+    level_margin_min_m: 0.014803250816150436
 - slope_deg: -10.0
   pp: 2
   method: ankle
-  reference_x_over_l: 1.070241820829251
-  uncorrected_x_over_l: 1.6416045014039493
-  x_over_l: 1.0702418208292512
+  reference_x_over_l: 1.066600107038692
+  uncorrected_x_over_l: 1.6385314785299998
+  x_over_l: 1.066600107038692
   d_hip_pair_deg: 0.0
-  d_left_ankle_deg: 10.823066680877902
-  d_right_ankle_deg: 10.823066680877428
+  d_left_ankle_deg: 10.821133867604683
+  d_right_ankle_deg: 10.821133867604921
   within_range: true
   feasible: true
-  torso_tilt_deg: 10.823066805502934
-  swing_clearance_m: 0.039289313747571955
+  torso_tilt_deg: 10.821134064458
+  swing_clearance_m: 0.03929048588051626
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0703199868347564
-    gauge_x_over_l: 1.1178246314988673
-    margin_min_m: 0.008284428642729923
-    margin_ratio: 0.9733296205355271
-    level_margin_min_m: 0.008511431757488096
+    true_x_over_l: 1.0667730716262398
+    gauge_x_over_l: 1.1280619769610614
+    margin_min_m: 0.010319106984478882
+    margin_ratio: 0.9944096627793734
+    level_margin_min_m: 0.01037711857670107
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0706587850673532
-    gauge_x_over_l: 1.1168075469475949
-    margin_min_m: 0.008365306107515359
-    margin_ratio: 1.0102225687421382
-    level_margin_min_m: 0.008280656526938693
+    true_x_over_l: 1.0670802386399256
+    gauge_x_over_l: 1.1247495966495693
+    margin_min_m: 0.010412378751616961
+    margin_ratio: 1.0015515530320753
+    level_margin_min_m: 0.010396248420857372
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0697249242232436
-    gauge_x_over_l: 1.1192709671515009
-    margin_min_m: 0.0082888776113227
-    margin_ratio: 0.9949543809685163
-    level_margin_min_m: 0.008330912220572442
+    true_x_over_l: 1.0662962480501714
+    gauge_x_over_l: 1.1258082873398079
+    margin_min_m: 0.010429266727549959
+    margin_ratio: 0.9970367881336509
+    level_margin_min_m: 0.010460262702113992
 - slope_deg: -10.0
   pp: 3
   method: torso
-  reference_x_over_l: 1.118520564700881
-  uncorrected_x_over_l: 1.6855568323444066
-  x_over_l: 1.1185205647008811
-  d_hip_pair_deg: 22.318346052645488
+  reference_x_over_l: 1.047899994312928
+  uncorrected_x_over_l: 1.617471559444661
+  x_over_l: 1.0478999943129277
+  d_hip_pair_deg: 22.579976049717477
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 27.516332426324578
+  torso_tilt_deg: 30.583119449290425
   swing_clearance_m: null
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.1115435172253154
-    gauge_x_over_l: 1.1541694352209635
-    margin_min_m: -0.25646587087429057
-    margin_ratio: -32.61927187213262
-    level_margin_min_m: 0.007862403301938665
+    true_x_over_l: 1.0478033976629537
+    gauge_x_over_l: 0.9044661817562027
+    margin_min_m: 0.02446061539906806
+    margin_ratio: 0.9941669407245499
+    level_margin_min_m: 0.02460413276390094
   - seed: 1
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: 1.0493574481577512
-    gauge_x_over_l: 1.3762649419478221
-    margin_min_m: -0.47022324339462157
-    margin_ratio: -64.23996245710181
-    level_margin_min_m: 0.0073197932472116155
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.0476415740876397
+    gauge_x_over_l: 0.916411973623585
+    margin_min_m: 0.025092352495969254
+    margin_ratio: 1.0239773264471184
+    level_margin_min_m: 0.02450479307294028
   - seed: 2
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: 1.0598392909871237
-    gauge_x_over_l: 1.3471103541786846
-    margin_min_m: -0.47132169569426985
-    margin_ratio: 4.6394359450256655
-    level_margin_min_m: -0.10159030133816462
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.0466115881490383
+    gauge_x_over_l: 0.9200150347010675
+    margin_min_m: 0.024435802111881146
+    margin_ratio: 0.9933203137856864
+    level_margin_min_m: 0.024600123215796115
 - slope_deg: -10.0
   pp: 4
   method: torso
@@ -318,7 +318,7 @@ corrections:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.249584363828614
+    true_x_over_l: 1.2494451883726039
     gauge_x_over_l: 1.251184309141442
     margin_min_m: 0.08484172208024794
     margin_ratio: 1.0006811496985872
@@ -326,7 +326,7 @@ corrections:
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.2503088617507279
+    true_x_over_l: 1.2499372234770292
     gauge_x_over_l: 1.250343418083907
     margin_min_m: 0.08481354202814126
     margin_ratio: 1.0002239384829013
@@ -334,7 +334,7 @@ corrections:
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.2498664659424028
+    true_x_over_l: 1.249383802504238
     gauge_x_over_l: 1.2499376409407559
     margin_min_m: 0.08483955306390696
     margin_ratio: 1.0000644118774473
@@ -342,193 +342,193 @@ corrections:
 - slope_deg: -10.0
   pp: 5
   method: torso
-  reference_x_over_l: 1.507168968225916
-  uncorrected_x_over_l: 2.0712103097047603
-  x_over_l: 1.507168968225916
-  d_hip_pair_deg: 22.341352533838535
+  reference_x_over_l: 1.503299988203997
+  uncorrected_x_over_l: 2.0692278730833453
+  x_over_l: 1.503299988203997
+  d_hip_pair_deg: 22.405379505340417
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 12.137146202064526
+  torso_tilt_deg: 12.356301348211447
   swing_clearance_m: null
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.5065018013695308
-    gauge_x_over_l: 1.5134172396970849
-    margin_min_m: 0.007439124468783827
-    margin_ratio: 1.025287045999546
-    level_margin_min_m: 0.0072556505008131355
+    true_x_over_l: 1.5029498710565694
+    gauge_x_over_l: 1.5148638399811591
+    margin_min_m: 0.01443516846453317
+    margin_ratio: 0.9752081826111838
+    level_margin_min_m: 0.014802140426962027
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.5084908362092775
-    gauge_x_over_l: 1.5090090939777392
-    margin_min_m: 0.007406534430936085
-    margin_ratio: 0.9941066914271562
-    level_margin_min_m: 0.007450442185740788
+    true_x_over_l: 1.5042114430035265
+    gauge_x_over_l: 1.507197968691121
+    margin_min_m: 0.014988893934897657
+    margin_ratio: 1.0027309076796767
+    level_margin_min_m: 0.014948072129921695
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.5073056591272962
-    gauge_x_over_l: 1.5083859325806241
-    margin_min_m: 0.007306410472437887
-    margin_ratio: 1.0002908343687542
-    level_margin_min_m: 0.007304286134990617
+    true_x_over_l: 1.5027357768371017
+    gauge_x_over_l: 1.505357240335207
+    margin_min_m: 0.014720901980033192
+    margin_ratio: 0.9977344669669616
+    level_margin_min_m: 0.014754328398400064
 - slope_deg: -10.0
   pp: 6
   method: ankle
-  reference_x_over_l: 1.570241820829251
-  uncorrected_x_over_l: 2.1416045014039495
-  x_over_l: 1.5702418208292512
+  reference_x_over_l: 1.566600107038692
+  uncorrected_x_over_l: 2.13853147853
+  x_over_l: 1.5666001070386921
   d_hip_pair_deg: 0.0
-  d_left_ankle_deg: 10.823066680877428
-  d_right_ankle_deg: 10.823066680877902
+  d_left_ankle_deg: 10.821133867605038
+  d_right_ankle_deg: 10.82113386760468
   within_range: true
   feasible: true
-  torso_tilt_deg: 10.823066805502934
-  swing_clearance_m: 0.039289313747571955
+  torso_tilt_deg: 10.821134064458
+  swing_clearance_m: 0.03929048588051648
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.1073015935113886
-    gauge_x_over_l: 1.6176724730496068
-    margin_min_m: 0.008218698196281694
-    margin_ratio: 0.9976006998017095
-    level_margin_min_m: 0.008238464746381296
+    true_x_over_l: 1.5661129121027608
+    gauge_x_over_l: 1.6263693824041412
+    margin_min_m: 0.010179246271475205
+    margin_ratio: 0.9912009942941581
+    level_margin_min_m: 0.010269608616286674
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.109722953046162
-    gauge_x_over_l: 1.619901828595852
-    margin_min_m: 0.008478993323126566
-    margin_ratio: 0.9864706138328349
-    level_margin_min_m: 0.008595282215434952
+    true_x_over_l: 1.5679177787660954
+    gauge_x_over_l: 1.6316807434017775
+    margin_min_m: 0.010689446939040781
+    margin_ratio: 1.005555995292116
+    level_margin_min_m: 0.010630384572403126
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.1087077702609323
-    gauge_x_over_l: 1.6167890110454597
-    margin_min_m: 0.008730453870010679
-    margin_ratio: 1.008691018069038
-    level_margin_min_m: 0.008655231100127768
+    true_x_over_l: 1.5665585721758948
+    gauge_x_over_l: 1.624645412034865
+    margin_min_m: 0.010632911602788307
+    margin_ratio: 1.0083511779521177
+    level_margin_min_m: 0.010544849686577368
 - slope_deg: -10.0
   pp: 7
   method: torso
-  reference_x_over_l: 1.618520564700881
-  uncorrected_x_over_l: 2.185556832344407
-  x_over_l: 1.6185205647008813
-  d_hip_pair_deg: 22.318346052645488
+  reference_x_over_l: 1.547899994312928
+  uncorrected_x_over_l: 2.117471559444661
+  x_over_l: 1.5478999943129284
+  d_hip_pair_deg: 22.579976049717466
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 27.516332426324578
+  torso_tilt_deg: 30.583119449290418
   swing_clearance_m: null
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 0.6187263565282073
-    gauge_x_over_l: 1.5715311561129504
-    margin_min_m: 0.007871204605628063
-    margin_ratio: 1.037615958090252
-    level_margin_min_m: 0.007585855387300649
+    true_x_over_l: 1.5463118184879088
+    gauge_x_over_l: 1.4090287963734314
+    margin_min_m: 0.02508454495332983
+    margin_ratio: 1.0290852842727873
+    level_margin_min_m: 0.024375574441389523
   - seed: 1
-    fell: true
-    fall_reason: ground contact with 17
-    true_x_over_l: 0.5833530230727335
-    gauge_x_over_l: 1.7399514462043386
-    margin_min_m: -0.5390681850635392
-    margin_ratio: 0.990256276728684
-    level_margin_min_m: -0.5443723990766848
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.5481575265762977
+    gauge_x_over_l: 1.4026685157364844
+    margin_min_m: 0.024520852361699236
+    margin_ratio: 0.997497175139487
+    level_margin_min_m: 0.024582377747857095
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 0.6186205515097961
-    gauge_x_over_l: 1.5686437105277131
-    margin_min_m: 0.00743346496544764
-    margin_ratio: 0.9763488089561199
-    level_margin_min_m: 0.00761353411532837
+    true_x_over_l: 1.5463428411802786
+    gauge_x_over_l: 1.4006688206688032
+    margin_min_m: 0.02447385686518189
+    margin_ratio: 0.9939558584511076
+    level_margin_min_m: 0.024622679827371582
 - slope_deg: -10.0
   pp: 2
   method: torso
-  reference_x_over_l: 1.070241820829251
-  uncorrected_x_over_l: 1.6416045014039493
-  x_over_l: 1.0702418208292512
-  d_hip_pair_deg: 22.355544876487937
+  reference_x_over_l: 1.066600107038692
+  uncorrected_x_over_l: 1.6385314785299998
+  x_over_l: 1.0666001070386923
+  d_hip_pair_deg: 22.378175450185562
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 22.355545001112812
-  swing_clearance_m: 0.04000083579819999
+  torso_tilt_deg: 22.378175647038578
+  swing_clearance_m: 0.04000174207286836
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0703848352876464
-    gauge_x_over_l: 1.1193921157744071
-    margin_min_m: 0.008480679086383922
-    margin_ratio: 0.9963868980001962
-    level_margin_min_m: 0.008511431757488096
+    true_x_over_l: 1.0667227662565144
+    gauge_x_over_l: 1.1268583913291523
+    margin_min_m: 0.010469993435978306
+    margin_ratio: 1.0089499660807346
+    level_margin_min_m: 0.01037711857670107
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0706148063252714
-    gauge_x_over_l: 1.1157900735153907
-    margin_min_m: 0.008391275469637867
-    margin_ratio: 1.0133587164664188
-    level_margin_min_m: 0.008280656526938693
+    true_x_over_l: 1.066874104941179
+    gauge_x_over_l: 1.1253034467913468
+    margin_min_m: 0.010407149001688376
+    margin_ratio: 1.001048511000289
+    level_margin_min_m: 0.010396248420857372
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0700502084346306
-    gauge_x_over_l: 1.1198827163034877
-    margin_min_m: 0.00829810240570852
-    margin_ratio: 0.9960616780017318
-    level_margin_min_m: 0.008330912220572442
+    true_x_over_l: 1.066615871136189
+    gauge_x_over_l: 1.1271647420725945
+    margin_min_m: 0.010293489695011222
+    margin_ratio: 0.9840565182871491
+    level_margin_min_m: 0.010460262702113992
 - slope_deg: -10.0
   pp: 6
   method: torso
-  reference_x_over_l: 1.570241820829251
-  uncorrected_x_over_l: 2.1416045014039495
-  x_over_l: 1.5702418208292512
-  d_hip_pair_deg: 22.355544876487937
+  reference_x_over_l: 1.566600107038692
+  uncorrected_x_over_l: 2.13853147853
+  x_over_l: 1.5666001070386923
+  d_hip_pair_deg: 22.378175450185562
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 22.355545001112812
-  swing_clearance_m: 0.04000083579819999
+  torso_tilt_deg: 22.378175647038578
+  swing_clearance_m: 0.04000174207286836
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0699225416595124
-    gauge_x_over_l: 1.6168236207231426
-    margin_min_m: 0.008174385499355603
-    margin_ratio: 0.9922219431655832
-    level_margin_min_m: 0.008238464746381296
+    true_x_over_l: 1.5662383844803633
+    gauge_x_over_l: 1.624540313502252
+    margin_min_m: 0.010214681368938897
+    margin_ratio: 0.9946514760785852
+    level_margin_min_m: 0.010269608616286674
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.071567771812718
-    gauge_x_over_l: 1.6202248870962666
-    margin_min_m: 0.008437068037319997
-    margin_ratio: 0.9815929047878332
-    level_margin_min_m: 0.008595282215434952
+    true_x_over_l: 1.5679616035260546
+    gauge_x_over_l: 1.6309191822808387
+    margin_min_m: 0.01067611233376903
+    margin_ratio: 1.0043016093213235
+    level_margin_min_m: 0.010630384572403126
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0709512517907123
-    gauge_x_over_l: 1.6158709208191409
-    margin_min_m: 0.00869552176508291
-    margin_ratio: 1.004655065184169
-    level_margin_min_m: 0.008655231100127768
+    true_x_over_l: 1.5666332860936028
+    gauge_x_over_l: 1.6259394200799495
+    margin_min_m: 0.010547345527789355
+    margin_ratio: 1.0002366881734848
+    level_margin_min_m: 0.010544849686577368
 - slope_deg: -5.0
   pp: 0
   method: torso
@@ -570,117 +570,117 @@ corrections:
 - slope_deg: -5.0
   pp: 1
   method: torso
-  reference_x_over_l: 1.007168968225916
-  uncorrected_x_over_l: 1.2870309776647493
-  x_over_l: 1.0071689682259162
-  d_hip_pair_deg: 11.178741234053934
+  reference_x_over_l: 1.003299988203997
+  uncorrected_x_over_l: 1.2840980492903467
+  x_over_l: 1.003299988203997
+  d_hip_pair_deg: 11.210612223952714
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 0.9745349022840654
+  torso_tilt_deg: 1.161534066827296
   swing_clearance_m: null
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0073754680145144
-    gauge_x_over_l: 1.0075429304856827
-    margin_min_m: -0.008265554359379729
-    margin_ratio: 1.0173694412206262
-    level_margin_min_m: -0.008124437421142537
+    true_x_over_l: 1.0035612543001087
+    gauge_x_over_l: 1.0180482175988308
+    margin_min_m: 0.015131536324671598
+    margin_ratio: 1.0341605612761342
+    level_margin_min_m: 0.014631708935022213
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0077172199532862
-    gauge_x_over_l: 1.0086612339231147
-    margin_min_m: -0.007972295168839138
-    margin_ratio: 0.983824352329422
-    level_margin_min_m: -0.008103372466805649
+    true_x_over_l: 1.0035338791739745
+    gauge_x_over_l: 1.004970878401296
+    margin_min_m: 0.01476186015807617
+    margin_ratio: 1.0136210573180764
+    level_margin_min_m: 0.014563490025685081
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0067886566930349
-    gauge_x_over_l: 1.0059679810621405
-    margin_min_m: 0.007164056662450553
-    margin_ratio: 0.9786868026160616
-    level_margin_min_m: 0.007320070775758697
+    true_x_over_l: 1.0036263401064704
+    gauge_x_over_l: 1.005621724342734
+    margin_min_m: 0.014839047618224736
+    margin_ratio: 1.002418171692075
+    level_margin_min_m: 0.014803250816150436
 - slope_deg: -5.0
   pp: 2
   method: ankle
-  reference_x_over_l: 1.070241820829251
-  uncorrected_x_over_l: 1.3537364800766543
-  x_over_l: 1.070241820829251
+  reference_x_over_l: 1.066600107038692
+  uncorrected_x_over_l: 1.3503769352885566
+  x_over_l: 1.066600107038692
   d_hip_pair_deg: 0.0
-  d_left_ankle_deg: 5.40800296589211
-  d_right_ankle_deg: 5.408002965892198
+  d_left_ankle_deg: 5.407301915085488
+  d_right_ankle_deg: 5.407301915085459
   within_range: true
   feasible: true
-  torso_tilt_deg: 5.408003090517367
-  swing_clearance_m: 0.03982279626947466
+  torso_tilt_deg: 5.407302111939343
+  swing_clearance_m: 0.039823759000849224
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0703352609596877
-    gauge_x_over_l: 1.1181738428007826
-    margin_min_m: 0.008339127514286683
-    margin_ratio: 0.9797561387894785
-    level_margin_min_m: 0.008511431757488096
+    true_x_over_l: 1.0665412873586595
+    gauge_x_over_l: 1.1285128589302456
+    margin_min_m: 0.010374218291461745
+    margin_ratio: 0.9997205115063601
+    level_margin_min_m: 0.01037711857670107
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0705466358193207
-    gauge_x_over_l: 1.1163468302240422
-    margin_min_m: 0.008313176885537931
-    margin_ratio: 1.0039272681451576
-    level_margin_min_m: 0.008280656526938693
+    true_x_over_l: 1.0671576395807705
+    gauge_x_over_l: 1.1254232353682911
+    margin_min_m: 0.010393935971334377
+    margin_ratio: 0.9997775688470126
+    level_margin_min_m: 0.010396248420857372
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0702582864773826
-    gauge_x_over_l: 1.1200333768072344
-    margin_min_m: 0.00832340091588384
-    margin_ratio: 0.9990983814869572
-    level_margin_min_m: 0.008330912220572442
+    true_x_over_l: 1.0661977128830313
+    gauge_x_over_l: 1.1277340965170977
+    margin_min_m: 0.010490490264362115
+    margin_ratio: 1.0028897517308064
+    level_margin_min_m: 0.010460262702113992
 - slope_deg: -5.0
   pp: 3
   method: torso
-  reference_x_over_l: 1.118520564700881
-  uncorrected_x_over_l: 1.39986857524093
-  x_over_l: 1.1185205647008811
-  d_hip_pair_deg: 11.136450329202205
+  reference_x_over_l: 1.047899994312928
+  uncorrected_x_over_l: 1.3305059506760877
+  x_over_l: 1.0478999943129281
+  d_hip_pair_deg: 11.257540183553562
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 16.334436702884958
+  torso_tilt_deg: 19.26068358312655
   swing_clearance_m: null
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.1183807148638698
-    gauge_x_over_l: 1.077205000921275
-    margin_min_m: 0.007694039495783667
-    margin_ratio: 0.9785862159839239
-    level_margin_min_m: 0.007862403301938665
+    true_x_over_l: 1.0477291732948355
+    gauge_x_over_l: 0.9021755701759248
+    margin_min_m: 0.0245442648986864
+    margin_ratio: 0.9975667557239661
+    level_margin_min_m: 0.02460413276390094
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.118923769647078
-    gauge_x_over_l: 1.0734495088186828
-    margin_min_m: 0.007486071897197632
-    margin_ratio: 1.0227163041865093
-    level_margin_min_m: 0.0073197932472116155
+    true_x_over_l: 1.0477020725481383
+    gauge_x_over_l: 0.9159763844761785
+    margin_min_m: 0.02433989663060021
+    margin_ratio: 0.9932708494273246
+    level_margin_min_m: 0.02450479307294028
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.118378682646634
-    gauge_x_over_l: 1.0757374562701019
-    margin_min_m: 0.007855737694797728
-    margin_ratio: -0.07732763454109913
-    level_margin_min_m: -0.10159030133816462
+    true_x_over_l: 1.047323842165239
+    gauge_x_over_l: 0.9045514478885666
+    margin_min_m: 0.024527095423690345
+    margin_ratio: 0.9970314054338201
+    level_margin_min_m: 0.024600123215796115
 - slope_deg: -5.0
   pp: 4
   method: torso
@@ -698,7 +698,7 @@ corrections:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.2497524963047595
+    true_x_over_l: 1.249523672855059
     gauge_x_over_l: 1.2509242749854947
     margin_min_m: 0.08482726956605906
     margin_ratio: 1.0005106868866598
@@ -706,7 +706,7 @@ corrections:
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.2503740342232534
+    true_x_over_l: 1.250055953224278
     gauge_x_over_l: 1.2508082046006586
     margin_min_m: 0.08479680336720366
     margin_ratio: 1.0000265359341152
@@ -714,7 +714,7 @@ corrections:
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.2498293349374368
+    true_x_over_l: 1.249421614348952
     gauge_x_over_l: 1.2493072292088778
     margin_min_m: 0.08484999388607038
     margin_ratio: 1.0001874853060462
@@ -722,193 +722,193 @@ corrections:
 - slope_deg: -5.0
   pp: 5
   method: torso
-  reference_x_over_l: 1.507168968225916
-  uncorrected_x_over_l: 1.7870309776647493
-  x_over_l: 1.507168968225916
-  d_hip_pair_deg: 11.178741234053938
+  reference_x_over_l: 1.503299988203997
+  uncorrected_x_over_l: 1.7840980492903467
+  x_over_l: 1.503299988203997
+  d_hip_pair_deg: 11.210612223952714
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 0.9745349022840654
+  torso_tilt_deg: 1.161534066827296
   swing_clearance_m: null
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.506921395391982
-    gauge_x_over_l: 1.51168832180346
-    margin_min_m: 0.007555225816440711
-    margin_ratio: 1.0412885537408398
-    level_margin_min_m: 0.0072556505008131355
+    true_x_over_l: 1.5031232839783628
+    gauge_x_over_l: 1.5112662731872173
+    margin_min_m: 0.014889629298460404
+    margin_ratio: 1.005910555431498
+    level_margin_min_m: 0.014802140426962027
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.5079003784499052
-    gauge_x_over_l: 1.5070508801617228
-    margin_min_m: 0.007408114624075484
-    margin_ratio: 0.9943187853002452
-    level_margin_min_m: 0.007450442185740788
+    true_x_over_l: 1.5034603743555524
+    gauge_x_over_l: 1.5030610880142443
+    margin_min_m: 0.014950075924871218
+    margin_ratio: 1.0001340503933958
+    level_margin_min_m: 0.014948072129921695
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.5076836303756034
-    gauge_x_over_l: 1.5052423365246785
-    margin_min_m: 0.00712926853716608
-    margin_ratio: 0.9760390550712233
-    level_margin_min_m: 0.007304286134990617
+    true_x_over_l: 1.5028257060260275
+    gauge_x_over_l: 1.5038406666167567
+    margin_min_m: 0.014697970117775015
+    margin_ratio: 0.9961802205357473
+    level_margin_min_m: 0.014754328398400064
 - slope_deg: -5.0
   pp: 6
   method: ankle
-  reference_x_over_l: 1.570241820829251
-  uncorrected_x_over_l: 1.8537364800766545
-  x_over_l: 1.570241820829251
+  reference_x_over_l: 1.566600107038692
+  uncorrected_x_over_l: 1.8503769352885566
+  x_over_l: 1.566600107038692
   d_hip_pair_deg: 0.0
-  d_left_ankle_deg: 5.408002965892198
-  d_right_ankle_deg: 5.40800296589211
+  d_left_ankle_deg: 5.407301915085459
+  d_right_ankle_deg: 5.407301915085488
   within_range: true
   feasible: true
-  torso_tilt_deg: 5.408003090517367
-  swing_clearance_m: 0.03982279626947466
+  torso_tilt_deg: 5.407302111939343
+  swing_clearance_m: 0.039823759000849224
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0884484608609888
-    gauge_x_over_l: 1.6171315739817738
-    margin_min_m: 0.008362020730091463
-    margin_ratio: 1.0149974525004113
-    level_margin_min_m: 0.008238464746381296
+    true_x_over_l: 1.5660615175292205
+    gauge_x_over_l: 1.6275081641069862
+    margin_min_m: 0.010323743189350783
+    margin_ratio: 1.0052713375053317
+    level_margin_min_m: 0.010269608616286674
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0904593639616984
-    gauge_x_over_l: 1.6206060783865022
-    margin_min_m: 0.008677885899416957
-    margin_ratio: 1.00961035157562
-    level_margin_min_m: 0.008595282215434952
+    true_x_over_l: 1.5677787400827157
+    gauge_x_over_l: 1.6304326476044215
+    margin_min_m: 0.010662745705972055
+    margin_ratio: 1.003044210992417
+    level_margin_min_m: 0.010630384572403126
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0906883903271185
-    gauge_x_over_l: 1.6177608965620844
-    margin_min_m: 0.008756629234318506
-    margin_ratio: 1.0117152428418972
-    level_margin_min_m: 0.008655231100127768
+    true_x_over_l: 1.5663396986631548
+    gauge_x_over_l: 1.6263799075613827
+    margin_min_m: 0.010657283892320481
+    margin_ratio: 1.0106624759086165
+    level_margin_min_m: 0.010544849686577368
 - slope_deg: -5.0
   pp: 7
   method: torso
-  reference_x_over_l: 1.618520564700881
-  uncorrected_x_over_l: 1.89986857524093
-  x_over_l: 1.6185205647008811
-  d_hip_pair_deg: 11.136450329202205
+  reference_x_over_l: 1.547899994312928
+  uncorrected_x_over_l: 1.8305059506760877
+  x_over_l: 1.5478999943129281
+  d_hip_pair_deg: 11.257540183553562
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 16.334436702884958
+  torso_tilt_deg: 19.26068358312655
   swing_clearance_m: null
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 0.618105435352816
-    gauge_x_over_l: 1.5683698474815608
-    margin_min_m: 0.007896588222183754
-    margin_ratio: 1.0409621353187535
-    level_margin_min_m: 0.007585855387300649
+    true_x_over_l: 1.546746068100458
+    gauge_x_over_l: 1.4035174107988837
+    margin_min_m: 0.024369084114339797
+    margin_ratio: 0.9997337364473058
+    level_margin_min_m: 0.024375574441389523
   - seed: 1
-    fell: true
-    fall_reason: ground contact with 17
-    true_x_over_l: 0.58305521643369
-    gauge_x_over_l: 1.7769452517467894
-    margin_min_m: -0.5349029286458439
-    margin_ratio: 0.9826047932501681
-    level_margin_min_m: -0.5443723990766848
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.548332914910765
+    gauge_x_over_l: 1.402787819009344
+    margin_min_m: 0.024605562311058485
+    margin_ratio: 1.000943137536946
+    level_margin_min_m: 0.024582377747857095
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 0.6191177899718332
-    gauge_x_over_l: 1.5709199566567156
-    margin_min_m: 0.007544286057453018
-    margin_ratio: 0.9909046105492672
-    level_margin_min_m: 0.00761353411532837
+    true_x_over_l: 1.5474715802204873
+    gauge_x_over_l: 1.4017061534183084
+    margin_min_m: 0.024491973373003222
+    margin_ratio: 0.9946916235241356
+    level_margin_min_m: 0.024622679827371582
 - slope_deg: -5.0
   pp: 2
   method: torso
-  reference_x_over_l: 1.070241820829251
-  uncorrected_x_over_l: 1.3537364800766543
-  x_over_l: 1.0702418208292512
-  d_hip_pair_deg: 11.165309657249137
+  reference_x_over_l: 1.066600107038692
+  uncorrected_x_over_l: 1.3503769352885566
+  x_over_l: 1.0666001070386921
+  d_hip_pair_deg: 11.176469269264496
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 11.165309781874146
-  swing_clearance_m: 0.04000083579819977
+  torso_tilt_deg: 11.176469466117728
+  swing_clearance_m: 0.04000174207286844
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0703021039991287
-    gauge_x_over_l: 1.116913530009299
-    margin_min_m: 0.008383567420129835
-    margin_ratio: 0.9849773409455148
-    level_margin_min_m: 0.008511431757488096
+    true_x_over_l: 1.0667496035440243
+    gauge_x_over_l: 1.1264735623984181
+    margin_min_m: 0.01045517377093457
+    margin_ratio: 1.0075218562509973
+    level_margin_min_m: 0.01037711857670107
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0706431703728738
-    gauge_x_over_l: 1.1163569841286027
-    margin_min_m: 0.00845047612679837
-    margin_ratio: 1.0205079874170868
-    level_margin_min_m: 0.008280656526938693
+    true_x_over_l: 1.0672175615372987
+    gauge_x_over_l: 1.1267975888557986
+    margin_min_m: 0.010484641678080473
+    margin_ratio: 1.008502418723062
+    level_margin_min_m: 0.010396248420857372
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0701756885126665
-    gauge_x_over_l: 1.1196489515499812
-    margin_min_m: 0.008416304320931592
-    margin_ratio: 1.010250030020516
-    level_margin_min_m: 0.008330912220572442
+    true_x_over_l: 1.0665051784038735
+    gauge_x_over_l: 1.1272640354949952
+    margin_min_m: 0.010392371882363206
+    margin_ratio: 0.993509644864171
+    level_margin_min_m: 0.010460262702113992
 - slope_deg: -5.0
   pp: 6
   method: torso
-  reference_x_over_l: 1.570241820829251
-  uncorrected_x_over_l: 1.8537364800766545
-  x_over_l: 1.570241820829251
-  d_hip_pair_deg: 11.165309657249137
+  reference_x_over_l: 1.566600107038692
+  uncorrected_x_over_l: 1.8503769352885566
+  x_over_l: 1.5666001070386921
+  d_hip_pair_deg: 11.176469269264496
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 11.165309781874146
-  swing_clearance_m: 0.04000083579819977
+  torso_tilt_deg: 11.176469466117728
+  swing_clearance_m: 0.04000174207286844
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0700447188024578
-    gauge_x_over_l: 1.6153303544697308
-    margin_min_m: 0.008419530952764966
-    margin_ratio: 1.0219781490796815
-    level_margin_min_m: 0.008238464746381296
+    true_x_over_l: 1.5658835519812027
+    gauge_x_over_l: 1.6233997248820107
+    margin_min_m: 0.010266988585063891
+    margin_ratio: 0.9997448752605208
+    level_margin_min_m: 0.010269608616286674
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.071326734174443
-    gauge_x_over_l: 1.620502029991069
-    margin_min_m: 0.008581375552242138
-    margin_ratio: 0.9983820585707074
-    level_margin_min_m: 0.008595282215434952
+    true_x_over_l: 1.567790246507974
+    gauge_x_over_l: 1.6286420684808833
+    margin_min_m: 0.01063646065319906
+    margin_ratio: 1.0005715767623033
+    level_margin_min_m: 0.010630384572403126
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0711137755465865
-    gauge_x_over_l: 1.6168546953293932
-    margin_min_m: 0.008707238608976419
-    margin_ratio: 1.0060087949411174
-    level_margin_min_m: 0.008655231100127768
+    true_x_over_l: 1.5666597588526738
+    gauge_x_over_l: 1.6247901971017482
+    margin_min_m: 0.010640732177626755
+    margin_ratio: 1.0090928267257746
+    level_margin_min_m: 0.010544849686577368
 - slope_deg: 5.0
   pp: 0
   method: torso
@@ -950,117 +950,117 @@ corrections:
 - slope_deg: 5.0
   pp: 1
   method: torso
-  reference_x_over_l: 1.007168968225916
-  uncorrected_x_over_l: 0.727306958787083
-  x_over_l: 1.0071689682259162
-  d_hip_pair_deg: -11.221144453907597
+  reference_x_over_l: 1.003299988203997
+  uncorrected_x_over_l: 0.7225019271176469
+  x_over_l: 1.003299988203997
+  d_hip_pair_deg: -11.25360154571007
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 21.425350785682152
+  torso_tilt_deg: 21.302679702839693
   swing_clearance_m: null
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0070134150113201
-    gauge_x_over_l: 1.007144301242131
-    margin_min_m: 0.007800426973597919
-    margin_ratio: -0.9601190296941136
-    level_margin_min_m: -0.008124437421142537
+    true_x_over_l: 1.002995970417587
+    gauge_x_over_l: 1.0051936920646936
+    margin_min_m: 0.014753783521358166
+    margin_ratio: 1.0083431530027063
+    level_margin_min_m: 0.014631708935022213
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0075684043804043
-    gauge_x_over_l: 1.0060880931876595
-    margin_min_m: 0.007453861689910399
-    margin_ratio: -0.9198468564099846
-    level_margin_min_m: -0.008103372466805649
+    true_x_over_l: 1.0039798466452061
+    gauge_x_over_l: 1.002638064320267
+    margin_min_m: 0.014727094688832763
+    margin_ratio: 1.011233891248536
+    level_margin_min_m: 0.014563490025685081
   - seed: 2
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: 1.036189651300972
-    gauge_x_over_l: 0.8325552577808916
-    margin_min_m: -0.45764714961987196
-    margin_ratio: -62.5194979173461
-    level_margin_min_m: 0.007320070775758697
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.0033547932278548
+    gauge_x_over_l: 1.0021915322590558
+    margin_min_m: 0.014751301725060987
+    margin_ratio: 0.9964906970952102
+    level_margin_min_m: 0.014803250816150436
 - slope_deg: 5.0
   pp: 2
   method: ankle
-  reference_x_over_l: 1.070241820829251
-  uncorrected_x_over_l: 0.7867471615818473
-  x_over_l: 1.0702418208292512
+  reference_x_over_l: 1.066600107038692
+  uncorrected_x_over_l: 0.782823278788827
+  x_over_l: 1.0666001070386923
   d_hip_pair_deg: 0.0
-  d_left_ankle_deg: -5.397853959333954
-  d_right_ankle_deg: -5.397853959334102
+  d_left_ankle_deg: -5.397689291611768
+  d_right_ankle_deg: -5.397689291611759
   within_range: true
   feasible: true
-  torso_tilt_deg: 5.397853834709973
-  swing_clearance_m: 0.039823439864485125
+  torso_tilt_deg: 5.39768909476008
+  swing_clearance_m: 0.0398243385899482
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0708121144320628
-    gauge_x_over_l: 1.1200608061724222
-    margin_min_m: 0.008502684925329655
-    margin_ratio: 0.9989723430313888
-    level_margin_min_m: 0.008511431757488096
+    true_x_over_l: 1.0670027130283295
+    gauge_x_over_l: 1.1267897451942845
+    margin_min_m: 0.010306709921737005
+    margin_ratio: 0.9932150091141728
+    level_margin_min_m: 0.01037711857670107
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0706080207322
-    gauge_x_over_l: 1.1164958063733468
-    margin_min_m: 0.00843811753643524
-    margin_ratio: 1.0190155223784845
-    level_margin_min_m: 0.008280656526938693
+    true_x_over_l: 1.0670345030034831
+    gauge_x_over_l: 1.125039421931231
+    margin_min_m: 0.01041431048321432
+    margin_ratio: 1.0017373634820723
+    level_margin_min_m: 0.010396248420857372
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0707050763864696
-    gauge_x_over_l: 1.119717067508517
-    margin_min_m: 0.00830042662824467
-    margin_ratio: 0.9963406657613688
-    level_margin_min_m: 0.008330912220572442
+    true_x_over_l: 1.0668340509634606
+    gauge_x_over_l: 1.1276422259352048
+    margin_min_m: 0.010226365323524013
+    margin_ratio: 0.9776394355236692
+    level_margin_min_m: 0.010460262702113992
 - slope_deg: 5.0
   pp: 3
   method: torso
-  reference_x_over_l: 1.118520564700881
-  uncorrected_x_over_l: 0.8371725541608315
-  x_over_l: 1.1185205647008811
-  d_hip_pair_deg: -11.116467486395075
+  reference_x_over_l: 1.047899994312928
+  uncorrected_x_over_l: 0.7652940379497684
+  x_over_l: 1.0478999943129277
+  d_hip_pair_deg: -11.223179197830634
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 5.918481112744761
+  torso_tilt_deg: 3.220035798258315
   swing_clearance_m: null
   hold:
   - seed: 0
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: 1.1595881070275789
-    gauge_x_over_l: 0.9964635937692777
-    margin_min_m: -0.4879675370416517
-    margin_ratio: -62.06340711641331
-    level_margin_min_m: 0.007862403301938665
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.0477824843015053
+    gauge_x_over_l: 0.9030625773441591
+    margin_min_m: 0.024587602036982705
+    margin_ratio: 0.9993281321037867
+    level_margin_min_m: 0.02460413276390094
   - seed: 1
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: 1.1506435953952283
-    gauge_x_over_l: 1.0549724211297713
-    margin_min_m: -0.46206045744956065
-    margin_ratio: -63.12479626737775
-    level_margin_min_m: 0.0073197932472116155
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.0486123840815622
+    gauge_x_over_l: 0.9037953361896955
+    margin_min_m: 0.024605847596622817
+    margin_ratio: 1.0041238676605733
+    level_margin_min_m: 0.02450479307294028
   - seed: 2
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: 1.1662914176392079
-    gauge_x_over_l: 0.9211391028469261
-    margin_min_m: -0.4807322244907893
-    margin_ratio: 4.732068102550176
-    level_margin_min_m: -0.10159030133816462
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.0482864544272372
+    gauge_x_over_l: 0.9031120174710634
+    margin_min_m: 0.024690187674878083
+    margin_ratio: 1.0036611385354417
+    level_margin_min_m: 0.024600123215796115
 - slope_deg: 5.0
   pp: 4
   method: torso
@@ -1078,7 +1078,7 @@ corrections:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.2497857962875203
+    true_x_over_l: 1.2496174988422557
     gauge_x_over_l: 1.250829302350162
     margin_min_m: 0.08483245416370401
     margin_ratio: 1.0005718375682449
@@ -1086,7 +1086,7 @@ corrections:
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.2505639026714581
+    true_x_over_l: 1.25016264361975
     gauge_x_over_l: 1.2511317261705044
     margin_min_m: 0.08483184348139766
     margin_ratio: 1.0004397713701778
@@ -1094,7 +1094,7 @@ corrections:
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.2500328776150225
+    true_x_over_l: 1.2495996834428569
     gauge_x_over_l: 1.25021851925493
     margin_min_m: 0.08483347303740185
     margin_ratio: 0.9999927422621389
@@ -1102,193 +1102,193 @@ corrections:
 - slope_deg: 5.0
   pp: 5
   method: torso
-  reference_x_over_l: 1.507168968225916
-  uncorrected_x_over_l: 1.2273069587870828
-  x_over_l: 1.5071689682259162
-  d_hip_pair_deg: -11.221144453907593
+  reference_x_over_l: 1.503299988203997
+  uncorrected_x_over_l: 1.222501927117647
+  x_over_l: 1.503299988203997
+  d_hip_pair_deg: -11.253601545710074
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 21.425350785682152
+  torso_tilt_deg: 21.302679702839693
   swing_clearance_m: null
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.5068642250189284
-    gauge_x_over_l: 1.5155544495783275
-    margin_min_m: 0.0072171294268275525
-    margin_ratio: 0.9946908862298058
-    level_margin_min_m: 0.0072556505008131355
+    true_x_over_l: 1.5027926244847025
+    gauge_x_over_l: 1.504982153998844
+    margin_min_m: 0.014849234751345473
+    margin_ratio: 1.003181588812498
+    level_margin_min_m: 0.014802140426962027
   - seed: 1
-    fell: true
-    fall_reason: ground contact with 17
-    true_x_over_l: 1.534124452324817
-    gauge_x_over_l: 1.3879039175464325
-    margin_min_m: -0.5163727228450198
-    margin_ratio: -69.30766120610834
-    level_margin_min_m: 0.007450442185740788
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.5035859462486771
+    gauge_x_over_l: 1.5046071017482905
+    margin_min_m: 0.01481778102090116
+    margin_ratio: 0.9912837516511758
+    level_margin_min_m: 0.014948072129921695
   - seed: 2
-    fell: true
-    fall_reason: ground contact with 15
-    true_x_over_l: 1.5454760677714032
-    gauge_x_over_l: 1.2926568831451175
-    margin_min_m: -0.5898163056494468
-    margin_ratio: -80.74934288567604
-    level_margin_min_m: 0.007304286134990617
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.5028740596832248
+    gauge_x_over_l: 1.5041574907614397
+    margin_min_m: 0.01472666498997276
+    margin_ratio: 0.99812506488399
+    level_margin_min_m: 0.014754328398400064
 - slope_deg: 5.0
   pp: 6
   method: ankle
-  reference_x_over_l: 1.570241820829251
-  uncorrected_x_over_l: 1.286747161581847
-  x_over_l: 1.5702418208292512
+  reference_x_over_l: 1.566600107038692
+  uncorrected_x_over_l: 1.282823278788827
+  x_over_l: 1.5666001070386923
   d_hip_pair_deg: 0.0
-  d_left_ankle_deg: -5.397853959334102
-  d_right_ankle_deg: -5.397853959333954
+  d_left_ankle_deg: -5.397689291611759
+  d_right_ankle_deg: -5.397689291611768
   within_range: true
   feasible: true
-  torso_tilt_deg: 5.397853834709973
-  swing_clearance_m: 0.039823439864485125
+  torso_tilt_deg: 5.39768909476008
+  swing_clearance_m: 0.0398243385899482
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0513040173305832
-    gauge_x_over_l: 1.6183637702491516
-    margin_min_m: 0.008135645048189111
-    margin_ratio: 0.9875195559661346
-    level_margin_min_m: 0.008238464746381296
+    true_x_over_l: 1.5664059142709033
+    gauge_x_over_l: 1.6260996280621685
+    margin_min_m: 0.010403433569334344
+    margin_ratio: 1.0130311638980511
+    level_margin_min_m: 0.010269608616286674
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0525430047798874
-    gauge_x_over_l: 1.620885423607993
-    margin_min_m: 0.008697454849722543
-    margin_ratio: 1.0118870598692054
-    level_margin_min_m: 0.008595282215434952
+    true_x_over_l: 1.56748289371071
+    gauge_x_over_l: 1.62918258028069
+    margin_min_m: 0.010651244734709969
+    margin_ratio: 1.0019623149251813
+    level_margin_min_m: 0.010630384572403126
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0521795969198788
-    gauge_x_over_l: 1.6154331373074513
-    margin_min_m: 0.008550579315608733
-    margin_ratio: 0.9879088399479604
-    level_margin_min_m: 0.008655231100127768
+    true_x_over_l: 1.5668702606038514
+    gauge_x_over_l: 1.6234723320334024
+    margin_min_m: 0.0107565147965022
+    margin_ratio: 1.0200728427826014
+    level_margin_min_m: 0.010544849686577368
 - slope_deg: 5.0
   pp: 7
   method: torso
-  reference_x_over_l: 1.618520564700881
-  uncorrected_x_over_l: 1.3371725541608315
-  x_over_l: 1.6185205647008813
-  d_hip_pair_deg: -11.116467486395079
+  reference_x_over_l: 1.547899994312928
+  uncorrected_x_over_l: 1.2652940379497686
+  x_over_l: 1.5478999943129277
+  d_hip_pair_deg: -11.223179197830634
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 5.9184811127446375
+  torso_tilt_deg: 3.220035798258315
   swing_clearance_m: null
   hold:
   - seed: 0
-    fell: true
-    fall_reason: ground contact with 15
-    true_x_over_l: 0.6527071588792307
-    gauge_x_over_l: 1.4505422236741692
-    margin_min_m: -0.6109470824731049
-    margin_ratio: -80.53766533644723
-    level_margin_min_m: 0.007585855387300649
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.547851803630463
+    gauge_x_over_l: 1.4047530370007715
+    margin_min_m: 0.024587085083663213
+    margin_ratio: 1.0086771551900147
+    level_margin_min_m: 0.024375574441389523
   - seed: 1
-    fell: true
-    fall_reason: ground contact with 17
-    true_x_over_l: 0.7048326053401518
-    gauge_x_over_l: 1.3281136488033038
-    margin_min_m: -0.5360760373089082
-    margin_ratio: 0.9847597677952664
-    level_margin_min_m: -0.5443723990766848
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.548383907133478
+    gauge_x_over_l: 1.403372605680193
+    margin_min_m: 0.024509463700240434
+    margin_ratio: 0.9970338895462211
+    level_margin_min_m: 0.024582377747857095
   - seed: 2
-    fell: true
-    fall_reason: ground contact with 17
-    true_x_over_l: 0.672511054467252
-    gauge_x_over_l: 1.46193656436262
-    margin_min_m: -0.5433693426735888
-    margin_ratio: -71.36887212203074
-    level_margin_min_m: 0.00761353411532837
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.5478597590738397
+    gauge_x_over_l: 1.4025411071525848
+    margin_min_m: 0.024583026804102133
+    margin_ratio: 0.998389573208625
+    level_margin_min_m: 0.024622679827371582
 - slope_deg: 5.0
   pp: 2
   method: torso
-  reference_x_over_l: 1.070241820829251
-  uncorrected_x_over_l: 0.7867471615818473
-  x_over_l: 1.070241820829251
-  d_hip_pair_deg: -11.165309656753147
+  reference_x_over_l: 1.066600107038692
+  uncorrected_x_over_l: 0.782823278788827
+  x_over_l: 1.0666001070386921
+  d_hip_pair_deg: -11.176469268472731
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 11.165309532128667
-  swing_clearance_m: 0.040000835798199824
+  torso_tilt_deg: 11.176469071620584
+  swing_clearance_m: 0.040001742072868426
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.070832967883206
-    gauge_x_over_l: 1.1193761636992468
-    margin_min_m: 0.008384745080070904
-    margin_ratio: 0.9851157030888795
-    level_margin_min_m: 0.008511431757488096
+    true_x_over_l: 1.0670695319274779
+    gauge_x_over_l: 1.1268908939627669
+    margin_min_m: 0.010380804430577803
+    margin_ratio: 1.0003551904943062
+    level_margin_min_m: 0.01037711857670107
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0708584867922686
-    gauge_x_over_l: 1.1171739525926756
-    margin_min_m: 0.008433152497674701
-    margin_ratio: 1.0184159275583895
-    level_margin_min_m: 0.008280656526938693
+    true_x_over_l: 1.0670646670933284
+    gauge_x_over_l: 1.1245173479899442
+    margin_min_m: 0.01039344169861555
+    margin_ratio: 0.9997300254737863
+    level_margin_min_m: 0.010396248420857372
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0699719241924448
-    gauge_x_over_l: 1.1188517759306742
-    margin_min_m: 0.008316017888289328
-    margin_ratio: 0.9982121606987607
-    level_margin_min_m: 0.008330912220572442
+    true_x_over_l: 1.066286658865809
+    gauge_x_over_l: 1.1261962554881437
+    margin_min_m: 0.010462785250828733
+    margin_ratio: 1.0002411553884045
+    level_margin_min_m: 0.010460262702113992
 - slope_deg: 5.0
   pp: 6
   method: torso
-  reference_x_over_l: 1.570241820829251
-  uncorrected_x_over_l: 1.286747161581847
-  x_over_l: 1.570241820829251
-  d_hip_pair_deg: -11.165309656753147
+  reference_x_over_l: 1.566600107038692
+  uncorrected_x_over_l: 1.282823278788827
+  x_over_l: 1.566600107038692
+  d_hip_pair_deg: -11.176469268472728
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 11.165309532128667
-  swing_clearance_m: 0.040000835798199824
+  torso_tilt_deg: 11.17646907162055
+  swing_clearance_m: 0.040001742072868426
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0696651059148254
-    gauge_x_over_l: 1.615932809490076
-    margin_min_m: 0.00822767296632653
-    margin_ratio: 0.9986900738927714
-    level_margin_min_m: 0.008238464746381296
+    true_x_over_l: 1.566318424023669
+    gauge_x_over_l: 1.627106306506327
+    margin_min_m: 0.010370959718492728
+    margin_ratio: 1.0098690325983135
+    level_margin_min_m: 0.010269608616286674
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0714850730099208
-    gauge_x_over_l: 1.6206651125647904
-    margin_min_m: 0.008589606701037436
-    margin_ratio: 0.9993396942351324
-    level_margin_min_m: 0.008595282215434952
+    true_x_over_l: 1.5676808442592336
+    gauge_x_over_l: 1.6317680626160491
+    margin_min_m: 0.010644644175773195
+    margin_ratio: 1.001341400517822
+    level_margin_min_m: 0.010630384572403126
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0706104955920064
-    gauge_x_over_l: 1.616547149167146
-    margin_min_m: 0.008768593659652409
-    margin_ratio: 1.0130975774318687
-    level_margin_min_m: 0.008655231100127768
+    true_x_over_l: 1.5666390956677738
+    gauge_x_over_l: 1.625074011726581
+    margin_min_m: 0.010638163172461189
+    margin_ratio: 1.008849200193209
+    level_margin_min_m: 0.010544849686577368
 - slope_deg: 10.0
   pp: 0
   method: torso
@@ -1330,117 +1330,117 @@ corrections:
 - slope_deg: 10.0
   pp: 1
   method: torso
-  reference_x_over_l: 1.007168968225916
-  uncorrected_x_over_l: 0.44312762674707246
-  x_over_l: 1.007168968225916
-  d_hip_pair_deg: -22.515464823647715
+  reference_x_over_l: 1.003299988203997
+  uncorrected_x_over_l: 0.43737210332464826
+  x_over_l: 1.003299988203997
+  d_hip_pair_deg: -22.581944487180603
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 32.71967115542219
+  torso_tilt_deg: 32.63102264431015
   swing_clearance_m: null
   hold:
   - seed: 0
-    fell: true
-    fall_reason: ground contact with 6
-    true_x_over_l: 1.1107860377886722
-    gauge_x_over_l: 0.6612067083045691
-    margin_min_m: -0.5675662237234429
-    margin_ratio: 69.85914153839666
-    level_margin_min_m: -0.008124437421142537
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.0035318785378706
+    gauge_x_over_l: 1.0041794800010218
+    margin_min_m: 0.014832186983353757
+    margin_ratio: 1.013701615390372
+    level_margin_min_m: 0.014631708935022213
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0076088530525018
-    gauge_x_over_l: 1.0076246467551622
-    margin_min_m: -0.00803289381640958
-    margin_ratio: 0.9913025532659673
-    level_margin_min_m: -0.008103372466805649
+    true_x_over_l: 1.0037069697275551
+    gauge_x_over_l: 1.0052364364447857
+    margin_min_m: 0.01459660748287584
+    margin_ratio: 1.0022740055530885
+    level_margin_min_m: 0.014563490025685081
   - seed: 2
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: 1.134568603671548
-    gauge_x_over_l: 0.5053861296260549
-    margin_min_m: -0.4819529362470599
-    margin_ratio: -65.83992846668991
-    level_margin_min_m: 0.007320070775758697
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.00346472345471
+    gauge_x_over_l: 1.0018281228509158
+    margin_min_m: 0.014629486048465565
+    margin_ratio: 0.9882617156296986
+    level_margin_min_m: 0.014803250816150436
 - slope_deg: 10.0
   pp: 2
   method: ankle
-  reference_x_over_l: 1.070241820829251
-  uncorrected_x_over_l: 0.49887914025455204
-  x_over_l: 1.0702418208292512
+  reference_x_over_l: 1.066600107038692
+  uncorrected_x_over_l: 0.49466873554738355
+  x_over_l: 1.066600107038692
   d_hip_pair_deg: 0.0
-  d_left_ankle_deg: -10.782543538580422
-  d_right_ankle_deg: -10.782543538580425
+  d_left_ankle_deg: -10.782752402909962
+  d_right_ankle_deg: -10.782752402909834
   within_range: true
   feasible: true
-  torso_tilt_deg: 10.782543413956027
-  swing_clearance_m: 0.0392945694123448
+  torso_tilt_deg: 10.782752206057799
+  swing_clearance_m: 0.03929540386966289
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0703409426826822
-    gauge_x_over_l: 1.117743863738806
-    margin_min_m: 0.008422947439293128
-    margin_ratio: 0.9896040618410501
-    level_margin_min_m: 0.008511431757488096
+    true_x_over_l: 1.0668884916269055
+    gauge_x_over_l: 1.1264007367378555
+    margin_min_m: 0.010422889102428987
+    margin_ratio: 1.0044107162686453
+    level_margin_min_m: 0.01037711857670107
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0708615818150775
-    gauge_x_over_l: 1.1171696597180278
-    margin_min_m: 0.008382570432516015
-    margin_ratio: 1.0123074668349996
-    level_margin_min_m: 0.008280656526938693
+    true_x_over_l: 1.0670909652222402
+    gauge_x_over_l: 1.126564300555657
+    margin_min_m: 0.010502588591149054
+    margin_ratio: 1.0102287061627286
+    level_margin_min_m: 0.010396248420857372
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0698952097389167
-    gauge_x_over_l: 1.1187517640487465
-    margin_min_m: 0.008281451360362223
-    margin_ratio: 0.9940629718690254
-    level_margin_min_m: 0.008330912220572442
+    true_x_over_l: 1.066476541088509
+    gauge_x_over_l: 1.1257647746377977
+    margin_min_m: 0.01045652176734181
+    margin_ratio: 0.9996423670342978
+    level_margin_min_m: 0.010460262702113992
 - slope_deg: 10.0
   pp: 3
   method: torso
-  reference_x_over_l: 1.118520564700881
-  uncorrected_x_over_l: 0.551484297057355
-  x_over_l: 1.118520564700881
-  d_hip_pair_deg: -22.23642810091193
+  reference_x_over_l: 1.047899994312928
+  uncorrected_x_over_l: 0.4783284291811948
+  x_over_l: 1.047899994312928
+  d_hip_pair_deg: -22.438905855292806
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 17.038441727245697
+  torso_tilt_deg: 14.435762455720125
   swing_clearance_m: null
   hold:
   - seed: 0
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: .nan
-    gauge_x_over_l: .nan
-    margin_min_m: .nan
-    margin_ratio: .nan
-    level_margin_min_m: 0.007862403301938665
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.0478126752104489
+    gauge_x_over_l: 0.903343595326839
+    margin_min_m: 0.02455839376412912
+    margin_ratio: 0.9981410033748912
+    level_margin_min_m: 0.02460413276390094
   - seed: 1
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: .nan
-    gauge_x_over_l: .nan
-    margin_min_m: .nan
-    margin_ratio: .nan
-    level_margin_min_m: 0.0073197932472116155
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.0484222809845685
+    gauge_x_over_l: 0.9042958657688942
+    margin_min_m: 0.02459763249978945
+    margin_ratio: 1.003788623171509
+    level_margin_min_m: 0.02450479307294028
   - seed: 2
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: .nan
-    gauge_x_over_l: .nan
-    margin_min_m: .nan
-    margin_ratio: .nan
-    level_margin_min_m: -0.10159030133816462
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.0481017098265655
+    gauge_x_over_l: 0.9025963330273714
+    margin_min_m: 0.024653364641013625
+    margin_ratio: 1.0021642747375885
+    level_margin_min_m: 0.024600123215796115
 - slope_deg: 10.0
   pp: 4
   method: torso
@@ -1458,7 +1458,7 @@ corrections:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.2497999460072942
+    true_x_over_l: 1.249587975012479
     gauge_x_over_l: 1.2508031885454627
     margin_min_m: 0.08484943510615843
     margin_ratio: 1.0007721223880437
@@ -1466,7 +1466,7 @@ corrections:
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.250526283277183
+    true_x_over_l: 1.2501758451247198
     gauge_x_over_l: 1.250430061651722
     margin_min_m: 0.08483452157225087
     margin_ratio: 1.0004713546588455
@@ -1474,7 +1474,7 @@ corrections:
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.249958219134732
+    true_x_over_l: 1.2494502755183
     gauge_x_over_l: 1.2493780586699903
     margin_min_m: 0.08480357598502625
     margin_ratio: 0.9996403243506683
@@ -1482,193 +1482,193 @@ corrections:
 - slope_deg: 10.0
   pp: 5
   method: torso
-  reference_x_over_l: 1.507168968225916
-  uncorrected_x_over_l: 0.9431276267470725
-  x_over_l: 1.507168968225916
-  d_hip_pair_deg: -22.515464823647715
+  reference_x_over_l: 1.503299988203997
+  uncorrected_x_over_l: 0.9373721033246483
+  x_over_l: 1.503299988203997
+  d_hip_pair_deg: -22.581944487180603
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 32.71967115542219
+  torso_tilt_deg: 32.63102264431015
   swing_clearance_m: null
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.5069855324874744
-    gauge_x_over_l: 1.5067510652565885
-    margin_min_m: 0.007470187561321487
-    margin_ratio: 1.029568273786659
-    level_margin_min_m: 0.0072556505008131355
+    true_x_over_l: 1.5027590672073332
+    gauge_x_over_l: 1.505577552195586
+    margin_min_m: 0.01472806815543822
+    margin_ratio: 0.994995840507709
+    level_margin_min_m: 0.014802140426962027
   - seed: 1
-    fell: true
-    fall_reason: ground contact with 17
-    true_x_over_l: 1.66063536498597
-    gauge_x_over_l: 1.0013384645761425
-    margin_min_m: -0.5439138238721024
-    margin_ratio: -73.0042338846794
-    level_margin_min_m: 0.007450442185740788
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.5037317601527755
+    gauge_x_over_l: 1.5048210963874675
+    margin_min_m: 0.014949210941998513
+    margin_ratio: 1.0000761845451989
+    level_margin_min_m: 0.014948072129921695
   - seed: 2
-    fell: true
-    fall_reason: ground contact with 17
-    true_x_over_l: 1.688079753723743
-    gauge_x_over_l: 0.9814814814814814
-    margin_min_m: -0.535813078714446
-    margin_ratio: -73.35598151716358
-    level_margin_min_m: 0.007304286134990617
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.5028468189989574
+    gauge_x_over_l: 1.504052374828685
+    margin_min_m: 0.014513032092285692
+    margin_ratio: 0.9836457275723551
+    level_margin_min_m: 0.014754328398400064
 - slope_deg: 10.0
   pp: 6
   method: ankle
-  reference_x_over_l: 1.570241820829251
-  uncorrected_x_over_l: 0.998879140254552
-  x_over_l: 1.5702418208292512
+  reference_x_over_l: 1.566600107038692
+  uncorrected_x_over_l: 0.9946687355473836
+  x_over_l: 1.566600107038692
   d_hip_pair_deg: 0.0
-  d_left_ankle_deg: -10.782543538580425
-  d_right_ankle_deg: -10.782543538580422
+  d_left_ankle_deg: -10.782752402909834
+  d_right_ankle_deg: -10.782752402909962
   within_range: true
   feasible: true
-  torso_tilt_deg: 10.782543413956027
-  swing_clearance_m: 0.0392945694123448
+  torso_tilt_deg: 10.782752206057799
+  swing_clearance_m: 0.039295403869662904
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0321442172305368
-    gauge_x_over_l: 1.6180947911638146
-    margin_min_m: 0.008250674108426094
-    margin_ratio: 1.0014819948158618
-    level_margin_min_m: 0.008238464746381296
+    true_x_over_l: 1.5664634739062695
+    gauge_x_over_l: 1.6271945956620641
+    margin_min_m: 0.010263707714731223
+    margin_ratio: 0.9994254015147088
+    level_margin_min_m: 0.010269608616286674
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0343760350730953
-    gauge_x_over_l: 1.6211264127434095
-    margin_min_m: 0.008707439345234689
-    margin_ratio: 1.013048684963285
-    level_margin_min_m: 0.008595282215434952
+    true_x_over_l: 1.5675494295654129
+    gauge_x_over_l: 1.629780551649623
+    margin_min_m: 0.010576399186439319
+    margin_ratio: 0.9949215961477108
+    level_margin_min_m: 0.010630384572403126
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.033416936473028
-    gauge_x_over_l: 1.6177961828560647
-    margin_min_m: 0.008756751033784323
-    margin_ratio: 1.0117293151947215
-    level_margin_min_m: 0.008655231100127768
+    true_x_over_l: 1.5669313293067726
+    gauge_x_over_l: 1.6248015116221355
+    margin_min_m: 0.010707462850838389
+    margin_ratio: 1.0154210983650163
+    level_margin_min_m: 0.010544849686577368
 - slope_deg: 10.0
   pp: 7
   method: torso
-  reference_x_over_l: 1.618520564700881
-  uncorrected_x_over_l: 1.051484297057355
-  x_over_l: 1.618520564700881
-  d_hip_pair_deg: -22.23642810091193
+  reference_x_over_l: 1.547899994312928
+  uncorrected_x_over_l: 0.9783284291811947
+  x_over_l: 1.5478999943129281
+  d_hip_pair_deg: -22.438905855292806
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 17.038441727245697
+  torso_tilt_deg: 14.435762455720125
   swing_clearance_m: null
   hold:
   - seed: 0
-    fell: true
-    fall_reason: ground contact with 17
-    true_x_over_l: 0.7841934640627048
-    gauge_x_over_l: 1.149705489779152
-    margin_min_m: -0.544856323369997
-    margin_ratio: -71.82529794624502
-    level_margin_min_m: 0.007585855387300649
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.548061431514472
+    gauge_x_over_l: 1.4056489712068574
+    margin_min_m: 0.024579427066592694
+    margin_ratio: 1.0083629875346458
+    level_margin_min_m: 0.024375574441389523
   - seed: 1
-    fell: true
-    fall_reason: ground contact with 17
-    true_x_over_l: .nan
-    gauge_x_over_l: .nan
-    margin_min_m: .nan
-    margin_ratio: .nan
-    level_margin_min_m: -0.5443723990766848
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.5480417258911023
+    gauge_x_over_l: 1.4015973407027549
+    margin_min_m: 0.02446540168035547
+    margin_ratio: 0.9952414665212025
+    level_margin_min_m: 0.024582377747857095
   - seed: 2
-    fell: true
-    fall_reason: ground contact with 15
-    true_x_over_l: 0.8236426121225003
-    gauge_x_over_l: 1.4952159440081938
-    margin_min_m: -0.5778682340201025
-    margin_ratio: -75.90013064454222
-    level_margin_min_m: 0.00761353411532837
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.5478791374910108
+    gauge_x_over_l: 1.4029615176825674
+    margin_min_m: 0.02456803383099304
+    margin_ratio: 0.9977806641372239
+    level_margin_min_m: 0.024622679827371582
 - slope_deg: 10.0
   pp: 2
   method: torso
-  reference_x_over_l: 1.070241820829251
-  uncorrected_x_over_l: 0.49887914025455204
-  x_over_l: 1.070241820829251
-  d_hip_pair_deg: -22.35554487445456
+  reference_x_over_l: 1.066600107038692
+  uncorrected_x_over_l: 0.49466873554738355
+  x_over_l: 1.066600107038692
+  d_hip_pair_deg: -22.378175446939327
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 22.355544749829967
-  swing_clearance_m: 0.040000835798199644
+  torso_tilt_deg: 22.378175250086816
+  swing_clearance_m: 0.04000174207286861
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0704945818604612
-    gauge_x_over_l: 1.11757548239523
-    margin_min_m: 0.008422719256477805
-    margin_ratio: 0.9895772528596913
-    level_margin_min_m: 0.008511431757488096
+    true_x_over_l: 1.0669222435570491
+    gauge_x_over_l: 1.1278660427223095
+    margin_min_m: 0.010355360976359876
+    margin_ratio: 0.9979033100392584
+    level_margin_min_m: 0.01037711857670107
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0707406418872403
-    gauge_x_over_l: 1.1160153976577412
-    margin_min_m: 0.008452827923346324
-    margin_ratio: 1.0207919982971787
-    level_margin_min_m: 0.008280656526938693
+    true_x_over_l: 1.0670928391564045
+    gauge_x_over_l: 1.1256247065769824
+    margin_min_m: 0.010474405618683945
+    margin_ratio: 1.0075178270720977
+    level_margin_min_m: 0.010396248420857372
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.070040727451434
-    gauge_x_over_l: 1.1190275376928058
-    margin_min_m: 0.00833055133178157
-    margin_ratio: 0.9999566807594034
-    level_margin_min_m: 0.008330912220572442
+    true_x_over_l: 1.0664087513707823
+    gauge_x_over_l: 1.1262747167669067
+    margin_min_m: 0.010373884452034975
+    margin_ratio: 0.991742248494241
+    level_margin_min_m: 0.010460262702113992
 - slope_deg: 10.0
   pp: 6
   method: torso
-  reference_x_over_l: 1.570241820829251
-  uncorrected_x_over_l: 0.998879140254552
-  x_over_l: 1.570241820829251
-  d_hip_pair_deg: -22.35554487445456
+  reference_x_over_l: 1.566600107038692
+  uncorrected_x_over_l: 0.9946687355473836
+  x_over_l: 1.566600107038692
+  d_hip_pair_deg: -22.378175446939327
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 22.355544749829967
-  swing_clearance_m: 0.040000835798199644
+  torso_tilt_deg: 22.378175250086816
+  swing_clearance_m: 0.04000174207286861
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0695301966061332
-    gauge_x_over_l: 1.6146183505824938
-    margin_min_m: 0.0083276139942396
-    margin_ratio: 1.0108210996347908
-    level_margin_min_m: 0.008238464746381296
+    true_x_over_l: 1.5661119670421988
+    gauge_x_over_l: 1.6242371266898177
+    margin_min_m: 0.010169947715368196
+    margin_ratio: 0.9902955502354369
+    level_margin_min_m: 0.010269608616286674
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.071320571147429
-    gauge_x_over_l: 1.620019371513152
-    margin_min_m: 0.008589063441070048
-    margin_ratio: 0.9992764897988181
-    level_margin_min_m: 0.008595282215434952
+    true_x_over_l: 1.5678025071380157
+    gauge_x_over_l: 1.6281946868496122
+    margin_min_m: 0.01062745813837878
+    margin_ratio: 0.9997247104275095
+    level_margin_min_m: 0.010630384572403126
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0705811037936819
-    gauge_x_over_l: 1.6148497771709005
-    margin_min_m: 0.008660894953703657
-    margin_ratio: 1.000654385019922
-    level_margin_min_m: 0.008655231100127768
+    true_x_over_l: 1.5664421392863421
+    gauge_x_over_l: 1.6243047235427843
+    margin_min_m: 0.010610602709259025
+    margin_ratio: 1.00623555808153
+    level_margin_min_m: 0.010544849686577368
 - slope_deg: 20.0
   pp: 0
   method: torso
@@ -1710,117 +1710,117 @@ corrections:
 - slope_deg: 20.0
   pp: 1
   method: torso
-  reference_x_over_l: 1.007168968225916
-  uncorrected_x_over_l: -0.15711263161220945
-  x_over_l: 1.0071689682259164
-  d_hip_pair_deg: -45.4966483954066
+  reference_x_over_l: 1.003299988203997
+  uncorrected_x_over_l: -0.16487577258826114
+  x_over_l: 1.0032999882039966
+  d_hip_pair_deg: -45.641438468843795
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 55.70085472718102
+  torso_tilt_deg: 55.69051662597326
   swing_clearance_m: null
   hold:
   - seed: 0
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: .nan
-    gauge_x_over_l: .nan
-    margin_min_m: .nan
-    margin_ratio: .nan
-    level_margin_min_m: -0.008124437421142537
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.0032625350720068
+    gauge_x_over_l: 1.0025153911236768
+    margin_min_m: 0.014497386476297641
+    margin_ratio: 0.9908197696303909
+    level_margin_min_m: 0.014631708935022213
   - seed: 1
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: .nan
-    gauge_x_over_l: .nan
-    margin_min_m: .nan
-    margin_ratio: .nan
-    level_margin_min_m: -0.008103372466805649
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.0038545383466266
+    gauge_x_over_l: 1.0051580575808066
+    margin_min_m: 0.01478429273023934
+    margin_ratio: 1.0151613867393625
+    level_margin_min_m: 0.014563490025685081
   - seed: 2
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: .nan
-    gauge_x_over_l: .nan
-    margin_min_m: .nan
-    margin_ratio: .nan
-    level_margin_min_m: 0.007320070775758697
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.0034329007676355
+    gauge_x_over_l: 1.0049272457429845
+    margin_min_m: 0.014717416874851848
+    margin_ratio: 0.9942016829705443
+    level_margin_min_m: 0.014803250816150436
 - slope_deg: 20.0
   pp: 2
   method: ankle
-  reference_x_over_l: 1.070241820829251
-  uncorrected_x_over_l: -0.10915232443529654
-  x_over_l: 1.0702418208292515
+  reference_x_over_l: 1.066600107038692
+  uncorrected_x_over_l: -0.11396791737532996
+  x_over_l: 1.066600107038692
   d_hip_pair_deg: 0.0
-  d_left_ankle_deg: -21.500864674112876
-  d_right_ankle_deg: -21.500864674113355
+  d_left_ankle_deg: -21.50342290275717
+  d_right_ankle_deg: -21.503422902756682
   within_range: true
   feasible: true
-  torso_tilt_deg: 21.500864549488277
-  swing_clearance_m: 0.037217213163105625
+  torso_tilt_deg: 21.503422705904665
+  swing_clearance_m: 0.03721734578436764
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0709063703832418
-    gauge_x_over_l: 1.11881398031465
-    margin_min_m: 0.008208451548653725
-    margin_ratio: 0.9644031442103946
-    level_margin_min_m: 0.008511431757488096
+    true_x_over_l: 1.0669550847026272
+    gauge_x_over_l: 1.1286647943308703
+    margin_min_m: 0.010264713460725567
+    margin_ratio: 0.9891679838536415
+    level_margin_min_m: 0.01037711857670107
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0704832770500408
-    gauge_x_over_l: 1.1151058607383866
-    margin_min_m: 0.008335614307364014
-    margin_ratio: 1.0066368868514872
-    level_margin_min_m: 0.008280656526938693
+    true_x_over_l: 1.067100714573237
+    gauge_x_over_l: 1.1222465664698729
+    margin_min_m: 0.010336509586869895
+    margin_ratio: 0.9942538085308132
+    level_margin_min_m: 0.010396248420857372
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0703269112272942
-    gauge_x_over_l: 1.1191225782014202
-    margin_min_m: 0.008234408427507717
-    margin_ratio: 0.9884161793439118
-    level_margin_min_m: 0.008330912220572442
+    true_x_over_l: 1.067028096711012
+    gauge_x_over_l: 1.1266316047910705
+    margin_min_m: 0.010341195879487213
+    margin_ratio: 0.9886172244409583
+    level_margin_min_m: 0.010460262702113992
 - slope_deg: 20.0
   pp: 3
   method: torso
-  reference_x_over_l: 1.118520564700881
-  uncorrected_x_over_l: -0.05194309515658757
-  x_over_l: 1.1185205647008813
-  d_hip_pair_deg: -44.584852448248725
+  reference_x_over_l: 1.047899994312928
+  uncorrected_x_over_l: -0.12779697026631165
+  x_over_l: 1.0478999943129281
+  d_hip_pair_deg: -44.95452608291576
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 39.386866074577384
+  torso_tilt_deg: 36.95138268334296
   swing_clearance_m: null
   hold:
   - seed: 0
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: .nan
-    gauge_x_over_l: .nan
-    margin_min_m: .nan
-    margin_ratio: .nan
-    level_margin_min_m: 0.007862403301938665
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.0481890421463165
+    gauge_x_over_l: 0.9045994279275169
+    margin_min_m: 0.0243959314642328
+    margin_ratio: 0.9915379541451016
+    level_margin_min_m: 0.02460413276390094
   - seed: 1
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: .nan
-    gauge_x_over_l: .nan
-    margin_min_m: .nan
-    margin_ratio: .nan
-    level_margin_min_m: 0.0073197932472116155
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.0482397298501531
+    gauge_x_over_l: 0.900412046379675
+    margin_min_m: 0.02451938833607001
+    margin_ratio: 1.0005956085034584
+    level_margin_min_m: 0.02450479307294028
   - seed: 2
-    fell: true
-    fall_reason: ground contact with 8
-    true_x_over_l: .nan
-    gauge_x_over_l: .nan
-    margin_min_m: .nan
-    margin_ratio: .nan
-    level_margin_min_m: -0.10159030133816462
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.048574394625267
+    gauge_x_over_l: 0.9060204765595886
+    margin_min_m: 0.024189529231172433
+    margin_ratio: 0.9833092712169819
+    level_margin_min_m: 0.024600123215796115
 - slope_deg: 20.0
   pp: 4
   method: torso
@@ -1838,7 +1838,7 @@ corrections:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.2498603460861182
+    true_x_over_l: 1.249694915565532
     gauge_x_over_l: 1.2509039549834884
     margin_min_m: 0.08484527491722708
     margin_ratio: 1.0007230542816838
@@ -1846,7 +1846,7 @@ corrections:
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.250621071034141
+    true_x_over_l: 1.2503094554551712
     gauge_x_over_l: 1.2512241228408045
     margin_min_m: 0.08477451291738727
     margin_ratio: 0.9997636599714711
@@ -1854,7 +1854,7 @@ corrections:
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.2500346767267385
+    true_x_over_l: 1.2496139827547799
     gauge_x_over_l: 1.250092915852358
     margin_min_m: 0.08479509303428104
     margin_ratio: 0.9995403297509607
@@ -1862,190 +1862,190 @@ corrections:
 - slope_deg: 20.0
   pp: 5
   method: torso
-  reference_x_over_l: 1.507168968225916
-  uncorrected_x_over_l: 0.3428873683877909
-  x_over_l: 1.5071689682259164
-  d_hip_pair_deg: -45.496648395406595
+  reference_x_over_l: 1.503299988203997
+  uncorrected_x_over_l: 0.3351242274117391
+  x_over_l: 1.5032999882039966
+  d_hip_pair_deg: -45.641438468843795
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 55.70085472718102
+  torso_tilt_deg: 55.69051662597326
   swing_clearance_m: null
   hold:
   - seed: 0
-    fell: true
-    fall_reason: ground contact with torso
-    true_x_over_l: 1.7331667728873892
-    gauge_x_over_l: 1.0250213286272551
-    margin_min_m: -0.5177607828438017
-    margin_ratio: -71.3596641384224
-    level_margin_min_m: 0.0072556505008131355
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.5025240154086172
+    gauge_x_over_l: 1.5018181991784272
+    margin_min_m: 0.01437117719755286
+    margin_ratio: 0.9708850735786718
+    level_margin_min_m: 0.014802140426962027
   - seed: 1
-    fell: true
-    fall_reason: ground contact with torso
-    true_x_over_l: .nan
-    gauge_x_over_l: .nan
-    margin_min_m: .nan
-    margin_ratio: .nan
-    level_margin_min_m: 0.007450442185740788
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.5035888335006564
+    gauge_x_over_l: 1.502836216726823
+    margin_min_m: 0.01443182033125303
+    margin_ratio: 0.9654636534944677
+    level_margin_min_m: 0.014948072129921695
   - seed: 2
-    fell: true
-    fall_reason: ground contact with torso
-    true_x_over_l: .nan
-    gauge_x_over_l: .nan
-    margin_min_m: .nan
-    margin_ratio: .nan
-    level_margin_min_m: 0.007304286134990617
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.502831476588645
+    gauge_x_over_l: 1.5031213587249384
+    margin_min_m: 0.01471540877208111
+    margin_ratio: 0.9973621553439753
+    level_margin_min_m: 0.014754328398400064
 - slope_deg: 20.0
   pp: 6
   method: ankle
-  reference_x_over_l: 1.570241820829251
-  uncorrected_x_over_l: 0.39084767556470346
-  x_over_l: 1.5702418208292515
+  reference_x_over_l: 1.566600107038692
+  uncorrected_x_over_l: 0.38603208262467004
+  x_over_l: 1.566600107038692
   d_hip_pair_deg: 0.0
-  d_left_ankle_deg: -21.500864674113355
-  d_right_ankle_deg: -21.500864674112876
+  d_left_ankle_deg: -21.503422902756682
+  d_right_ankle_deg: -21.50342290275717
   within_range: true
   feasible: true
-  torso_tilt_deg: 21.500864549488277
-  swing_clearance_m: 0.037217213163105625
+  torso_tilt_deg: 21.503422705904665
+  swing_clearance_m: 0.03721734578436764
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 0.9966214051518753
-    gauge_x_over_l: 1.617940391180886
-    margin_min_m: 0.008264886354311546
-    margin_ratio: 1.0032071033552525
-    level_margin_min_m: 0.008238464746381296
+    true_x_over_l: 1.5666096100177358
+    gauge_x_over_l: 1.626955602136423
+    margin_min_m: 0.010151760421038799
+    margin_ratio: 0.9885245680092444
+    level_margin_min_m: 0.010269608616286674
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 0.9985058780966464
-    gauge_x_over_l: 1.6193146212696985
-    margin_min_m: 0.008412647498307996
-    margin_ratio: 0.9787517486279869
-    level_margin_min_m: 0.008595282215434952
+    true_x_over_l: 1.567860911241712
+    gauge_x_over_l: 1.628841297019997
+    margin_min_m: 0.01069364861428758
+    margin_ratio: 1.005951246773206
+    level_margin_min_m: 0.010630384572403126
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 0.9977232105094254
-    gauge_x_over_l: 1.6149646008128191
-    margin_min_m: 0.008646614595604538
-    margin_ratio: 0.9990044743550403
-    level_margin_min_m: 0.008655231100127768
+    true_x_over_l: 1.5669461089405687
+    gauge_x_over_l: 1.6228391496421308
+    margin_min_m: 0.010422589856436262
+    margin_ratio: 0.9884057304015692
+    level_margin_min_m: 0.010544849686577368
 - slope_deg: 20.0
   pp: 7
   method: torso
-  reference_x_over_l: 1.618520564700881
-  uncorrected_x_over_l: 0.4480569048434121
-  x_over_l: 1.6185205647008813
-  d_hip_pair_deg: -44.584852448248725
+  reference_x_over_l: 1.547899994312928
+  uncorrected_x_over_l: 0.3722030297336887
+  x_over_l: 1.5478999943129281
+  d_hip_pair_deg: -44.95452608291576
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 39.386866074577384
+  torso_tilt_deg: 36.95138268334296
   swing_clearance_m: null
   hold:
   - seed: 0
-    fell: true
-    fall_reason: ground contact with 17
-    true_x_over_l: .nan
-    gauge_x_over_l: .nan
-    margin_min_m: .nan
-    margin_ratio: .nan
-    level_margin_min_m: 0.007585855387300649
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.5476269177924762
+    gauge_x_over_l: 1.4055067010223083
+    margin_min_m: 0.024594290613334454
+    margin_ratio: 1.0089727596972464
+    level_margin_min_m: 0.024375574441389523
   - seed: 1
-    fell: true
-    fall_reason: ground contact with 17
-    true_x_over_l: .nan
-    gauge_x_over_l: .nan
-    margin_min_m: .nan
-    margin_ratio: .nan
-    level_margin_min_m: -0.5443723990766848
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.5487066968837653
+    gauge_x_over_l: 1.406669461982307
+    margin_min_m: 0.02423317585653386
+    margin_ratio: 0.9857946251210921
+    level_margin_min_m: 0.024582377747857095
   - seed: 2
-    fell: true
-    fall_reason: ground contact with 17
-    true_x_over_l: .nan
-    gauge_x_over_l: .nan
-    margin_min_m: .nan
-    margin_ratio: .nan
-    level_margin_min_m: 0.00761353411532837
+    fell: false
+    fall_reason: ''
+    true_x_over_l: 1.5479075947810133
+    gauge_x_over_l: 1.3987796855596855
+    margin_min_m: 0.02410296920479038
+    margin_ratio: 0.978893011393363
+    level_margin_min_m: 0.024622679827371582
 - slope_deg: 20.0
   pp: 2
   method: torso
-  reference_x_over_l: 1.070241820829251
-  uncorrected_x_over_l: -0.10915232443529654
-  x_over_l: 1.070241820829251
-  d_hip_pair_deg: -44.926377644198254
+  reference_x_over_l: 1.066600107038692
+  uncorrected_x_over_l: -0.11396791737532996
+  x_over_l: 1.0666001070386923
+  d_hip_pair_deg: -44.97439852667818
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 44.926377519573556
-  swing_clearance_m: 0.04000083579819995
+  torso_tilt_deg: 44.97439832982555
+  swing_clearance_m: 0.04000174207286855
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.07076753002464
-    gauge_x_over_l: 1.1183043077925312
-    margin_min_m: 0.00836457696018942
-    margin_ratio: 0.9827461699179485
-    level_margin_min_m: 0.008511431757488096
+    true_x_over_l: 1.0672665484677952
+    gauge_x_over_l: 1.1254854255601232
+    margin_min_m: 0.010319168305169796
+    margin_ratio: 0.9944155720007493
+    level_margin_min_m: 0.01037711857670107
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0707166615127113
-    gauge_x_over_l: 1.1142194802655827
-    margin_min_m: 0.008306427222563176
-    margin_ratio: 1.0031121560881853
-    level_margin_min_m: 0.008280656526938693
+    true_x_over_l: 1.0672117574222661
+    gauge_x_over_l: 1.124782823283557
+    margin_min_m: 0.010346782188338463
+    margin_ratio: 0.9952419151104867
+    level_margin_min_m: 0.010396248420857372
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.069983199636513
-    gauge_x_over_l: 1.1190781807962713
-    margin_min_m: 0.008313364169496563
-    margin_ratio: 0.9978936218974261
-    level_margin_min_m: 0.008330912220572442
+    true_x_over_l: 1.066649352317698
+    gauge_x_over_l: 1.1253215445827967
+    margin_min_m: 0.010245804151306189
+    margin_ratio: 0.9794977853888448
+    level_margin_min_m: 0.010460262702113992
 - slope_deg: 20.0
   pp: 6
   method: torso
-  reference_x_over_l: 1.570241820829251
-  uncorrected_x_over_l: 0.39084767556470346
-  x_over_l: 1.570241820829251
-  d_hip_pair_deg: -44.926377644198254
+  reference_x_over_l: 1.566600107038692
+  uncorrected_x_over_l: 0.38603208262467004
+  x_over_l: 1.5666001070386923
+  d_hip_pair_deg: -44.97439852667818
   d_left_ankle_deg: 0.0
   d_right_ankle_deg: 0.0
   within_range: true
   feasible: true
-  torso_tilt_deg: 44.926377519573556
-  swing_clearance_m: 0.04000083579819996
+  torso_tilt_deg: 44.97439832982555
+  swing_clearance_m: 0.04000174207286855
   hold:
   - seed: 0
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0695548737095995
-    gauge_x_over_l: 1.614177375491441
-    margin_min_m: 0.008243833493096873
-    margin_ratio: 1.0006516683485154
-    level_margin_min_m: 0.008238464746381296
+    true_x_over_l: 1.5664510759335568
+    gauge_x_over_l: 1.6246286900794098
+    margin_min_m: 0.01021695256177139
+    margin_ratio: 0.9948726327864358
+    level_margin_min_m: 0.010269608616286674
   - seed: 1
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.071252281175657
-    gauge_x_over_l: 1.617949624190566
-    margin_min_m: 0.008476783094718022
-    margin_ratio: 0.9862134694653614
-    level_margin_min_m: 0.008595282215434952
+    true_x_over_l: 1.567897927626314
+    gauge_x_over_l: 1.6294626355405857
+    margin_min_m: 0.010476562585986227
+    margin_ratio: 0.9855299697419952
+    level_margin_min_m: 0.010630384572403126
   - seed: 2
     fell: false
     fall_reason: ''
-    true_x_over_l: 1.0709191559431686
-    gauge_x_over_l: 1.6169699679228386
-    margin_min_m: 0.008550571096698364
-    margin_ratio: 0.9879078903591773
-    level_margin_min_m: 0.008655231100127768
+    true_x_over_l: 1.567118390486476
+    gauge_x_over_l: 1.6264035686052836
+    margin_min_m: 0.010545646145166681
+    margin_ratio: 1.0000755305777689
+    level_margin_min_m: 0.010544849686577368

@@ -14,7 +14,7 @@ sim_node:
     friction: 1.0  # RobotParams.friction [0.01, 5.0]
     timestep: 0.001  # RobotParams.timestep [0.0001, 0.01]
     control_period: 0.028  # RobotParams.control_period [0.001, 1.0]
-    fall_tilt_deg: 60.0  # RobotParams.fall_tilt_deg [1.0, 90.0]
+    fall_tilt_deg: 75.0  # RobotParams.fall_tilt_deg [1.0, 90.0]
     terrain: level  # ground: one of ('level', 'slope', 'course')
     slope_deg: 0.0  # slope, deg, uphill positive (slope and course) [-20.0, 20.0]
     course_start: 0.3  # m along x where the course turns into the slope [-10.0, 100.0]

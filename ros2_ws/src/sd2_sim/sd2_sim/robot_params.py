@@ -177,7 +177,7 @@ class RobotParams:
     """One Simulator.step = one setpoint period of the paper (28 ms)."""
     fall_tilt_deg: float = 75.0
     """Torso tilt from the ground normal that counts as a fall. The adaptive
-    unit bends the torso on purpose: restoring PP1 on 20 deg tilts it 55 deg
+    unit bends the torso on purpose: restoring PP1 on 20 deg tilts it 55.7 deg
     from the slope normal (measured, docs/slope-feasibility.md), so 60 (before:
     30, then 60) would flag a stable posture; a real fall also shows as a
     non-foot contact."""
