@@ -26,7 +26,7 @@ def test_default_bands_are_the_default_robots():
     b = Bands()
     assert b.command_limit == 12.0
     assert b.gauge_max_n == pytest.approx(4 * RobotParams().total_mass * 9.81)
-    assert b.joint_limit_rad[1] == pytest.approx(math.radians(30.0))
+    assert b.joint_limit_rad[1] == pytest.approx(math.radians(40.0))
     torque = Bands.from_robot(RobotParams(actuator_mode="torque"))
     assert torque.command_limit == pytest.approx(RobotParams().max_torque)
 
@@ -40,7 +40,7 @@ def test_joint_vectors():
     assert reason(checks.joint_positions, N, [0.0] * 7 + [math.inf], "q") == "non_finite"
     # a setpoint of 1.5 rad (issue #12) is outside every joint's range
     assert reason(checks.joint_positions, N, [1.5] + [0.0] * 7, "q", measured=False) == "out_of_band"
-    lim = math.radians(45.0)
+    lim = math.radians(70.0)
     checks.joint_positions(N, [lim + 0.05] + [0.0] * 7, "q", measured=True)      # overshoot: measured only
     assert reason(checks.joint_positions, N, [lim + 0.05] + [0.0] * 7, "q", measured=False) == "out_of_band"
     with pytest.raises(ValueError):          # by_joint_name is the same check, a ValueError

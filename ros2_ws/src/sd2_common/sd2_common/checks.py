@@ -39,14 +39,14 @@ class Bands:
     (the joint ranges); joint_margin_rad: how far a measured position may
     pass its limit (contact overshoot, pot noise). command_limit: |u| the
     amplifier can give (V, or N m in torque mode). gauge_max_n: one gauge
-    reading, N: 4 x the robot's weight (120.7 N) leaves room for impacts;
+    reading, N: 4 x the robot's weight (121.6 N) leaves room for impacts;
     gauge_min_n: below zero only by noise and bias. correction_max_rad: one
     training step's change of a PP angle (the adaptive unit's dq is at most
     5 deg, its parameter range)."""
-    joint_limit_rad: tuple = tuple(math.radians(d) for d in (45.0, 30.0, 45.0, 30.0) * 2)
+    joint_limit_rad: tuple = tuple(math.radians(d) for d in (70.0, 40.0, 45.0, 40.0) * 2)
     joint_margin_rad: float = math.radians(5.0)
     command_limit: float = 12.0
-    gauge_max_n: float = 4 * 12.3 * 9.81
+    gauge_max_n: float = 4 * 12.4 * 9.81
     gauge_min_n: float = -5.0
     correction_max_rad: float = math.radians(5.0)
 
