@@ -7,7 +7,7 @@ import pytest
 
 from sd2_control.config import load_gait
 from sd2_bringup.slope_feasibility import (DOUBLE_SUPPORT_PPS, SlopeFeasibility, hold,
-                                       posture_corrections)
+                                           posture_corrections)
 
 
 @pytest.fixture(scope="module")

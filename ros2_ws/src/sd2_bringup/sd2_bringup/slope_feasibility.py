@@ -151,7 +151,8 @@ class SlopeFeasibility:
     def correction(self, q_level: np.ndarray, pp: int, slope_deg: float, method: str = "torso",
                    tol: float = 0.0) -> Correction:
         """Correction of one PP on a uniform slope. Solves true X/L = level X/L
-        (scan of the joint delta over +-89 deg, then bisection; the root nearest 0); if the needed delta leaves the joint
+        (scan of the joint delta over +-89 deg, then bisection; the root nearest
+        0); if the needed delta leaves the joint
         range, the delta is clamped to the range and `reached` says whether
         the result is within `tol` (foot lengths) of the reference."""
         if method not in METHODS:
@@ -251,8 +252,9 @@ class HoldResult:
     fall_reason: str
     true_x_over_l: float           # mean over the last second
     gauge_x_over_l: float          # eqs. (1)-(3) on the gauges, mean over the last second
-    margin_min_m: float            # ground-truth support margin, min over the last second
-                                   # (hull of contacts loaded within the last 5 ticks)
+    # ground-truth support margin, min over the last second (hull of the
+    # contacts loaded within the last 5 ticks)
+    margin_min_m: float
     margin_mean_m: float
 
 
@@ -387,10 +389,9 @@ def main(argv=None) -> int:
         lv = []
     if a.yaml:
         a.yaml.parent.mkdir(parents=True, exist_ok=True)
-        a.yaml.write_text(yaml.safe_dump(_plain({"seeds": a.seeds, "hold_s": a.hold_s, "level_holds": lv,
-                                          "corrections": rows}), sort_keys=False, width=120))
+        doc = _plain({"seeds": a.seeds, "hold_s": a.hold_s, "level_holds": lv, "corrections": rows})
+        a.yaml.write_text(yaml.safe_dump(doc, sort_keys=False, width=120))
     return 0
-
 
 
 if __name__ == "__main__":
