@@ -106,5 +106,5 @@ def x_over_l_array(forces: np.ndarray, phases: np.ndarray,
 
 def force_difference(forces: ForceLike) -> float:
     """Return df = (F_lh + F_rh) - (F_lt + F_rt), eq. (4): heels minus toes over both feet, N."""
-    f = _check_forces(forces)
-    return float((f[1] + f[3]) - (f[0] + f[2]))
+    lt, lh, rt, rh = _check_forces(forces).tolist()   # Python floats: the same IEEE sums, faster
+    return (lh + rh) - (lt + rt)
