@@ -280,6 +280,7 @@ class Stack:
             ep.params["sim_node"]["initial_positions"] = [float(x) for x in seq.memory.current_gait.pps[0]]
         pfile = self.out / f"params{('_' + ep.label) if ep.label else ''}.yaml"
         write_params_file(ep.params, pfile)
+        wall_launch = time.monotonic()
         if self.record and self.recorder is None:
             self.start_recorder(pfile)
         for name in self.NODES:
@@ -296,8 +297,8 @@ class Stack:
         self.wait_connected(want)
         if self.record:
             self._wait_recorder_topics(want)
-        if ep.learning:
-            self.monitor.start_round(ep.round_number, ep.pp, self.monitor.sim_time)
+        if ep.learning:   # the round starts at the episode's first tick (as in the batch runner)
+            self.monitor.start_round(ep.round_number, ep.pp, float(ep.params["sim_node"].get("time_offset", 0.0)))
         self.node.au_done = False
         self.node.pairer.reset()      # a new sim: its first tick has no gait state before it
         fut = self.node.start_client.call_async(Trigger.Request())
@@ -306,11 +307,19 @@ class Stack:
             self.spin_for(0.05)
             if time.monotonic() - t_start > 10:
                 raise LaunchError("sim_node did not answer ~/start")
+        wall_first_tick = time.monotonic()
+        sim_t0 = self.monitor.sim_time
         reason = self._watch(ep)
+        wall_stop = time.monotonic()
         self.collect_rejections()
         codes = self.group.stop(set(self.NODES))
         bad = {n: c for n, c in codes.items() if c not in (0, -2, 130)}
-        return {"stop_reason": reason, "exit_codes": codes, "bad_exits": bad}
+        # startup: node processes started -> graph connected and the first tick
+        # published; running: first tick -> stop seen (the lockstep loop alone).
+        return {"stop_reason": reason, "exit_codes": codes, "bad_exits": bad,
+                "startup_wall_s": wall_first_tick - wall_launch, "running_wall_s": wall_stop - wall_first_tick,
+                "running_sim_s": self.monitor.sim_time - sim_t0,
+                "stop_wall_s": time.monotonic() - wall_stop}
 
     def collect_rejections(self, timeout: float = 3.0) -> None:
         """Add up each node's count of rejected messages per reason.
