@@ -59,7 +59,10 @@ class PIControllerNode(Node):
         carrying on the integral.
         """
         p, pi, _ = pi_from_params(values)
-        pi._i_term, pi._last_command = self.pi._i_term.copy(), self.pi._last_command.copy()  # noqa: SLF001
+        for k in ("_i_term", "_setpoints"):      # the loop's state, not derived from the gains
+            if hasattr(self.pi, k):
+                v = getattr(self.pi, k)
+                setattr(pi, k, v.copy() if hasattr(v, "copy") else list(v))
         self.p, self.pi = p, pi
 
     def _checked(self, topic: str, msg: JointState, measured: bool):
