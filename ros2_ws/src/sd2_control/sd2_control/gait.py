@@ -58,6 +58,34 @@ def mirror_pp(q: ArrayLike) -> np.ndarray:
     return m
 
 
+STANCE_ANKLE = {"left": 6, "right": 2}   # swing leg -> ankle pitch of the other (stance) leg
+
+
+def stance_ankle(swing_leg: Sequence[str], pp: int) -> Optional[int]:
+    """Joint index of the stance ankle pitch at a single-support PP (a leg
+    swings in the phase that ends at pp and in the next), None in double support."""
+    phase = pp if pp else 8
+    a, b = swing_leg[phase - 1], swing_leg[phase % 8]
+    return STANCE_ANKLE[a] if a != "none" and a == b else None
+
+
+def prior_correction(correction: ArrayLike, src_pp: int, dst_pp: int,
+                     swing_leg: Sequence[str] = DEFAULT_SWING_LEG) -> np.ndarray:
+    """The correction an untrained PP ``dst_pp`` starts from, given the one
+    learned at ``src_pp`` (rad, (8,)): the hip pitch pair as is (the torso
+    lean the slope needs is the same at every PP); the stance ankle's change
+    onto the stance ankle of dst_pp (the mirrored ankle at a mirrored
+    single-support PP) when both PPs stand on one foot; nothing else (the
+    swing ankle is never corrected; at double support the hips alone move)."""
+    c = _vector(correction, (N_JOINTS,), "correction")
+    out = np.zeros(N_JOINTS)
+    out[0], out[4] = c[0], c[4]
+    a, b = stance_ankle(swing_leg, src_pp), stance_ankle(swing_leg, dst_pp)
+    if a is not None and b is not None:
+        out[b] = c[a]
+    return out
+
+
 def interpolate(start: np.ndarray, target: np.ndarray, index: int, n: int) -> np.ndarray:
     """Setpoint ``index`` (0..n-1) of a phase: start + (index+1)/n * (target - start).
 
@@ -101,6 +129,8 @@ class Gait:
     swing_leg: tuple[str, ...] = DEFAULT_SWING_LEG
     notes: str = ""
     df_bal_trace: Optional[np.ndarray] = None
+    x_over_l_level: Optional[np.ndarray] = None   # X/L (eqs. 1-3) per PP measured on level ground: the SU's reference
+    support_margin_level_m: Optional[np.ndarray] = None  # m, ground-truth support margin per PP on level ground
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name:
@@ -118,6 +148,9 @@ class Gait:
             self.df_bal = _vector(self.df_bal, (N_PPS,), "df_bal", allow_nan=True)
         if self.x_over_l_design is not None:
             self.x_over_l_design = _vector(self.x_over_l_design, (N_PPS,), "x_over_l_design", allow_nan=True)
+        for name in ("x_over_l_level", "support_margin_level_m"):
+            if getattr(self, name) is not None:
+                setattr(self, name, _vector(getattr(self, name), (N_PPS,), name, allow_nan=True))
         if self.df_bal_trace is not None:
             self.df_bal_trace = _vector(self.df_bal_trace, (N_PPS, self.setpoints_per_phase),
                                         "df_bal_trace", allow_nan=True)
@@ -150,6 +183,13 @@ class Gait:
 
     def to_dict(self) -> dict[str, Any]:
         """YAML/JSON-friendly dict; radians are authoritative, ``pps_deg`` is a view."""
+        d = self._to_dict()
+        for k in ("x_over_l_level", "support_margin_level_m"):
+            if d[k] is None:
+                del d[k]      # recorded separately (scripts/record_level_reference.py)
+        return d
+
+    def _to_dict(self) -> dict[str, Any]:
         return {
             "name": self.name,
             "joint_names": list(JOINT_NAMES),
@@ -164,6 +204,8 @@ class Gait:
             "notes": self.notes,
             "df_bal_trace_n": None if self.df_bal_trace is None
             else [_nan_to_none(row) for row in self.df_bal_trace],
+            "x_over_l_level": _nan_to_none(self.x_over_l_level),
+            "support_margin_level_m": _nan_to_none(self.support_margin_level_m),
         }
 
     @classmethod
@@ -196,6 +238,8 @@ class Gait:
             notes=d.get("notes", ""),
             df_bal_trace=None if d.get("df_bal_trace_n") is None
             else np.array([_none_to_nan(row) for row in d["df_bal_trace_n"]], dtype=float),
+            x_over_l_level=_none_to_nan(d.get("x_over_l_level")),
+            support_margin_level_m=_none_to_nan(d.get("support_margin_level_m")),
         )
 
 
@@ -217,6 +261,7 @@ class GaitStateData:
 @dataclass
 class GaitMemoryConfig:
     slope_tol_deg: float = 0.5  # select_for_slope: a learned gait within this of the slope is used
+    untrained_prior: bool = True  # climb: an untrained PP starts from the last trained PP's correction
 
 
 @dataclass
@@ -269,6 +314,7 @@ class GaitMemory:
             self._put(g)
         self._current = self._gaits[self.level_name].copy()
         self._current_source = self.level_name
+        self._base = self._current.pps.copy()
         self.counts = _CorrectionCounts()
         self.reset_walk()
 
@@ -310,6 +356,7 @@ class GaitMemory:
         from the posture reached; a pending pseudo-dynamic offset is dropped."""
         self._current = self.get(name)
         self._current_source = name
+        self._base = self._current.pps.copy()
         self._offset[:] = 0.0
         if reset_walk:
             self.reset_walk()
@@ -396,6 +443,8 @@ class GaitMemory:
         self._hold_pp: Optional[int] = None
         self._phase_start = self._current.pps[0].copy()
         self._offset = np.zeros(N_JOINTS)
+        self._trained: set[int] = set()       # PPs released after a requested hold (climb)
+        self._last_trained: Optional[int] = None
 
     def hold(self, pp: int) -> None:
         """Static learning: every advance() emits PP ``pp`` (with its static
@@ -413,6 +462,48 @@ class GaitMemory:
         self._phase = pp_to_phase(pp) % 8 + 1
         self._index = 0
         self._hold_pp = None
+
+    # -- hold/release on request (the sensor unit, climb) ---------------------
+    @property
+    def trained(self) -> list[int]:
+        """PPs trained in this walk (held and released on request), in PP order."""
+        return sorted(self._trained)
+
+    def correction(self, pp: int) -> np.ndarray:
+        """rad (8,): PP pp of the working gait minus the gait the walk selected."""
+        pp = _check_int(pp, 0, 7, "pp")
+        return self._current.pps[pp] - self._base[pp]
+
+    def request_hold(self, pp: int) -> bool:
+        """Hold PP pp if it has just been emitted (the next setpoint would be
+        the first of the following phase). Otherwise rejected and counted."""
+        pp = _check_int(pp, 0, 7, "pp")
+        if self._hold_pp is not None:
+            return self.counts.reject("hold_while_holding")
+        if self._index != 0 or self._phase != pp_to_phase(pp) % 8 + 1:
+            return self.counts.reject("hold_pp_not_just_reached")
+        self.hold(pp)
+        return True
+
+    def request_release(self, pp: int) -> bool:
+        """PP pp is learned: walk on with it (and remember it as trained)."""
+        pp = _check_int(pp, 0, 7, "pp")
+        if self._hold_pp != pp:
+            return self.counts.reject("release_not_holding_this_pp")
+        self._trained.add(pp)
+        self._last_trained = pp
+        self.release()
+        return True
+
+    def _apply_prior(self, pp: int) -> None:
+        """Before a phase moves towards an untrained PP: start it from the last
+        trained PP's correction (gait.prior_correction), else the linear motion
+        from a corrected PP undoes the correction before anyone can look."""
+        if not self.config.untrained_prior or self._last_trained is None or pp in self._trained:
+            return
+        src = self._last_trained
+        self._current.pps[pp] = self._base[pp] + prior_correction(
+            self.correction(src), src, pp, self._current.swing_leg)
 
     def apply_correction(self, pp: int, delta: ArrayLike, mode: str = "static") -> bool:
         """Add an adaptive-unit joint change ``delta`` (8,) rad to PP ``pp``.
@@ -468,6 +559,8 @@ class GaitMemory:
             return self._current.pps[pp].copy(), self._state(pp, pp_to_phase(pp), n - 1, True)
         phase, i = self._phase, self._index
         target_pp = phase % 8
+        if i == 0:
+            self._apply_prior(target_pp)
         base = interpolate(self._phase_start, self._current.pps[target_pp], i, n)
         h = n // 2
         if i < h:

@@ -32,7 +32,8 @@ def correction_delta(msg: PPCorrection) -> np.ndarray | None:
     d = np.empty(8)
     for n, x in zip(msg.name, msg.delta):
         d[_INDEX[n]] = x
-    return d if np.all(np.isfinite(d)) and msg.pp <= 7 and msg.mode in _MODES else None
+    ok = msg.pp <= 7 and msg.mode in _MODES and msg.request <= PPCorrection.REQUEST_RELEASE
+    return d if np.all(np.isfinite(d)) and ok else None
 
 
 class GaitMemoryNode(Node):
@@ -95,9 +96,11 @@ class GaitMemoryNode(Node):
     def emit(self, ns: int, corrections: list) -> None:
         # Corrections first, then the setpoint: the order of GaitSequencer.tick.
         for c in corrections:
-            d = correction_delta(c)
-            if np.any(d != 0.0):     # an all-zero delta means "no change this step"
-                self._count(self.seq.memory.apply_correction(int(c.pp), d, _MODES[c.mode]))
+            before = self.seq.rejected
+            # an all-zero delta means "no change this step"; a request (climb) comes after the delta
+            self.seq.apply(int(c.pp), correction_delta(c), _MODES[c.mode], int(c.request), int(c.pp))
+            if np.any(correction_delta(c) != 0.0) or c.request != PPCorrection.REQUEST_NONE:
+                self._count(self.seq.rejected == before)
         q, gs = self.seq.tick()
         self.done_ns = max(self.done_ns, ns)
         stamp = to_stamp(ns)

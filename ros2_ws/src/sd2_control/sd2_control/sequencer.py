@@ -12,6 +12,9 @@ import numpy as np
 from .cog import pp_to_phase
 from .gait import GaitMemory, GaitStateData
 
+# Hold/release requests of the sensor unit (= sd2_msgs/PPCorrection REQUEST_*).
+REQUEST_NONE, REQUEST_HOLD, REQUEST_RELEASE = 0, 1, 2
+
 
 @dataclass
 class SequencerConfig:
@@ -48,11 +51,29 @@ class GaitSequencer:
         if self.config.hold_from_start and self.config.hold_pp >= 0:
             memory.hold(self.config.hold_pp)
 
-    def tick(self, correction_pp: int = -1, delta: Optional[np.ndarray] = None,
-             mode: str = "static") -> tuple[np.ndarray, GaitStateData]:
-        if correction_pp >= 0 and delta is not None:
+    def apply(self, correction_pp: int = -1, delta: Optional[np.ndarray] = None,
+              mode: str = "static", request: int = REQUEST_NONE, request_pp: int = -1) -> None:
+        """One correction of the adaptive unit for this tick: the joint change
+        first (an all-zero delta means no change), then a hold/release request
+        of the sensor unit (climb), both about the same held PP."""
+        if correction_pp >= 0 and delta is not None and np.any(np.asarray(delta) != 0.0):
             if not self.memory.apply_correction(correction_pp, delta, mode):
                 self.rejected += 1
+        if request == REQUEST_HOLD:
+            ok = self.memory.request_hold(request_pp)
+        elif request == REQUEST_RELEASE:
+            ok = self.memory.request_release(request_pp)
+        elif request == REQUEST_NONE:
+            ok = True
+        else:
+            ok = self.memory.counts.reject("unknown_request")
+        if not ok:
+            self.rejected += 1
+
+    def tick(self, correction_pp: int = -1, delta: Optional[np.ndarray] = None,
+             mode: str = "static", request: int = REQUEST_NONE,
+             request_pp: int = -1) -> tuple[np.ndarray, GaitStateData]:
+        self.apply(correction_pp, delta, mode, request, request_pp)
         q, gs = self.memory.advance()
         c = self.config
         if (c.hold_pp >= 0 and self.memory.holding is None and not gs.holding

@@ -76,7 +76,8 @@ class AdaptiveUnitNode(Node):
             c = PPCorrection()
             c.header.stamp = stamp
             c.mode = _MODE.get(res.correction_mode or self.driver.config.mode, PPCorrection.MODE_STATIC)
-            c.pp = max(res.correction_pp, 0)
+            c.pp = res.request_pp if res.request else max(res.correction_pp, 0)
+            c.request = res.request
             c.training_step = dec.training_step if dec is not None else 0
             c.name = list(JOINT_NAMES)
             c.delta = [float(x) for x in (dec.delta if dec is not None and res.correction_pp >= 0 else np.zeros(8))]
@@ -90,8 +91,8 @@ class AdaptiveUnitNode(Node):
             s.w = [float(x) for x in dec.w]
             s.v = [float(x) for x in dec.v]
             s.joint_change = [float(x) for x in dec.joint_change]
-            s.converged = dec.converged
-            s.active = not res.done
+            s.converged = res.round_converged if res.round_over else dec.converged
+            s.active = not (res.done or res.round_over)
             self.pub_s.publish(s)
         if res.done and not self.saved:
             self.save()

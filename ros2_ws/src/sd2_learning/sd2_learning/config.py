@@ -11,6 +11,7 @@ from sd2_sim.params import ParamSpec, dataclass_specs, resolve
 
 from .adaptive_unit import AdaptiveUnit, AUParams
 from .driver import MODES, DriverConfig, LearningDriver
+from .sensor_unit import SensorUnit
 
 AU_SPECS: dict[str, ParamSpec] = {
     **dataclass_specs(AUParams, ranges={
@@ -19,7 +20,8 @@ AU_SPECS: dict[str, ParamSpec] = {
         "noise_amplitude": (0.0, 100.0)}, skip=("n_pp",)),
     **dataclass_specs(DriverConfig, ranges={
         "pp": (0, 7), "settle_setpoints": (0, 100000), "max_training_steps": (1, 10**7),
-        "train_every": (1, 1000), "df_window": (1, 1000)}),
+        "train_every": (1, 1000), "df_window": (1, 1000), "su_tolerance_xl": (1e-4, 10.0),
+        "su_xl_window": (1, 10000), "su_converge_window": (1, 10000), "su_max_training_steps": (1, 10**7)}),
     "seed": (0, "selection-noise seed", (0, 2**31 - 1)),
     "round": (1, "training round number (neurons carried between rounds by file)", (1, 100000)),
     "neurons_in": ("", "JSON of neuron values to start from (empty: all zero, paper STEP 1)", None),
@@ -51,4 +53,10 @@ def au_from_params(values: Mapping[str, Any] | None) -> tuple[dict, LearningDriv
     trace = getattr(gait, "df_bal_trace", None)
     cfg = DriverConfig(**{k: p[k] for k in DriverConfig.__dataclass_fields__})
     df_bal = gait.df_bal if gait.df_bal is not None else np.zeros(8)
-    return p, LearningDriver(au, cfg, df_bal, gait.swing_leg, trace)
+    driver = LearningDriver(au, cfg, df_bal, gait.swing_leg, trace)
+    if cfg.mode == "climb":
+        if gait.x_over_l_level is None:
+            raise ValueError("adaptive_unit: climb needs the level gait's reference X/L per PP "
+                             "(x_over_l_level in the gait file: scripts/record_level_reference.py)")
+        driver.attach_sensor_unit(SensorUnit(au, cfg, gait.x_over_l_level, df_bal, gait.swing_leg))
+    return p, driver

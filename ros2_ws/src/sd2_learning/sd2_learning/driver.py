@@ -18,11 +18,32 @@ from typing import Optional, Sequence
 import numpy as np
 
 from sd2_control.cog import force_difference
+from sd2_control.sequencer import REQUEST_HOLD, REQUEST_NONE, REQUEST_RELEASE  # noqa: F401 (re-exported)
 
 from .adaptive_unit import AdaptiveUnit, Decision
 
-MODES = ("off", "static", "pseudo_dynamic")
+MODES = ("off", "static", "pseudo_dynamic", "climb")
+CONVERGE_RULES = ("window", "paper")
 SWING_ANKLE_NEURON = {"left": 2, "right": 3}
+
+
+def single_support_pp(swing_leg: Sequence[str], pp: int) -> bool:
+    """PP pp (end of phase pp, PP0 = end of phase 8) has one foot in the air:
+    a leg swings in that phase and in the next."""
+    phase = pp if pp else 8
+    return swing_leg[phase - 1] != "none" and swing_leg[phase % 8] != "none"
+
+
+def disabled_neurons(swing_leg: Sequence[str], pp: int, swing_ankle: bool = True,
+                     hips_only_in_double_support: bool = False) -> tuple[int, ...]:
+    """Joint neurons that may not train at PP pp: the swing leg's ankle (its
+    foot is in the air, paper section 4.2) and, with both feet down, both
+    ankles (one ankle alone fights the closed chain of the two knee-less legs;
+    the hip pair bends the torso and does not)."""
+    if hips_only_in_double_support and not single_support_pp(swing_leg, pp):
+        return (2, 3)
+    swing = swing_leg[(pp if pp else 8) - 1]
+    return (SWING_ANKLE_NEURON[swing],) if swing_ankle and swing in SWING_ANKLE_NEURON else ()
 
 
 @dataclass(frozen=True)
@@ -34,11 +55,12 @@ class GaitPosition:
     setpoint_index: int
     setpoints_per_phase: int
     holding: bool
+    step_count: int = 0
 
     @classmethod
     def of(cls, gs) -> "GaitPosition":
         return cls(int(gs.pp), int(gs.phase), int(gs.setpoint_index),
-                   int(gs.setpoints_per_phase), bool(gs.holding))
+                   int(gs.setpoints_per_phase), bool(gs.holding), int(gs.step_count))
 
     def next(self) -> tuple[int, int]:
         """(phase, index) of the setpoint the gait memory emits next."""
@@ -114,7 +136,13 @@ class DriverConfig:
     train_every: int = 4            # setpoints per training step
     df_window: int = 2              # setpoints of df averaged for each training step
     disable_swing_ankle: bool = True  # static: exclude the swing leg's ankle neuron (always in pseudo-dynamic)
-    double_support_hips_only: bool = True  # pseudo-dynamic: only the hip pair at PPs with both feet down
+    double_support_hips_only: bool = True  # pseudo-dynamic and climb: only the hip pair at PPs with both feet down
+    # climb (the sensor unit, sd2_learning.sensor_unit, docs/climb.md):
+    su_tolerance_xl: float = 0.08   # X/L off the level reference by more than this -> hold and train the PP
+    su_xl_window: int = 5           # setpoints at the end of a phase whose X/L (eqs. 1-3) are averaged
+    su_converge_rule: str = "window"  # 'window': |mean df error of the last su_converge_window steps| < eps; 'paper': one step
+    su_converge_window: int = 10    # training steps in the window rule
+    su_max_training_steps: int = 3000  # a round that has not converged by then releases the PP anyway
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -127,6 +155,12 @@ class DriverConfig:
             raise ValueError(f"df_bal_source must be 'pp' or 'trace', got {self.df_bal_source!r}")
         if int(self.train_every) < 1 or not 1 <= int(self.df_window) <= int(self.train_every):
             raise ValueError("train_every must be >= 1 and df_window within 1..train_every")
+        if not (self.su_tolerance_xl > 0.0 and self.su_tolerance_xl == self.su_tolerance_xl):
+            raise ValueError(f"su_tolerance_xl must be > 0, got {self.su_tolerance_xl}")
+        if int(self.su_xl_window) < 1 or int(self.su_converge_window) < 1 or int(self.su_max_training_steps) < 1:
+            raise ValueError("su_xl_window, su_converge_window and su_max_training_steps must be >= 1")
+        if self.su_converge_rule not in CONVERGE_RULES:
+            raise ValueError(f"su_converge_rule must be one of {CONVERGE_RULES}, got {self.su_converge_rule!r}")
 
 
 @dataclass(frozen=True)
@@ -135,6 +169,11 @@ class TickResult:
     correction_pp: int = -1            # PP the delta belongs to (-1: none)
     correction_mode: str = ""          # 'static' or 'pseudo_dynamic'
     done: bool = False                 # static round over (converged or out of steps)
+    request: int = 0                   # climb: REQUEST_NONE / REQUEST_HOLD / REQUEST_RELEASE (PPCorrection)
+    request_pp: int = -1               # climb: the PP the request is about
+    round_over: bool = False           # climb: this step ended a round (the PP is released)
+    round_converged: bool = False      # climb: ... and the sensor unit's convergence rule held
+
 
 
 class LearningDriver:
@@ -160,6 +199,11 @@ class LearningDriver:
         self.done = False
         self.converged = False
         self.steps = 0
+        self.sensor_unit = None         # climb: set by attach_sensor_unit (sd2_learning.config)
+
+    def attach_sensor_unit(self, su) -> None:
+        """Climb mode: every tick goes to the sensor unit (sd2_learning.sensor_unit)."""
+        self.sensor_unit = su
 
     def on_tick(self, gauges: Sequence[float], gs_prev) -> TickResult:
         """One setpoint: foot forces at t, gait state emitted at t - period
@@ -167,6 +211,13 @@ class LearningDriver:
         if self.config.mode == "off" or self.done or gs_prev is None:
             return TickResult(None)
         g = GaitPosition.of(gs_prev)
+        if self.config.mode == "climb":
+            if self.sensor_unit is None:
+                raise ValueError("climb mode needs a sensor unit (attach_sensor_unit)")
+            res = self.sensor_unit.on_tick(gauges, g)
+            if res.decision is not None:
+                self.steps += 1
+            return res
         df = force_difference(gauges)
         if self.config.mode == "static":
             return self._static(df, g)
@@ -186,9 +237,7 @@ class LearningDriver:
             return TickResult(None)
         df_used = float(np.mean(self._dfs[-c.df_window:]))
         self._dfs.clear()
-        phase = pp if pp else 8
-        swing = self.swing_leg[phase - 1]
-        disabled = (SWING_ANKLE_NEURON[swing],) if c.disable_swing_ankle and swing in SWING_ANKLE_NEURON else ()
+        disabled = disabled_neurons(self.swing_leg, pp, c.disable_swing_ankle)
         dec = self.au.step(df_used, float(self.df_bal[pp]), pp, disabled)
         self.steps += 1
         if dec.converged or self.steps >= self.config.max_training_steps:
@@ -215,18 +264,10 @@ class LearningDriver:
         self._dfs.clear()
         df_used = float(np.mean([w[0] for w in window]))
         df_bal = float(np.mean([w[1] for w in window]))
-        swing = self.swing_leg[phase - 1]
-        disabled = (SWING_ANKLE_NEURON[swing],) if swing in SWING_ANKLE_NEURON else ()
-        if c.double_support_hips_only and not self.single_support_pp(pp):
-            # Both feet are down at this PP: one ankle alone would fight the closed
-            # chain of the two legs; the hip pair (torso) does not.
-            disabled = (2, 3)
+        disabled = disabled_neurons(self.swing_leg, pp, True, c.double_support_hips_only)
         dec = self.au.step(df_used, df_bal, pp, disabled)
         self.steps += 1
         return TickResult(dec, pp if dec.joint else -1, "pseudo_dynamic", False)
 
     def single_support_pp(self, pp: int) -> bool:
-        """PP pp (end of phase pp, PP0 = end of phase 8) has one foot in the air:
-        a leg swings in that phase and in the next."""
-        phase = pp if pp else 8
-        return self.swing_leg[phase - 1] != "none" and self.swing_leg[phase % 8] != "none"
+        return single_support_pp(self.swing_leg, pp)

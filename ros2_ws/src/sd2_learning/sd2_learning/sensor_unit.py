@@ -1,0 +1,167 @@
+"""The Sensor Unit (SU) of the paper's section 3.2, for climbing. No ROS here.
+
+"At the end of each phase the Sensor Unit (SU) reads the signal from the
+force sensors, and calculates the projection of the COG using (1), (2), and
+(3). If the result indicates that the robot is not so stable in comparison
+with the desired projection of the COG", the adaptive unit trains that PP
+"until no excitatory signal is sent from the SU ... the joint trajectories for
+the next phase are obtained from the memory of the learned trajectory."
+
+One `on_tick(gauges(t), gait position of t - period)` per setpoint, called by
+the adaptive_unit node (mode `climb`) and by the batch runner alike:
+
+walking  X/L (eqs. 1-3) of the last `su_xl_window` setpoints of every phase
+         is averaged; at the phase's last setpoint it is compared with the
+         level gait's reference X/L at that PP. Off by more than
+         `su_tolerance_xl`: ask the gait memory to hold that PP (REQUEST_HOLD
+         travels in the correction of this tick, so the memory holds before it
+         emits the next setpoint).
+holding  the static-learning schedule (STEPS 0-11 once every `train_every`
+         setpoints on the mean df of the last `df_window`, after
+         `settle_setpoints`); the swing ankle is disabled, and at double-
+         support PPs both ankles (hip pair only). The round ends when the
+         convergence rule holds (`window`: the mean df error of the last
+         `su_converge_window` training steps within eps; `paper`: one reading
+         within eps, STEP 2 literally) or after `su_max_training_steps`; the
+         SU then sends REQUEST_RELEASE and the walk goes on with the learned
+         PP, which stays in the gait memory's working gait.
+
+The robot is never told the slope: the SU sees only the gauges and the gait
+position. Units: forces N, X/L in foot lengths.
+"""
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+from typing import Optional, Sequence
+
+import numpy as np
+
+from sd2_control.cog import cog_x_over_l, force_difference
+
+from .adaptive_unit import AdaptiveUnit
+from .driver import (REQUEST_HOLD, REQUEST_RELEASE, DriverConfig, GaitPosition, TickResult,
+                     disabled_neurons)
+
+WALK, HOLD_ASKED, TRAIN, RELEASE_ASKED = "walk", "hold_asked", "train", "release_asked"
+
+
+@dataclass(frozen=True)
+class PPCheck:
+    """One end-of-phase comparison of the SU."""
+    step: int                  # complete steps walked before this phase ended
+    pp: int
+    x_over_l: float            # mean X/L over the window (eqs. 1-3)
+    reference: float           # level gait's X/L at this PP
+    off: bool                  # |x_over_l - reference| > tolerance -> the PP is trained
+
+
+class SensorUnit:
+    """Decides where the adaptive unit trains during a climb."""
+
+    def __init__(self, au: AdaptiveUnit, config: DriverConfig, reference_xl: Sequence[float],
+                 df_bal: Sequence[float], swing_leg: Sequence[str]) -> None:
+        self.au = au
+        self.config = config
+        self.reference = np.asarray(reference_xl, dtype=float).reshape(8)
+        self.df_bal = np.asarray(df_bal, dtype=float).reshape(8)
+        if not (np.all(np.isfinite(self.reference)) and np.all(np.isfinite(self.df_bal))):
+            raise ValueError("the sensor unit needs 8 finite reference X/L and df_bal values "
+                             "(recorded on level ground with the level gait)")
+        self.swing_leg = tuple(swing_leg)
+        self.state = WALK
+        self.pp = -1                      # PP held / being trained
+        self._xl: list[float] = []
+        self._held = 0
+        self._dfs: list[float] = []
+        self._errors: deque[float] = deque(maxlen=int(config.su_converge_window))
+        self.round_steps = 0
+        self.checks: list[PPCheck] = []
+        self.rounds: list[dict] = []      # {round, pp, training_steps, converged}
+        self.rejected_requests = 0        # a hold or release the gait memory did not act on
+
+    # ------------------------------------------------------------------ tick
+    def on_tick(self, gauges: Sequence[float], g: GaitPosition) -> TickResult:
+        if self.state == WALK:
+            return self._walk(gauges, g)
+        if self.state == HOLD_ASKED:
+            if g.holding and g.pp == self.pp:
+                self.state, self._held = TRAIN, 0
+                self._dfs.clear()
+                self._errors.clear()
+                self.round_steps = 0
+                return self._train(gauges, g)
+            self.rejected_requests += 1      # the memory walked on: check again next time
+            self.state = WALK
+            return self._walk(gauges, g)
+        if self.state == TRAIN:
+            if not (g.holding and g.pp == self.pp):
+                self.rejected_requests += 1  # released by someone else: the round is lost
+                self.state = WALK
+                return self._walk(gauges, g)
+            return self._train(gauges, g)
+        # RELEASE_ASKED
+        if g.holding:
+            return TickResult(None)
+        self.state = WALK
+        return self._walk(gauges, g)
+
+    def _walk(self, gauges: Sequence[float], g: GaitPosition) -> TickResult:
+        if g.holding:
+            return TickResult(None)
+        c = self.config
+        n = g.setpoints_per_phase
+        if g.setpoint_index < n - c.su_xl_window:
+            self._xl.clear()
+            return TickResult(None)
+        xl = cog_x_over_l(gauges, g.phase)
+        if math.isfinite(xl):
+            self._xl.append(xl)
+        if g.setpoint_index != n - 1:
+            return TickResult(None)
+        pp = g.phase % 8
+        samples, self._xl = self._xl, []
+        if not samples:
+            return TickResult(None)        # airborne over the whole window: nothing to judge
+        mean = float(np.mean(samples))
+        off = abs(mean - self.reference[pp]) > c.su_tolerance_xl
+        self.checks.append(PPCheck(g.step_count, pp, mean,
+                                   float(self.reference[pp]), off))
+        if not off:
+            return TickResult(None)
+        self.state, self.pp = HOLD_ASKED, pp
+        return TickResult(None, request=REQUEST_HOLD, request_pp=pp)
+
+    def _converged(self, dec) -> bool:
+        c = self.config
+        if c.su_converge_rule == "paper":
+            return bool(dec.converged)
+        self._errors.append(dec.df_error)
+        return (len(self._errors) == self._errors.maxlen
+                and abs(float(np.mean(self._errors))) < self.au.params.eps_n)
+
+    def _train(self, gauges: Sequence[float], g: GaitPosition) -> TickResult:
+        c = self.config
+        self._held += 1
+        if self._held <= c.settle_setpoints:
+            return TickResult(None)
+        self._dfs.append(force_difference(gauges))
+        if (self._held - c.settle_setpoints) % c.train_every:
+            return TickResult(None)
+        df_used = float(np.mean(self._dfs[-c.df_window:]))
+        self._dfs.clear()
+        pp = self.pp
+        off = disabled_neurons(self.swing_leg, pp, c.disable_swing_ankle, c.double_support_hips_only)
+        dec = self.au.step(df_used, float(self.df_bal[pp]), pp, off)
+        self.round_steps += 1
+        converged = self._converged(dec)
+        cpp = pp if dec.joint else -1
+        if not (converged or self.round_steps >= c.su_max_training_steps):
+            return TickResult(dec, cpp, "static")
+        self.rounds.append({"round": dec.round, "pp": pp, "training_steps": self.round_steps,
+                            "converged": converged})
+        self.au.new_round()
+        self.state = RELEASE_ASKED
+        return TickResult(dec, cpp, "static", request=REQUEST_RELEASE, request_pp=pp,
+                          round_over=True, round_converged=converged)

@@ -1,0 +1,289 @@
+"""The climb's cores on hand-made inputs: the sensor unit (when to hold, train
+and release a PP), the gait memory's hold/release on request and the prior
+for untrained PPs, the monitor's climb keys; and the three together on a toy
+plant whose gauges follow the PP corrections."""
+import math
+
+import numpy as np
+import pytest
+
+from sd2_bringup.monitor import RunMonitor
+from sd2_control.gait import Gait, GaitMemory, GaitMemoryConfig, GaitStateData, prior_correction
+from sd2_control.sequencer import REQUEST_HOLD, REQUEST_NONE, REQUEST_RELEASE, GaitSequencer
+from sd2_learning.adaptive_unit import AdaptiveUnit, AUParams
+from sd2_learning.driver import DriverConfig, GaitPosition
+from sd2_learning.sensor_unit import SensorUnit
+
+N = 10          # setpoints per phase in these tests
+F = 100.0       # N on the feet
+SWING = ("none", "right", "right", "none", "none", "left", "left", "none")
+
+
+def pos(phase, index, holding=False, step=0):
+    return GaitPosition(phase % 8, phase, index, N, holding, step)
+
+
+def left_foot(df):
+    """Gauges with heel - toe = df, all on the left foot: eq. (1) gives X/L = 1 - df / (2 F)."""
+    return [F / 2 - df / 2, F / 2 + df / 2, 0.0, 0.0]
+
+
+def xl_of(df):
+    return 1.0 - df / (2 * F)
+
+
+def cfg(**kw):
+    d = dict(mode="climb", settle_setpoints=2, train_every=1, df_window=1, su_tolerance_xl=0.08,
+             su_xl_window=3, su_converge_window=3, su_max_training_steps=500)
+    d.update(kw)
+    return DriverConfig(**d)
+
+
+DF_BAL = np.array([0.0, -4.0, -20.0, -20.0, 0.0, -4.0, -20.0, -20.0])
+REF = xl_of(DF_BAL)
+
+
+class Recorder(AdaptiveUnit):
+    def __init__(self, **kw):
+        super().__init__(AUParams(**kw), seed=3)
+        self.calls = []
+
+    def step(self, df, df_bal, pp, disabled=()):
+        self.calls.append((pp, tuple(sorted(disabled))))
+        return super().step(df, df_bal, pp, disabled)
+
+
+def test_sensor_unit_asks_for_a_hold_only_beyond_the_tolerance_at_the_end_of_the_phase():
+    su = SensorUnit(Recorder(), cfg(), REF, DF_BAL, SWING)
+    # phase 2 -> PP2: X/L off by 0.05 (inside 0.08): no request
+    for i in range(N):
+        r = su.on_tick(left_foot(DF_BAL[2] + 10.0), pos(2, i))
+        assert r.request == REQUEST_NONE and r.decision is None
+    assert su.checks[-1].pp == 2 and su.checks[-1].x_over_l == pytest.approx(REF[2] - 0.05)
+    # phase 3 -> PP3: early setpoints far off (not in the 3-setpoint window), the window off by 0.1
+    results = [su.on_tick(left_foot(DF_BAL[3] + (100.0 if i < N - 3 else 20.0)), pos(3, i)) for i in range(N)]
+    assert [r.request for r in results[:-1]] == [REQUEST_NONE] * (N - 1)
+    assert results[-1].request == REQUEST_HOLD and results[-1].request_pp == 3
+    assert su.checks[-1].x_over_l == pytest.approx(REF[3] - 0.1) and su.checks[-1].off
+
+
+def test_sensor_unit_trains_the_held_pp_with_the_right_neurons_then_releases():
+    au = Recorder(dq_deg=0.1)
+    su = SensorUnit(au, cfg(), REF, DF_BAL, SWING)
+    for i in range(N):
+        su.on_tick(left_foot(DF_BAL[1] + 30.0), pos(1, i))            # PP1 off: hold asked
+    # the memory holds PP1: 2 settling setpoints, then a training step every setpoint
+    results = [su.on_tick(left_foot(DF_BAL[1] + 30.0), pos(1, N - 1, holding=True)) for _ in range(6)]
+    assert [r.decision is not None for r in results] == [False, False, True, True, True, True]
+    assert all(c == (1, (2, 3)) for c in au.calls)                     # double support: hip pair only
+    # df back at df_bal: the window rule needs 3 steps within eps on average
+    results = [su.on_tick(left_foot(DF_BAL[1] + 0.3), pos(1, N - 1, holding=True)) for _ in range(3)]
+    assert [r.request for r in results] == [REQUEST_NONE, REQUEST_NONE, REQUEST_RELEASE]
+    assert results[-1].round_over and results[-1].round_converged and results[-1].request_pp == 1
+    assert su.rounds == [{"round": 1, "pp": 1, "training_steps": 7, "converged": True}]
+    assert au.round == 2                                               # the next PP trains a new round
+    # released: the walk goes on, single-support PP2 trains with the swing (right) ankle off
+    assert su.on_tick(left_foot(0.0), pos(2, 0)).decision is None
+    for i in range(N):
+        su.on_tick(left_foot(DF_BAL[2] + 30.0), pos(2, i))
+    for _ in range(4):
+        su.on_tick(left_foot(DF_BAL[2] + 30.0), pos(2, N - 1, holding=True))
+    assert au.calls[-1] == (2, (3,))
+
+
+def test_paper_rule_converges_on_one_reading_window_rule_does_not():
+    for rule, want in (("paper", 1), ("window", 3)):
+        su = SensorUnit(Recorder(), cfg(su_converge_rule=rule), REF, DF_BAL, SWING)
+        for i in range(N):
+            su.on_tick(left_foot(DF_BAL[1] + 30.0), pos(1, i))
+        for _ in range(2):
+            su.on_tick(left_foot(DF_BAL[1]), pos(1, N - 1, holding=True))
+        steps = 0
+        while not su.rounds:
+            su.on_tick(left_foot(DF_BAL[1] + 0.5), pos(1, N - 1, holding=True))
+            steps += 1
+        assert su.rounds[0]["training_steps"] == want and steps == want
+
+
+def test_a_round_that_does_not_converge_is_released_after_max_training_steps():
+    su = SensorUnit(Recorder(), cfg(su_max_training_steps=5), REF, DF_BAL, SWING)
+    for i in range(N):
+        su.on_tick(left_foot(DF_BAL[1] + 30.0), pos(1, i))
+    res = [su.on_tick(left_foot(DF_BAL[1] + 30.0), pos(1, N - 1, holding=True)) for _ in range(7)]
+    assert res[-1].request == REQUEST_RELEASE and not res[-1].round_converged
+    assert su.rounds[0] == {"round": 1, "pp": 1, "training_steps": 5, "converged": False}
+
+
+def test_a_refused_hold_sends_the_sensor_unit_back_to_walking():
+    su = SensorUnit(Recorder(), cfg(), REF, DF_BAL, SWING)
+    for i in range(N):
+        su.on_tick(left_foot(DF_BAL[1] + 30.0), pos(1, i))
+    r = su.on_tick(left_foot(0.0), pos(2, 0))                       # the memory walked on
+    assert r.decision is None and su.rejected_requests == 1 and su.state == "walk"
+
+
+def test_sensor_unit_rejects_a_missing_reference():
+    with pytest.raises(ValueError, match="reference X/L"):
+        SensorUnit(Recorder(), cfg(), [math.nan] * 8, DF_BAL, SWING)
+
+
+# ---------------------------------------------------------------- gait memory
+def ramp_gait():
+    pps = np.zeros((8, 8))
+    pps[:, 1] = 0.01 * np.arange(8)          # a roll joint that tells the PPs apart
+    return Gait(name="level", pps=pps, setpoints_per_phase=N)
+
+
+def test_hold_on_request_only_right_after_the_pp_and_release_walks_on():
+    m = GaitMemory(ramp_gait())
+    for _ in range(5):
+        m.advance()
+    assert not m.request_hold(1)                                    # mid-phase: refused
+    assert m.counts.rejected == {"hold_pp_not_just_reached": 1}
+    for _ in range(N - 5):
+        m.advance()                                                 # PP1 has just been emitted
+    assert not m.request_hold(2) and m.request_hold(1)
+    q, s = m.advance()
+    assert s.holding and s.pp == 1 and q[1] == pytest.approx(0.01)
+    assert m.apply_correction(1, np.r_[0.1, np.zeros(3), 0.1, np.zeros(3)], "static")
+    assert not m.request_release(2) and m.request_release(1)
+    q, s = m.advance()
+    assert not s.holding and s.phase == 2 and s.setpoint_index == 0 and m.trained == [1]
+
+
+def test_prior_correction_maps_hips_as_is_and_the_stance_ankle_onto_the_stance_ankle():
+    c = np.array([0.1, 0.0, 0.2, 0.0, 0.1, 0.0, 0.3, 0.0])    # hips 0.1, left ankle 0.2, right 0.3
+    # PP2 -> PP2 (single support on the left): the left ankle kept, the right (swing) ankle never
+    assert prior_correction(c, 2, 2).tolist() == [0.1, 0, 0.2, 0, 0.1, 0, 0, 0]
+    # PP2 -> PP6 (right stance, the mirrored PP): the left ankle's change goes to the right ankle
+    assert prior_correction(c, 2, 6).tolist() == [0.1, 0, 0, 0, 0.1, 0, 0.2, 0]
+    # to or from double support (PP3: the right foot has touched down): the hip pair only
+    assert prior_correction(c, 2, 3).tolist() == [0.1, 0, 0, 0, 0.1, 0, 0, 0]
+    assert prior_correction(c, 2, 4).tolist() == [0.1, 0, 0, 0, 0.1, 0, 0, 0]
+    assert prior_correction(c, 1, 2).tolist() == [0.1, 0, 0, 0, 0.1, 0, 0, 0]
+
+
+def test_an_untrained_pp_starts_from_the_last_trained_correction_a_trained_one_keeps_its_own():
+    m = GaitMemory(ramp_gait())
+    for _ in range(N):
+        m.advance()
+    m.request_hold(1)
+    m.advance()
+    hip = np.r_[0.1, np.zeros(3), 0.1, np.zeros(3)]
+    m.apply_correction(1, hip, "static")
+    m.request_release(1)
+    q, s = m.advance()                                              # phase 2 starts towards PP2
+    assert m.correction(2) == pytest.approx(hip) and q[0] == pytest.approx(0.1)   # no undoing on the way
+    assert m.correction(1) == pytest.approx(hip)
+    # with the prior off the phase would undo the correction: PP2 stays the level PP2
+    m2 = GaitMemory(ramp_gait(), config=GaitMemoryConfig(untrained_prior=False))
+    for _ in range(N):
+        m2.advance()
+    m2.request_hold(1)
+    m2.advance()
+    m2.apply_correction(1, hip, "static")
+    m2.request_release(1)
+    for _ in range(N):
+        q, s = m2.advance()
+    assert np.all(m2.correction(2) == 0.0) and q[0] == 0.0
+
+
+# ------------------------------------------------------------------- monitor
+def gs(pp, phase, index, holding=False, step=0):
+    return GaitStateData(pp=pp, phase=phase, setpoint_index=index, setpoints_per_phase=N,
+                         step_count=step, gait_id="level", learned=False, gait_slope_deg=0.0,
+                         holding=holding)
+
+
+class Dec:
+    def __init__(self, rnd, pp, converged=False):
+        self.round, self.pp, self.joint, self.direction = rnd, pp, 1, 1
+        self.df = self.df_bal = self.z = 0.0
+        self.converged = converged
+        self.joint_change = [0.0] * 8
+        self.w = [0.0] * 3
+
+
+def walk_step(m, step, t0, margin=0.01):
+    t = t0
+    for phase in range(1, 9):
+        for i in range(N):
+            end = phase == 8 and i == N - 1
+            g = gs(phase % 8, phase, i, step=step + 1 if end else step)
+            m.on_tick(t, left_foot(0.0), g)
+            if m.wants_ground_truth(g):
+                m.on_support_margin(t, margin * (1 + phase) if i != N - 2 else -0.05)  # one chattering tick
+            t += 1.0
+    return t
+
+
+def test_monitor_climb_keys():
+    m = RunMonitor(setpoints_per_phase=N)
+    m.set_reference([1.0] * 8, [0.02 * (1 + k) for k in range(8)])
+    t = walk_step(m, 0, 0.0)
+    m.on_training_step(t, left_foot(0.0), 1, Dec(1, 1))            # training in step 1
+    m.on_training_step(t, left_foot(0.0), 1, Dec(1, 1), converged=True, round_over=True)
+    m.on_training_step(t, left_foot(0.0), 3, Dec(2, 3), converged=False, round_over=True)
+    for s in range(3):
+        t = walk_step(m, s + 1, t, margin=0.01 if s < 2 else 0.005)
+    out = m.summary()
+    assert out["steps_completed"] == 4
+    assert [(r["round"], r["pp"], r["training_steps"], r["converged"]) for r in out["rounds"]] == \
+        [(1, 1, 2, True), (2, 3, 1, False)]
+    assert out["steps_without_training_at_end"] == 2              # steps 2 and 3
+    assert out["reference_x_over_l_by_pp"] == [1.0] * 8
+    # last step: margin 0.005 * (1 + phase) at PP phase % 8 (the -0.05 tick ignored), over the reference
+    want = [0.005 * (1 + (pp if pp else 8)) / (0.02 * (1 + pp)) for pp in range(8)]
+    assert out["support_margin_ratio_by_pp"] == pytest.approx(want)
+    assert len(out["cog_x_over_l_by_step"]) == 4
+
+
+# ------------------------------------------------------- the cores together
+def toy_climb(prior: bool, steps: int = 4, need: float = 0.05, seed: int = 5):
+    """Gait memory + sensor unit + adaptive unit on a plant whose gauges read
+    df = df_bal(pp) + G (need - c), c the hip-pair plus stance-ankle
+    correction of the emitted setpoint against the level gait: a slope
+    that needs `need` rad of lean at every PP."""
+    level = Gait(name="level", pps=np.zeros((8, 8)), setpoints_per_phase=N)
+    mem = GaitMemory(level, config=GaitMemoryConfig(untrained_prior=prior))
+    seq = GaitSequencer(mem)
+    au = AdaptiveUnit(AUParams(dq_deg=0.05), seed=seed)
+    su = SensorUnit(au, cfg(su_converge_window=3), REF, DF_BAL, SWING)
+    G = 2000.0          # N/rad: X/L off by 0.5 at the start
+    gs_prev, trained_in_step = None, []
+    q = np.zeros(8)
+    while mem.step_count < steps:
+        if gs_prev is None:
+            res = None
+        else:
+            stance = {2: 2, 6: 6}.get(gs_prev.pp)       # single-support PPs: the stance ankle
+            c = q[0] + (q[stance] if stance is not None else 0.0)
+            df = DF_BAL[gs_prev.pp] + G * (need - c)
+            res = su.on_tick(left_foot(df), GaitPosition.of(gs_prev))
+            if res.decision is not None:
+                trained_in_step.append(mem.step_count)
+        if res is None:
+            q, gs_prev = seq.tick()
+        else:
+            q, gs_prev = seq.tick(res.correction_pp, res.decision.delta if res.decision is not None else None,
+                                  "static", res.request, res.request_pp)
+    return su, mem, trained_in_step
+
+
+def test_toy_climb_learns_once_and_walks_on_with_the_learned_pps():
+    su, mem, trained = toy_climb(prior=True)
+    # PP1 (the first PP checked) is trained; with the prior every later PP
+    # starts from its lean and passes the sensor unit's check
+    assert [r["pp"] for r in su.rounds] == [1] and su.rounds[0]["converged"]
+    assert set(trained) == {0}                                   # all training in step 0
+    last = [c for c in su.checks if c.step == 3]
+    assert len(last) == 8 and not any(c.off for c in last)
+    assert all(abs(c.x_over_l - c.reference) < 0.08 for c in last)
+    assert mem.correction(5)[0] == pytest.approx(mem.correction(1)[0])
+
+
+def test_toy_climb_without_the_prior_trains_every_pp():
+    su, mem, trained = toy_climb(prior=False)
+    assert sorted(r["pp"] for r in su.rounds) == list(range(8))
+    assert all(r["converged"] for r in su.rounds)
+    assert max(trained) <= 1 and not any(c.off for c in su.checks if c.step >= 2)
