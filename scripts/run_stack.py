@@ -6,6 +6,7 @@
     python scripts/run_stack.py static --slope 3 --pp 2 --rounds 1 --neurons-out n3.json
     python scripts/run_stack.py pseudo-dynamic --slope 5 --rounds 6
     python scripts/run_stack.py course --slope 5 --steps 4
+    python scripts/run_stack.py climb --slope 3 --steps 8      # level, then the slope, learning where needed
 
 Every node runs as its own process, with its package's YAML parameters, then
 --params FILE, then the scenario's settings. Output in --out DIR (default
@@ -33,13 +34,14 @@ ROOT = Path(__file__).resolve().parents[1]
 def parse_args(argv=None) -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scenario", choices=SCENARIOS)
-    ap.add_argument("--steps", type=int, default=None, help="steps to walk (level-walk, slope-walk, course)")
+    ap.add_argument("--steps", type=int, default=None, help="steps to walk (level-walk, slope-walk, course, climb)")
     ap.add_argument("--slope", type=float, default=None, help="slope, deg, uphill positive")
     ap.add_argument("--pp", type=int, default=2, help="static: primitive point trained (0..7)")
     ap.add_argument("--rounds", type=int, default=1, help="static: training rounds; pseudo-dynamic: steps in all")
     ap.add_argument("--neurons-in", default=None, help="neuron values to start from (JSON)")
     ap.add_argument("--neurons-out", default=None, help="write the trained neuron values here (JSON)")
-    ap.add_argument("--course-start", type=float, default=0.3, help="course: m of level ground before the slope")
+    ap.add_argument("--course-start", type=float, default=None,
+                    help="course, climb: m of level ground before the slope (default course 0.3, climb 0.7)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--out", default=None, help="run folder (default runs/<time>-<scenario>)")
     ap.add_argument("--mode", choices=("lockstep", "paced"), default="lockstep")

@@ -57,6 +57,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     t0 = float(setup.params["time_offset"])
     n = seq.memory.setpoints_per_phase
     monitor = RunMonitor(n)
+    level = seq.memory.level_gait
+    monitor.set_reference(level.x_over_l_level, level.support_margin_level_m)
     if driver.config.mode == "static":
         monitor.start_round(round_number, driver.config.pp, t0)
     elif driver.config.mode == "pseudo_dynamic":
@@ -66,14 +68,18 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     for k in range(max_ticks):
         t = t0 + obs.t
         monitor.on_tick(t, obs.gauges, gs_prev, obs.fell, obs.fall_reason)
+        if monitor.wants_ground_truth(gs_prev):
+            monitor.on_support_margin(t, sim.ground_truth().support_margin)
         if obs.fell or driver.done or (stop_steps is not None and monitor.steps_completed >= stop_steps):
             break
         res = driver.on_tick(obs.gauges, gs_prev)
         dec = res.decision
         if dec is not None:
-            monitor.on_training_step(t, obs.gauges, gs_prev.phase, dec)
+            monitor.on_training_step(t, obs.gauges, gs_prev.phase, dec,
+                                     converged=res.round_converged if res.round_over else None,
+                                     round_over=res.done or res.round_over)
         q_sp, gs = seq.tick(res.correction_pp, dec.delta if dec is not None else None,
-                            res.correction_mode or "static")
+                            res.correction_mode or "static", res.request, res.request_pp)
         cmd = pi.compute(q_sp, obs.q, dt)
         if record:
             rec["t"].append(t)

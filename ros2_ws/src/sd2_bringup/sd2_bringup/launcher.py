@@ -145,6 +145,7 @@ class StackMonitor(Node):
         if m.fell and not self.fell:
             self.fell, self.fall_reason = True, m.fall_reason
         self.margin = m.support_margin
+        self.monitor.on_support_margin(stamp_ns(m.header.stamp) * 1e-9, m.support_margin)
 
     def on_gait(self, m: GaitState) -> None:
         self.pairer.add_state(stamp_ns(m.header.stamp), m, int(round(m.setpoint_period * 1e9)))
@@ -177,7 +178,8 @@ class StackMonitor(Node):
             if ns not in self.forces_by_ns:
                 continue     # from before this monitor saw the graph
             g, phase = self.forces_by_ns[ns]
-            self.monitor.on_training_step(ns * 1e-9, g, phase, m)
+            self.monitor.on_training_step(ns * 1e-9, g, phase, m, converged=m.converged,
+                                          round_over=not m.active)
             self.au_last = m
             if not m.active:
                 self.au_done = True
@@ -263,9 +265,11 @@ class Stack:
 
     # ---- one episode
     def run_episode(self, ep: Episode) -> dict:
+        _, seq = gait_from_params(ep.params["gait_memory"])
+        level = seq.memory.level_gait
+        self.monitor.set_reference(level.x_over_l_level, level.support_margin_level_m)
         if not ep.params["sim_node"].get("initial_positions"):
             # The robot starts in the home posture of the gait it will walk (PP0).
-            _, seq = gait_from_params(ep.params["gait_memory"])
             ep.params["sim_node"]["initial_positions"] = [float(x) for x in seq.memory.current_gait.pps[0]]
         pfile = self.out / f"params{('_' + ep.label) if ep.label else ''}.yaml"
         write_params_file(ep.params, pfile)

@@ -15,7 +15,12 @@ import numpy as np
 
 from sd2_control.cog import cog_x_over_l, force_difference
 
-PP_WINDOW = 5   # setpoints at the end of a phase that count as "at the PP"
+PP_WINDOW = 5   # setpoints at the end of a phase that count as "at the PP" (5 x 28 ms = 0.14 s)
+
+
+def _max(xs: Sequence[float]) -> Optional[float]:
+    xs = [x for x in xs if x is not None and math.isfinite(x)]
+    return float(max(xs)) if xs else None
 
 
 def _mean(xs: Sequence[float]) -> Optional[float]:
@@ -65,6 +70,34 @@ class RunMonitor:
         self.decisions: list[tuple[int, int, float]] = []   # (joint, direction, df) per training step
         self.training_trace: list[dict] = []   # per training step: the numbers the paper's Figs. 8-12 plot
         self.min_support_margin = math.inf
+        self._step_now = 0
+        self._trained_steps: set[int] = set()     # steps in which a training step was made
+        self._round_closed = False
+        self._pp_tick: dict[float, tuple[int, int]] = {}   # t of a PP-window tick -> (step, pp)
+        self._margin_at: dict[float, float] = {}           # t -> ground-truth support margin, m
+        self.reference_x_over_l: Optional[list] = None
+        self.reference_support_margin: Optional[list] = None
+
+    def set_reference(self, x_over_l_level, support_margin_level_m) -> None:
+        """The level gait's X/L and support margin per PP (recorded on level
+        ground with the gait), for the climb's summary keys."""
+        def clean(v):
+            return None if v is None else [None if x is None or not math.isfinite(float(x)) else float(x)
+                                           for x in v]
+        self.reference_x_over_l = clean(x_over_l_level)
+        self.reference_support_margin = clean(support_margin_level_m)
+
+    def wants_ground_truth(self, gs_prev) -> bool:
+        """The support margin is kept for the PP windows of the walk only (the
+        batch runner calls Simulator.ground_truth() there and nowhere else)."""
+        return (gs_prev is not None and not gs_prev.holding
+                and int(gs_prev.setpoint_index) >= self.n - PP_WINDOW)
+
+    def on_support_margin(self, t: float, margin: float) -> None:
+        """The ground-truth support margin (m) at time t; it may come before or
+        after the forces of t (the graph's /ground_truth is its own topic)."""
+        if math.isfinite(margin):
+            self._margin_at[t] = float(margin)
 
     def on_tick(self, t: float, gauges: Sequence[float], gs_prev, fell: bool = False,
                 fall_reason: str = "", support_margin: Optional[float] = None) -> None:
@@ -79,6 +112,7 @@ class RunMonitor:
         if gs_prev is None:
             return
         self.steps_completed = max(self.steps_completed, int(gs_prev.step_count))
+        self._step_now = int(gs_prev.step_count)
         if gs_prev.holding:
             return
         phase, i = int(gs_prev.phase), int(gs_prev.setpoint_index)
@@ -91,18 +125,25 @@ class RunMonitor:
             self._xl_by_pp[pp].append(xl)
             step = int(gs_prev.step_count) - (1 if phase == 8 and i == self.n - 1 else 0)
             self._xl_by_step.setdefault(step, [[] for _ in range(8)])[pp].append(xl)
+            self._pp_tick[t] = (step, pp)
             self._df_by_pp[pp].append(df)
 
     def start_round(self, rnd: int, pp: int, t: float) -> RoundRecord:
         r = RoundRecord(round=rnd, pp=pp, sim_time_start_s=t)
         self.rounds.append(r)
+        self._round_closed = False
         return r
 
-    def on_training_step(self, t: float, gauges: Sequence[float], phase: int, decision) -> None:
+    def on_training_step(self, t: float, gauges: Sequence[float], phase: int, decision,
+                         converged: Optional[bool] = None, round_over: bool = False) -> None:
         """One adaptive-unit decision (sd2_learning Decision or the
-        AdaptiveUnitState message) made on the forces `gauges` at time t."""
-        if not self.rounds:
-            self.start_round(1, int(decision.pp), t)
+        AdaptiveUnitState message) made on the forces `gauges` at time t.
+        round_over: this decision ended its round (the next decision opens a
+        new one: a climb trains one round per PP); converged: the round's
+        verdict when it is not the decision's own STEP 2."""
+        if not self.rounds or self._round_closed:
+            self.start_round(int(decision.round), int(decision.pp), t)
+        self._trained_steps.add(self._step_now)
         r = self.rounds[-1]
         self.decisions.append((int(decision.joint), int(decision.direction), float(decision.df)))
         xl = cog_x_over_l(gauges, phase)
@@ -123,6 +164,10 @@ class RunMonitor:
         j = int(decision.joint)
         if j:
             r.joints_chosen[str(j)] = r.joints_chosen.get(str(j), 0) + 1
+        if converged is not None:
+            r.converged = bool(converged)
+        if round_over:
+            self._round_closed = True
 
     # ---- results
     def cog_x_over_l_by_pp(self) -> list[Optional[float]]:
@@ -131,6 +176,32 @@ class RunMonitor:
     def cog_x_over_l_by_step(self) -> list[list[Optional[float]]]:
         """Mean X/L at each PP for each step walked (index = step number)."""
         return [[_mean(x) for x in self._xl_by_step[s]] for s in sorted(self._xl_by_step)]
+
+    def support_margin_by_step(self) -> dict[int, list[Optional[float]]]:
+        """m, per step walked and PP: the largest ground-truth margin over the PP
+        window (5 setpoints, 0.14 s), i.e. the support of the best contact set
+        loaded within that window. Not the minimum: the raw margin chatters for
+        single ticks (to -8 mm on level ground at PP1) when the 0.1 mm raised
+        third point loses contact (docs/gait.md, docs/climb.md)."""
+        acc: dict[int, list[list[float]]] = {}
+        for t, (step, pp) in self._pp_tick.items():
+            if t in self._margin_at:
+                acc.setdefault(step, [[] for _ in range(8)])[pp].append(self._margin_at[t])
+        return {s: [_max(x) for x in acc[s]] for s in sorted(acc)}
+
+    def support_margin_ratio_by_pp(self) -> Optional[list[Optional[float]]]:
+        """In the last complete step, each PP's margin over the level gait's."""
+        ref = self.reference_support_margin
+        last = self.support_margin_by_step().get(self.steps_completed - 1)
+        if ref is None or last is None:
+            return None
+        return [None if m is None or r is None or r <= 0.0 else m / r for m, r in zip(last, ref)]
+
+    def steps_without_training_at_end(self) -> int:
+        """Complete steps at the end of the walk in which no training step was made."""
+        if not self._trained_steps:
+            return self.steps_completed
+        return max(0, self.steps_completed - 1 - max(self._trained_steps))
 
     def df_by_pp(self) -> list[Optional[float]]:
         return [_mean(x) for x in self._df_by_pp]
@@ -155,4 +226,8 @@ class RunMonitor:
             "min_support_margin_m": (None if math.isinf(self.min_support_margin)
                                      else self.min_support_margin),
             "rounds": [r.as_dict() for r in self.rounds],
+            "reference_x_over_l_by_pp": self.reference_x_over_l,
+            "support_margin_by_step_m": [v for _, v in sorted(self.support_margin_by_step().items())],
+            "support_margin_ratio_by_pp": self.support_margin_ratio_by_pp(),
+            "steps_without_training_at_end": self.steps_without_training_at_end(),
         }

@@ -10,7 +10,7 @@ from typing import Iterator, Optional
 
 from .stack_params import load_stack_params
 
-SCENARIOS = ("level-walk", "slope-walk", "static", "pseudo-dynamic", "course")
+SCENARIOS = ("level-walk", "slope-walk", "static", "pseudo-dynamic", "course", "climb")
 
 
 @dataclass
@@ -29,7 +29,7 @@ class Episode:
 def scenario_args(scenario: str, **kw) -> argparse.Namespace:
     """The options of run_stack.py with their defaults, for callers in Python."""
     d = dict(steps=None, slope=None, pp=2, rounds=1, neurons_in=None, neurons_out=None,
-             course_start=0.3, seed=0, mode="lockstep", rtf=1.0, params=None)
+             course_start=None, seed=0, mode="lockstep", rtf=1.0, params=None)
     d.update(kw)
     return argparse.Namespace(scenario=scenario, **d)
 
@@ -42,6 +42,17 @@ PSEUDO_DYNAMIC = {"mode": "pseudo_dynamic", "dq_deg": 0.02, "train_every": 16, "
                   "df_bal_source": "trace"}
 
 STEP_TIME = 8 * 250 * 0.028   # s of sim time per step at the default gait
+
+COURSE_START = 0.3            # course: m of level ground before the slope (the first step lands on it)
+# climb: m of level ground before the slope. The robot starts with its right
+# heel at x = 0 and its left toe at 1.5 L = 0.285 m and a step moves each foot
+# by L = 0.19 m: with 0.7 m the feet touch the slope first in step 3 (index 2),
+# so steps 0-1 walk on level ground with no training (docs/climb.md).
+CLIMB_COURSE_START = 0.7
+CLIMB_STEPS = 8
+# Time a climb may spend in training, on top of its steps: 8 rounds of the
+# sensor unit's largest round (su_max_training_steps x train_every setpoints).
+CLIMB_TRAINING_BUDGET = 8 * 3000 * 4 * 0.028
 
 
 def base_overrides(a: argparse.Namespace) -> dict:
@@ -109,7 +120,7 @@ def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
     elif a.scenario == "course":
         slope = a.slope if a.slope is not None else 5.0
         steps = a.steps or 6
-        p = layer(base, sim_node=terrain(slope, a.course_start),
+        p = layer(base, sim_node=terrain(slope, COURSE_START if a.course_start is None else a.course_start),
                   gait_memory={"wait_for_corrections": lock, "slope_deg": slope,
                                "learned_gaits_file": str(out / "learned_gaits.yaml")},
                   adaptive_unit={**PSEUDO_DYNAMIC,
@@ -117,5 +128,18 @@ def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
                                  "neurons_out": str(out / "neurons_course.json")})
         yield Episode(p, stop_steps=steps, label="course", learning=True, round_number=1,
                       max_sim_time=steps * STEP_TIME + 60)
-
-
+    elif a.scenario == "climb":
+        # Level ground, then the slope; only the simulator knows the slope: the
+        # gait memory walks the level gait (no slope_deg) and the sensor unit
+        # (adaptive_unit mode climb) finds the PPs that need training from the
+        # gauges alone (docs/climb.md).
+        slope = a.slope if a.slope is not None else 5.0
+        steps = a.steps or CLIMB_STEPS
+        start = CLIMB_COURSE_START if a.course_start is None else a.course_start
+        p = layer(base, sim_node=terrain(slope, start),
+                  gait_memory={"wait_for_corrections": lock},
+                  adaptive_unit={"mode": "climb", "round": 1,
+                                 "neurons_in": a.neurons_in or "",
+                                 "neurons_out": str(out / "neurons_climb.json")})
+        yield Episode(p, stop_steps=steps, label="climb", round_number=1,
+                      max_sim_time=steps * STEP_TIME + CLIMB_TRAINING_BUDGET)

@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""Record the level gait's reference X/L and support margin per PP (the climb's
+sensor-unit target and the margin ratio's denominator) and measure their noise.
+
+    python scripts/record_level_reference.py              # seeds 0 1 2, 10 steps each (~1 min)
+    python scripts/record_level_reference.py --check      # measure only, write nothing
+
+Walks the level gait on level ground (batch runner, default sensor noise),
+takes per step and PP the mean gauge X/L of the PP window (eqs. 1-3, the
+last 5 setpoints of the phase, as the sensor unit reads it) and the largest
+ground-truth support margin over the same window (monitor.py says why), drops step 0 (the start
+from rest), and stores the mean over seeds and steps into the gait file as
+`x_over_l_level` and `support_margin_level_m` (appended; the rest of the
+file, written by scripts/design_gait.py, is left byte for byte). Re-run it
+after design_gait.py. The spread printed (and written to
+docs/figures/level_reference.yaml) is what su_tolerance_xl is set from
+(docs/climb.md).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from sd2_bringup.batch import run_episode
+from sd2_control.config import load_gait
+
+ROOT = Path(__file__).resolve().parents[1]
+KEYS = ("x_over_l_level", "support_margin_level_m")
+GAIT_FILE = ROOT / "ros2_ws/src/sd2_control/config/gait_level.yaml"
+
+
+def level_walk(gait_file: str, seed: int, steps: int) -> tuple[np.ndarray, np.ndarray]:
+    """(steps, 8) X/L and support margin (m) per step and PP."""
+    params = {"sim_node": {"seed": seed, "terrain": "level", "slope_deg": 0.0},
+              "gait_memory": {"gait_file": gait_file},
+              "adaptive_unit": {"mode": "off", "gait_file": gait_file}}
+    r = run_episode(params, max_ticks=steps * 2000 + 10, stop_steps=steps)
+    if r.summary["fell"] or r.summary["steps_completed"] < steps:
+        raise RuntimeError(f"seed {seed}: the level walk did not complete {steps} steps: {r.summary['fall_reason']}")
+    xl = np.array(r.summary["cog_x_over_l_by_step"][:steps], dtype=float)
+    margin = np.array(r.summary["support_margin_by_step_m"][:steps], dtype=float)
+    return xl, margin
+
+
+def write_keys(path: Path, values: dict[str, list[float]]) -> None:
+    """Replace (or append) the reference keys at the end of the gait file."""
+    lines = path.read_text().splitlines()
+    keep = [ln for ln in lines if not any(ln.startswith(k + ":") for k in KEYS)]
+    for k in KEYS:
+        keep.append(f"{k}: [{', '.join(f'{x:.4f}' if k == KEYS[0] else f'{x:.5f}' for x in values[k])}]")
+    text = "\n".join(keep) + "\n"
+    yaml.safe_load(text)
+    path.write_text(text)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--gait-file", default=str(GAIT_FILE))
+    ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    ap.add_argument("--steps", type=int, default=10)
+    ap.add_argument("--check", action="store_true", help="measure and print, write nothing")
+    ap.add_argument("--numbers", type=Path, default=ROOT / "docs/figures/level_reference.yaml")
+    a = ap.parse_args(argv)
+    xls, margins = [], []
+    for seed in a.seeds:
+        xl, m = level_walk(a.gait_file, seed, a.steps)
+        xls.append(xl[1:])
+        margins.append(m[1:])
+    xl = np.concatenate(xls)         # (seeds * (steps - 1), 8)
+    m = np.concatenate(margins)
+    ref_xl, ref_m = xl.mean(axis=0), m.mean(axis=0)
+    dev = np.abs(xl - ref_xl)
+    res = {
+        "gait_file": str(a.gait_file), "seeds": a.seeds, "steps": a.steps, "steps_used": "1..steps-1",
+        "x_over_l_level": ref_xl.round(4).tolist(),
+        "x_over_l_std": xl.std(axis=0).round(4).tolist(),
+        "x_over_l_max_abs_dev": dev.max(axis=0).round(4).tolist(),
+        "support_margin_level_m": ref_m.round(5).tolist(),
+        "support_margin_min_m": m.min(axis=0).round(5).tolist(),
+        "support_margin_max_m": m.max(axis=0).round(5).tolist(),
+    }
+    print(yaml.safe_dump(res, sort_keys=False, default_flow_style=None, width=120))
+    print(f"largest |X/L - reference| over {len(xl)} level steps: {dev.max():.4f} "
+          f"(PP {int(dev.max(axis=0).argmax())}); largest std {xl.std(axis=0).max():.4f}")
+    if a.check:
+        return 0
+    write_keys(Path(a.gait_file), {KEYS[0]: ref_xl.tolist(), KEYS[1]: ref_m.tolist()})
+    g = load_gait(a.gait_file)
+    assert g.x_over_l_level is not None and g.support_margin_level_m is not None
+    a.numbers.write_text(yaml.safe_dump(res, sort_keys=False, default_flow_style=None, width=120))
+    print(f"wrote {KEYS} into {a.gait_file}; numbers in {a.numbers}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
