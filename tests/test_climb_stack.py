@@ -1,0 +1,85 @@
+"""The climb on the simulated robot: the batch runner on -3 deg (one round,
+then every PP at its level X/L with the level margin), and the lockstep graph
+on +3 deg making the same decisions, setpoint for setpoint, as the batch
+runner on the graph's own parameter file."""
+import glob
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from mcap_ros2.reader import read_ros2_messages
+
+from sd2_bringup.batch import run_episode, run_scenario
+from sd2_bringup.scenarios import episodes, scenario_args
+from sd2_bringup.stack_params import read_params_file
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def check_learned(s, steps):
+    assert not s["fell"] and s["steps_completed"] >= steps
+    assert s["rounds"] and all(r["converged"] for r in s["rounds"])
+    ref, last = s["reference_x_over_l_by_pp"], s["cog_x_over_l_by_step"][-1]
+    assert len(ref) == 8 and all(abs(x - r) < 0.08 for x, r in zip(last, ref)), (last, ref)
+    assert min(s["support_margin_ratio_by_pp"]) >= 0.8, s["support_margin_ratio_by_pp"]
+
+
+def test_batch_climb_down_3_deg_learns_at_the_first_pp_off_and_walks_on(tmp_path):
+    """Uniform -3 deg from the start (course start behind the robot): PP1 reads
+    0.18 toeward, is trained on the hip pair alone, and the prior carries the
+    lean to every later PP, which then pass the sensor unit's check."""
+    a = scenario_args("climb", slope=-3.0, steps=3, seed=1, course_start=-1.0)
+    res = run_scenario(list(episodes(a, tmp_path)))[-1]
+    s = res.summary
+    check_learned(s, 3)
+    assert [r["pp"] for r in s["rounds"]] == [1]
+    assert s["cog_x_over_l_by_step"][0][1] - s["reference_x_over_l_by_pp"][1] > 0.1   # before learning
+    assert s["steps_without_training_at_end"] == 2
+    hips = np.degrees(res.memory.correction(1))
+    assert hips[0] == hips[4] > 5.0 and hips[2] == hips[6] == 0.0    # torso back, ankles untouched
+    assert np.all(np.degrees(res.memory.correction(5))[[0, 4]] == hips[0])   # the prior
+    assert (tmp_path / "neurons_climb.json").exists()
+
+
+def bag(run_dir, topics):
+    mcap = next((Path(run_dir) / "bag").glob("*.mcap"))
+    out = {t: [] for t in topics}
+    for m in read_ros2_messages(str(mcap), topics=topics):
+        out[m.channel.topic].append(m.ros_msg)
+    return out
+
+
+def test_graph_climb_matches_the_batch_runner(tmp_path):
+    out = tmp_path / "climb"
+    p = subprocess.run([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "climb", "--slope", "3",
+                        "--steps", "2", "--course-start", "-1", "--seed", "1", "--out", str(out)],
+                       capture_output=True, text=True, timeout=1500, cwd=ROOT)
+    assert p.returncode == 0, p.stdout + p.stderr
+    s = json.loads((out / "summary.json").read_text())
+    assert s["status"] == "ok"
+    check_learned(s, 2)
+    assert s["steps_without_training_at_end"] >= 1
+    # the robot is never told the slope: only the simulator's section carries one
+    for f in glob.glob(str(out / "params*.yaml")):
+        for node, body in yaml.safe_load(open(f)).items():
+            if "sim" not in node:
+                assert not any("slope" in k and v for k, v in body["ros__parameters"].items()
+                               if isinstance(v, (int, float))), (node, body)
+    params = read_params_file(out / "params_climb.yaml")
+    res = run_episode(params, max_ticks=200000, stop_steps=2, record=True)
+    b = res.summary
+    key = [(r["round"], r["pp"], r["training_steps"], r["converged"]) for r in s["rounds"]]
+    assert key == [(r["round"], r["pp"], r["training_steps"], r["converged"]) for r in b["rounds"]]
+    msgs = bag(out, ["/adaptive_unit/state", "/joint_setpoints"])
+    graph = [(m.training_step, m.joint, m.direction, m.df) for m in msgs["/adaptive_unit/state"]]
+    batch = [(i + 1, j, d, df) for i, (j, d, df) in enumerate(res.monitor.decisions)]
+    # training_step counts within a round: compare decisions, not the counter
+    assert [g[1:] for g in graph] == [x[1:] for x in batch]
+    sp = np.array([m.position for m in msgs["/joint_setpoints"]])
+    n = min(len(sp), len(res.trace["setpoint"]))
+    assert n > 4000 and np.array_equal(sp[:n], res.trace["setpoint"][:n])   # the learned PPs, bit for bit
+    assert s["cog_x_over_l_by_step"] == pytest.approx(b["cog_x_over_l_by_step"], abs=1e-12)
