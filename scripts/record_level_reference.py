@@ -33,6 +33,11 @@ KEYS = ("x_over_l_level", "support_margin_level_m")
 GAIT_FILE = ROOT / "ros2_ws/src/sd2_control/config/gait_level.yaml"
 
 
+def _rel(path: str) -> str:
+    p = Path(path).resolve()
+    return str(p.relative_to(ROOT)) if p.is_relative_to(ROOT) else str(p)
+
+
 def level_walk(gait_file: str, seed: int, steps: int) -> tuple[np.ndarray, np.ndarray]:
     """(steps, 8) X/L and support margin (m) per step and PP."""
     params = {"sim_node": {"seed": seed, "terrain": "level", "slope_deg": 0.0},
@@ -75,7 +80,7 @@ def main(argv=None) -> int:
     ref_xl, ref_m = xl.mean(axis=0), m.mean(axis=0)
     dev = np.abs(xl - ref_xl)
     res = {
-        "gait_file": str(a.gait_file), "seeds": a.seeds, "steps": a.steps, "steps_used": "1..steps-1",
+        "gait_file": _rel(a.gait_file), "seeds": a.seeds, "steps": a.steps, "steps_used": "1..steps-1",
         "x_over_l_level": ref_xl.round(4).tolist(),
         "x_over_l_std": xl.std(axis=0).round(4).tolist(),
         "x_over_l_max_abs_dev": dev.max(axis=0).round(4).tolist(),

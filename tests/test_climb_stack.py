@@ -40,8 +40,9 @@ def test_batch_climb_down_3_deg_learns_at_the_first_pp_off_and_walks_on(tmp_path
     assert s["cog_x_over_l_by_step"][0][1] - s["reference_x_over_l_by_pp"][1] > 0.1   # before learning
     assert s["steps_without_training_at_end"] == 2
     hips = np.degrees(res.memory.correction(1))
-    assert hips[0] == hips[4] > 5.0 and hips[2] == hips[6] == 0.0    # torso back, ankles untouched
-    assert np.all(np.degrees(res.memory.correction(5))[[0, 4]] == hips[0])   # the prior
+    assert hips[0] == pytest.approx(hips[4], abs=1e-9) and hips[0] > 5.0   # torso back
+    assert hips[2] == hips[6] == 0.0                                        # ankles untouched
+    assert np.degrees(res.memory.correction(5))[[0, 4]] == pytest.approx([hips[0]] * 2, abs=1e-9)  # the prior
     assert (tmp_path / "neurons_climb.json").exists()
 
 

@@ -1,4 +1,4 @@
-gait_file: /work/wt-climb/ros2_ws/src/sd2_control/config/gait_level.yaml
+gait_file: ros2_ws/src/sd2_control/config/gait_level.yaml
 seeds: [0, 1, 2]
 steps: 10
 steps_used: 1..steps-1
