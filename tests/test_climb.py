@@ -34,7 +34,8 @@ def xl_of(df):
 
 def cfg(**kw):
     d = dict(mode="climb", settle_setpoints=2, train_every=1, df_window=1, su_tolerance_xl=0.08,
-             su_xl_window=3, su_converge_window=3, su_max_training_steps=500)
+             su_xl_window=3, su_converge_window=3, su_max_training_steps=500,
+             su_touchdown_reflex=False)
     d.update(kw)
     return DriverConfig(**d)
 
@@ -122,6 +123,39 @@ def test_a_refused_hold_sends_the_sensor_unit_back_to_walking():
     assert r.decision is None and su.rejected_requests == 1 and su.state == "walk"
 
 
+def test_touch_down_reflex_turns_the_landing_ankle_until_toe_and_heel_carry_load():
+    c = cfg(su_touchdown_reflex=True, su_touchdown_dq_deg=0.5, su_touchdown_min_load_n=5.0,
+            su_touchdown_settle=2, su_touchdown_max_deg=3.0)
+    su = SensorUnit(Recorder(), c, REF, DF_BAL, SWING)
+    # PP2 is no landing PP: a right foot without load there is the swing foot
+    for i in range(N):
+        su.on_tick(left_foot(DF_BAL[2]), pos(2, i))
+    assert su.state == "walk"
+    # end of phase 3: the right (landing) foot stands on its toe only -> hold PP3
+    for i in range(N):
+        r = su.on_tick([40.0, 40.0, 20.0, 0.0], pos(3, i))
+    assert r.request == REQUEST_HOLD and r.request_pp == 3
+    held = pos(3, N - 1, holding=True)
+    deltas = [su.on_tick([40.0, 40.0, 20.0, 0.0], held) for _ in range(3)]
+    assert all(d.correction_pp == 3 and d.delta[6] == pytest.approx(-math.radians(0.5)) for d in deltas)
+    assert all(np.count_nonzero(d.delta) == 1 for d in deltas)                 # the right ankle only
+    # heel loaded now: two setpoints in a row, then release with the turn kept in PP3
+    assert su.on_tick([40.0, 40.0, 15.0, 6.0], held).correction_pp == -1
+    r = su.on_tick([40.0, 40.0, 15.0, 6.0], held)
+    assert r.request == REQUEST_RELEASE and r.request_pp == 3
+    assert su.reflexes == [{"step": 0, "pp": 3, "foot": "right", "toe_n": 20.0, "heel_n": 0.0,
+                            "turn_deg": pytest.approx(-1.5), "loaded": True}]
+    # the left foot landing on its heel only (toe hanging over a descent): toe down, up to the cap
+    for i in range(N):
+        su.on_tick([0.0, 30.0, 30.0, 30.0], pos(7, i))
+    held = pos(7, N - 1, holding=True)
+    su.on_tick([0.0, 30.0, 30.0, 30.0], held)
+    out = [su.on_tick([0.0, 30.0, 30.0, 30.0], held) for _ in range(8)]
+    turned = [o.delta[2] for o in out if o.delta is not None]
+    assert turned == [pytest.approx(math.radians(0.5))] * 5       # 6 x 0.5 would pass the 3 deg cap
+    assert out[5].request == REQUEST_RELEASE and su.reflexes[-1]["loaded"] is False
+
+
 def test_sensor_unit_rejects_a_missing_reference():
     with pytest.raises(ValueError, match="reference X/L"):
         SensorUnit(Recorder(), cfg(), [math.nan] * 8, DF_BAL, SWING)
@@ -151,16 +185,21 @@ def test_hold_on_request_only_right_after_the_pp_and_release_walks_on():
     assert not s.holding and s.phase == 2 and s.setpoint_index == 0 and m.trained == [1]
 
 
-def test_prior_correction_maps_hips_as_is_and_the_stance_ankle_onto_the_stance_ankle():
+def test_prior_correction_hips_as_is_ankles_while_their_foot_stays_down():
     c = np.array([0.1, 0.0, 0.2, 0.0, 0.1, 0.0, 0.3, 0.0])    # hips 0.1, left ankle 0.2, right 0.3
-    # PP2 -> PP2 (single support on the left): the left ankle kept, the right (swing) ankle never
+    # PP2 (left stance, right foot in the air) -> PP2: the left ankle kept, the swing ankle never
     assert prior_correction(c, 2, 2).tolist() == [0.1, 0, 0.2, 0, 0.1, 0, 0, 0]
+    # PP2 -> PP3, PP4, PP5: the left foot stays down until it swings in phase 6
+    for dst in (3, 4, 5):
+        assert prior_correction(c, 2, dst).tolist() == [0.1, 0, 0.2, 0, 0.1, 0, 0, 0]
     # PP2 -> PP6 (right stance, the mirrored PP): the left ankle's change goes to the right ankle
     assert prior_correction(c, 2, 6).tolist() == [0.1, 0, 0, 0, 0.1, 0, 0.2, 0]
-    # to or from double support (PP3: the right foot has touched down): the hip pair only
-    assert prior_correction(c, 2, 3).tolist() == [0.1, 0, 0, 0, 0.1, 0, 0, 0]
-    assert prior_correction(c, 2, 4).tolist() == [0.1, 0, 0, 0, 0.1, 0, 0, 0]
-    assert prior_correction(c, 1, 2).tolist() == [0.1, 0, 0, 0, 0.1, 0, 0, 0]
+    # PP3 (the right foot has just landed) -> PP4 .. PP1: the right foot stays down until phase 2
+    for dst in (4, 5, 6, 7, 0, 1):
+        assert prior_correction(c, 3, dst)[6] == 0.3
+    assert prior_correction(c, 3, 2)[6] == 0.0
+    # PP7 (the left foot has landed) -> PP0: both feet down in phase 8
+    assert prior_correction(c, 7, 0).tolist() == c.tolist()
 
 
 def test_an_untrained_pp_starts_from_the_last_trained_correction_a_trained_one_keeps_its_own():

@@ -78,7 +78,7 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
             monitor.on_training_step(t, obs.gauges, gs_prev.phase, dec,
                                      converged=res.round_converged if res.round_over else None,
                                      round_over=res.done or res.round_over)
-        q_sp, gs = seq.tick(res.correction_pp, dec.delta if dec is not None else None,
+        q_sp, gs = seq.tick(res.correction_pp, res.correction_delta,
                             res.correction_mode or "static", res.request, res.request_pp)
         cmd = pi.compute(q_sp, obs.q, dt)
         if record:

@@ -137,7 +137,9 @@ def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
         steps = a.steps or CLIMB_STEPS
         start = CLIMB_COURSE_START if a.course_start is None else a.course_start
         p = layer(base, sim_node=terrain(slope, start),
-                  gait_memory={"wait_for_corrections": lock},
+                  # slope_deg 0: start with the gait for level ground (the default NaN,
+                  # "unknown", also walks it, but reads as a non-zero value)
+                  gait_memory={"wait_for_corrections": lock, "slope_deg": 0.0},
                   adaptive_unit={"mode": "climb", "round": 1,
                                  "neurons_in": a.neurons_in or "",
                                  "neurons_out": str(out / "neurons_climb.json")})

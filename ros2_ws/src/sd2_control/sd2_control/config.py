@@ -10,7 +10,7 @@ import yaml
 
 from sd2_common.params import ParamSpec, resolve
 
-from .gait import Gait, GaitMemory
+from .gait import Gait, GaitMemory, GaitMemoryConfig
 from .pi_controller import ANTIWINDUP_STRATEGIES, InputWatchdog, PIController
 from .sequencer import GaitSequencer, SequencerConfig
 
@@ -39,6 +39,8 @@ GAIT_SPECS: dict[str, ParamSpec] = {
     "hold_pp": (-1, "-1 walk; 0..7 stop at that PP and hold it (static learning)", (-1, 7)),
     "hold_after_steps": (0, "complete steps before the PP is held", (0, 100000)),
     "hold_from_start": (False, "hold hold_pp from the first setpoint (start the robot in that posture)", None),
+    "untrained_prior": (True, "climb: a PP not yet trained starts from the last trained PP's correction "
+                        "(gait.prior_correction, docs/climb.md)", None),
     "setpoint_period": (0.028, "s between setpoints", (0.0005, 1.0)),
     "wait_for_corrections": (False, "lockstep: wait for the adaptive unit's correction of each tick", None),
     "lockstep": (True, "emit the setpoint for each joint-state stamp", None),
@@ -83,7 +85,7 @@ def pi_from_params(values: Mapping[str, Any] | None) -> tuple[dict, PIController
 def gait_from_params(values: Mapping[str, Any] | None) -> tuple[dict, GaitSequencer]:
     p = resolve(GAIT_SPECS, values, "gait_memory")
     level = load_gait(p["gait_file"])
-    memory = GaitMemory(level)
+    memory = GaitMemory(level, config=GaitMemoryConfig(untrained_prior=p["untrained_prior"]))
     lf = p["learned_gaits_file"]
     if lf and os.path.exists(lf):
         stored = GaitMemory.load(lf)

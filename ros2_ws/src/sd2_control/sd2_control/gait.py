@@ -66,19 +66,43 @@ def stance_ankle(swing_leg: Sequence[str], pp: int) -> Optional[int]:
     return STANCE_ANKLE[a] if a != "none" and a == b else None
 
 
+ANKLE_PITCH = {"left": 2, "right": 6}
+
+
+def foot_down_until(swing_leg: Sequence[str], foot: str, src_pp: int, dst_pp: int) -> bool:
+    """The foot is on the ground at PP src_pp and does not swing in any phase
+    from there on to PP dst_pp (walking order)."""
+    phase = src_pp if src_pp else 8
+    if swing_leg[phase - 1] == foot and swing_leg[phase % 8] == foot:
+        return False                       # in the air at src_pp
+    for m in range(1, (dst_pp - src_pp) % 8 + 1):
+        pp = (src_pp + m) % 8
+        if swing_leg[(pp if pp else 8) - 1] == foot:
+            return False
+    return True
+
+
 def prior_correction(correction: ArrayLike, src_pp: int, dst_pp: int,
                      swing_leg: Sequence[str] = DEFAULT_SWING_LEG) -> np.ndarray:
     """The correction an untrained PP ``dst_pp`` starts from, given the one
-    learned at ``src_pp`` (rad, (8,)): the hip pitch pair as is (the torso
-    lean the slope needs is the same at every PP); the stance ankle's change
-    onto the stance ankle of dst_pp (the mirrored ankle at a mirrored
-    single-support PP) when both PPs stand on one foot; nothing else (the
-    swing ankle is never corrected; at double support the hips alone move)."""
+    learned at ``src_pp`` (rad, (8,)):
+
+    - the hip pitch pair as is (the torso lean a slope needs is about the same
+      at every PP);
+    - a foot's ankle pitch change as is while that foot stays on the ground
+      from src_pp to dst_pp (its sole keeps its attitude on the surface: the
+      touch-down reflex's and the stance ankle's changes);
+    - at a mirrored single-support PP (PP2 <-> PP6) the stance ankle's change
+      onto the other stance ankle;
+    - nothing else (a foot that swung in between starts from its level angle)."""
     c = _vector(correction, (N_JOINTS,), "correction")
     out = np.zeros(N_JOINTS)
     out[0], out[4] = c[0], c[4]
+    for foot, j in ANKLE_PITCH.items():
+        if foot_down_until(swing_leg, foot, src_pp, dst_pp):
+            out[j] = c[j]
     a, b = stance_ankle(swing_leg, src_pp), stance_ankle(swing_leg, dst_pp)
-    if a is not None and b is not None:
+    if a is not None and b is not None and a != b:
         out[b] = c[a]
     return out
 

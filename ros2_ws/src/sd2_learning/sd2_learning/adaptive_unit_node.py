@@ -73,7 +73,7 @@ class AdaptiveUnitNode(Node):
         self.done_ns = max(self.done_ns, ns)
         dec = res.decision
         stamp = to_stamp(ns)
-        if dec is not None or self.lockstep:
+        if dec is not None or res.request or res.correction_pp >= 0 or self.lockstep:
             c = PPCorrection()
             c.header.stamp = stamp
             c.mode = _MODE.get(res.correction_mode or self.driver.config.mode, PPCorrection.MODE_STATIC)
@@ -81,7 +81,8 @@ class AdaptiveUnitNode(Node):
             c.request = res.request
             c.training_step = dec.training_step if dec is not None else 0
             c.name = list(JOINT_NAMES)
-            c.delta = [float(x) for x in (dec.delta if dec is not None and res.correction_pp >= 0 else np.zeros(8))]
+            d = res.correction_delta
+            c.delta = [float(x) for x in (d if d is not None else np.zeros(8))]
             self.pub_c.publish(c)
         if dec is not None:
             s = AdaptiveUnitState()

@@ -92,6 +92,12 @@ class DriverConfig:
     su_converge_rule: str = "window"  # 'window': |mean df error of the last su_converge_window steps| < eps; 'paper': one step
     su_converge_window: int = 10    # training steps in the window rule
     su_max_training_steps: int = 3000  # a round that has not converged by then releases the PP anyway
+    # climb, touch-down reflex at the landing PPs (PP3, PP7; docs/climb.md "The transition"):
+    su_touchdown_reflex: bool = True    # hold the landing PP until the landing foot's toe and heel both carry load
+    su_touchdown_min_load_n: float = 5.0  # N on each of toe and heel that counts as "carries load"
+    su_touchdown_dq_deg: float = 0.05   # deg of landing-ankle pitch per setpoint while it does not
+    su_touchdown_max_deg: float = 8.0   # deg, the most the reflex turns the ankle at one landing
+    su_touchdown_settle: int = 5        # setpoints both must carry load in a row before the walk goes on
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -108,6 +114,9 @@ class DriverConfig:
             raise ValueError(f"su_tolerance_xl must be > 0, got {self.su_tolerance_xl}")
         if int(self.su_xl_window) < 1 or int(self.su_converge_window) < 1 or int(self.su_max_training_steps) < 1:
             raise ValueError("su_xl_window, su_converge_window and su_max_training_steps must be >= 1")
+        if not (self.su_touchdown_min_load_n > 0.0 and self.su_touchdown_dq_deg > 0.0
+                and self.su_touchdown_max_deg > 0.0 and int(self.su_touchdown_settle) >= 1):
+            raise ValueError("su_touchdown_min_load_n, _dq_deg, _max_deg must be > 0 and _settle >= 1")
         if self.su_converge_rule not in CONVERGE_RULES:
             raise ValueError(f"su_converge_rule must be one of {CONVERGE_RULES}, got {self.su_converge_rule!r}")
 
@@ -122,6 +131,15 @@ class TickResult:
     request_pp: int = -1               # climb: the PP the request is about
     round_over: bool = False           # climb: this step ended a round (the PP is released)
     round_converged: bool = False      # climb: ... and the sensor unit's convergence rule held
+    delta: Optional[np.ndarray] = None  # rad (8,): a change that is not an AU decision's (the touch-down reflex)
+
+    @property
+    def correction_delta(self) -> Optional[np.ndarray]:
+        """rad (8,): the change for correction_pp (None: no change)."""
+        if self.correction_pp < 0:
+            return None
+        return self.delta if self.delta is not None else (
+            None if self.decision is None else self.decision.delta)
 
 
 

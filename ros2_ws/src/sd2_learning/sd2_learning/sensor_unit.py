@@ -45,6 +45,17 @@ from .driver import (REQUEST_HOLD, REQUEST_RELEASE, DriverConfig, GaitPosition, 
                      disabled_neurons)
 
 WALK, HOLD_ASKED, TRAIN, RELEASE_ASKED = "walk", "hold_asked", "train", "release_asked"
+REFLEX_ASKED, REFLEX = "reflex_asked", "reflex"
+GAUGES = {"left": (0, 1), "right": (2, 3)}       # (toe, heel) in [lt, lh, rt, rh]
+ANKLE_PITCH = {"left": 2, "right": 6}
+
+
+def landing_foot(swing_leg: Sequence[str], pp: int) -> Optional[str]:
+    """The foot that touches down at PP pp (its leg swings in the phase that
+    ends there and not in the next: PP3 right, PP7 left), else None."""
+    phase = pp if pp else 8
+    a, b = swing_leg[phase - 1], swing_leg[phase % 8]
+    return a if a != "none" and b == "none" else None
 
 
 @dataclass(frozen=True)
@@ -80,6 +91,11 @@ class SensorUnit:
         self.checks: list[PPCheck] = []
         self.rounds: list[dict] = []      # {round, pp, training_steps, converged}
         self.rejected_requests = 0        # a hold or release the gait memory did not act on
+        self.reflexes: list[dict] = []    # touch-downs the reflex worked on
+        self._gauges: list[np.ndarray] = []
+        self._foot = ""
+        self._turn = 0.0
+        self._loaded = 0
 
     # ------------------------------------------------------------------ tick
     def on_tick(self, gauges: Sequence[float], g: GaitPosition) -> TickResult:
@@ -95,6 +111,19 @@ class SensorUnit:
             self.rejected_requests += 1      # the memory walked on: check again next time
             self.state = WALK
             return self._walk(gauges, g)
+        if self.state == REFLEX_ASKED:
+            if g.holding and g.pp == self.pp:
+                self.state = REFLEX
+                return self._reflex(gauges)
+            self.rejected_requests += 1
+            self.state = WALK
+            return self._walk(gauges, g)
+        if self.state == REFLEX:
+            if not (g.holding and g.pp == self.pp):
+                self.rejected_requests += 1
+                self.state = WALK
+                return self._walk(gauges, g)
+            return self._reflex(gauges)
         if self.state == TRAIN:
             if not (g.holding and g.pp == self.pp):
                 self.rejected_requests += 1  # released by someone else: the round is lost
@@ -114,14 +143,27 @@ class SensorUnit:
         n = g.setpoints_per_phase
         if g.setpoint_index < n - c.su_xl_window:
             self._xl.clear()
+            self._gauges.clear()
             return TickResult(None)
         xl = cog_x_over_l(gauges, g.phase)
         if math.isfinite(xl):
             self._xl.append(xl)
+        self._gauges.append(np.asarray(gauges, dtype=float))
         if g.setpoint_index != n - 1:
             return TickResult(None)
         pp = g.phase % 8
         samples, self._xl = self._xl, []
+        window, self._gauges = np.mean(self._gauges, axis=0), []
+        foot = landing_foot(self.swing_leg, pp)
+        if c.su_touchdown_reflex and foot is not None:
+            toe, heel = window[list(GAUGES[foot])]
+            if min(toe, heel) < c.su_touchdown_min_load_n:
+                # the landing foot stands on one end (or on its unsensed third point)
+                self.state, self.pp, self._foot = REFLEX_ASKED, pp, foot
+                self._turn, self._loaded = 0.0, 0
+                self.reflexes.append({"step": g.step_count, "pp": pp, "foot": foot, "toe_n": float(toe),
+                                      "heel_n": float(heel), "turn_deg": 0.0, "loaded": False})
+                return TickResult(None, request=REQUEST_HOLD, request_pp=pp)
         if not samples:
             return TickResult(None)        # airborne over the whole window: nothing to judge
         mean = float(np.mean(samples))
@@ -132,6 +174,31 @@ class SensorUnit:
             return TickResult(None)
         self.state, self.pp = HOLD_ASKED, pp
         return TickResult(None, request=REQUEST_HOLD, request_pp=pp)
+
+    def _reflex(self, gauges: Sequence[float]) -> TickResult:
+        """Touch-down reflex at a held landing PP: turn the landing ankle's
+        pitch by su_touchdown_dq_deg per setpoint towards the unloaded end
+        (a positive ankle pitch turns the toe down) until toe and heel both
+        carry su_touchdown_min_load_n for su_touchdown_settle setpoints, or
+        su_touchdown_max_deg is reached; then walk on. The turn stays in the
+        landing PP, and the gait memory's prior carries it while the foot
+        stays down."""
+        c = self.config
+        toe, heel = (float(gauges[i]) for i in GAUGES[self._foot])
+        loaded = min(toe, heel) >= c.su_touchdown_min_load_n
+        self._loaded = self._loaded + 1 if loaded else 0
+        dq = math.radians(c.su_touchdown_dq_deg)
+        if self._loaded >= c.su_touchdown_settle or abs(self._turn) + dq > math.radians(c.su_touchdown_max_deg):
+            self.reflexes[-1].update(turn_deg=math.degrees(self._turn), loaded=loaded)
+            self.state = RELEASE_ASKED
+            return TickResult(None, request=REQUEST_RELEASE, request_pp=self.pp)
+        if loaded:
+            return TickResult(None)
+        step = -dq if heel < toe else dq       # heel off: toe up (heel down); toe off: toe down
+        self._turn += step
+        delta = np.zeros(8)
+        delta[ANKLE_PITCH[self._foot]] = step
+        return TickResult(None, self.pp, "static", delta=delta)
 
     def _converged(self, dec) -> bool:
         c = self.config
