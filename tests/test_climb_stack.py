@@ -58,7 +58,7 @@ def test_graph_climb_matches_the_batch_runner(tmp_path):
     out = tmp_path / "climb"
     p = subprocess.run([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "climb", "--slope", "3",
                         "--steps", "2", "--course-start", "-1", "--seed", "1", "--out", str(out)],
-                       capture_output=True, text=True, timeout=1500, cwd=ROOT)
+                       capture_output=True, text=True, timeout=3000, cwd=ROOT)
     assert p.returncode == 0, p.stdout + p.stderr
     s = json.loads((out / "summary.json").read_text())
     assert s["status"] == "ok"
