@@ -29,12 +29,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-for _pkg in ("sd2_sim", "sd2_control", "sd2_learning", "sd2_bringup"):
-    _p = str(ROOT / "ros2_ws" / "src" / _pkg)
-    if _p not in sys.path:
-        sys.path.insert(0, _p)
 
-from sd2_common.fileio import replace_section  # noqa: E402
+from sd2_common.fileio import replace_section
 
 BEGIN, END = "<!-- bench_stack:begin -->", "<!-- bench_stack:end -->"
 STEP_TICKS = 2000          # 8 phases x 250 setpoints (docs/conventions.md)
@@ -75,7 +71,7 @@ def bench_graph(steps: int, record: bool, workdir: Path) -> Run:
     """scripts/run_stack.py level-walk (lockstep), numbers from its summary.json."""
     out = workdir / f"graph_{steps}_{'rec' if record else 'norec'}"
     cmd = [sys.executable, str(ROOT / "scripts/run_stack.py"), "level-walk",
-           "--steps", str(steps), "--out", str(out)] + ([] if record else ["--no-record"])
+           "--steps", str(steps), "--domain-id", "auto", "--out", str(out)] + ([] if record else ["--no-record"])
     p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
     if p.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} exited {p.returncode}:\n{p.stderr[-2000:]}")
