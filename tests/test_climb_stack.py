@@ -28,6 +28,7 @@ def check_learned(s, steps):
     assert min(s["support_margin_ratio_by_pp"]) >= 0.8, s["support_margin_ratio_by_pp"]
 
 
+@pytest.mark.slow
 def test_batch_climb_down_3_deg_learns_at_the_first_pp_off_and_walks_on(tmp_path):
     """Uniform -3 deg from the start (course start behind the robot): PP1 reads
     0.18 toeward, is trained on the hip pair alone, and the prior carries the
@@ -54,6 +55,7 @@ def bag(run_dir, topics):
     return out
 
 
+@pytest.mark.graph
 def test_graph_climb_matches_the_batch_runner(tmp_path):
     out = tmp_path / "climb"
     p = subprocess.run([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "climb", "--slope", "3",
