@@ -1,6 +1,8 @@
-"""The package rule (robot-side packages never depend on the simulator or on
-bringup) and relative topic names: a node namespaced and remapped with
-`--ros-args` publishes and listens where it is told."""
+"""The package rule (robot-side packages never depend on the simulator or on bringup) and relative topic names.
+
+A node namespaced and remapped with `--ros-args` publishes and listens
+where it is told.
+"""
 import os
 import signal
 import subprocess
@@ -35,6 +37,19 @@ def test_robot_side_packages_do_not_depend_on_the_simulator(pkg):
     assert depends(pkg) & SIM_SIDE == set(), depends(pkg)
 
 
+def test_nothing_depends_on_bringup():
+    others = [p.name for p in SRC.iterdir() if (p / "package.xml").exists() and p.name != "sd2_bringup"]
+    assert len(others) >= 6
+    assert [p for p in others if "sd2_bringup" in depends(p)] == []
+
+
+def test_the_package_graph_in_the_docs_is_current():
+    root = SRC.parents[1]
+    p = subprocess.run([sys.executable, str(root / "scripts" / "package_graph.py"), "--check"],
+                       capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stdout + p.stderr
+
+
 def test_robot_side_modules_import_without_mujoco_or_the_simulator():
     code = f"""
 import importlib, pkgutil, sys
@@ -63,9 +78,11 @@ def spin_until(executor, cond, timeout):
 
 @pytest.mark.graph
 def test_pi_controller_namespaced_and_remapped(tmp_path):
-    """-r __ns:=/robot1 -r joint_commands:=cmd_remapped: the PI listens on
-    /robot1/joint_states and /robot1/joint_setpoints and answers on
-    /robot1/cmd_remapped (and nowhere else)."""
+    """-r __ns:=/robot1 -r joint_commands:=cmd_remapped.
+
+    The PI listens on /robot1/joint_states and /robot1/joint_setpoints
+    and answers on /robot1/cmd_remapped (and nowhere else).
+    """
     exe = os.path.join(get_package_prefix("sd2_control"), "lib", "sd2_control", "pi_controller")
     log = tmp_path / "pi.log"
     with open(log, "w") as f:

@@ -1,4 +1,6 @@
-"""When and on what the adaptive unit trains (paper section 4). No ROS here.
+"""When and on what the adaptive unit trains (paper section 4).
+
+No ROS here.
 
 The `AdaptiveUnit` knows STEPS 0-11; this driver knows the experiment: in
 static learning it waits until the gait memory holds the chosen PP and the
@@ -48,8 +50,8 @@ def disabled_neurons(swing_leg: Sequence[str], pp: int, swing_ankle: bool = True
 
 @dataclass(frozen=True)
 class GaitPosition:
-    """The fields of a gait state the driver needs (sd2_msgs/GaitState or
-    sd2_control.gait.GaitStateData both fit)."""
+    """The fields of a gait state the driver needs (sd2_msgs/GaitState or sd2_control.gait.GaitStateData both fit)."""
+
     pp: int
     phase: int
     setpoint_index: int
@@ -173,8 +175,7 @@ class LearningDriver:
         self.sensor_unit = su
 
     def on_tick(self, gauges: Sequence[float], gs_prev) -> TickResult:
-        """One setpoint: foot forces at t, gait state emitted at t - period
-        (None before the first setpoint)."""
+        """One setpoint: foot forces at t, gait state emitted at t - period (None before the first setpoint)."""
         if self.config.mode == "off" or self.done or gs_prev is None:
             return TickResult(None)
         g = GaitPosition.of(gs_prev)
@@ -237,4 +238,5 @@ class LearningDriver:
         return TickResult(dec, pp if dec.joint else -1, "pseudo_dynamic", False)
 
     def single_support_pp(self, pp: int) -> bool:
+        """PP pp (end of phase pp, PP0 = end of phase 8) has one foot in the air."""
         return single_support_pp(self.swing_leg, pp)
