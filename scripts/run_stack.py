@@ -42,7 +42,8 @@ ROOT = Path(__file__).resolve().parents[1]
 def parse_args(argv=None) -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scenario", choices=SCENARIOS)
-    ap.add_argument("--steps", type=positive_int, default=None, help="steps to walk (level-walk, slope-walk, course, climb)")
+    ap.add_argument("--steps", type=positive_int, default=None,
+                    help="steps to walk (level-walk, slope-walk, course, climb)")
     ap.add_argument("--slope", type=float, default=None, help="slope, deg, uphill positive")
     ap.add_argument("--pp", type=int, default=2, help="static: primitive point trained (0..7)")
     ap.add_argument("--rounds", type=int, default=1, help="static: training rounds; pseudo-dynamic: steps in all")

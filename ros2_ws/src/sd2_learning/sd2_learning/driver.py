@@ -91,7 +91,8 @@ class DriverConfig:
     # climb (the sensor unit, sd2_learning.sensor_unit, docs/climb.md):
     su_tolerance_xl: float = 0.08   # X/L off the level reference by more than this -> hold and train the PP
     su_xl_window: int = 5           # setpoints at the end of a phase whose X/L (eqs. 1-3) are averaged
-    su_converge_rule: str = "window"  # 'window': |mean df error of the last su_converge_window steps| < eps; 'paper': one step
+    # 'window': |mean df error of the last su_converge_window steps| < eps; 'paper': one step within eps
+    su_converge_rule: str = "window"
     su_converge_window: int = 10    # training steps in the window rule
     su_max_training_steps: int = 3000  # a round that has not converged by then releases the PP anyway
     # climb, touch-down reflex at the landing PPs (PP3, PP7; docs/climb.md "The transition"):
@@ -142,7 +143,6 @@ class TickResult:
             return None
         return self.delta if self.delta is not None else (
             None if self.decision is None else self.decision.delta)
-
 
 
 class LearningDriver:
