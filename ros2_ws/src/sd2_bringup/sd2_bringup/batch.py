@@ -64,6 +64,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     period_ns = int(round(setup.robot.control_period * 1e9))
     n = seq.memory.setpoints_per_phase
     monitor = RunMonitor(n) if monitor is None else monitor
+    level = seq.memory.level_gait
+    monitor.set_reference(level.x_over_l_level, level.support_margin_level_m)
     if driver.config.mode == "static":
         monitor.start_round(round_number, driver.config.pp, t0)
     elif driver.config.mode == "pseudo_dynamic":
@@ -74,6 +76,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     for k in range(max_ticks):
         t = (offset_ns + k * period_ns) * 1e-9
         monitor.on_tick(t, obs.gauges, gs_prev, obs.fell, obs.fall_reason)
+        if monitor.wants_ground_truth(gs_prev):
+            monitor.on_support_margin(t, sim.ground_truth().support_margin)
         if obs.fell:
             stop_reason = "fell"
             break
@@ -83,9 +87,11 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
         res = driver.on_tick(obs.gauges, gs_prev)
         dec = res.decision
         if dec is not None:
-            monitor.on_training_step(t, obs.gauges, gs_prev.phase, dec)
-        q_sp, gs = seq.tick(res.correction_pp, dec.delta if dec is not None else None,
-                            res.correction_mode or "static")
+            monitor.on_training_step(t, obs.gauges, gs_prev.phase, dec,
+                                     converged=res.round_converged if res.round_over else None,
+                                     round_over=res.done or res.round_over)
+        q_sp, gs = seq.tick(res.correction_pp, res.correction_delta,
+                            res.correction_mode or "static", res.request, res.request_pp)
         if driver.done:
             # The round's last training step: its correction is in the gait
             # memory; the launcher stops the graph on this step's message.

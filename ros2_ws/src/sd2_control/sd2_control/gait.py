@@ -58,6 +58,58 @@ def mirror_pp(q: ArrayLike) -> np.ndarray:
     return m
 
 
+STANCE_ANKLE = {"left": 6, "right": 2}   # swing leg -> ankle pitch of the other (stance) leg
+
+
+def stance_ankle(swing_leg: Sequence[str], pp: int) -> Optional[int]:
+    """Joint index of the stance ankle pitch at a single-support PP (a leg
+    swings in the phase that ends at pp and in the next), None in double support."""
+    phase = pp if pp else 8
+    a, b = swing_leg[phase - 1], swing_leg[phase % 8]
+    return STANCE_ANKLE[a] if a != "none" and a == b else None
+
+
+ANKLE_PITCH = {"left": 2, "right": 6}
+
+
+def foot_down_until(swing_leg: Sequence[str], foot: str, src_pp: int, dst_pp: int) -> bool:
+    """The foot is on the ground at PP src_pp and does not swing in any phase
+    from there on to PP dst_pp (walking order)."""
+    phase = src_pp if src_pp else 8
+    if swing_leg[phase - 1] == foot and swing_leg[phase % 8] == foot:
+        return False                       # in the air at src_pp
+    for m in range(1, (dst_pp - src_pp) % 8 + 1):
+        pp = (src_pp + m) % 8
+        if swing_leg[(pp if pp else 8) - 1] == foot:
+            return False
+    return True
+
+
+def prior_correction(correction: ArrayLike, src_pp: int, dst_pp: int,
+                     swing_leg: Sequence[str] = DEFAULT_SWING_LEG) -> np.ndarray:
+    """The correction an untrained PP ``dst_pp`` starts from, given the one
+    learned at ``src_pp`` (rad, (8,)):
+
+    - the hip pitch pair as is (the torso lean a slope needs is about the same
+      at every PP);
+    - a foot's ankle pitch change as is while that foot stays on the ground
+      from src_pp to dst_pp (its sole keeps its attitude on the surface: the
+      touch-down reflex's and the stance ankle's changes);
+    - at a mirrored single-support PP (PP2 <-> PP6) the stance ankle's change
+      onto the other stance ankle;
+    - nothing else (a foot that swung in between starts from its level angle)."""
+    c = _vector(correction, (N_JOINTS,), "correction")
+    out = np.zeros(N_JOINTS)
+    out[0], out[4] = c[0], c[4]
+    for foot, j in ANKLE_PITCH.items():
+        if foot_down_until(swing_leg, foot, src_pp, dst_pp):
+            out[j] = c[j]
+    a, b = stance_ankle(swing_leg, src_pp), stance_ankle(swing_leg, dst_pp)
+    if a is not None and b is not None and a != b:
+        out[b] = c[a]
+    return out
+
+
 def interpolate(start: np.ndarray, target: np.ndarray, index: int, n: int) -> np.ndarray:
     """Setpoint ``index`` (0..n-1) of a phase: start + (index+1)/n * (target - start).
 
@@ -90,6 +142,8 @@ class Gait:
     swing_leg: tuple[str, ...] = DEFAULT_SWING_LEG
     notes: str = ""
     df_bal_trace: Optional[np.ndarray] = None
+    x_over_l_level: Optional[np.ndarray] = None   # X/L (eqs. 1-3) per PP measured on level ground: the SU's reference
+    support_margin_level_m: Optional[np.ndarray] = None  # m, ground-truth support margin per PP on level ground
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name:
@@ -107,6 +161,9 @@ class Gait:
             self.df_bal = _vector(self.df_bal, (N_PPS,), "df_bal", allow_nan=True)
         if self.x_over_l_design is not None:
             self.x_over_l_design = _vector(self.x_over_l_design, (N_PPS,), "x_over_l_design", allow_nan=True)
+        for name in ("x_over_l_level", "support_margin_level_m"):
+            if getattr(self, name) is not None:
+                setattr(self, name, _vector(getattr(self, name), (N_PPS,), name, allow_nan=True))
         if self.df_bal_trace is not None:
             self.df_bal_trace = _vector(self.df_bal_trace, (N_PPS, self.setpoints_per_phase),
                                         "df_bal_trace", allow_nan=True)
@@ -139,6 +196,13 @@ class Gait:
 
     def to_dict(self) -> dict[str, Any]:
         """YAML/JSON-friendly dict; radians are authoritative, ``pps_deg`` is a view."""
+        d = self._to_dict()
+        for k in ("x_over_l_level", "support_margin_level_m"):
+            if d[k] is None:
+                del d[k]      # recorded separately (scripts/record_level_reference.py)
+        return d
+
+    def _to_dict(self) -> dict[str, Any]:
         return {
             "name": self.name,
             "joint_names": list(JOINT_NAMES),
@@ -153,6 +217,8 @@ class Gait:
             "notes": self.notes,
             "df_bal_trace_n": None if self.df_bal_trace is None
             else [nan_to_none(row) for row in self.df_bal_trace],
+            "x_over_l_level": nan_to_none(self.x_over_l_level),
+            "support_margin_level_m": nan_to_none(self.support_margin_level_m),
         }
 
     @classmethod
@@ -188,6 +254,8 @@ class Gait:
             notes=d.get("notes", ""),
             df_bal_trace=None if d.get("df_bal_trace_n") is None
             else np.array([none_to_nan(row) for row in d["df_bal_trace_n"]], dtype=float),
+            x_over_l_level=none_to_nan(d.get("x_over_l_level")),
+            support_margin_level_m=none_to_nan(d.get("support_margin_level_m")),
         )
 
 
@@ -209,6 +277,7 @@ class GaitStateData:
 @dataclass
 class GaitMemoryConfig:
     slope_tol_deg: float = 0.5  # select_for_slope: a learned gait within this of the slope is used
+    untrained_prior: bool = True  # climb: an untrained PP starts from the last trained PP's correction
 
 
 @dataclass
@@ -263,6 +332,7 @@ class GaitMemory:
             self._put(g)
         self._current = self._gaits[self.level_name].copy()
         self._current_source = self.level_name
+        self._base = self._current.pps.copy()
         self.counts = _CorrectionCounts()
         self.reset_walk()
 
@@ -307,6 +377,7 @@ class GaitMemory:
         """
         self._current = self.get(name)
         self._current_source = name
+        self._base = self._current.pps.copy()
         self._offset[:] = 0.0
         if reset_walk:
             self.reset_walk()
@@ -399,6 +470,8 @@ class GaitMemory:
         self._hold_pp: Optional[int] = None
         self._phase_start = self._current.pps[0].copy()
         self._offset = np.zeros(N_JOINTS)
+        self._trained: set[int] = set()       # PPs released after a requested hold (climb)
+        self._last_trained: Optional[int] = None
 
     def hold(self, pp: int) -> None:
         """Hold PP ``pp`` for static learning: every advance() emits it (with its static corrections).
@@ -418,6 +491,48 @@ class GaitMemory:
         self._phase = pp_to_phase(pp) % 8 + 1
         self._index = 0
         self._hold_pp = None
+
+    # -- hold/release on request (the sensor unit, climb) ---------------------
+    @property
+    def trained(self) -> list[int]:
+        """PPs trained in this walk (held and released on request), in PP order."""
+        return sorted(self._trained)
+
+    def correction(self, pp: int) -> np.ndarray:
+        """rad (8,): PP pp of the working gait minus the gait the walk selected."""
+        pp = _check_int(pp, 0, 7, "pp")
+        return self._current.pps[pp] - self._base[pp]
+
+    def request_hold(self, pp: int) -> bool:
+        """Hold PP pp if it has just been emitted (the next setpoint would be
+        the first of the following phase). Otherwise rejected and counted."""
+        pp = _check_int(pp, 0, 7, "pp")
+        if self._hold_pp is not None:
+            return self.counts.reject("hold_while_holding")
+        if self._index != 0 or self._phase != pp_to_phase(pp) % 8 + 1:
+            return self.counts.reject("hold_pp_not_just_reached")
+        self.hold(pp)
+        return True
+
+    def request_release(self, pp: int) -> bool:
+        """PP pp is learned: walk on with it (and remember it as trained)."""
+        pp = _check_int(pp, 0, 7, "pp")
+        if self._hold_pp != pp:
+            return self.counts.reject("release_not_holding_this_pp")
+        self._trained.add(pp)
+        self._last_trained = pp
+        self.release()
+        return True
+
+    def _apply_prior(self, pp: int) -> None:
+        """Before a phase moves towards an untrained PP: start it from the last
+        trained PP's correction (gait.prior_correction), else the linear motion
+        from a corrected PP undoes the correction before anyone can look."""
+        if not self.config.untrained_prior or self._last_trained is None or pp in self._trained:
+            return
+        src = self._last_trained
+        self._current.pps[pp] = self._base[pp] + prior_correction(
+            self.correction(src), src, pp, self._current.swing_leg)
 
     def apply_correction(self, pp: int, delta: ArrayLike, mode: str = "static") -> bool:
         """Add an adaptive-unit joint change ``delta`` (8,) rad to PP ``pp``.
@@ -473,6 +588,8 @@ class GaitMemory:
             return self._current.pps[pp].copy(), self._state(pp, pp_to_phase(pp), n - 1, True)
         phase, i = self._phase, self._index
         target_pp = phase % 8
+        if i == 0:
+            self._apply_prior(target_pp)
         base = interpolate(self._phase_start, self._current.pps[target_pp], i, n)
         h = n // 2
         if i < h:
