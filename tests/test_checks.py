@@ -1,5 +1,7 @@
-"""The validation layer every node uses (sd2_common.checks): each reason,
-the bands from the robot's parameters, the stamp rule (issue #12)."""
+"""The validation layer every node uses (sd2_common.checks).
+
+Each reason, the bands from the robot's parameters, the stamp rule (issue #12).
+"""
 import math
 
 import numpy as np
@@ -20,8 +22,10 @@ def reason(fn, *a, **kw):
 
 
 def test_default_bands_are_the_default_robots():
-    """pi_controller, gait_memory and adaptive_unit do not load the simulator:
-    their default bands must be the ones sim_node derives from RobotParams."""
+    """pi_controller, gait_memory and adaptive_unit do not load the simulator.
+
+    Their default bands must be the ones sim_node derives from RobotParams.
+    """
     assert Bands.from_robot(RobotParams()) == Bands()
     b = Bands()
     assert b.command_limit == 12.0

@@ -1,5 +1,7 @@
-"""The launcher against faults from outside (issue #12): a ROS domain that
-another graph already uses, and a launcher killed with SIGKILL."""
+"""The launcher against faults from outside (issue #12).
+
+A ROS domain that another graph already uses, and a launcher killed with SIGKILL.
+"""
 import os
 import signal
 import subprocess
@@ -19,7 +21,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 @pytest.fixture(scope="module")
 def busy_domain():
-    """A sim_node (lockstep: idle until ~/start) alone on a domain of its own."""
+    """Start a sim_node (lockstep: idle until ~/start) alone on a domain of its own."""
     from ament_index_python.packages import get_package_prefix
     exe = os.path.join(get_package_prefix("sd2_sim"), "lib", "sd2_sim", "sim_node")
     d = free_domain_id(10 + (os.getpid() * 7) % 80)
@@ -69,12 +71,24 @@ def _wait_recording(out: Path, timeout=180.0):
     raise AssertionError("the graph never started recording")
 
 
-def test_kill_9_of_the_launcher_leaves_no_node_and_a_readable_bag(tmp_path):
+@pytest.mark.parametrize("when", ["starting", "running"])
+def test_kill_9_of_the_launcher_leaves_no_node_and_a_readable_bag(tmp_path, when):
+    """Kill -9 a static round mid-run (as the acceptance check does), or while its nodes start.
+
+    While its nodes are still starting (importing, building their cores): no node
+    survives, the bag is finished, and no result file could pass for a good one.
+    """
     out = tmp_path / "killed"
-    p = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk", "--steps", "5",
-                          "--domain-id", "auto", "--out", str(out)], cwd=ROOT,
+    p = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "static", "--slope", "7",
+                          "--seed", "9", "--domain-id", "auto", "--out", str(out)], cwd=ROOT,
                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    _wait_recording(out)
+    if when == "running":
+        _wait_recording(out)
+    else:
+        deadline = time.monotonic() + 120
+        while not (out / "logs" / "adaptive_unit.log").exists():     # every process spawned
+            assert time.monotonic() < deadline
+            time.sleep(0.05)
     p.kill()
     p.wait()
     deadline, left = time.monotonic() + 10.0, "?"
@@ -86,8 +100,13 @@ def test_kill_9_of_the_launcher_leaves_no_node_and_a_readable_bag(tmp_path):
     if left:
         subprocess.run(["pkill", "-KILL", "-f", str(out)])   # only this test's own run folder
     assert not left, f"node processes outlived the launcher: {left}"
-    for name in ("sim_node", "pi_controller", "gait_memory", "recorder"):
+    for name in ("sim_node", "pi_controller", "gait_memory", "adaptive_unit", "recorder"):
         assert "is gone; " in (out / "logs" / f"{name}.log").read_text(errors="replace"), name
+    # the unfinished round's neuron values are marked, not left as a good result
+    assert not list(out.glob("neurons_*.json")) and not list(out.glob("learned_gaits*.yaml"))
+    if when == "starting":
+        return          # the bag may not hold a message yet
+    assert (out / "neurons_round1.json.failed").exists()
     # the recorder finished the bag itself: metadata written, CRCs valid, counts equal
     meta = yaml.safe_load((out / "bag" / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
     assert not list((out / "bag").glob("*.partial"))
@@ -114,3 +133,19 @@ def test_sigterm_is_reported_as_terminated(tmp_path):
     assert "interrupted by the user" not in err
     left = subprocess.run(["pgrep", "-f", str(out)], capture_output=True, text=True).stdout.strip()
     assert not left
+
+
+def test_a_node_refuses_a_parameter_it_does_not_declare(tmp_path):
+    """Refuse an undeclared name.
+
+    The rclpy layer ignores a --params-file or -p name a node never declares: a typo passed silently.
+
+    Now the node stops, naming it (exit 2).
+    """
+    from ament_index_python.packages import get_package_prefix
+    exe = os.path.join(get_package_prefix("sd2_control"), "lib", "sd2_control", "pi_controller")
+    p = subprocess.run([exe, "--ros-args", "-p", "p_gain_typo:=1.0"], capture_output=True, text=True,
+                       timeout=60, env=dict(os.environ))
+    assert p.returncode == 2, p.stdout + p.stderr
+    assert "pi_controller: unknown parameter(s) ['p_gain_typo']" in p.stdout + p.stderr
+    assert "Traceback" not in p.stdout + p.stderr

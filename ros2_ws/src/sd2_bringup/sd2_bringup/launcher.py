@@ -31,8 +31,8 @@ from std_srvs.srv import Trigger
 from sd2_bag.mcap_bag import needs_recovery, recover_bag
 from sd2_common import topics
 from sd2_common.discovery import local_discovery
-from sd2_common.fileio import atomic_write_text, write_json
-from sd2_common.ros_utils import LOCKSTEP_QOS, stamp_ns
+from sd2_common.fileio import FAILED_SUFFIX, atomic_write_text, write_json
+from sd2_common.ros_utils import LAUNCHER_PID_ENV, LOCKSTEP_QOS, stamp_ns
 from sd2_common.ticks import TickPairer
 from sd2_control.cog import force_difference
 from sd2_control.config import gait_from_params
@@ -67,6 +67,7 @@ def executable(package: str, name: str) -> str:
 def child_env() -> dict[str, str]:
     env = local_discovery(dict(os.environ))
     env["PYTHONUNBUFFERED"] = "1"
+    env[LAUNCHER_PID_ENV] = str(os.getpid())    # the nodes stop when this process is gone
     return env
 
 
@@ -325,8 +326,10 @@ class Stack:
                 "stop_wall_s": time.monotonic() - wall_stop}
 
     def collect_rejections(self, timeout: float = 3.0) -> None:
-        """Each node's count of rejected messages per reason (its
-        ~/rejections service), added up over the episodes."""
+        """Add up each node's count of rejected messages per reason.
+
+        From its ~/rejections service, added up over the episodes.
+        """
         futs = {n: c.call_async(Trigger.Request()) for n, c in self.node.rejection_clients.items()
                 if c.service_is_ready()}
         end = time.monotonic() + timeout
@@ -400,8 +403,7 @@ class Stack:
 
 
 def nodes_on_domain(domain: int, listen_s: float = 1.0) -> list[str]:
-    """Names of the nodes seen on ROS_DOMAIN_ID `domain` within listen_s (this
-    probe's own node excluded)."""
+    """List the nodes seen on ROS_DOMAIN_ID `domain` within listen_s (this probe's own node excluded)."""
     ctx = rclpy.Context()
     rclpy.init(context=ctx, domain_id=domain, signal_handler_options=SignalHandlerOptions.NO)
     try:
@@ -421,9 +423,12 @@ def nodes_on_domain(domain: int, listen_s: float = 1.0) -> list[str]:
 
 
 def free_domain_id(start: int, tries: int = 20, listen_s: float = 3.0) -> int:
-    """A ROS_DOMAIN_ID on which no other node is seen, so that two runs on one
-    machine never mix their topics (same-domain runs did: a level walk was
-    stopped by a concurrent run's fall). Tries start, start+1, ... (10..99)."""
+    """Find a ROS_DOMAIN_ID on which no other node is seen.
+
+    So that two runs on one machine never mix their topics (same-domain runs did: a
+    level walk was stopped by a concurrent run's fall). Tries start, start+1, ...
+    (10..99).
+    """
     for k in range(tries):
         d = 10 + (start - 10 + k) % 90
         if not nodes_on_domain(d, listen_s):
@@ -439,7 +444,7 @@ DOMAIN_LISTEN_S = 5.0
 
 
 def domain_arg(text: str) -> str:
-    """argparse type of --domain-id: 'auto' or an integer 0..232."""
+    """Parse --domain-id (an argparse type): 'auto' or an integer 0..232."""
     if text == "auto":
         return text
     try:
@@ -453,7 +458,7 @@ def domain_arg(text: str) -> str:
 
 
 def positive_int(text: str) -> int:
-    """argparse type of counts such as --steps: an integer >= 1."""
+    """Parse a count such as --steps (an argparse type): an integer >= 1."""
     try:
         n = int(text)
     except ValueError:
@@ -465,11 +470,13 @@ def positive_int(text: str) -> int:
 
 def choose_domain(requested: Optional[str], join: bool = False, env: Optional[dict] = None,
                   listen_s: float = DOMAIN_LISTEN_S) -> int:
-    """The graph's ROS_DOMAIN_ID, as ROS users expect it: --domain-id, else
-    $ROS_DOMAIN_ID, else 0 (so `ros2 topic echo` in another shell sees the
-    graph). A domain on which other nodes are already seen is refused (a
-    second graph there answered the first one's joint states and knocked
-    its robot over) unless `join`; 'auto' searches for a free domain."""
+    """Choose the graph's ROS_DOMAIN_ID as ROS users expect it.
+
+    --domain-id, else $ROS_DOMAIN_ID, else 0 (so `ros2 topic echo` in another shell
+    sees the graph). A domain on which other nodes are already seen is refused (a
+    second graph there answered the first one's joint states and knocked its robot
+    over) unless `join`; 'auto' searches for a free domain.
+    """
     env = os.environ if env is None else env
     if requested == "auto":
         return free_domain_id(start=10 + os.getpid() % 90)
@@ -512,15 +519,14 @@ class Terminated(BaseException):
     """SIGTERM reached the launcher (a job scheduler, `kill`, a timeout)."""
 
 
-FAILED_SUFFIX = ".failed"
-
-
 def write_results(out: Path, summary: dict, neurons_out: Optional[str] = None) -> dict:
-    """The one writer of a run's results: summary.json always; the trained
-    neuron values to `neurons_out` only if the run succeeded (status ok, no
-    fall). A failed run leaves nothing that could pass for a good result:
-    its neuron and learned-gait files in the run folder get the suffix
-    '.failed' and summary.json lists them. Returns what was done."""
+    """Write a run's results (the one writer).
+
+    Summary.json always; the trained neuron values to `neurons_out` only if the run
+    succeeded (status ok, no fall). A failed run leaves nothing that could pass for
+    a good result: its neuron and learned-gait files in the run folder get the
+    suffix '.failed' and summary.json lists them. Returns what was done.
+    """
     ok = summary.get("status") == "ok" and not summary.get("fell")
     done: dict[str, Any] = {"neurons_out": None, "marked_failed": []}
     produced = sorted(list(out.glob("neurons_*.json")) + list(out.glob("learned_gaits*.yaml")),

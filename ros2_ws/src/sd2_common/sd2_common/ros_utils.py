@@ -9,6 +9,7 @@ import math
 import os
 import signal
 import threading
+import time
 from typing import Any, Callable, Mapping, Optional
 
 import rclpy
@@ -32,16 +33,25 @@ LOCKSTEP_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=200,
 _EMPTY_TYPES = {float: Parameter.Type.DOUBLE_ARRAY, str: Parameter.Type.STRING_ARRAY}
 
 
+READ_ONLY_REASON = "read-only: the node builds its core from it at start; restart the node to change it"
+
+
 def declare_specs(node: Node, specs: Mapping[str, ParamSpec],
-                  empty_list_types: Optional[Mapping[str, type]] = None) -> dict[str, Any]:
+                  empty_list_types: Optional[Mapping[str, type]] = None,
+                  live: Optional[Mapping[str, str]] = None) -> dict[str, Any]:
     """Declare every parameter of `specs` and return the resolved, validated values.
 
-    Read-only: the cores are built once at start.
+    Names in `live` (name -> what a change does) can be set at run time (see
+    on_live_parameters); the others are read-only (the cores are built once
+    at start), with the reason in their descriptor.
     """
     empty_list_types = empty_list_types or {}
+    live = live or {}
     values: dict[str, Any] = {}
     for name, (default, desc, rng) in specs.items():
-        d = ParameterDescriptor(description=desc, read_only=True)
+        ro = name not in live
+        note = READ_ONLY_REASON if ro else "settable at run time: " + live[name]
+        d = ParameterDescriptor(description=f"{desc} [{note}]", read_only=ro)
         if rng is not None and isinstance(default, float) and not isinstance(default, bool):
             d.floating_point_range = [FloatingPointRange(from_value=float(rng[0]), to_value=float(rng[1]))]
         elif rng is not None and isinstance(default, int) and not isinstance(default, bool):
@@ -66,9 +76,44 @@ def declare_specs(node: Node, specs: Mapping[str, ParamSpec],
     return resolve(specs, values, node.get_name())
 
 
+def on_live_parameters(node: Node, specs: Mapping[str, ParamSpec], values: Mapping[str, Any],
+                       apply: Callable[[dict[str, Any]], None]) -> None:
+    """Check and apply run-time changes (`ros2 param set`, set_parameters) of the live parameters.
+
+    The new set of values is checked as at start (type, range, the core's own checks
+    in `apply`) and applied as a whole, or refused with the reason; nothing changes
+    on a refusal. (Read-only names are refused by rclpy before this is called.)
+    """
+    from rcl_interfaces.msg import SetParametersResult
+    current = dict(values)
+
+    def callback(params) -> SetParametersResult:
+        cand = dict(current)
+        for prm in params:
+            if prm.name in specs:
+                v = prm.value
+                cand[prm.name] = list(v) if isinstance(v, (list, tuple)) or hasattr(v, "tolist") else v
+        if cand == current:
+            return SetParametersResult(successful=True)
+        try:
+            new = resolve(specs, cand, node.get_name())
+            apply(new)
+        except (ValueError, TypeError) as e:
+            node.get_logger().error(f"parameter change refused: {e}")
+            return SetParametersResult(successful=False, reason=str(e))
+        changed = {k: new[k] for k in new if new[k] != current.get(k)}
+        current.update(new)
+        node.get_logger().info(f"parameters set at run time: {changed}")
+        return SetParametersResult(successful=True)
+
+    node.add_on_set_parameters_callback(callback)
+
+
 def check_no_unknown_overrides(node: Node, specs: Mapping[str, Any]) -> None:
-    """A --params-file or -p name this node does not declare would be
-    ignored by rclpy without a word: refuse it, naming it and the node."""
+    """Refuse a --params-file or -p name this node does not declare.
+
+    It would be ignored by rclpy without a word: refuse it, naming it and the node.
+    """
     given = set(getattr(node, "_parameter_overrides", {}) or {})
     unknown = sorted(given - set(specs) - {"use_sim_time"})
     if unknown:
@@ -105,21 +150,21 @@ def spin_node(factory: Callable[[], Node], args=None) -> int:
     node = None
     executor = SingleThreadedExecutor()
     rc = 0
-    parent = ParentWatch()
+    parent = ParentWatch().start()
     try:
         node = factory()
         executor.add_node(node)
         while rclpy.ok() and not stop["requested"]:
             executor.spin_once(timeout_sec=0.1)
-            if parent.gone():
-                node.get_logger().error(f"the launcher (pid {parent.ppid}) is gone; shutting down")
-                break
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except (ValueError, ParameterException, FileNotFoundError) as e:   # bad parameters
         print(f"[error] {e}", flush=True)
         rc = 2
     finally:
+        if node is not None and parent.gone():
+            node.get_logger().error(f"the launcher (pid {parent.ppid}) is gone; shutting down")
+            node.orphaned = True     # close(): what the node writes now marks the run as failed
         if node is not None:
             close = getattr(node, "close", None)
             if close is not None:
@@ -143,10 +188,13 @@ TEARDOWN_TIMEOUT_S = 5.0
 
 
 class Rejections:
-    """The node side of sd2_common.checks: every rejected message is counted
-    per reason and logged with its reason; `~/rejections` (std_srvs/Trigger)
-    answers the counts as JSON {reason: count}, which the launcher puts in
-    summary.json (`rejected_messages`); close() logs them."""
+    """The node side of sd2_common.checks.
+
+    Every rejected message is counted per reason and logged with its reason;
+    `~/rejections` (std_srvs/Trigger) answers the counts as JSON {reason: count},
+    which the launcher puts in summary.json (`rejected_messages`); close() logs
+    them.
+    """
 
     def __init__(self, node: Node) -> None:
         from std_srvs.srv import Trigger
@@ -178,18 +226,42 @@ class Rejections:
                                         f"(by topic {self.counter.by_topic})")
 
 
-class ParentWatch:
-    """Did the process that started this one die? (Its children are then
-    re-parented.) A node started by a launcher stops, finishing its files,
-    when the launcher dies however it died, kill -9 included; a node started
-    from a shell or by init (parent pid 1 from the start) is not affected
-    until its parent changes."""
+LAUNCHER_PID_ENV = "SD2_LAUNCHER_PID"
 
-    def __init__(self) -> None:
-        self.ppid = os.getppid()
+
+class ParentWatch:
+    """Watch whether the process that started this one died.
+
+    A node started by a launcher stops, finishing its files, when the launcher dies
+    however it died (kill -9 included): its parent pid changes when it is
+    re-parented. The launcher names itself in $SD2_LAUNCHER_PID, so a node that was
+    still importing when the launcher died (already re-parented when this starts)
+    stops too. Without it, the parent at start is watched; a node whose parent is
+    init from the start is never stopped by this.
+
+    start() polls in a daemon thread and sends this process SIGTERM (the node's own
+    clean stop) when the parent is gone, so it works while the node is still being
+    built, not only while it spins.
+    """
+
+    def __init__(self, period_s: float = 0.25) -> None:
+        env = os.environ.get(LAUNCHER_PID_ENV, "")
+        self.ppid = int(env) if env.isdigit() else os.getppid()
+        self.period_s = period_s
+        self.fired = False
 
     def gone(self) -> bool:
         return self.ppid != 1 and os.getppid() != self.ppid
+
+    def start(self) -> "ParentWatch":
+        def run() -> None:
+            while not self.gone():
+                time.sleep(self.period_s)
+            self.fired = True
+            print(f"[error] the launcher (pid {self.ppid}) is gone; shutting down", flush=True)
+            os.kill(os.getpid(), signal.SIGTERM)
+        threading.Thread(target=run, name="parent_watch", daemon=True).start()
+        return self
 
 
 def _forced_exit(rc: int) -> None:

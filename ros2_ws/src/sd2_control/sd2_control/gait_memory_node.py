@@ -15,6 +15,7 @@ from std_srvs.srv import Trigger
 
 from sd2_common import topics
 from sd2_common import checks
+from sd2_common.fileio import FAILED_SUFFIX
 from sd2_common.robot import JOINT_NAMES
 from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_node, stamp_ns, to_stamp
 from sd2_msgs.msg import GaitState, PPCorrection
@@ -26,8 +27,10 @@ _MODES = {PPCorrection.MODE_STATIC: "static", PPCorrection.MODE_PSEUDO_DYNAMIC: 
 
 
 def correction_delta(msg: PPCorrection) -> tuple[int, np.ndarray, str, int]:
-    """(pp, delta in the conventions order, mode name, hold/release request)
-    of a correction; raises checks.Rejected saying what is wrong."""
+    """Return (pp, delta in the conventions order, mode name, hold/release request) of a correction.
+
+    Raises checks.Rejected saying what is wrong.
+    """
     d = checks.correction(msg.name, msg.delta, msg.pp, msg.mode, tuple(_MODES))
     if msg.request > PPCorrection.REQUEST_RELEASE:
         raise checks.Rejected("bad_field", f"correction request {msg.request}, want 0..{PPCorrection.REQUEST_RELEASE}")
@@ -142,8 +145,11 @@ class GaitMemoryNode(Node):
                 self.get_logger().warn(f"correction rejected by the gait memory ({self.rejected} so far; "
                                        f"{self.seq.memory.counts.rejected})")
 
-    def store_learned(self) -> str:
-        return store_learned_gait(self.seq.memory, self.p["slope_deg"], self.p["learned_gaits_file"])
+    def store_learned(self, failed: bool = False) -> str:
+        """With `failed` (the launcher died mid-run) into learned_gaits_file + '.failed'."""
+        path = self.p["learned_gaits_file"]
+        return store_learned_gait(self.seq.memory, self.p["slope_deg"],
+                                  path + FAILED_SUFFIX if failed and path else path)
 
     def on_store(self, req, res):
         try:
@@ -156,7 +162,7 @@ class GaitMemoryNode(Node):
     def close(self) -> None:
         self.rejections.log_summary()
         try:
-            msg = self.store_learned()
+            msg = self.store_learned(failed=getattr(self, "orphaned", False))
             self.get_logger().info(f"{msg}; {self.applied} corrections applied, {self.rejected} rejected")
         except (OSError, ValueError) as e:
             self.get_logger().error(f"could not store the learned gait: {e}")
