@@ -67,7 +67,8 @@ def postures():
 def hold(q0, slope, robot: dict, pi: dict, seed: int, ticks: int, ramp_joint: int = -1, sign: float = 1.0):
     """Hold q0 (setpoint q0 from the first tick). ramp_joint >= 0: after SETTLE
     ticks that joint's setpoint steps by DQ every 4 ticks. Returns per tick
-    (df, true angle of ramp_joint or nan, setpoint of ramp_joint), fell."""
+    (df, true angle of ramp_joint or nan, setpoint of ramp_joint), fell.
+    """
     sim = Simulator(RobotParams(**robot) if robot else RobotParams(), seed=seed)
     obs = sim.reset(Terrain.slope(slope) if slope else Terrain.level(), q0, seed=seed)
     _, ctrl, _ = pi_from_params(pi)
@@ -89,7 +90,8 @@ def hold(q0, slope, robot: dict, pi: dict, seed: int, ticks: int, ramp_joint: in
 def z_sigma(df: np.ndarray) -> float:
     """sigma of z at a held posture with the driver's default schedule: the
     change between consecutive training steps (every 4 setpoints) of the mean
-    df of the last 2 setpoints. Slow drift hardly enters it, white noise does."""
+    df of the last 2 setpoints. Slow drift hardly enters it, white noise does.
+    """
     w = np.array([df[k + 2:k + 4].mean() for k in range(0, len(df) - 3, 4)])
     return float(np.std(np.diff(w)))
 
@@ -140,7 +142,8 @@ def sub_count():
             "lag_counts": (float(np.min(lag[20:])), float(np.max(lag[20:]))),
             "df_per_dq": slope_df,
             "z_moved": (float(np.mean(z[moved])), float(np.std(z[moved]))) if moved.any() else (math.nan, math.nan),
-            "z_still": (float(np.mean(z[~moved])), float(np.std(z[~moved]))) if (~moved).any() else (math.nan, math.nan),
+            "z_still": (float(np.mean(z[~moved])),
+                        float(np.std(z[~moved]))) if (~moved).any() else (math.nan, math.nan),
             "z_all": (float(np.mean(z)), float(np.std(z))),
         }
         print(f"  {name}: {out[name]}", flush=True)
@@ -159,7 +162,8 @@ def section(rows, sub) -> str:
     lines += ["", f"Sub-count dq: PP2 held on +3 deg, stance ankle pitch setpoint +- {math.degrees(DQ):.3f} deg "
               f"(= {DQ / COUNT:.2f} count) every 4 setpoints, 200 steps, seed 1; true angle from the simulator; "
               "z = change of the 2-setpoint mean df between training steps (the driver's window).", "",
-              "| PI, ramp | joint moved (deg, setpoint moved) | steps with a move > 0.5 count | move size (counts) | steps between moves | "
+              "| PI, ramp | joint moved (deg, setpoint moved) "
+              "| steps with a move > 0.5 count | move size (counts) | steps between moves | "
               "setpoint - joint (counts) | df per +dq of joint motion (N) | z on steps with a move, mean +- sd (N) | "
               "z on other steps (N) | z all steps (N) |",
               "|---|---|---|---|---|---|---|---|---|---|"]

@@ -205,8 +205,11 @@ def e1_e2_e3(rep: Report, tmp: Path):
     mons = {}
     runs = pmap(_e1_seed, [(tmp, s, s == rep.seeds[0]) for s in rep.seeds])
     for s, (r3, r7, r37, c5, f5, m) in zip(rep.seeds, runs):
-        res["s3"].append(r3[0]); res["s7"].append(r7[0]); res["c3_7"].append(r37[0])
-        res["c5"].append(c5[0]); res["f5"].append(f5[0])
+        res["s3"].append(r3[0])
+        res["s7"].append(r7[0])
+        res["c3_7"].append(r37[0])
+        res["c5"].append(c5[0])
+        res["f5"].append(f5[0])
         if s == rep.seeds[0]:
             mons = m
         print(f"  seed {s}: 3deg {r3[0]['training_steps']}, 7deg {r7[0]['training_steps']}, "
@@ -319,7 +322,9 @@ def downhill(rep: Report, tmp: Path):
     """
     res, carried = [], []
     for r, c in pmap(_downhill_seed, [(tmp, s) for s in rep.seeds]):
-        res.append(r); carried.append(c)
+        res.append(r)
+        carried.append(c)
+
     def conv(rs): return sum(1 for r in rs if r["converged"] and not r["fell"])
     n = len(res)
     rep.rows.append(("E1-down", "static, PP2, -3 deg (downhill), first round", "(not in the paper)",
@@ -395,7 +400,8 @@ def _e5_seed(job):
 
 def e5(rep: Report, tmp: Path):
     """20 deg: the slope raised in stages, each stage placed directly in the PP2
-    learned on the previous one (the level gait cannot stand on 20 deg)."""
+    learned on the previous one (the level gait cannot stand on 20 deg).
+    """
     stages = E5_STAGES
     outcome = pmap(_e5_seed, [(tmp, s) for s in rep.seeds[:3]])
     for s, log in zip(rep.seeds, outcome):
@@ -445,9 +451,13 @@ def e6(rep: Report, tmp: Path, n_learn: int = 20):
     for rnd in (10, 20):
         if len(traces) > rnd + 1:
             ax.plot(k(traces[rnd + 1]), label=f"after {rnd} learning rounds")
-    ax.set_xlabel("setpoint in the step"); ax.set_ylabel("X/L (25-setpoint moving average)")
-    ax.legend(fontsize=8); ax.set_title("E6 (Fig. 14): pseudo-dynamic learning on 5 deg")
-    fig.tight_layout(); fig.savefig(rep.fig("e6_fig14.png"), dpi=110); plt.close(fig)
+    ax.set_xlabel("setpoint in the step")
+    ax.set_ylabel("X/L (25-setpoint moving average)")
+    ax.legend(fontsize=8)
+    ax.set_title("E6 (Fig. 14): pseudo-dynamic learning on 5 deg")
+    fig.tight_layout()
+    fig.savefig(rep.fig("e6_fig14.png"), dpi=110)
+    plt.close(fig)
     if len(setpoints) > 2:
         sp = setpoints[2]
         lv = setpoints[0][:2000]

@@ -50,7 +50,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     Stops on a fall, after stop_steps complete steps (of this episode's
     gait), when a static round is over, or after max_ticks. record=True keeps
     per-tick arrays. monitor: a RunMonitor to go on feeding (a scenario of
-    several episodes, as the launcher's one monitor sees them); default a new one."""
+    several episodes, as the launcher's one monitor sees them); default a new one.
+    """
     gm_p, seq = gait_from_params(params.get("gait_memory"))
     setup = sim_setup(params.get("sim_node"), q0_default=seq.memory.current_gait.pps[0])
     sim = Simulator(setup.robot, seed=setup.seed)
@@ -127,7 +128,8 @@ def run_scenario(episodes, progress=None, record: bool = False,
     """The episodes of a scenario (sd2_bringup.scenarios.episodes) in one
     process, as the launcher runs them as processes: /clock continues,
     neurons are carried by file, a fall ends the scenario. With `monitor`,
-    every episode feeds that one RunMonitor (the launcher's summary)."""
+    every episode feeds that one RunMonitor (the launcher's summary).
+    """
     results: list[EpisodeResult] = []
     t = 0.0
     for ep in episodes:

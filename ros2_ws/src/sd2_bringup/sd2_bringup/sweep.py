@@ -225,7 +225,9 @@ def plot_sweep(rows: list[dict], path: Path, title: str = "") -> None:
         good = [r["status"] == "ok" and r["fell"] is not True and r["converged"] is not False for r in rs]
         ok.append(float(np.mean(good)))
         st = [int(r["training_steps"]) for r in rs]
-        med.append(float(np.median(st))); lo.append(min(st)); hi.append(max(st))
+        med.append(float(np.median(st)))
+        lo.append(min(st))
+        hi.append(max(st))
     fig, ax = plt.subplots(2, 1, figsize=(6, 5), sharex=True)
     ax[0].plot(slopes, ok, "o-")
     ax[0].set_ylim(-0.05, 1.05)
@@ -237,4 +239,3 @@ def plot_sweep(rows: list[dict], path: Path, title: str = "") -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
-

@@ -73,7 +73,8 @@ def load_gait(path: str = "") -> Gait:
     """A gait file as a new Gait. The parsed document is kept per process
     (keyed by path, mtime and size): a sweep's episodes load the same level
     gait many times, and its df_bal trace takes longer to parse than a walk's
-    first hundred ticks take to run."""
+    first hundred ticks take to run.
+    """
     path = os.path.realpath(path or default_gait_file())
     st = os.stat(path)
     key = (path, st.st_mtime_ns, st.st_size)

@@ -33,7 +33,6 @@ def load_yaml(text_or_stream) -> Any:
     return yaml.load(text_or_stream, Loader=_YAML_LOADER)  # noqa: S506 - a safe loader
 
 
-
 N_PPS = 8
 ROLL_JOINTS = (1, 3, 5, 7)
 SWING_LEGS = ("none", "left", "right")

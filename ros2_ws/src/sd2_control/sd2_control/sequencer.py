@@ -63,7 +63,8 @@ class GaitSequencer:
               mode: str = "static", request: int = REQUEST_NONE, request_pp: int = -1) -> None:
         """One correction of the adaptive unit for this tick: the joint change
         first (an all-zero delta means no change), then a hold/release request
-        of the sensor unit (climb), both about the same held PP."""
+        of the sensor unit (climb), both about the same held PP.
+        """
         if correction_pp >= 0 and delta is not None and np.any(np.asarray(delta) != 0.0):
             if not self.memory.apply_correction(correction_pp, delta, mode):
                 self.rejected += 1

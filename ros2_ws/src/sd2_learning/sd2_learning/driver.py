@@ -31,7 +31,8 @@ SWING_ANKLE_NEURON = {"left": 2, "right": 3}
 
 def single_support_pp(swing_leg: Sequence[str], pp: int) -> bool:
     """PP pp (end of phase pp, PP0 = end of phase 8) has one foot in the air:
-    a leg swings in that phase and in the next."""
+    a leg swings in that phase and in the next.
+    """
     phase = pp if pp else 8
     return swing_leg[phase - 1] != "none" and swing_leg[phase % 8] != "none"
 
@@ -41,7 +42,8 @@ def disabled_neurons(swing_leg: Sequence[str], pp: int, swing_ankle: bool = True
     """Joint neurons that may not train at PP pp: the swing leg's ankle (its
     foot is in the air, paper section 4.2) and, with both feet down, both
     ankles (one ankle alone fights the closed chain of the two knee-less legs;
-    the hip pair bends the torso and does not)."""
+    the hip pair bends the torso and does not).
+    """
     if hips_only_in_double_support and not single_support_pp(swing_leg, pp):
         return (2, 3)
     swing = swing_leg[(pp if pp else 8) - 1]

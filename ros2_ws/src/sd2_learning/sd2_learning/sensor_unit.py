@@ -52,7 +52,8 @@ ANKLE_PITCH = {"left": 2, "right": 6}
 
 def landing_foot(swing_leg: Sequence[str], pp: int) -> Optional[str]:
     """The foot that touches down at PP pp (its leg swings in the phase that
-    ends there and not in the next: PP3 right, PP7 left), else None."""
+    ends there and not in the next: PP3 right, PP7 left), else None.
+    """
     phase = pp if pp else 8
     a, b = swing_leg[phase - 1], swing_leg[phase % 8]
     return a if a != "none" and b == "none" else None
@@ -182,7 +183,8 @@ class SensorUnit:
         carry su_touchdown_min_load_n for su_touchdown_settle setpoints, or
         su_touchdown_max_deg is reached; then walk on. The turn stays in the
         landing PP, and the gait memory's prior carries it while the foot
-        stays down."""
+        stays down.
+        """
         c = self.config
         toe, heel = (float(gauges[i]) for i in GAUGES[self._foot])
         loaded = min(toe, heel) >= c.su_touchdown_min_load_n
