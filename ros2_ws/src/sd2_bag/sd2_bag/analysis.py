@@ -1,5 +1,6 @@
-"""Read an sd2 run's bag and turn it into the paper's traces (numbers only;
-figures: `sd2_bag.plots`, the whole report: `sd2_bag.report`).
+"""Read an sd2 run's bag and turn it into the paper's traces (numbers only).
+
+Figures: `sd2_bag.plots`; the whole report: `sd2_bag.report`.
 
 Reads any rosbag2 MCAP bag folder (or one .mcap file) with the schemas stored
 in it (mcap_ros2's dynamic decoder), so it needs neither ROS nor the project's
@@ -28,9 +29,10 @@ from sd2_bag.mcap_bag import find_bag, find_mcap_files, iter_bag_messages
 from sd2_common import topics
 from sd2_common.ticks import judging_state
 from sd2_common.topics import resolved
+from sd2_control.cog import DEFAULT_MIN_TOTAL_FORCE, x_over_l_array
 
 N_PP = 8
-MIN_TOTAL_FORCE = 1.0   # N; below it the feet are unloaded and X/L is undefined
+MIN_TOTAL_FORCE = DEFAULT_MIN_TOTAL_FORCE   # N; below it the feet are unloaded and X/L is undefined
 
 
 # ---------------------------------------------------------------- reading
@@ -93,23 +95,22 @@ def _times(entries: List[Tuple[int, Any]]) -> np.ndarray:
     return stamps.astype(np.float64) * 1e-9
 
 
+def latest_at(ref_t: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Return the index of the latest `ref_t` at or before each `t` (1 ns tolerance), -1 if none.
+
+    Both in seconds, `ref_t` sorted: how a sample is placed by the state in force when it was taken.
+    """
+    return np.searchsorted(ref_t, np.asarray(t) + 1e-9, side="right") - 1
+
+
 # ---------------------------------------------------------------- X/L (eqs. 1-3)
 def xl_from_forces(forces: np.ndarray, phase: np.ndarray) -> np.ndarray:
-    """X/L per sample. forces: (N, 4) [l_toe, l_heel, r_toe, r_heel] N; phase: (N,) 1..8.
-    NaN where the total force is below MIN_TOTAL_FORCE or the phase is unknown."""
-    f = np.asarray(forces, dtype=float)
-    ph = np.asarray(phase)
-    if f.ndim != 2 or f.shape[1] != 4 or ph.shape != (f.shape[0],):
-        raise ValueError(f"forces must be (N, 4) and phase (N,), got {f.shape} and {ph.shape}")
-    flt, flh, frt, frh = f.T
-    tot = f.sum(axis=1)
-    a = 1.5 * flt + 0.5 * flh + frt
-    b = 1.5 * flt + 0.5 * flh + 2.0 * frt + frh
-    use_b = (ph >= 4) & (ph <= 7)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        xl = np.where(use_b, b, a) / tot
-    bad = ~(tot >= MIN_TOTAL_FORCE) | (ph < 1) | (ph > 8) | ~np.isfinite(xl)
-    return np.where(bad, np.nan, xl)
+    """Return X/L per sample: forces (N, 4) [l_toe, l_heel, r_toe, r_heel] N; phase (N,) 1..8.
+
+    sd2_control.cog's eqs. (1)-(3); NaN where the total force is below
+    MIN_TOTAL_FORCE or the phase is unknown.
+    """
+    return x_over_l_array(forces, phase, MIN_TOTAL_FORCE)
 
 
 @dataclass
@@ -133,8 +134,11 @@ class XLTrace:
 
     @property
     def xl_cumulative(self) -> np.ndarray:
-        """X/L plus the step count: each step moves the right heel (the origin of
-        eqs. 1-2) forward by one foot length in the equations' foot layout."""
+        """X/L plus the step count.
+
+        Each step moves the right heel (the origin of eqs. 1-2) forward by one
+        foot length in the equations' foot layout.
+        """
         return self.xl + self.step
 
 
@@ -187,8 +191,11 @@ def xl_trace(data: BagData) -> Optional[XLTrace]:
 
 
 def mean_xl_per_pp(trace: XLTrace, window: int = 1, skip_holding: bool = False) -> List[float]:
-    """Mean X/L at each PP (index 0..7): over the samples in the last `window`
-    setpoints of the phase ending at that PP. NaN for a PP without samples."""
+    """Mean X/L at each PP (index 0..7).
+
+    Over the samples in the last `window` setpoints of the phase ending at
+    that PP. NaN for a PP without samples.
+    """
     if not isinstance(window, int) or window < 1:
         raise ValueError(f"window must be an int >= 1, got {window!r}")
     at_end = (trace.phase > 0) & (trace.setpoint_index >= trace.setpoints_per_phase - window)
@@ -203,7 +210,7 @@ def mean_xl_per_pp(trace: XLTrace, window: int = 1, skip_holding: bool = False) 
 
 
 def xl_per_step(trace: XLTrace) -> Dict[int, Tuple[np.ndarray, np.ndarray]]:
-    """step number -> (setpoint index within the step, X/L), samples held at a PP excluded."""
+    """Map step number -> (setpoint index within the step, X/L), samples held at a PP excluded."""
     out = {}
     valid = (trace.phase > 0) & ~trace.holding
     for s in np.unique(trace.step[valid]):
@@ -252,7 +259,7 @@ def training_trace(data: BagData, xl: Optional[XLTrace] = None) -> Optional[Trai
     t = _times(au)
     xl_at = np.full(len(ms), np.nan)
     if xl is not None and len(xl.t):
-        idx = np.searchsorted(xl.t, t + 1e-9, side="right") - 1
+        idx = latest_at(xl.t, t)
         ok = idx >= 0
         xl_at[ok] = xl.xl[idx[ok]]
     arr = lambda name, dt=float: np.array([getattr(m, name) for m in ms], dtype=dt)  # noqa: E731
@@ -266,8 +273,11 @@ def training_trace(data: BagData, xl: Optional[XLTrace] = None) -> Optional[Trai
 
 
 def rounds_summary(tr: TrainingTrace) -> List[dict]:
-    """Per round: training steps (to the first converged state, else the last
-    step seen), converged flag, PPs trained and the final total joint change."""
+    """Per round.
+
+    Training steps (to the first converged state, else the last step seen),
+    converged flag, PPs trained and the final total joint change.
+    """
     out = []
     for r in np.unique(tr.round):
         m = tr.round == r
@@ -284,8 +294,10 @@ def rounds_summary(tr: TrainingTrace) -> List[dict]:
 
 # ---------------------------------------------------------------- setpoints per step
 def setpoint_steps(data: BagData) -> Dict[int, Tuple[np.ndarray, np.ndarray, str]]:
-    """step -> (setpoint index in step, (N, 8) joint setpoints rad, gait_id),
-    each /joint_setpoints message placed by the latest /gait_state at or before it."""
+    """Map step -> (setpoint index in step, (N, 8) joint setpoints rad, gait_id).
+
+    Each /joint_setpoints message is placed by the latest /gait_state at or before it.
+    """
     sp = data.messages.get(resolved(topics.JOINT_SETPOINTS), [])
     gs = data.messages.get(resolved(topics.GAIT_STATE), [])
     if not sp or not gs:
@@ -294,7 +306,7 @@ def setpoint_steps(data: BagData) -> Dict[int, Tuple[np.ndarray, np.ndarray, str
     order = np.argsort(gt, kind="stable")
     gt = gt[order]
     g = [gs[i][1] for i in order]
-    idx = np.searchsorted(gt, st + 1e-9, side="right") - 1
+    idx = latest_at(gt, st)
     out: Dict[int, List] = {}
     for k, i in enumerate(idx):
         if i < 0 or g[i].holding or len(sp[k][1].position) != 8:

@@ -1,5 +1,4 @@
-"""gait_memory: the paper's memory of programmed and learned gaits (a thin
-shell on GaitMemory / GaitSequencer).
+"""gait_memory: the paper's memory of programmed and learned gaits (a thin shell on GaitMemory / GaitSequencer).
 
 One setpoint per /joint_states stamp: /joint_setpoints (positions) and
 /gait_state. /pp_corrections from the adaptive unit are applied first; in

@@ -125,21 +125,15 @@ class PIController:
         self.settle_periods = int(settle_periods)
         self._setpoints: list[np.ndarray] = []   # the last settle_periods + 1 setpoints
         self._i_term = np.zeros(n)
-        self._last_command = np.zeros(n)
 
     @property
     def i_term(self) -> np.ndarray:
         """Integral contribution to the command (copy), command units."""
         return self._i_term.copy()
 
-    @property
-    def last_command(self) -> np.ndarray:
-        return self._last_command.copy()
-
     def reset(self) -> None:
         """Clear the integral, the last command and the setpoint history."""
         self._i_term[:] = 0.0
-        self._last_command[:] = 0.0
         self._setpoints = []
 
     def compute(self, setpoint: ArrayLike, measured: ArrayLike, dt: float) -> np.ndarray:
@@ -153,7 +147,7 @@ class PIController:
                 f"setpoint and measured must have shape ({self.n_joints},), got {r.shape} and {y.shape}"
             )
         e = r - y
-        if not np.all(np.isfinite(e)):
+        if not np.isfinite(e).all():
             # State untouched: a bad sample must not poison the integral.
             raise ValueError(f"non-finite error: setpoint={r.tolist()} measured={y.tolist()}")
         if np.any(self.deadband > 0.0):
@@ -162,15 +156,14 @@ class PIController:
             d = np.where(holding, self.deadband, 0.0)
             e = np.sign(e) * np.maximum(np.abs(e) - d, 0.0)
         v = self.p * e + self._i_term
-        u = np.clip(v, self.u_min, self.u_max)
+        u = np.minimum(np.maximum(v, self.u_min), self.u_max)   # np.clip, without its Python wrapper
         integ = self._i_term + dt * self.i * e
         if self.antiwindup_strategy == "back_calculation":
             integ = integ + dt * (u - v) * self._inv_tt
         elif self.antiwindup_strategy == "conditional_integration":
             frozen = (u != v) & (e * v > 0.0)
             integ = np.where(frozen, self._i_term, integ)
-        self._i_term = np.clip(integ, self.i_clamp_min, self.i_clamp_max)
-        self._last_command = u
+        self._i_term = np.minimum(np.maximum(integ, self.i_clamp_min), self.i_clamp_max)
         return u.copy()
 
 

@@ -157,7 +157,7 @@ class SimNode(Node):
         return m
 
     def markers(self, stamp) -> MarkerArray:
-        """The links as shapes in the world frame (Foxglove / RViz 3D view)."""
+        """Return the links as shapes in the world frame (Foxglove / RViz 3D view)."""
         arr = MarkerArray()
         for sh in robot_shapes(self.sim.model, self.sim.data):
             m = Marker()
