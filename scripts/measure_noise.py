@@ -65,9 +65,12 @@ def postures():
 
 
 def hold(q0, slope, robot: dict, pi: dict, seed: int, ticks: int, ramp_joint: int = -1, sign: float = 1.0):
-    """Hold q0 (setpoint q0 from the first tick). ramp_joint >= 0: after SETTLE
-    ticks that joint's setpoint steps by DQ every 4 ticks. Returns per tick
-    (df, true angle of ramp_joint or nan, setpoint of ramp_joint), fell."""
+    """Hold q0 (setpoint q0 from the first tick) and read df every tick.
+
+    ramp_joint >= 0: after SETTLE ticks that joint's setpoint steps by
+    sign * DQ every 4 ticks. Returns per tick (df, true angle of ramp_joint or
+    nan, setpoint of ramp_joint), and whether the robot fell.
+    """
     sim = Simulator(RobotParams(**robot) if robot else RobotParams(), seed=seed)
     obs = sim.reset(Terrain.slope(slope) if slope else Terrain.level(), q0, seed=seed)
     _, ctrl, _ = pi_from_params(pi)
@@ -87,9 +90,12 @@ def hold(q0, slope, robot: dict, pi: dict, seed: int, ticks: int, ramp_joint: in
 
 
 def z_sigma(df: np.ndarray) -> float:
-    """sigma of z at a held posture with the driver's default schedule: the
-    change between consecutive training steps (every 4 setpoints) of the mean
-    df of the last 2 setpoints. Slow drift hardly enters it, white noise does."""
+    """Sigma of z at a held posture with the driver's default schedule.
+
+    z is the change between consecutive training steps (every 4 setpoints) of
+    the mean df of the last 2 setpoints. Slow drift hardly enters it, white
+    noise does.
+    """
     w = np.array([df[k + 2:k + 4].mean() for k in range(0, len(df) - 3, 4)])
     return float(np.std(np.diff(w)))
 
@@ -114,7 +120,7 @@ def budget():
 
 
 def sub_count():
-    """dq steps on the stance ankle, plain PI vs deadband, seed 1."""
+    """Ramp the stance ankle by +-dq per training step, plain PI vs deadband, seed 1."""
     g = load_gait("")
     out = {}
     for (pname, pi), sign in ((p, sg) for p in PIS for sg in (1.0, -1.0)):
@@ -140,7 +146,8 @@ def sub_count():
             "lag_counts": (float(np.min(lag[20:])), float(np.max(lag[20:]))),
             "df_per_dq": slope_df,
             "z_moved": (float(np.mean(z[moved])), float(np.std(z[moved]))) if moved.any() else (math.nan, math.nan),
-            "z_still": (float(np.mean(z[~moved])), float(np.std(z[~moved]))) if (~moved).any() else (math.nan, math.nan),
+            "z_still": ((float(np.mean(z[~moved])), float(np.std(z[~moved])))
+                        if (~moved).any() else (math.nan, math.nan)),
             "z_all": (float(np.mean(z)), float(np.std(z))),
         }
         print(f"  {name}: {out[name]}", flush=True)
@@ -159,7 +166,8 @@ def section(rows, sub) -> str:
     lines += ["", f"Sub-count dq: PP2 held on +3 deg, stance ankle pitch setpoint +- {math.degrees(DQ):.3f} deg "
               f"(= {DQ / COUNT:.2f} count) every 4 setpoints, 200 steps, seed 1; true angle from the simulator; "
               "z = change of the 2-setpoint mean df between training steps (the driver's window).", "",
-              "| PI, ramp | joint moved (deg, setpoint moved) | steps with a move > 0.5 count | move size (counts) | steps between moves | "
+              "| PI, ramp | joint moved (deg, setpoint moved) | steps with a move > 0.5 count | move size (counts) | "
+              "steps between moves | "
               "setpoint - joint (counts) | df per +dq of joint motion (N) | z on steps with a move, mean +- sd (N) | "
               "z on other steps (N) | z all steps (N) |",
               "|---|---|---|---|---|---|---|---|---|---|"]
@@ -167,7 +175,8 @@ def section(rows, sub) -> str:
         lines.append(
             f"| {name} | {d['true_move_deg']:.3f} ({d['setpoint_move_deg']:.3f}) | {d['n_moves']}/199 | "
             f"{d['move_size_counts']:.2f} | {d['steps_between_moves']:.1f} | {d['lag_counts'][0]:+.2f} .. "
-            f"{d['lag_counts'][1]:+.2f} | {d['df_per_dq']:+.3f} | {d['z_moved'][0]:+.2f} +- {d['z_moved'][1]:.2f} | "
+            f"{d['lag_counts'][1]:+.2f} | {d['df_per_dq']:+.3f} | "
+            f"{d['z_moved'][0]:+.2f} +- {d['z_moved'][1]:.2f} | "
             f"{d['z_still'][0]:+.2f} +- {d['z_still'][1]:.2f} | {d['z_all'][0]:+.3f} +- {d['z_all'][1]:.2f} |"
             + (" fell" if d["fell"] else ""))
     lines += ["", END]

@@ -39,8 +39,10 @@ MAX_STEPS = 6000
 CELLS = (   # label, adaptive_unit overrides
     ("every setpoint, swing ankle enabled", {"train_every": 1, "df_window": 1, "disable_swing_ankle": False}),
     ("every setpoint, swing ankle disabled", {"train_every": 1, "df_window": 1, "disable_swing_ankle": True}),
-    ("every 4 setpoints (mean of 2), swing ankle enabled", {"train_every": 4, "df_window": 2, "disable_swing_ankle": False}),
-    ("every 4 setpoints (mean of 2), swing ankle disabled", {"train_every": 4, "df_window": 2, "disable_swing_ankle": True}),
+    ("every 4 setpoints (mean of 2), swing ankle enabled",
+     {"train_every": 4, "df_window": 2, "disable_swing_ankle": False}),
+    ("every 4 setpoints (mean of 2), swing ankle disabled",
+     {"train_every": 4, "df_window": 2, "disable_swing_ankle": True}),
 )
 
 
@@ -56,9 +58,11 @@ def _load() -> dict:
 
 
 def run(seeds, cells) -> None:
-    """Run the missing (cell, seed) rounds; each result goes into CACHE at once,
-    so an interrupted sweep resumes where it stopped and cells can run in
-    parallel processes."""
+    """Run the missing (cell, seed) rounds.
+
+    Each result goes into CACHE at once, so an interrupted sweep resumes where
+    it stopped and cells can run in parallel processes.
+    """
     with tempfile.TemporaryDirectory() as td:
         tmp = Path(td)
         for label, au in (CELLS[i] for i in cells):
@@ -82,7 +86,8 @@ def section(cells, seeds, wall=0.0) -> str:
              f"Written by `scripts/schedule_2x2.py` ({n} seeds: {seeds[0]}-{seeds[-1]}). "
              f"E1: PP2, +3 deg, first round, fresh neurons; cap {MAX_STEPS} training steps. Steps: median [range] over "
              "all seeds (a fallen round counts with the steps it reached, and as a failure).", "",
-             "| schedule | converged | fell | not converged by the cap | training steps, all seeds | steps, converged rounds |",
+             "| schedule | converged | fell | not converged by the cap | training steps, all seeds | "
+             "steps, converged rounds |",
              "|---|---|---|---|---|---|"]
     for c in cells:
         rs = c["runs"]
@@ -113,7 +118,8 @@ def main(argv=None) -> int:
     store = _load()
     cells = [{"label": label, "runs": [store.get(label, {}).get(str(s)) for s in seeds]} for label, _ in CELLS]
     if any(r is None for c in cells for r in c["runs"]):
-        print(f"cells {which} done ({time.monotonic() - t0:.0f} s); the section is written when every cell has all seeds")
+        print(f"cells {which} done ({time.monotonic() - t0:.0f} s); "
+              "the section is written when every cell has all seeds")
         return 0
     text = section(cells, seeds, time.monotonic() - t0)
     if a.no_write:

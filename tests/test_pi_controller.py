@@ -168,9 +168,12 @@ COUNT = 0.01   # rad per count of the toy plant's quantised sensor
 
 def simulate_quantised(ctrl: PIController, setpoints, K: float = 1.0, load: float = 3.0,
                        friction: float = 0.01, substeps: int = 28):
-    """Geared drive qdot = K (u - load) that sticks while |u - load| <= friction
-    (the gearbox's dry friction, in volts), read by a quantised sensor (round to
-    COUNT): the PI only ever sees whole counts."""
+    """Simulate a geared drive read by a quantised sensor.
+
+    qdot = K (u - load), and the drive sticks while |u - load| <= friction (the
+    gearbox's dry friction, in volts); the sensor rounds to COUNT, so the PI
+    only ever sees whole counts.
+    """
     q = 0.0
     qs, ys, us = [], [], []
     for r in setpoints:
@@ -180,7 +183,9 @@ def simulate_quantised(ctrl: PIController, setpoints, K: float = 1.0, load: floa
         drive = 0.0 if abs(drive) <= friction else drive - math.copysign(friction, drive)
         for _ in range(substeps):
             q += DT / substeps * K * drive
-        qs.append(q); ys.append(y); us.append(u)
+        qs.append(q)
+        ys.append(y)
+        us.append(u)
     return np.array(qs), np.array(ys), np.array(us)
 
 
@@ -216,9 +221,11 @@ def test_deadband_leaves_a_moving_setpoint_to_the_plain_pi():
 
 
 def test_sub_count_setpoint_steps_move_the_joint_in_whole_counts():
-    """dq = a fifth of a count every 4 periods (the adaptive unit's static
-    schedule): the joint stands still until the setpoint has left the band, then
-    moves by one count at a time."""
+    """Step the setpoint by a fifth of a count every 4 periods (the static schedule).
+
+    The joint stands still until the setpoint has left the band, then moves by
+    one count at a time.
+    """
     steps = np.repeat(np.arange(60) * 0.2 * COUNT, 4)
     r = np.concatenate([np.zeros(400), steps + 0.0])
     inpos = PIController(n_joints=1, p=20.0, i=10.0, deadband=COUNT, settle_periods=8)

@@ -94,11 +94,13 @@ SEED_STREAMS = ("adaptive_unit", "sim_node")
 
 
 def round_seed(seed: int, rnd: int, stream: str) -> int:
-    """The seed `stream` uses in round `rnd` of a run with `seed`:
+    """Return the seed `stream` uses in round `rnd` of a run with `seed`.
+
     SeedSequence([seed, rnd, index of stream in SEED_STREAMS]), first word,
     31 bits. Every round gets fresh sensor and selection noise, the two
     streams are independent, and round r of seed s is the same whether the
-    rounds run in one process (batch runner) or in fresh processes (graph)."""
+    rounds run in one process (batch runner) or in fresh processes (graph).
+    """
     if stream not in SEED_STREAMS:
         raise ValueError(f"stream must be one of {SEED_STREAMS}, got {stream!r}")
     words = np.random.SeedSequence([int(seed), int(rnd), SEED_STREAMS.index(stream)]).generate_state(1)
