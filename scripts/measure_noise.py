@@ -116,7 +116,7 @@ def budget():
 
 
 def sub_count():
-    """dq steps on the stance ankle, plain PI vs deadband, seed 1."""
+    """Ramp the stance ankle by +-dq per training step, plain PI vs deadband, seed 1."""
     g = load_gait("")
     out = {}
     for (pname, pi), sign in ((p, sg) for p in PIS for sg in (1.0, -1.0)):
@@ -171,7 +171,8 @@ def section(rows, sub) -> str:
         lines.append(
             f"| {name} | {d['true_move_deg']:.3f} ({d['setpoint_move_deg']:.3f}) | {d['n_moves']}/199 | "
             f"{d['move_size_counts']:.2f} | {d['steps_between_moves']:.1f} | {d['lag_counts'][0]:+.2f} .. "
-            f"{d['lag_counts'][1]:+.2f} | {d['df_per_dq']:+.3f} | {d['z_moved'][0]:+.2f} +- {d['z_moved'][1]:.2f} | "
+            f"{d['lag_counts'][1]:+.2f} | {d['df_per_dq']:+.3f} | "
+            f"{d['z_moved'][0]:+.2f} +- {d['z_moved'][1]:.2f} | "
             f"{d['z_still'][0]:+.2f} +- {d['z_still'][1]:.2f} | {d['z_all'][0]:+.3f} +- {d['z_all'][1]:.2f} |"
             + (" fell" if d["fell"] else ""))
     lines += ["", END]
