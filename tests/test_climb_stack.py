@@ -19,6 +19,13 @@ from sd2_bringup.scenarios import episodes, scenario_args
 from sd2_bringup.stack_params import read_params_file
 
 ROOT = Path(__file__).resolve().parents[1]
+GAIT_FILE = ROOT / "ros2_ws" / "src" / "sd2_control" / "config" / "gait_level.yaml"
+# The climb's sensor unit compares X/L with the level gait's recorded reference;
+# a gait designed but not yet measured by scripts/record_level_reference.py has none
+# (the redesigned gait of 2026-12-14 landed without it), and the climb refuses to start.
+pytestmark = pytest.mark.skipif(
+    "x_over_l_level" not in (yaml.safe_load(GAIT_FILE.read_text()) or {}),
+    reason="gait_level.yaml has no level reference yet: run scripts/record_level_reference.py")
 
 
 def check_learned(s, steps):
