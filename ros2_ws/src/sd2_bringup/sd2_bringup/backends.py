@@ -1,5 +1,6 @@
-"""What a scenario run writes, whichever backend ran it, and the batch
-backend itself. No ROS here.
+"""What a scenario run writes, whichever backend ran it, and the batch backend itself.
+
+No ROS here.
 
 run_stack.py runs a scenario either on the ROS graph (launcher.Stack: each
 node a process) or with `--backend batch` through `run_batch`: the same
@@ -45,8 +46,10 @@ def scenario_summary(a, backend: str, status: str, error: str, wall: float, resu
 
 
 def prepare_episode(ep) -> Path:
-    """What the launcher does before it starts an episode's nodes: the robot
-    in the home posture of the gait it will walk (PP0), unless given."""
+    """Do what the launcher does before it starts an episode's nodes.
+
+    The robot in the home posture of the gait it will walk (PP0), unless given.
+    """
     if not ep.params["sim_node"].get("initial_positions"):
         _, seq = gait_from_params(ep.params["gait_memory"])
         ep.params["sim_node"]["initial_positions"] = [float(x) for x in seq.memory.current_gait.pps[0]]
@@ -55,10 +58,12 @@ def prepare_episode(ep) -> Path:
 
 def run_batch(a, out: Path, progress: Optional[Callable] = None,
               eps: Optional[list] = None) -> tuple[RunMonitor, list[dict]]:
-    """The scenario's episodes (default: scenarios.episodes(a, out))
-    through the batch runner; params files as the launcher writes them.
+    """Run the scenario's episodes (default: scenarios.episodes(a, out)) through the batch runner.
+
+    Params files as the launcher writes them.
     Returns the monitor and one dict per episode (label, stop_reason) as the
-    launcher's `episodes` list."""
+    launcher's `episodes` list.
+    """
     monitor = RunMonitor()
     eps = list(episodes(a, out)) if eps is None else eps
     for ep in eps:
@@ -69,9 +74,11 @@ def run_batch(a, out: Path, progress: Optional[Callable] = None,
 
 
 def run_batch_to_folder(a, out: Path) -> dict[str, Any]:
-    """One batch run into `out` (summary.json, params*.yaml, neuron files):
-    what `run_stack.py --backend batch` writes, for callers without a CLI
-    (scripts/sweep.py). Returns the summary."""
+    """One batch run into `out` (summary.json, params*.yaml, neuron files).
+
+    What `run_stack.py --backend batch` writes, for callers without a CLI
+    (scripts/sweep.py). Returns the summary.
+    """
     out.mkdir(parents=True, exist_ok=True)
     wall0 = time.monotonic()
     monitor, results, status, error = None, [], "ok", ""

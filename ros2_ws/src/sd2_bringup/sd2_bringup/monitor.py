@@ -81,8 +81,10 @@ class RunMonitor:
         self.reference_support_margin: Optional[list] = None
 
     def set_reference(self, x_over_l_level, support_margin_level_m) -> None:
-        """The level gait's X/L and support margin per PP (recorded on level
-        ground with the gait), for the climb's summary keys."""
+        """Set the level gait's X/L and support margin per PP.
+
+        Recorded on level ground with the gait, for the climb's summary keys.
+        """
         def clean(v):
             return None if v is None else [None if x is None or not math.isfinite(float(x)) else float(x)
                                            for x in v]
@@ -90,14 +92,19 @@ class RunMonitor:
         self.reference_support_margin = clean(support_margin_level_m)
 
     def wants_ground_truth(self, gs_prev) -> bool:
-        """The support margin is kept for the PP windows of the walk only (the
-        batch runner calls Simulator.ground_truth() there and nowhere else)."""
+        """Tell whether the support margin is kept here: for the PP windows of the walk only.
+
+        The batch runner calls Simulator.ground_truth() there and nowhere else.
+        """
         return (gs_prev is not None and not gs_prev.holding
                 and int(gs_prev.setpoint_index) >= self.n - PP_WINDOW)
 
     def on_support_margin(self, t: float, margin: float) -> None:
-        """The ground-truth support margin (m) at time t; it may come before or
-        after the forces of t (the graph's /ground_truth is its own topic)."""
+        """Take the ground-truth support margin (m) at time t.
+
+        It may come before or after the forces of t (the graph's /ground_truth
+        is its own topic).
+        """
         if math.isfinite(margin):
             self._margin_at[t] = float(margin)
 
@@ -185,11 +192,13 @@ class RunMonitor:
         return [[_mean(x) for x in self._xl_by_step[s]] for s in sorted(self._xl_by_step)]
 
     def support_margin_by_step(self) -> dict[int, list[Optional[float]]]:
-        """m, per step walked and PP: the largest ground-truth margin over the PP
-        window (5 setpoints, 0.14 s), i.e. the support of the best contact set
+        """Return the largest ground-truth margin (m) over the PP window, per step walked and PP.
+
+        PP window: 5 setpoints, 0.14 s; i.e. the support of the best contact set
         loaded within that window. Not the minimum: the raw margin chatters for
         single ticks (to -8 mm on level ground at PP1) when the 0.1 mm raised
-        third point loses contact (docs/gait.md, docs/climb.md)."""
+        third point loses contact (docs/gait.md, docs/climb.md).
+        """
         acc: dict[int, list[list[float]]] = {}
         for t, (step, pp) in self._pp_tick.items():
             if t in self._margin_at:

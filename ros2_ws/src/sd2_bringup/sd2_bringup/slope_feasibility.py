@@ -66,9 +66,11 @@ class Correction:
 
     @property
     def feasible(self) -> bool:
-        """Within tol of the reference with the joints inside their ranges (the
-        learned joint clamped there if the exact correction is outside), the
-        torso below the fall tilt, the swing foot > 5 mm above the slope."""
+        """Within tol of the reference with the joints inside their ranges.
+
+        (The learned joint clamped there if the exact correction is outside),
+        the torso below the fall tilt, the swing foot > 5 mm above the slope.
+        """
         return self.reached and self.torso_tilt_deg < self.fall_tilt_deg and (
             math.isnan(self.swing_clearance_m) or self.swing_clearance_m > 0.005)
 
@@ -96,8 +98,11 @@ class SlopeFeasibility:
 
     # -- measurements of one posture
     def x_over_l(self, q: np.ndarray, pp: int, slope_deg: float) -> float:
-        """True COG projection (vertical) in the eqs.' frame: from the stance
-        heel, left at 0.5 L (PP0-3, eq. 1), right at 1.0 L (PP4-7, eq. 2)."""
+        """Return the true COG projection (vertical) in the eqs.' frame.
+
+        From the stance heel, left at 0.5 L (PP0-3, eq. 1), right at 1.0 L
+        (PP4-7, eq. 2).
+        """
         k = self.sim.com_and_feet(q, STANCE_BY_PP[pp], self._terrain(slope_deg))
         return true_x_over_l(k.cog_x_slope, k.left_heel_x_slope, k.right_heel_x_slope, pp, self.L)
 
@@ -150,11 +155,14 @@ class SlopeFeasibility:
 
     def correction(self, q_level: np.ndarray, pp: int, slope_deg: float, method: str = "torso",
                    tol: float = 0.0) -> Correction:
-        """Correction of one PP on a uniform slope. Solves true X/L = level X/L
+        """Correction of one PP on a uniform slope.
+
+        Solves true X/L = level X/L
         (scan of the joint delta over +-89 deg, then bisection; the root nearest
         0); if the needed delta leaves the joint
         range, the delta is clamped to the range and `reached` says whether
-        the result is within `tol` (foot lengths) of the reference."""
+        the result is within `tol` (foot lengths) of the reference.
+        """
         if method not in METHODS:
             raise ValueError(f"method must be one of {METHODS}, got {method!r}")
         if method == "ankle" and pp in DOUBLE_SUPPORT_PPS:
@@ -234,9 +242,11 @@ def _secant(f, x0: float, x1: Optional[float] = None, iters: int = 30, tol: floa
 def posture_corrections(pps: np.ndarray, slope_deg: float, params: Optional[RobotParams] = None,
                         single_support_method: str = "ankle", tol: float = 0.15,
                         feas: Optional[SlopeFeasibility] = None) -> list[Correction]:
-    """Per PP (8), the correction that brings the true COG back to its level
-    X/L on a uniform slope: the hip pair in double support, the stance ankle
-    (swing sole kept parallel) or the torso in single support."""
+    """Per PP (8), the correction that brings the true COG back to its level X/L on a uniform slope.
+
+    The hip pair in double support, the stance ankle
+    (swing sole kept parallel) or the torso in single support.
+    """
     f = feas or SlopeFeasibility(params)
     out = []
     for pp in range(8):
@@ -260,8 +270,10 @@ class HoldResult:
 
 def hold(q: np.ndarray, pp: int, slope_deg: float, seconds: float = 3.0, seed: int = 0,
          params: Optional[RobotParams] = None, pi: Optional[dict] = None) -> HoldResult:
-    """Reset the robot on the slope in posture q (stance foot flat) and let the
-    project's PI controller (sd2_control defaults, or `pi`) hold it."""
+    """Reset the robot on the slope in posture q (stance foot flat) and let the PI controller hold it.
+
+    The project's PI controller: sd2_control defaults, or `pi`.
+    """
     from sd2_control.cog import cog_x_over_l
     from sd2_control.config import pi_from_params
     p = params or RobotParams()
@@ -314,7 +326,7 @@ the level posture on level ground with the same seed. Deterministic (seeded).
 
 
 def _plain(v):
-    """numpy scalars -> Python (yaml.safe_dump)."""
+    """Convert numpy scalars -> Python (yaml.safe_dump)."""
     if isinstance(v, dict):
         return {k: _plain(x) for k, x in v.items()}
     if isinstance(v, (list, tuple)):

@@ -1,4 +1,6 @@
-"""Many independent runs on many cores: the engine behind scripts/sweep.py
+"""Many independent runs on many cores.
+
+The engine behind scripts/sweep.py
 and scripts/reproduce_paper.py --jobs. No ROS here.
 
 `parallel_map(fn, items, jobs, ray_address)` calls a module-level function on
@@ -78,8 +80,10 @@ def _ray_init(address: str, jobs: Optional[int]):
 def parallel_map(fn: Callable[[Any], Any], items: Sequence[Any], jobs: Optional[int] = None,
                  ray_address: Optional[str] = None, progress: Optional[Progress] = None,
                  describe: Callable[[Any], str] = str) -> list:
-    """[fn(x) for x in items], on `jobs` worker processes (default: all
-    cores; 1: in this process) or as Ray tasks; results in item order."""
+    """Compute [fn(x) for x in items], on `jobs` worker processes or as Ray tasks.
+
+    Worker processes: default all cores; 1: in this process. Results in item order.
+    """
     items = list(items)
     out: list = [None] * len(items)
     if not items:
@@ -119,8 +123,11 @@ def parallel_map(fn: Callable[[Any], Any], items: Sequence[Any], jobs: Optional[
 # ---------------------------------------------------------------- sweep cells
 @dataclass(frozen=True)
 class Cell:
-    """One run of a sweep: a scenario at one slope and seed with the sweep's
-    other options (run_stack's names: steps, pp, rounds, neurons_in, ...)."""
+    """One run of a sweep: a scenario at one slope and seed with the sweep's other options.
+
+    Options by run_stack's names: steps, pp, rounds, neurons_in, ...
+    """
+
     scenario: str
     slope: float
     seed: int
@@ -143,8 +150,10 @@ def make_cells(scenario: str, slopes: Iterable[float], seeds: Iterable[int], **o
 
 def run_cell(job: tuple[Cell, str]) -> dict:
     """Worker side: one cell through the batch backend into its folder.
+
     Returns the folder's text files (a Ray cluster's worker may have no
-    shared file system with the driver, which writes them again)."""
+    shared file system with the driver, which writes them again).
+    """
     cell, folder = job
     from .backends import run_batch_to_folder
     out = Path(folder)
@@ -153,7 +162,7 @@ def run_cell(job: tuple[Cell, str]) -> dict:
 
 
 def row_of(cell: Cell, summary: dict) -> dict:
-    """A cell's row of results.csv, from its summary.json only."""
+    """Return a cell's row of results.csv, from its summary.json only."""
     rounds = summary.get("rounds") or []
     last = rounds[-1] if rounds else {}
     return {
@@ -182,8 +191,10 @@ def write_csv(path: Path, rows: list[dict], columns: Sequence[str] = COLUMNS) ->
 
 def run_sweep(cells: Sequence[Cell], out: Path, jobs: Optional[int] = None,
               ray_address: Optional[str] = None, show_progress: bool = True) -> list[dict]:
-    """Every cell whose OUT/runs/<cell>/summary.json is missing, then
-    OUT/results.csv (rows sorted by slope, seed). Returns the rows."""
+    """Run every cell whose OUT/runs/<cell>/summary.json is missing, then write OUT/results.csv.
+
+    Rows sorted by slope, seed. Returns the rows.
+    """
     import json
     from sd2_common.fileio import atomic_write_text
     runs = out / "runs"
@@ -212,8 +223,11 @@ def run_sweep(cells: Sequence[Cell], out: Path, jobs: Optional[int] = None,
 
 
 def plot_sweep(rows: list[dict], path: Path, title: str = "") -> None:
-    """Success (no fall, and converged where the scenario learns) and training
-    steps (median and range over seeds) against the slope."""
+    """Plot success and training steps against the slope.
+
+    Success: no fall, and converged where the scenario learns; training
+    steps: median and range over seeds.
+    """
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

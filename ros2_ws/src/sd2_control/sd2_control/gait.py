@@ -61,8 +61,10 @@ STANCE_ANKLE = {"left": 6, "right": 2}   # swing leg -> ankle pitch of the other
 
 
 def stance_ankle(swing_leg: Sequence[str], pp: int) -> Optional[int]:
-    """Joint index of the stance ankle pitch at a single-support PP (a leg
-    swings in the phase that ends at pp and in the next), None in double support."""
+    """Joint index of the stance ankle pitch at a single-support PP, None in double support.
+
+    Single support: a leg swings in the phase that ends at pp and in the next.
+    """
     phase = pp if pp else 8
     a, b = swing_leg[phase - 1], swing_leg[phase % 8]
     return STANCE_ANKLE[a] if a != "none" and a == b else None
@@ -72,8 +74,10 @@ ANKLE_PITCH = {"left": 2, "right": 6}
 
 
 def foot_down_until(swing_leg: Sequence[str], foot: str, src_pp: int, dst_pp: int) -> bool:
-    """The foot is on the ground at PP src_pp and does not swing in any phase
-    from there on to PP dst_pp (walking order)."""
+    """Tell whether the foot is on the ground at PP src_pp and does not swing until PP dst_pp.
+
+    I.e. in no phase from there on to PP dst_pp (walking order).
+    """
     phase = src_pp if src_pp else 8
     if swing_leg[phase - 1] == foot and swing_leg[phase % 8] == foot:
         return False                       # in the air at src_pp
@@ -86,8 +90,9 @@ def foot_down_until(swing_leg: Sequence[str], foot: str, src_pp: int, dst_pp: in
 
 def prior_correction(correction: ArrayLike, src_pp: int, dst_pp: int,
                      swing_leg: Sequence[str] = DEFAULT_SWING_LEG) -> np.ndarray:
-    """The correction an untrained PP ``dst_pp`` starts from, given the one
-    learned at ``src_pp`` (rad, (8,)):
+    """Return the correction an untrained PP ``dst_pp`` starts from.
+
+    Given the one learned at ``src_pp`` (rad, (8,)):
 
     - the hip pitch pair as is (the torso lean a slope needs is about the same
       at every PP);
@@ -96,7 +101,8 @@ def prior_correction(correction: ArrayLike, src_pp: int, dst_pp: int,
       touch-down reflex's and the stance ankle's changes);
     - at a mirrored single-support PP (PP2 <-> PP6) the stance ankle's change
       onto the other stance ankle;
-    - nothing else (a foot that swung in between starts from its level angle)."""
+    - nothing else (a foot that swung in between starts from its level angle).
+    """
     c = _vector(correction, (N_JOINTS,), "correction")
     out = np.zeros(N_JOINTS)
     out[0], out[4] = c[0], c[4]
@@ -494,17 +500,20 @@ class GaitMemory:
     # -- hold/release on request (the sensor unit, climb) ---------------------
     @property
     def trained(self) -> list[int]:
-        """PPs trained in this walk (held and released on request), in PP order."""
+        """Return the PPs trained in this walk (held and released on request), in PP order."""
         return sorted(self._trained)
 
     def correction(self, pp: int) -> np.ndarray:
-        """rad (8,): PP pp of the working gait minus the gait the walk selected."""
+        """Return PP pp of the working gait minus the gait the walk selected (rad, (8,))."""
         pp = _check_int(pp, 0, 7, "pp")
         return self._current.pps[pp] - self._base[pp]
 
     def request_hold(self, pp: int) -> bool:
-        """Hold PP pp if it has just been emitted (the next setpoint would be
-        the first of the following phase). Otherwise rejected and counted."""
+        """Hold PP pp if it has just been emitted.
+
+        (The next setpoint would be the first of the following phase.)
+        Otherwise rejected and counted.
+        """
         pp = _check_int(pp, 0, 7, "pp")
         if self._hold_pp is not None:
             return self.counts.reject("hold_while_holding")
@@ -524,9 +533,11 @@ class GaitMemory:
         return True
 
     def _apply_prior(self, pp: int) -> None:
-        """Before a phase moves towards an untrained PP: start it from the last
-        trained PP's correction (gait.prior_correction), else the linear motion
-        from a corrected PP undoes the correction before anyone can look."""
+        """Before a phase moves towards an untrained PP: start it from the last trained PP's correction.
+
+        (gait.prior_correction), else the linear motion
+        from a corrected PP undoes the correction before anyone can look.
+        """
         if not self.config.untrained_prior or self._last_trained is None or pp in self._trained:
             return
         src = self._last_trained
