@@ -50,7 +50,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     Stops on a fall, after stop_steps complete steps (of this episode's
     gait), when a static round is over, or after max_ticks. record=True keeps
     per-tick arrays. monitor: a RunMonitor to go on feeding (a scenario of
-    several episodes, as the launcher's one monitor sees them); default a new one."""
+    several episodes, as the launcher's one monitor sees them); default a new one.
+    """
     gm_p, seq = gait_from_params(params.get("gait_memory"))
     setup = sim_setup(params.get("sim_node"), q0_default=seq.memory.current_gait.pps[0])
     sim = Simulator(setup.robot, seed=setup.seed)
@@ -64,6 +65,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     period_ns = int(round(setup.robot.control_period * 1e9))
     n = seq.memory.setpoints_per_phase
     monitor = RunMonitor(n) if monitor is None else monitor
+    level = seq.memory.level_gait
+    monitor.set_reference(level.x_over_l_level, level.support_margin_level_m)
     if driver.config.mode == "static":
         monitor.start_round(round_number, driver.config.pp, t0)
     elif driver.config.mode == "pseudo_dynamic":
@@ -74,6 +77,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     for k in range(max_ticks):
         t = (offset_ns + k * period_ns) * 1e-9
         monitor.on_tick(t, obs.gauges, gs_prev, obs.fell, obs.fall_reason)
+        if monitor.wants_ground_truth(gs_prev):
+            monitor.on_support_margin(t, sim.ground_truth().support_margin)
         if obs.fell:
             stop_reason = "fell"
             break
@@ -83,9 +88,11 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
         res = driver.on_tick(obs.gauges, gs_prev)
         dec = res.decision
         if dec is not None:
-            monitor.on_training_step(t, obs.gauges, gs_prev.phase, dec)
-        q_sp, gs = seq.tick(res.correction_pp, dec.delta if dec is not None else None,
-                            res.correction_mode or "static")
+            monitor.on_training_step(t, obs.gauges, gs_prev.phase, dec,
+                                     converged=res.round_converged if res.round_over else None,
+                                     round_over=res.done or res.round_over)
+        q_sp, gs = seq.tick(res.correction_pp, res.correction_delta,
+                            res.correction_mode or "static", res.request, res.request_pp)
         if driver.done:
             # The round's last training step: its correction is in the gait
             # memory; the launcher stops the graph on this step's message.
@@ -121,7 +128,8 @@ def run_scenario(episodes, progress=None, record: bool = False,
     """The episodes of a scenario (sd2_bringup.scenarios.episodes) in one
     process, as the launcher runs them as processes: /clock continues,
     neurons are carried by file, a fall ends the scenario. With `monitor`,
-    every episode feeds that one RunMonitor (the launcher's summary)."""
+    every episode feeds that one RunMonitor (the launcher's summary).
+    """
     results: list[EpisodeResult] = []
     t = 0.0
     for ep in episodes:

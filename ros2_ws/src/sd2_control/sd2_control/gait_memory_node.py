@@ -26,13 +26,15 @@ from .sequencer import store_learned_gait
 _MODES = {PPCorrection.MODE_STATIC: "static", PPCorrection.MODE_PSEUDO_DYNAMIC: "pseudo_dynamic"}
 
 
-def correction_delta(msg: PPCorrection) -> tuple[int, np.ndarray, str]:
-    """Return (pp, delta in the conventions order, mode name) of a correction.
+def correction_delta(msg: PPCorrection) -> tuple[int, np.ndarray, str, int]:
+    """Return (pp, delta in the conventions order, mode name, hold/release request) of a correction.
 
     Raises checks.Rejected saying what is wrong.
     """
     d = checks.correction(msg.name, msg.delta, msg.pp, msg.mode, tuple(_MODES))
-    return int(msg.pp), d, _MODES[msg.mode]
+    if msg.request > PPCorrection.REQUEST_RELEASE:
+        raise checks.Rejected("bad_field", f"correction request {msg.request}, want 0..{PPCorrection.REQUEST_RELEASE}")
+    return int(msg.pp), d, _MODES[msg.mode], int(msg.request)
 
 
 class GaitMemoryNode(Node):
@@ -109,9 +111,12 @@ class GaitMemoryNode(Node):
 
     def emit(self, ns: int, corrections: list) -> None:
         # Corrections first, then the setpoint: the order of GaitSequencer.tick.
-        for pp, d, mode in corrections:
-            if np.any(d != 0.0):     # an all-zero delta means "no change this step"
-                self._count(self.seq.memory.apply_correction(pp, d, mode))
+        for pp, d, mode, request in corrections:
+            before = self.seq.rejected
+            # an all-zero delta means "no change this step"; a request (climb) comes after the delta
+            self.seq.apply(pp, d, mode, request, pp)
+            if np.any(d != 0.0) or request != PPCorrection.REQUEST_NONE:
+                self._count(self.seq.rejected == before)
         q, gs = self.seq.tick()
         self.done_ns = max(self.done_ns, ns)
         stamp = to_stamp(ns)
