@@ -131,7 +131,10 @@ def main(argv=None) -> int:
     m = None
     results, status, error = [], "ok", ""
 
+    sigterm_seen = []
+
     def on_sigterm(signum, frame):
+        sigterm_seen.append(signum)
         raise Terminated
     signal.signal(signal.SIGTERM, on_sigterm)
     try:
@@ -153,6 +156,12 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         status, error = "interrupted", "interrupted by the user (SIGINT)"
     except Terminated:
+        status, error = "terminated", "terminated by SIGTERM"
+    except RuntimeError:
+        # Raised inside rclpy's C++ take (pybind11 cannot carry the handler's
+        # exception out of it): the SIGTERM is what happened, not an error.
+        if not sigterm_seen:
+            raise
         status, error = "terminated", "terminated by SIGTERM"
     except (LaunchError, ValueError, FileNotFoundError) as e:
         status, error = "error", str(e)

@@ -57,7 +57,9 @@ def test_level_walk_summary_and_bag(level_run):
     assert s["scenario"] == "level-walk" and s["seed"] == 3 and s["mode"] == "lockstep"
     assert not s["fell"] and s["steps_completed"] == 1
     assert len(s["cog_x_over_l_by_pp"]) == 8 and all(x is not None for x in s["cog_x_over_l_by_pp"])
-    assert abs(s["sim_time_s"] - 2000 * 0.028) < 0.1
+    # The stop lags the last setpoint by the ticks the sim runs before the launcher's
+    # stop reaches it: a few under load (4 seen on a loaded CI machine), never a step.
+    assert abs(s["sim_time_s"] - 2000 * 0.028) < 12 * 0.028
     # metadata.yaml beside the .mcap, counts equal to what an independent reader finds
     meta = yaml.safe_load((level_run / "bag" / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
     assert meta["version"] == 9 and meta["storage_identifier"] == "mcap"
@@ -119,7 +121,8 @@ def assert_same_summary(graph: dict, batch: dict) -> None:
         assert {k: v for k, v in rg.items() if k not in times} == {k: v for k, v in rb.items() if k not in times}
         for k in times:
             assert abs(rg[k] - rb[k]) <= 0.028 * (i + 1) + 1e-9, (k, rg[k], rb[k])
-    assert abs(graph["ticks"] - batch["ticks"]) <= 2 * max(1, len(graph["episodes"]))
+    # the graph's stop lags by the ticks run before the launcher's stop arrives (4 seen under load)
+    assert abs(graph["ticks"] - batch["ticks"]) <= 12 * max(1, len(graph["episodes"]))
 
 
 def test_level_walk_on_the_batch_backend(level_run, tmp_path):
