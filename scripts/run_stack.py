@@ -32,7 +32,7 @@ from datetime import datetime
 from pathlib import Path
 
 from sd2_bringup.backends import BACKENDS, run_batch, scenario_summary
-from sd2_bringup.launcher import (LaunchError, Progress, Stack, Terminated, choose_domain, domain_arg,
+from sd2_bringup.launcher import (COMPOSE_CHOICES, LaunchError, Progress, Stack, Terminated, choose_domain, domain_arg,
                                   positive_int, prepare_out_dir, write_results)
 from sd2_bringup.scenarios import SCENARIOS, episodes
 from sd2_bringup.stack_params import check_stack_params
@@ -66,6 +66,9 @@ def parse_args(argv=None) -> argparse.Namespace:
     ap.add_argument("--no-record", action="store_true", help="do not record a bag")
     ap.add_argument("--video", action="store_true",
                     help="render the run offscreen into OUT/run<N>.gif (one per episode; slower)")
+    ap.add_argument("--compose", choices=COMPOSE_CHOICES, default="off",
+                    help="graph: 'off' runs each node in its own process (as `ros2 run`); 'single' or 'events' "
+                         "runs them all in one stack_container process on that rclpy executor")
     ap.add_argument("--timeout", type=float, default=3000.0, help="wall-clock limit, s")
     ap.add_argument("--domain-id", type=domain_arg, default=None,
                     help="ROS_DOMAIN_ID of the graph: an integer, or 'auto' for one on which no other "
@@ -141,7 +144,7 @@ def main(argv=None) -> int:
         if a.backend == "batch":
             m, results = run_batch_backend(a, out, eps)
         else:
-            stack = Stack(out, record=not a.no_record, wall_timeout=a.timeout)
+            stack = Stack(out, record=not a.no_record, wall_timeout=a.timeout, compose=a.compose)
         for ep in (eps if stack is not None else ()):
             ep.params["sim_node"]["time_offset"] = (stack.monitor.sim_time + 0.028) if results else 0.0
             if a.video:

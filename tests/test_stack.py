@@ -136,6 +136,19 @@ def test_level_walk_on_the_batch_backend(level_run, tmp_path):
     assert (out / "params_walk.yaml").read_text() == (level_run / "params_walk.yaml").read_text()
 
 
+@pytest.mark.parametrize("executor", ["single", "events"])
+def test_composed_graph_walks_the_same_walk(level_run, tmp_path, executor):
+    """--compose: the four nodes in one stack_container process give the same walk, bit for bit."""
+    out = tmp_path / f"composed_{executor}"
+    p = run_stack("level-walk", "--steps", "1", "--seed", "3", "--compose", executor, "--no-record", "--out", str(out))
+    assert p.returncode == 0, p.stdout + p.stderr
+    g, c = (json.loads((d / "summary.json").read_text()) for d in (level_run, out))
+    for k in SAME_IN_BOTH:
+        assert g[k] == c[k], (k, g[k], c[k])
+    assert c["episodes"][0]["exit_codes"] == {"stack_container": 0}
+    assert abs(g["ticks"] - c["ticks"]) <= 12
+
+
 def test_static_learning_graph_matches_batch(tmp_path):
     """Same seed, same decisions: the adaptive unit in the lockstep graph
     chooses the same joints and directions as in the batch runner; the batch

@@ -16,4 +16,9 @@ setup(
     maintainer_email='dev@example.com',
     description='Stack launcher, scenarios, batch runner, run monitor and gait design for the SD-2 graph.',
     license='Apache-2.0',
+    entry_points={
+        'console_scripts': [
+            'stack_container = sd2_bringup.container:main',
+        ],
+    },
 )

@@ -44,7 +44,9 @@ from .stack_params import write_params_file
 
 EXECUTABLES = {"sim_node": ("sd2_sim", "sim_node"), "pi_controller": ("sd2_control", "pi_controller"),
                "gait_memory": ("sd2_control", "gait_memory"),
-               "adaptive_unit": ("sd2_learning", "adaptive_unit"), "recorder": ("sd2_bag", "recorder")}
+               "adaptive_unit": ("sd2_learning", "adaptive_unit"), "recorder": ("sd2_bag", "recorder"),
+               "stack_container": ("sd2_bringup", "stack_container")}
+COMPOSE_CHOICES = ("off", "single", "events")
 
 
 class LaunchError(RuntimeError):
@@ -88,9 +90,10 @@ class ProcessGroup:
         self.log_dir = log_dir
         self.procs: list[Proc] = []
 
-    def start(self, name: str, params_file: Path, extra: tuple[str, ...] = ()) -> Proc:
+    def start(self, name: str, params_file: Path, extra: tuple[str, ...] = (),
+              pre: tuple[str, ...] = ()) -> Proc:
         pkg, exe = EXECUTABLES[name]
-        cmd = [executable(pkg, exe), "--ros-args", "--params-file", str(params_file), *extra]
+        cmd = [executable(pkg, exe), *pre, "--ros-args", "--params-file", str(params_file), *extra]
         log = open(self.log_dir / f"{name}.log", "ab")
         p = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=child_env(),
                              stdin=subprocess.DEVNULL, start_new_session=True)
@@ -221,7 +224,11 @@ class Stack:
 
     NODES = ("sim_node", "pi_controller", "gait_memory", "adaptive_unit")
 
-    def __init__(self, out: Path, record: bool = True, wall_timeout: float = 3000.0) -> None:
+    def __init__(self, out: Path, record: bool = True, wall_timeout: float = 3000.0,
+                 compose: str = "off") -> None:
+        if compose not in COMPOSE_CHOICES:
+            raise LaunchError(f"compose must be one of {COMPOSE_CHOICES}, not {compose!r}")
+        self.compose = compose      # "off": a process per node; else one stack_container and its executor
         self.out = out
         self.log_dir = out / "logs"
         self.log_dir.mkdir(parents=True, exist_ok=True)
@@ -287,9 +294,19 @@ class Stack:
         wall_launch = time.monotonic()
         if self.record and self.recorder is None:
             self.start_recorder(pfile)
-        for name in self.NODES:
-            extra = () if name == "sim_node" else ("-p", "use_sim_time:=true")
-            self.group.start(name, pfile, extra)
+        if self.compose == "off":
+            for name in self.NODES:
+                extra = () if name == "sim_node" else ("-p", "use_sim_time:=true")
+                self.group.start(name, pfile, extra)
+        else:
+            # One process: use_sim_time per node section (the sim is the clock's source).
+            cfile = pfile.with_name(pfile.stem + "_composed.yaml")
+            write_params_file({n: (dict(v) if n == "sim_node" else {**v, "use_sim_time": True})
+                               for n, v in ep.params.items()}, cfile)
+            pre = ("--nodes", ",".join(self.NODES), "--executor", self.compose)
+            if os.environ.get("SD2_CONTAINER_PROFILE"):     # scripts/benchmark.py --profile
+                pre += ("--profile", os.environ["SD2_CONTAINER_PROFILE"])
+            self.group.start("stack_container", cfile, pre=pre)
         learning = ep.params["adaptive_unit"].get("mode", "off") != "off"
         want = {topics.JOINT_STATES: 2, topics.FOOT_FORCES: 2 if learning else 1, topics.JOINT_COMMANDS: 1,
                 topics.JOINT_SETPOINTS: 1, topics.GAIT_STATE: 2 if learning else 1}
@@ -316,7 +333,7 @@ class Stack:
         reason = self._watch(ep)
         wall_stop = time.monotonic()
         self.collect_rejections()
-        codes = self.group.stop(set(self.NODES))
+        codes = self.group.stop(self._node_procs())
         bad = {n: c for n, c in codes.items() if c not in (0, -2, 130)}
         # startup: node processes started -> graph connected and the first tick
         # published; running: first tick -> stop seen (the lockstep loop alone).
@@ -381,10 +398,13 @@ class Stack:
             if elapsed > self.wall_timeout:
                 raise LaunchError(f"wall-clock timeout after {elapsed:.0f} s")
 
+    def _node_procs(self) -> set[str]:
+        return set(self.NODES) if self.compose == "off" else {"stack_container"}
+
     # ---- the end
     def close(self) -> dict:
         self.progress.done()
-        self.group.stop(set(self.NODES))
+        self.group.stop(self._node_procs())
         info: dict[str, Any] = {"rejected_messages": self.rejected}
         if self.recorder is not None:
             codes = self.group.stop({"recorder"}, timeout=15.0)

@@ -15,7 +15,7 @@ def checked_array(value: Any, shape: tuple[int, ...], name: str, allow_nan: bool
     arr = np.array(value, dtype=float)
     if arr.shape != shape:
         raise ValueError(f"{name} must have shape {shape}, got {arr.shape}")
-    bad = np.isinf(arr) if allow_nan else ~np.isfinite(arr)
-    if np.any(bad):
+    # ndarray methods, not np.any(...): this runs several times per tick
+    if np.isinf(arr).any() if allow_nan else not np.isfinite(arr).all():
         raise ValueError(f"{name} must be finite{' (NaN allowed)' if allow_nan else ''}, got {arr.tolist()}")
     return arr

@@ -10,7 +10,7 @@ import os
 import signal
 import threading
 import time
-from typing import Any, Callable, Mapping, Optional
+from typing import Any, Callable, Mapping, Optional, Sequence
 
 import rclpy
 from builtin_interfaces.msg import Time
@@ -129,10 +129,17 @@ def to_stamp(ns: int) -> Time:
 
 
 def spin_node(factory: Callable[[], Node], args=None) -> int:
-    """Run a node: the main() of every node.
+    """Run one node: the main() of every node (see spin_nodes)."""
+    return spin_nodes([factory], args)
 
-    Spin until Ctrl-C (SIGINT) or SIGTERM, then close, destroy the
-    node and shut down cleanly (exit 0).
+
+def spin_nodes(factories: Sequence[Callable[[], Node]], args=None, events_executor: bool = False) -> int:
+    """Run nodes in this process on one executor until Ctrl-C (SIGINT) or SIGTERM.
+
+    Then close each node (its own files first), destroy them and shut down
+    cleanly (exit 0). One factory is a node's own main(); several are a
+    composition (sd2_bringup's stack_container), as a component container
+    would run them.
 
     The signals only set a flag that the spin loop checks: letting rclpy's
     own handler shut the context down while the executor is taking a message
@@ -147,13 +154,18 @@ def spin_node(factory: Callable[[], Node], args=None) -> int:
 
     signal.signal(signal.SIGINT, on_signal)
     signal.signal(signal.SIGTERM, on_signal)
-    node = None
-    executor = SingleThreadedExecutor()
+    nodes: list[Node] = []
+    if events_executor:
+        from rclpy.experimental import EventsExecutor
+        executor = EventsExecutor()
+    else:
+        executor = SingleThreadedExecutor()
     rc = 0
     parent = ParentWatch().start()
     try:
-        node = factory()
-        executor.add_node(node)
+        for factory in factories:
+            nodes.append(factory())
+            executor.add_node(nodes[-1])
         while rclpy.ok() and not stop["requested"]:
             executor.spin_once(timeout_sec=0.1)
     except (KeyboardInterrupt, ExternalShutdownException):
@@ -162,10 +174,10 @@ def spin_node(factory: Callable[[], Node], args=None) -> int:
         print(f"[error] {e}", flush=True)
         rc = 2
     finally:
-        if node is not None and parent.gone():
-            node.get_logger().error(f"the launcher (pid {parent.ppid}) is gone; shutting down")
-            node.orphaned = True     # close(): what the node writes now marks the run as failed
-        if node is not None:
+        for node in nodes:
+            if parent.gone():
+                node.get_logger().error(f"the launcher (pid {parent.ppid}) is gone; shutting down")
+                node.orphaned = True     # close(): what the node writes now marks the run as failed
             close = getattr(node, "close", None)
             if close is not None:
                 close()          # the node's own results (files) first
@@ -175,7 +187,7 @@ def spin_node(factory: Callable[[], Node], args=None) -> int:
         guard = threading.Timer(TEARDOWN_TIMEOUT_S, _forced_exit, args=(rc,))
         guard.daemon = True
         guard.start()
-        if node is not None:
+        for node in nodes:
             executor.remove_node(node)
             node.destroy_node()
         executor.shutdown()

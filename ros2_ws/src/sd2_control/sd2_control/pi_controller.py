@@ -8,6 +8,7 @@ node call this same class, so their commands are bit-identical.
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import dataclass
 from typing import Optional, Sequence, Union
 
@@ -123,7 +124,8 @@ class PIController:
         if not isinstance(settle_periods, (int, np.integer)) or isinstance(settle_periods, bool) or settle_periods < 1:
             raise ValueError(f"settle_periods must be an int >= 1, got {settle_periods!r}")
         self.settle_periods = int(settle_periods)
-        self._setpoints: list[np.ndarray] = []   # the last settle_periods + 1 setpoints
+        self._has_deadband = bool((self.deadband > 0.0).any())
+        self._setpoints: deque[np.ndarray] = deque(maxlen=self.settle_periods + 1)   # the last setpoints
         self._i_term = np.zeros(n)
 
     @property
@@ -134,7 +136,7 @@ class PIController:
     def reset(self) -> None:
         """Clear the integral, the last command and the setpoint history."""
         self._i_term[:] = 0.0
-        self._setpoints = []
+        self._setpoints.clear()
 
     def compute(self, setpoint: ArrayLike, measured: ArrayLike, dt: float) -> np.ndarray:
         """One control step; returns the clamped (n,) command. See the class docstring."""
@@ -150,8 +152,8 @@ class PIController:
         if not np.isfinite(e).all():
             # State untouched: a bad sample must not poison the integral.
             raise ValueError(f"non-finite error: setpoint={r.tolist()} measured={y.tolist()}")
-        if np.any(self.deadband > 0.0):
-            self._setpoints = (self._setpoints + [r.copy()])[-(self.settle_periods + 1):]
+        if self._has_deadband:
+            self._setpoints.append(r.copy())
             holding = (len(self._setpoints) > self.settle_periods) & (np.abs(r - self._setpoints[0]) < self.deadband)
             d = np.where(holding, self.deadband, 0.0)
             e = np.sign(e) * np.maximum(np.abs(e) - d, 0.0)
