@@ -16,6 +16,8 @@ Figures (keys of --json):
   graph_lockstep_rtf_walk_recording  a whole one-step walk with recording, start-up and stop included
                                (summary.json real_time_factor)
   graph_startup_s              node processes started -> graph connected and first tick (recording run)
+  composed_*                   the same three graph figures and start-up with run_stack --compose events
+                               (the four nodes in one stack_container process, rclpy EventsExecutor)
   sweep_speedup_jobs2          wall time of a 4-cell sweep (slope-walk, 1 step) with --jobs 1 / --jobs 2
 
 Raw physics and the batch runner are timed in CPU seconds of this process
@@ -47,6 +49,7 @@ from sd2_common.fileio import atomic_write_text, replace_section  # noqa: E402
 BEGIN, END = "<!-- benchmark:begin -->", "<!-- benchmark:end -->"
 WALK = {"sim_node": {"slope_deg": 0.0, "seed": 0}, "adaptive_unit": {"mode": "off"}}
 STEP_TICKS = 2000
+COMPOSED = ("--compose", "events")
 
 
 def raw_physics(ticks: int) -> float:
@@ -140,6 +143,10 @@ def section(r: dict, quick: bool) -> str:
         ("graph, lockstep, running, recording MCAP", "", f"{r['graph_lockstep_rtf_recording']:.2f}"),
         ("graph, lockstep, one-step walk incl. start-up and stop, recording", "",
          f"{r['graph_lockstep_rtf_walk_recording']:.2f}"),
+        ("composed graph (`--compose events`), running, no bag", "", f"{r['composed_lockstep_rtf_running']:.2f}"),
+        ("composed graph, running, recording MCAP", "", f"{r['composed_lockstep_rtf_recording']:.2f}"),
+        ("composed graph, one-step walk incl. start-up and stop, recording", "",
+         f"{r['composed_lockstep_rtf_walk_recording']:.2f}"),
     ]
     return "\n".join([
         BEGIN, "## All figures from one run: scripts/benchmark.py", "",
@@ -154,7 +161,8 @@ def section(r: dict, quick: bool) -> str:
         f"(samples: raw {', '.join(f'{x:,.0f}' for x in r['raw_physics_samples'])}; "
         f"batch {', '.join(f'{x:,.0f}' for x in r['batch_samples'])})",
         f"- graph start-up (node processes started to the first tick, recording): "
-        f"**{r['graph_startup_s']:.2f} s**; stop {r['graph_stop_s']:.2f} s",
+        f"**{r['graph_startup_s']:.2f} s** (a process per node), **{r['composed_startup_s']:.2f} s** (composed); "
+        f"stop {r['graph_stop_s']:.2f} s",
         f"- sweep of {r['sweep_cells']} one-step walks: {r['sweep_wall_jobs1_s']:.1f} s with --jobs 1, "
         f"{r['sweep_wall_jobs2_s']:.1f} s with --jobs 2: speed-up **{r['sweep_speedup_jobs2']:.2f}**",
         "", "![benchmark](figures/benchmark.png)", END])
@@ -164,11 +172,14 @@ def figure(r: dict, path: Path) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    names = ["raw physics", "batch runner", "graph running", "graph running\n+ MCAP", "graph 1-step walk\n+ MCAP"]
+    names = ["raw physics", "batch runner", "graph running", "graph running\n+ MCAP", "graph 1-step walk\n+ MCAP",
+             "composed\nrunning", "composed\n+ MCAP", "composed 1-step\nwalk + MCAP"]
     rtf = [r["raw_physics_steps_per_s"] * 1e-3, r["batch_ticks_per_s"] * 0.028, r["graph_lockstep_rtf_running"],
-           r["graph_lockstep_rtf_recording"], r["graph_lockstep_rtf_walk_recording"]]
-    fig, ax = plt.subplots(figsize=(7, 3.5))
-    ax.bar(names, rtf, color=["0.5", "C0", "C1", "C1", "C2"])
+           r["graph_lockstep_rtf_recording"], r["graph_lockstep_rtf_walk_recording"],
+           r["composed_lockstep_rtf_running"], r["composed_lockstep_rtf_recording"],
+           r["composed_lockstep_rtf_walk_recording"]]
+    fig, ax = plt.subplots(figsize=(9, 3.5))
+    ax.bar(names, rtf, color=["0.5", "C0", "C1", "C1", "C2", "C3", "C3", "C4"])
     for i, v in enumerate(rtf):
         ax.text(i, v, f"{v:.1f}", ha="center", va="bottom", fontsize=8)
     ax.set_ylabel("real-time factor")
@@ -195,9 +206,18 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory(prefix="sd2_bench_") as td:
         tmp = Path(td)
         runs = 1 if a.quick else 3
-        rec = [graph_walk(1, True, tmp) for _ in range(runs)]
-        norec = [graph_walk(1, False, tmp) for _ in range(runs)]
+        rec, norec, crec, cnorec = [], [], [], []
+        for _ in range(runs):     # alternating, so a change of load hits both layouts alike
+            rec.append(graph_walk(1, True, tmp))
+            crec.append(graph_walk(1, True, tmp, COMPOSED))
+            norec.append(graph_walk(1, False, tmp))
+            cnorec.append(graph_walk(1, False, tmp, COMPOSED))
         med = lambda xs: float(np.median(xs))   # noqa: E731
+        r.update(composed_lockstep_rtf_running=med([x["rtf_running"] for x in cnorec]),
+                 composed_lockstep_rtf_recording=med([x["rtf_running"] for x in crec]),
+                 composed_lockstep_rtf_walk_recording=med([x["rtf_walk"] for x in crec]),
+                 composed_startup_s=med([x["startup_s"] for x in crec]),
+                 composed_runs={"recording": crec, "no_recording": cnorec})
         r.update(graph_lockstep_rtf_running=med([x["rtf_running"] for x in norec]),
                  graph_lockstep_rtf_recording=med([x["rtf_running"] for x in rec]),
                  graph_lockstep_rtf_walk_recording=med([x["rtf_walk"] for x in rec]),
@@ -207,6 +227,9 @@ def main(argv=None) -> int:
         print(f"graph: running RTF {r['graph_lockstep_rtf_running']:.2f} (no bag), "
               f"{r['graph_lockstep_rtf_recording']:.2f} (recording); one-step walk RTF "
               f"{r['graph_lockstep_rtf_walk_recording']:.2f}; start-up {r['graph_startup_s']:.2f} s", flush=True)
+        print(f"composed: running RTF {r['composed_lockstep_rtf_running']:.2f} (no bag), "
+              f"{r['composed_lockstep_rtf_recording']:.2f} (recording); one-step walk RTF "
+              f"{r['composed_lockstep_rtf_walk_recording']:.2f}; start-up {r['composed_startup_s']:.2f} s", flush=True)
         r.update(sweep_speedup(tmp, seeds=2 if a.quick else 4))
         print(f"sweep: {r['sweep_wall_jobs1_s']:.1f} s (jobs 1) / {r['sweep_wall_jobs2_s']:.1f} s (jobs 2) = "
               f"{r['sweep_speedup_jobs2']:.2f}", flush=True)

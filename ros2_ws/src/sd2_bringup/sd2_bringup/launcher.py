@@ -274,8 +274,8 @@ class Stack:
                 break
             if time.monotonic() > end:
                 raise LaunchError(f"graph not connected after {timeout:.0f} s: subscribers (have, want) {missing}")
-            self.spin_for(0.1)
-        self.spin_for(0.5)   # let the publishers' side of the matching settle
+            self.spin_for(0.025)
+        self.spin_for(0.2)   # the publishers' side of the matching (a lost first state costs a 2 s re-send)
 
     def start_recorder(self, params_file: Path) -> None:
         self.recorder = self.group.start("recorder", params_file, (
@@ -369,7 +369,7 @@ class Stack:
                      for t in want)
             if ok:
                 return
-            self.spin_for(0.1)
+            self.spin_for(0.025)
         raise LaunchError("the recorder did not subscribe to every topic in time")
 
     def _watch(self, ep: Episode) -> str:
