@@ -389,7 +389,7 @@ def _e5_seed(job):
         if r["fell"] or not r["converged"]:
             break
         neurons = n_out
-        g = res[0].memory.current_gait
+        g = res[0].walker.current_gait
         gait_file = str(tmp / f"e5_{s}_{i}" / "learned_pp2.yaml")
         import yaml
         d = g.to_dict()

@@ -7,8 +7,7 @@ import numpy as np
 import pytest
 
 from sd2_bringup.monitor import RunMonitor
-from sd2_control.gait import Gait, GaitMemory, GaitStateData
-from sd2_control.sequencer import GaitSequencer, SequencerConfig
+from sd2_control.gait import Gait, GaitLibrary, GaitStateData, GaitWalker, WalkerConfig
 from sd2_learning.adaptive_unit import AdaptiveUnit, AUParams
 from sd2_learning.driver import DriverConfig, LearningDriver
 
@@ -82,13 +81,13 @@ def test_sequencer_holds_the_pp_once_reached_and_from_start():
     for k in range(8):
         pps[k, 0] = 0.01 * k
     g = Gait(name="level", pps=pps, setpoints_per_phase=N)
-    seq = GaitSequencer(GaitMemory(g), SequencerConfig(hold_pp=2))
+    seq = GaitWalker(GaitLibrary(g), WalkerConfig(hold_pp=2))
     out = [seq.tick() for _ in range(4 * N)]
     held = [s for _, s in out if s.holding]
     assert held and all(s.pp == 2 for s in held)
     assert out[2 * N - 1][1].phase == 2 and not out[2 * N - 1][1].holding     # PP2 emitted walking
     assert all(q[0] == pytest.approx(0.02) for q, s in out[2 * N:])
-    seq2 = GaitSequencer(GaitMemory(g), SequencerConfig(hold_pp=5, hold_from_start=True))
+    seq2 = GaitWalker(GaitLibrary(g), WalkerConfig(hold_pp=5, hold_from_start=True))
     q, s = seq2.tick()
     assert s.holding and s.pp == 5 and q[0] == pytest.approx(0.05)
 

@@ -212,8 +212,8 @@ def test_fuzz_gait_memory(tmp_path):
         js.publish(m)
         assert h.until(lambda: len(h.got["/joint_setpoints"]) >= 1)
         from sd2_control.config import gait_from_params
-        _, seq = gait_from_params({})
-        q0, _ = seq.tick()
+        _, walker = gait_from_params({})
+        q0, _ = walker.tick()
         assert np.array_equal(np.array(h.got["/joint_setpoints"][0].position), q0), "a bad correction was applied"
         js.publish(m)                                # re-sent: the same setpoint and gait state again
         assert h.until(lambda: len(h.got["/joint_setpoints"]) >= 2 and len(h.got["/gait_state"]) >= 2)

@@ -1,4 +1,4 @@
-"""Gait interpolation and the gait memory (walk, hold, corrections, storage)."""
+"""Gait interpolation, the gait library (storage) and the walker (walk, hold, corrections)."""
 import json
 import math
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from sd2_common.robot import JOINT_NAMES
-from sd2_control.gait import Gait, GaitMemory, GaitMemoryConfig, mirror_pp
+from sd2_control.gait import Gait, GaitLibrary, GaitWalker, mirror_pp
 
 N = 250
 
@@ -21,7 +21,11 @@ def level_gait(**kw) -> Gait:
     return Gait(name="level", pps=made_up_pps(), slope_deg=0.0, **kw)
 
 
-def walk_to(mem: GaitMemory, phase: int, index: int):
+def walker(gait: Gait, **kw) -> GaitWalker:
+    return GaitWalker(GaitLibrary(gait, **kw))
+
+
+def walk_to(mem: GaitWalker, phase: int, index: int):
     """Advance until the next setpoint to be emitted is (phase, index)."""
     while not (mem.phase == phase and mem.setpoint_index == index):
         mem.advance()
@@ -106,10 +110,9 @@ def test_df_bal_trace_round_trip_yaml_and_memory(tmp_path):
     assert back.equals(g)
     np.testing.assert_array_equal(back.df_bal_trace[0], trace[0])
     assert math.isnan(back.df_bal_trace[2, 7])
-    mem = GaitMemory(g)
     path = tmp_path / "mem.yaml"
-    mem.save(path)
-    loaded = GaitMemory.load(path).level_gait.df_bal_trace
+    GaitLibrary(g).save(path)
+    loaded = GaitLibrary.load(path).level_gait.df_bal_trace
     np.testing.assert_array_equal(loaded[np.isfinite(trace)], trace[np.isfinite(trace)])
     bad = dict(d, df_bal_trace_n=d["df_bal_trace_n"][:7])
     with pytest.raises(ValueError, match="df_bal_trace"):
@@ -118,8 +121,8 @@ def test_df_bal_trace_round_trip_yaml_and_memory(tmp_path):
 
 # -- walking ---------------------------------------------------------------------
 def test_walk_2000_setpoints_per_step_and_step_count():
-    mem = GaitMemory(level_gait())
-    g = mem.level_gait
+    mem = walker(level_gait())
+    g = mem.library.level_gait
     seen_ends = []
     for k in range(2 * 8 * N):
         q, st = mem.advance()
@@ -137,8 +140,8 @@ def test_walk_2000_setpoints_per_step_and_step_count():
 
 
 def test_hold_and_release():
-    mem = GaitMemory(level_gait())
-    g = mem.level_gait
+    mem = walker(level_gait())
+    g = mem.library.level_gait
     walk_to(mem, 3, 0)  # PP2 just reached
     mem.hold(2)
     for _ in range(5):
@@ -153,7 +156,7 @@ def test_hold_and_release():
 
 
 def test_static_correction_moves_held_setpoint_by_delta():
-    mem = GaitMemory(level_gait())
+    mem = walker(level_gait())
     walk_to(mem, 3, 0)
     mem.hold(2)
     q0, _ = mem.advance()
@@ -169,15 +172,15 @@ def test_static_correction_moves_held_setpoint_by_delta():
     assert not mem.apply_correction(2, delta, "static")
     assert mem.counts.rejected["static_not_holding_this_pp"] == 2 and mem.counts.accepted == 2
     # the stored level gait is untouched (working copy)
-    np.testing.assert_array_equal(mem.level_gait.pps[2], made_up_pps()[2])
+    np.testing.assert_array_equal(mem.library.level_gait.pps[2], made_up_pps()[2])
     # after release the walk continues from the corrected, held posture
     q, st = mem.advance()
     np.testing.assert_allclose(q, (1 - 1 / N) * (q0 - delta) + (1 / N) * mem.current_gait.pps[3], atol=1e-15)
 
 
 def test_pseudo_dynamic_offset_applied_faded_and_stored():
-    mem = GaitMemory(level_gait())
-    g = mem.level_gait
+    mem = walker(level_gait())
+    g = mem.library.level_gait
     walk_to(mem, 2, 0)  # phase 2 moves towards PP2
     d1 = np.array([0.02, 0, 0, 0, 0.02, 0, 0, 0])
     d2 = np.array([0, 0, -0.02, 0, 0, 0, 0, 0])
@@ -222,7 +225,7 @@ def test_trajectory_continuous_with_pseudo_dynamic_corrections():
     # Random first-half corrections on every setpoint for 3 rounds: the only jumps
     # between consecutive setpoints are one interpolation step plus one correction
     # (|delta| <= 1e-3) plus a fade step; storing D into the PP adds no jump.
-    mem = GaitMemory(level_gait())
+    mem = walker(level_gait())
     rng = np.random.Generator(np.random.PCG64(11))
     pps = made_up_pps()
     plain = np.abs(np.diff(np.vstack([pps, pps[:1]]), axis=0)).max() / N
@@ -241,7 +244,7 @@ def test_trajectory_continuous_with_pseudo_dynamic_corrections():
 
 
 def test_select_for_slope_and_store_learned():
-    mem = GaitMemory(level_gait())
+    mem = walker(level_gait())
     assert mem.select_for_slope(3.0) == "level"
     walk_to(mem, 3, 0)
     mem.hold(2)
@@ -266,11 +269,11 @@ def test_select_for_slope_and_store_learned():
 
 
 def test_record_df_bal_averages_samples():
-    mem = GaitMemory(level_gait())
-    assert mem.df_bal is None
+    mem = walker(level_gait())
+    assert mem.library.df_bal is None
     assert mem.record_df_bal(2, [10.0, 12.0, 14.0]) == 12.0
     mem.record_df_bal(0, -3.5)
-    d = mem.df_bal
+    d = mem.library.df_bal
     assert d[2] == 12.0 and d[0] == -3.5 and math.isnan(d[5])
     assert mem.current_gait.df_bal[2] == 12.0
     with pytest.raises(ValueError):
@@ -281,34 +284,34 @@ def test_record_df_bal_averages_samples():
 
 @pytest.mark.parametrize("suffix", [".yaml", ".json"])
 def test_save_load_round_trip_exact(tmp_path, suffix):
-    mem = GaitMemory(level_gait(x_over_l_design=np.linspace(0.5, 1.5, 8)), config=GaitMemoryConfig(0.7))
+    mem = walker(level_gait(x_over_l_design=np.linspace(0.5, 1.5, 8)), slope_tol_deg=0.7)
     mem.record_df_bal(1, [1.0 / 3.0, 2.0 / 7.0])
     walk_to(mem, 2, 0)
     mem.hold(1)
     mem.apply_correction(1, made_up_pps(5)[0] * 1e-3, "static")
     mem.store_learned(5.0)
     path = tmp_path / f"memory{suffix}"
-    mem.save(path)
+    mem.library.save(path)
     assert [p.name for p in tmp_path.iterdir()] == [path.name]  # no temp file left
-    back = GaitMemory.load(path)
-    assert back.gait_names == mem.gait_names and back.config.slope_tol_deg == 0.7
-    for name in mem.gait_names:
-        assert back.get(name).equals(mem.get(name))
-        np.testing.assert_array_equal(back.get(name).pps, mem.get(name).pps)
+    back = GaitLibrary.load(path)
+    assert back.gait_names == mem.library.gait_names and back.slope_tol_deg == 0.7
+    for name in mem.library.gait_names:
+        assert back.get(name).equals(mem.library.get(name))
+        np.testing.assert_array_equal(back.get(name).pps, mem.library.get(name).pps)
     assert math.isnan(back.df_bal[0]) and back.df_bal[1] == (1.0 / 3.0 + 2.0 / 7.0) / 2
     with pytest.raises(ValueError):
-        mem.save(tmp_path / "memory.txt")
+        mem.library.save(tmp_path / "memory.txt")
 
 
 def test_memory_validation():
     with pytest.raises(ValueError):
-        GaitMemory(Gait(name="x", pps=np.zeros((8, 8)), learned=True, slope_deg=3.0))
+        GaitLibrary(Gait(name="x", pps=np.zeros((8, 8)), learned=True, slope_deg=3.0))
     with pytest.raises(ValueError):  # learned gait without a slope
-        GaitMemory(level_gait(), [Gait(name="s", pps=np.zeros((8, 8)), learned=True)])
+        GaitLibrary(level_gait(), [Gait(name="s", pps=np.zeros((8, 8)), learned=True)])
     with pytest.raises(ValueError):  # different setpoints per phase
-        GaitMemory(level_gait(), [Gait(name="s", pps=np.zeros((8, 8)), learned=True, slope_deg=1.0,
-                                       setpoints_per_phase=100)])
-    mem = GaitMemory(level_gait())
+        GaitLibrary(level_gait(), [Gait(name="s", pps=np.zeros((8, 8)), learned=True, slope_deg=1.0,
+                                        setpoints_per_phase=100)])
+    mem = walker(level_gait())
     with pytest.raises(ValueError):
         mem.apply_correction(2, np.zeros(7), "static")
     with pytest.raises(ValueError):
@@ -317,3 +320,18 @@ def test_memory_validation():
         mem.apply_correction(2, np.zeros(8), "dynamic")
     with pytest.raises(ValueError):
         mem.hold(8)
+
+
+def test_the_former_gait_memory_and_sequencer_names_walk_as_the_walker():
+    # GaitMemory / GaitSequencer (the API before the library/walker split) build the same walker.
+    from sd2_control.gait import GaitMemory, WalkerConfig
+    from sd2_control.sequencer import GaitSequencer, SequencerConfig
+    old = GaitSequencer(GaitMemory(level_gait()), SequencerConfig(hold_pp=2))
+    new = GaitWalker(GaitLibrary(level_gait()), WalkerConfig(hold_pp=2))
+    delta = np.full(8, 1e-3)
+    for k in range(3 * N):
+        args = (2, delta, "static") if k % 7 == 0 else ()
+        (q1, s1), (q2, s2) = old.tick(*args), new.tick(*args)
+        np.testing.assert_array_equal(q1, q2)
+        assert s1 == s2
+    assert old.counts == new.counts and old.rejected == new.rejected and new.holding == 2

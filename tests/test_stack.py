@@ -82,7 +82,12 @@ def test_lockstep_graph_is_bit_identical_to_batch(level_run):
     params = read_params_file(level_run / "params_walk.yaml")
     res = run_episode(params, max_ticks=2001, stop_steps=1, record=True)
     msgs = bag_messages(level_run, ["/foot_forces", "/joint_commands"])
-    graph = np.array([[m.left_toe, m.left_heel, m.right_toe, m.right_heel] for m in msgs["/foot_forces"]])
+    # A state the sim re-sent (no command within 2 s: a node slow to start under load) is
+    # recorded twice with one stamp; the batch runner has each tick once.
+    by_stamp = {}
+    for m in msgs["/foot_forces"]:
+        by_stamp.setdefault((m.header.stamp.sec, m.header.stamp.nanosec), m)
+    graph = np.array([[m.left_toe, m.left_heel, m.right_toe, m.right_heel] for m in by_stamp.values()])
     batch = res.trace["gauges"]
     n = min(len(graph), len(batch))
     assert n >= 1990

@@ -51,8 +51,8 @@ def prepare_episode(ep) -> Path:
     The robot in the home posture of the gait it will walk (PP0), unless given.
     """
     if not ep.params["sim_node"].get("initial_positions"):
-        _, seq = gait_from_params(ep.params["gait_memory"])
-        ep.params["sim_node"]["initial_positions"] = [float(x) for x in seq.memory.current_gait.pps[0]]
+        _, walker = gait_from_params(ep.params["gait_memory"])
+        ep.params["sim_node"]["initial_positions"] = [float(x) for x in walker.current_gait.pps[0]]
     return ep
 
 

@@ -21,7 +21,7 @@ from typing import Any, Callable, Mapping, Optional
 import numpy as np
 
 from sd2_control.config import gait_from_params, pi_from_params
-from sd2_control.sequencer import store_learned_gait
+from sd2_control.gait import store_learned_gait
 from sd2_learning.config import au_from_params
 from sd2_sim.config import sim_setup
 from sd2_sim.simulator import Simulator
@@ -34,9 +34,14 @@ class EpisodeResult:
     summary: dict
     monitor: RunMonitor
     driver: Any
-    memory: Any
+    walker: Any               # the gait walker (sd2_control.gait.GaitWalker) as the episode left it
     trace: dict = field(default_factory=dict)
     stop_reason: str = ""     # as the launcher's: fell, steps, converged, max_training_steps, max_sim_time
+
+    @property
+    def memory(self) -> Any:
+        """The walker under its former name (code written before the gait library/walker split)."""
+        return self.walker
 
 
 def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
@@ -52,8 +57,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     per-tick arrays. monitor: a RunMonitor to go on feeding (a scenario of
     several episodes, as the launcher's one monitor sees them); default a new one.
     """
-    gm_p, seq = gait_from_params(params.get("gait_memory"))
-    setup = sim_setup(params.get("sim_node"), q0_default=seq.memory.current_gait.pps[0])
+    gm_p, walker = gait_from_params(params.get("gait_memory"))
+    setup = sim_setup(params.get("sim_node"), q0_default=walker.current_gait.pps[0])
     sim = Simulator(setup.robot, seed=setup.seed)
     obs = sim.reset(setup.terrain, setup.q0, setup.x0, seed=setup.seed)
     pi_p, pi, _ = pi_from_params(params.get("pi_controller"))
@@ -63,9 +68,9 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     # Time as the graph stamps it: integer ns, offset + k * period (no float drift).
     offset_ns = int(round(t0 * 1e9))
     period_ns = int(round(setup.robot.control_period * 1e9))
-    n = seq.memory.setpoints_per_phase
+    n = walker.setpoints_per_phase
     monitor = RunMonitor(n) if monitor is None else monitor
-    level = seq.memory.level_gait
+    level = walker.library.level_gait
     monitor.set_reference(level.x_over_l_level, level.support_margin_level_m)
     if driver.config.mode == "static":
         monitor.start_round(round_number, driver.config.pp, t0)
@@ -91,8 +96,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
             monitor.on_training_step(t, obs.gauges, gs_prev.phase, dec,
                                      converged=res.round_converged if res.round_over else None,
                                      round_over=res.done or res.round_over)
-        q_sp, gs = seq.tick(res.correction_pp, res.correction_delta,
-                            res.correction_mode or "static", res.request, res.request_pp)
+        q_sp, gs = walker.tick(res.correction_pp, res.correction_delta,
+                               res.correction_mode or "static", res.request, res.request_pp)
         if driver.done:
             # The round's last training step: its correction is in the gait
             # memory; the launcher stops the graph on this step's message.
@@ -116,11 +121,11 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     # the gait memory stores a learned gait under its slope.
     if driver.config.mode != "off" and au_p["neurons_out"]:
         driver.au.save(au_p["neurons_out"])
-    store_learned_gait(seq.memory, gm_p["slope_deg"], gm_p["learned_gaits_file"])
+    store_learned_gait(walker, gm_p["slope_deg"], gm_p["learned_gaits_file"])
     summary = monitor.summary()
     summary["slope_deg"] = setup.terrain.slope_deg
     trace = {k: np.asarray(v) for k, v in rec.items()} if record else {}
-    return EpisodeResult(summary, monitor, driver, seq.memory, trace, stop_reason)
+    return EpisodeResult(summary, monitor, driver, walker, trace, stop_reason)
 
 
 def run_scenario(episodes, progress=None, record: bool = False,

@@ -276,12 +276,12 @@ class Stack:
 
     # ---- one episode
     def run_episode(self, ep: Episode) -> dict:
-        _, seq = gait_from_params(ep.params["gait_memory"])
-        level = seq.memory.level_gait
+        _, walker = gait_from_params(ep.params["gait_memory"])
+        level = walker.library.level_gait
         self.monitor.set_reference(level.x_over_l_level, level.support_margin_level_m)
         if not ep.params["sim_node"].get("initial_positions"):
             # The robot starts in the home posture of the gait it will walk (PP0).
-            ep.params["sim_node"]["initial_positions"] = [float(x) for x in seq.memory.current_gait.pps[0]]
+            ep.params["sim_node"]["initial_positions"] = [float(x) for x in walker.current_gait.pps[0]]
         pfile = self.out / f"params{('_' + ep.label) if ep.label else ''}.yaml"
         write_params_file(ep.params, pfile)
         wall_launch = time.monotonic()

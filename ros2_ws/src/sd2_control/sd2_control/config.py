@@ -10,9 +10,8 @@ import numpy as np
 
 from sd2_common.params import ParamSpec, resolve
 
-from .gait import Gait, GaitMemory, GaitMemoryConfig, load_yaml
+from .gait import Gait, GaitLibrary, GaitWalker, WalkerConfig, load_yaml
 from .pi_controller import ANTIWINDUP_STRATEGIES, InputWatchdog, PIController
-from .sequencer import GaitSequencer, SequencerConfig
 
 PI_SPECS: dict[str, ParamSpec] = {
     # Tuned on the level gait with the N = 700 gearbox (docs/gait.md): stiff hips
@@ -102,18 +101,12 @@ def pi_from_params(values: Mapping[str, Any] | None) -> tuple[dict, PIController
     return p, pi, InputWatchdog(timeout=p["joint_state_timeout"])
 
 
-def gait_from_params(values: Mapping[str, Any] | None) -> tuple[dict, GaitSequencer]:
+def gait_from_params(values: Mapping[str, Any] | None) -> tuple[dict, GaitWalker]:
     p = resolve(GAIT_SPECS, values, "gait_memory")
-    level = load_gait(p["gait_file"])
-    memory = GaitMemory(level, config=GaitMemoryConfig(untrained_prior=p["untrained_prior"]))
+    library = GaitLibrary(load_gait(p["gait_file"]))
     lf = p["learned_gaits_file"]
     if lf and os.path.exists(lf):
-        stored = GaitMemory.load(lf)
-        for name in stored.gait_names:
-            g = stored.get(name)
-            if g.learned:
-                memory._put(g)  # noqa: SLF001 - same package
-    if not math.isnan(p["slope_deg"]):
-        memory.select(memory.select_for_slope(p["slope_deg"]), reset_walk=True)
-    seq = GaitSequencer(memory, SequencerConfig(p["hold_pp"], p["hold_after_steps"], p["hold_from_start"]))
-    return p, seq
+        library.store_learned_from(GaitLibrary.load(lf))
+    gait = None if math.isnan(p["slope_deg"]) else library.nearest(p["slope_deg"])
+    config = WalkerConfig(p["hold_pp"], p["hold_after_steps"], p["hold_from_start"], p["untrained_prior"])
+    return p, GaitWalker(library, config, gait)

@@ -1,8 +1,10 @@
-"""The static gait of 8 primitive points (paper section 2.2) and the gait memory.
+"""The static gait of 8 primitive points (paper section 2.2), the gait library and the walker.
 
 A step has 8 phases; phase k (1..8) moves linearly in joint space from
 PP(k-1) to PP(k mod 8); ``pps[k]`` is PP k, PP0 ends phase 8. Joint order and
-signs are those of docs/conventions.md. No ROS here: the batch runner and the
+signs are those of docs/conventions.md. ``GaitLibrary`` stores gaits by name
+and reads and writes their file; ``GaitWalker`` walks one of them (phase,
+setpoints, holds, corrections). No ROS here: the batch runner and the
 gait-memory node share this code.
 """
 from __future__ import annotations
@@ -279,9 +281,31 @@ class GaitStateData:
     holding: bool
 
 
+# Hold/release requests of the sensor unit (= sd2_msgs/PPCorrection REQUEST_*).
+REQUEST_NONE, REQUEST_HOLD, REQUEST_RELEASE = 0, 1, 2
+
+
+@dataclass
+class WalkerConfig:
+    """How a GaitWalker walks: where it stops and holds (static learning), and the climb's prior."""
+
+    hold_pp: int = -1            # -1: walk; 0..7: stop at this PP and hold it (static learning)
+    hold_after_steps: int = 0    # complete steps walked before the PP is held
+    hold_from_start: bool = False  # hold hold_pp from the first setpoint (robot placed in that posture)
+    untrained_prior: bool = True  # climb: an untrained PP starts from the last trained PP's correction
+
+    def __post_init__(self) -> None:
+        if not -1 <= int(self.hold_pp) <= 7:
+            raise ValueError(f"hold_pp must be -1 (walk) or 0..7, got {self.hold_pp}")
+        if int(self.hold_after_steps) < 0:
+            raise ValueError("hold_after_steps must be >= 0")
+
+
 @dataclass
 class GaitMemoryConfig:
-    slope_tol_deg: float = 0.5  # select_for_slope: a learned gait within this of the slope is used
+    """Settings of the GaitMemory compatibility wrapper (library tolerance and the walker's prior)."""
+
+    slope_tol_deg: float = 0.5  # GaitLibrary.nearest: a learned gait within this of the slope is used
     untrained_prior: bool = True  # climb: an untrained PP starts from the last trained PP's correction
 
 
@@ -295,59 +319,55 @@ class _CorrectionCounts:
         return False
 
 
-class GaitMemory:
-    """The paper's gait memory.
+class GaitLibrary:
+    """The paper's gait memory as storage: gaits by name, and their file.
 
-    Stored gaits (one designed level gait, learned gaits keyed by slope), a
-    working copy being walked and corrected, and the position in the walk.
-
-    Position semantics: ``advance()`` emits the setpoint at the current
-    position and then moves on. A correction applies from the next emitted
-    setpoint (lockstep order: force reading at t -> correction for t ->
-    setpoint for t).
-
-    Each phase starts from the posture actually reached at the end of the
-    previous phase. Without corrections that is PP(k-1) exactly; with a
-    pseudo-dynamic correction stored into PP k at the end of phase k, phase
-    k+1 still starts from the old PP k (reached because the offset faded to
-    zero), so the joint trajectory never jumps; the stored PP takes effect
-    from the next round on.
+    One designed level gait and learned gaits keyed by the slope they were
+    learned on (paper, end of section 3.3); every gait has the same number of
+    setpoints per phase. ``get`` hands out copies, ``store`` keeps a copy: a
+    walk never changes a stored gait behind the library's back.
     """
 
-    def __init__(
-        self,
-        level_gait: Gait,
-        learned_gaits: Iterable[Gait] = (),
-        config: Optional[GaitMemoryConfig] = None,
-    ) -> None:
-        self.config = config or GaitMemoryConfig()
-        if not math.isfinite(self.config.slope_tol_deg) or self.config.slope_tol_deg < 0.0:
-            raise ValueError(f"slope_tol_deg must be finite and >= 0, got {self.config.slope_tol_deg}")
+    def __init__(self, level_gait: Gait, learned_gaits: Iterable[Gait] = (), slope_tol_deg: float = 0.5) -> None:
+        if not math.isfinite(slope_tol_deg) or slope_tol_deg < 0.0:
+            raise ValueError(f"slope_tol_deg must be finite and >= 0, got {slope_tol_deg}")
         if level_gait.learned:
             raise ValueError(f"level gait {level_gait.name!r} is marked learned; it must be the designed gait")
+        self.slope_tol_deg = float(slope_tol_deg)
         self._n = level_gait.setpoints_per_phase
         self._gaits: dict[str, Gait] = {}
         self.level_name = level_gait.name
         self._put(level_gait)
         for g in learned_gaits:
-            if not g.learned or math.isnan(g.slope_deg):
-                raise ValueError(f"gait {g.name!r}: learned gaits need learned=True and a slope_deg")
             if g.name in self._gaits:
                 raise ValueError(f"duplicate gait name {g.name!r}")
-            self._put(g)
-        self._current = self._gaits[self.level_name].copy()
-        self._current_source = self.level_name
-        self._base = self._current.pps.copy()
-        self.counts = _CorrectionCounts()
-        self.reset_walk()
+            self.store(g)
 
-    # -- stored gaits -------------------------------------------------------
     def _put(self, gait: Gait) -> None:
         if gait.setpoints_per_phase != self._n:
             raise ValueError(
                 f"gait {gait.name!r} has {gait.setpoints_per_phase} setpoints per phase, memory uses {self._n}"
             )
         self._gaits[gait.name] = gait.copy()
+
+    def store(self, gait: Gait) -> None:
+        """Keep a copy of a learned gait, replacing a stored one of the same name."""
+        if not gait.learned or math.isnan(gait.slope_deg):
+            raise ValueError(f"gait {gait.name!r}: learned gaits need learned=True and a slope_deg")
+        if gait.name == self.level_name:
+            raise ValueError("a learned gait cannot replace the level gait")
+        self._put(gait)
+
+    def store_learned_from(self, other: "GaitLibrary") -> None:
+        """Store every learned gait of ``other`` (e.g. a learned_gaits_file) here."""
+        for name in other.gait_names:
+            g = other.get(name)
+            if g.learned:
+                self.store(g)
+
+    @property
+    def setpoints_per_phase(self) -> int:
+        return self._n
 
     @property
     def gait_names(self) -> list[str]:
@@ -364,15 +384,116 @@ class GaitMemory:
         return self.get(self.level_name)
 
     @property
-    def current_gait(self) -> Gait:
-        """Return a copy of the working gait (with the corrections stored so far)."""
-        return self._current.copy()
-
-    @property
     def df_bal(self) -> Optional[np.ndarray]:
         """Level-ground df per PP (N), NaN where not recorded; None if never recorded."""
         d = self._gaits[self.level_name].df_bal
         return None if d is None else d.copy()
+
+    def nearest(self, slope_deg: float, tol_deg: Optional[float] = None) -> str:
+        """Name the learned gait nearest to ``slope_deg`` if within tol, else the level gait.
+
+        Paper, end of section 3.3; tol defaults to ``slope_tol_deg``.
+        """
+        if not math.isfinite(slope_deg):
+            raise ValueError(f"slope_deg must be finite, got {slope_deg}")
+        tol = self.slope_tol_deg if tol_deg is None else tol_deg
+        if not math.isfinite(tol) or tol < 0.0:
+            raise ValueError(f"tol_deg must be finite and >= 0, got {tol}")
+        best, best_err = self.level_name, math.inf
+        for g in self._gaits.values():
+            if g.learned and abs(g.slope_deg - slope_deg) <= tol and abs(g.slope_deg - slope_deg) < best_err:
+                best, best_err = g.name, abs(g.slope_deg - slope_deg)
+        return best
+
+    def record_df_bal(self, pp: int, df: Union[float, ArrayLike]) -> float:
+        """Store the mean of the level-ground df samples for ``pp`` into the level gait; return it."""
+        pp = _check_int(pp, 0, 7, "pp")
+        samples = np.atleast_1d(np.asarray(df, dtype=float))
+        if samples.ndim != 1 or samples.size == 0 or not np.all(np.isfinite(samples)):
+            raise ValueError(f"df must be a finite number or a non-empty 1-D list of them, got {df!r}")
+        mean = float(samples.mean())
+        g = self._gaits[self.level_name]
+        if g.df_bal is None:
+            g.df_bal = np.full(N_PPS, math.nan)
+        g.df_bal[pp] = mean
+        return mean
+
+    # -- persistence ----------------------------------------------------------
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "format": "sd2_gait_memory",
+            "version": 1,
+            "level_gait": self.level_name,
+            "slope_tol_deg": self.slope_tol_deg,
+            "gaits": [g.to_dict() for g in self._gaits.values()],
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "GaitLibrary":
+        if d.get("format") != "sd2_gait_memory" or d.get("version") != 1:
+            raise ValueError(f"not an sd2_gait_memory version 1 document: {d.get('format')!r} {d.get('version')!r}")
+        gaits = [Gait.from_dict(g) for g in d["gaits"]]
+        level = [g for g in gaits if g.name == d["level_gait"]]
+        if len(level) != 1:
+            raise ValueError(f"level gait {d['level_gait']!r} not found exactly once")
+        others = [g for g in gaits if g.name != d["level_gait"]]
+        return cls(level[0], others, float(d.get("slope_tol_deg", 0.5)))
+
+    def save(self, path: Union[str, Path]) -> None:
+        """Write YAML (.yaml/.yml) or JSON (.json) atomically (temp file + os.replace)."""
+        path = Path(path)
+        atomic_write_text(path, _dump(self.to_dict(), path))
+
+    @classmethod
+    def load(cls, path: Union[str, Path]) -> "GaitLibrary":
+        path = Path(path)
+        text = path.read_text(encoding="utf-8")
+        data = json.loads(text) if _fmt(path) == "json" else load_yaml(text)
+        return cls.from_dict(data)
+
+
+class GaitWalker:
+    """The walk through one gait of a GaitLibrary: phase, setpoints, holds and corrections.
+
+    A working copy of the selected gait is walked and corrected; the
+    library's copy changes only through ``store_learned``. One ``tick`` per
+    setpoint: apply the adaptive unit's correction for t (if any), then
+    emit the setpoint for t and its gait state, and hold ``config.hold_pp``
+    once it has been reached (static learning).
+
+    Position semantics: ``advance()`` emits the setpoint at the current
+    position and then moves on. A correction applies from the next emitted
+    setpoint (lockstep order: force reading at t -> correction for t ->
+    setpoint for t).
+
+    Each phase starts from the posture actually reached at the end of the
+    previous phase. Without corrections that is PP(k-1) exactly; with a
+    pseudo-dynamic correction stored into PP k at the end of phase k, phase
+    k+1 still starts from the old PP k (reached because the offset faded to
+    zero), so the joint trajectory never jumps; the stored PP takes effect
+    from the next round on.
+    """
+
+    def __init__(self, library: GaitLibrary, config: Optional[WalkerConfig] = None,
+                 gait: Optional[str] = None) -> None:
+        """Walk stored gait ``gait`` (default: the level gait) from its PP0."""
+        self.library = library
+        self.config = config or WalkerConfig()
+        self._n = library.setpoints_per_phase
+        self._current_source = library.level_name if gait is None else gait
+        self._current = library.get(self._current_source)
+        self._base = self._current.pps.copy()
+        self.counts = _CorrectionCounts()
+        self.rejected = 0            # corrections and requests refused by tick/apply
+        self.reset_walk()
+        if self.config.hold_from_start and self.config.hold_pp >= 0:
+            self.hold(self.config.hold_pp)
+
+    # -- the gait walked --------------------------------------------------------
+    @property
+    def current_gait(self) -> Gait:
+        """Return a copy of the working gait (with the corrections stored so far)."""
+        return self._current.copy()
 
     def select(self, name: str, reset_walk: bool = False) -> None:
         """Walk with a copy of stored gait ``name``.
@@ -380,7 +501,7 @@ class GaitMemory:
         The current phase continues from the posture reached; a pending
         pseudo-dynamic offset is dropped.
         """
-        self._current = self.get(name)
+        self._current = self.library.get(name)
         self._current_source = name
         self._base = self._current.pps.copy()
         self._offset[:] = 0.0
@@ -388,56 +509,38 @@ class GaitMemory:
             self.reset_walk()
 
     def select_for_slope(self, slope_deg: float, tol_deg: Optional[float] = None) -> str:
-        """Use the learned gait nearest to ``slope_deg`` if within tol, else the level gait (paper end of section 3.3).
-
-        Returns the selected name.
-        """
-        if not math.isfinite(slope_deg):
-            raise ValueError(f"slope_deg must be finite, got {slope_deg}")
-        tol = self.config.slope_tol_deg if tol_deg is None else tol_deg
-        if not math.isfinite(tol) or tol < 0.0:
-            raise ValueError(f"tol_deg must be finite and >= 0, got {tol}")
-        best, best_err = self.level_name, math.inf
-        for g in self._gaits.values():
-            if g.learned and abs(g.slope_deg - slope_deg) <= tol and abs(g.slope_deg - slope_deg) < best_err:
-                best, best_err = g.name, abs(g.slope_deg - slope_deg)
+        """Walk with the library's gait for ``slope_deg`` (GaitLibrary.nearest); return its name."""
+        best = self.library.nearest(slope_deg, tol_deg)
         self.select(best)
         return best
 
     def store_learned(self, slope_deg: float, name: Optional[str] = None) -> str:
-        """Save the working gait as a learned gait for ``slope_deg``; return its name.
+        """Store the working gait in the library as a learned gait for ``slope_deg``; return its name.
 
         The stored corrections, not a pending offset; the walk goes on with it.
         """
         if not math.isfinite(slope_deg):
             raise ValueError(f"slope_deg must be finite, got {slope_deg}")
         name = name or f"slope_{slope_deg:+.1f}deg"
-        if name == self.level_name:
+        if name == self.library.level_name:
             raise ValueError("a learned gait cannot replace the level gait")
         self._current.name = name
         self._current.learned = True
         self._current.slope_deg = float(slope_deg)
-        self._put(self._current)
+        self.library.store(self._current)
         self._current_source = name
         return name
 
     def record_df_bal(self, pp: int, df: Union[float, ArrayLike]) -> float:
-        """Store the mean of the level-ground df samples for ``pp`` into the level gait; return it.
+        """Record level-ground df samples for ``pp`` in the library (GaitLibrary.record_df_bal); return the mean.
 
         The working copy gets it too if it is the level gait.
         """
-        pp = _check_int(pp, 0, 7, "pp")
-        samples = np.atleast_1d(np.asarray(df, dtype=float))
-        if samples.ndim != 1 or samples.size == 0 or not np.all(np.isfinite(samples)):
-            raise ValueError(f"df must be a finite number or a non-empty 1-D list of them, got {df!r}")
-        mean = float(samples.mean())
-        targets = [self._gaits[self.level_name]]
-        if self._current_source == self.level_name:
-            targets.append(self._current)
-        for g in targets:
-            if g.df_bal is None:
-                g.df_bal = np.full(N_PPS, math.nan)
-            g.df_bal[pp] = mean
+        mean = self.library.record_df_bal(pp, df)
+        if self._current_source == self.library.level_name:
+            if self._current.df_bal is None:
+                self._current.df_bal = np.full(N_PPS, math.nan)
+            self._current.df_bal[pp] = mean
         return mean
 
     # -- the walk -----------------------------------------------------------
@@ -621,38 +724,71 @@ class GaitMemory:
             self._index = i + 1
         return q, self._state(target_pp, phase, i, False)
 
-    # -- persistence ----------------------------------------------------------
-    def to_dict(self) -> dict[str, Any]:
-        return {
-            "format": "sd2_gait_memory",
-            "version": 1,
-            "level_gait": self.level_name,
-            "slope_tol_deg": self.config.slope_tol_deg,
-            "gaits": [g.to_dict() for g in self._gaits.values()],
-        }
+    # -- one tick: corrections, setpoint, scheduled hold ------------------------
+    def apply(self, correction_pp: int = -1, delta: Optional[np.ndarray] = None,
+              mode: str = "static", request: int = REQUEST_NONE, request_pp: int = -1) -> None:
+        """Apply one correction of the adaptive unit for this tick.
 
-    @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> "GaitMemory":
-        if d.get("format") != "sd2_gait_memory" or d.get("version") != 1:
-            raise ValueError(f"not an sd2_gait_memory version 1 document: {d.get('format')!r} {d.get('version')!r}")
-        gaits = [Gait.from_dict(g) for g in d["gaits"]]
-        level = [g for g in gaits if g.name == d["level_gait"]]
-        if len(level) != 1:
-            raise ValueError(f"level gait {d['level_gait']!r} not found exactly once")
-        others = [g for g in gaits if g.name != d["level_gait"]]
-        return cls(level[0], others, GaitMemoryConfig(slope_tol_deg=float(d.get("slope_tol_deg", 0.5))))
+        The joint change first (an all-zero delta means no change), then a
+        hold/release request of the sensor unit (climb), both about the same
+        held PP; a refusal is counted in ``rejected``.
+        """
+        if correction_pp >= 0 and delta is not None and np.any(np.asarray(delta) != 0.0):
+            if not self.apply_correction(correction_pp, delta, mode):
+                self.rejected += 1
+        if request == REQUEST_HOLD:
+            ok = self.request_hold(request_pp)
+        elif request == REQUEST_RELEASE:
+            ok = self.request_release(request_pp)
+        elif request == REQUEST_NONE:
+            ok = True
+        else:
+            ok = self.counts.reject("unknown_request")
+        if not ok:
+            self.rejected += 1
 
-    def save(self, path: Union[str, Path]) -> None:
-        """Write YAML (.yaml/.yml) or JSON (.json) atomically (temp file + os.replace)."""
-        path = Path(path)
-        atomic_write_text(path, _dump(self.to_dict(), path))
+    def tick(self, correction_pp: int = -1, delta: Optional[np.ndarray] = None,
+             mode: str = "static", request: int = REQUEST_NONE,
+             request_pp: int = -1) -> tuple[np.ndarray, GaitStateData]:
+        """Apply this tick's correction, emit its setpoint and gait state, hold ``config.hold_pp`` once reached."""
+        self.apply(correction_pp, delta, mode, request, request_pp)
+        q, gs = self.advance()
+        c = self.config
+        if (c.hold_pp >= 0 and self._hold_pp is None and not gs.holding
+                and gs.phase == pp_to_phase(c.hold_pp)
+                and gs.setpoint_index == gs.setpoints_per_phase - 1
+                and gs.step_count >= c.hold_after_steps):
+            # PP hold_pp has just been emitted: keep emitting it from now on.
+            self.hold(c.hold_pp)
+        return q, gs
 
-    @classmethod
-    def load(cls, path: Union[str, Path]) -> "GaitMemory":
-        path = Path(path)
-        text = path.read_text(encoding="utf-8")
-        data = json.loads(text) if _fmt(path) == "json" else load_yaml(text)
-        return cls.from_dict(data)
+
+def store_learned_gait(walker: GaitWalker, slope_deg: float, path: str) -> str:
+    """Store the corrected gait under the slope it was learned on, in ``path``; say what was done.
+
+    Paper, end of section 3.3: only when the slope is known and corrections
+    were applied.
+    """
+    if not path or math.isnan(slope_deg) or walker.counts.accepted == 0:
+        return "nothing to store (needs learned_gaits_file, a known slope_deg and applied corrections)"
+    name = walker.store_learned(slope_deg)
+    walker.library.save(path)
+    return f"stored gait '{name}' in {path}"
+
+
+class GaitMemory(GaitWalker):
+    """A walker over its own library, built as the former GaitMemory was.
+
+    Kept so that code written against the combined class (the climb work)
+    keeps working; new code builds a GaitLibrary and a GaitWalker.
+    """
+
+    def __init__(self, level_gait: Gait, learned_gaits: Iterable[Gait] = (),
+                 config: Optional[GaitMemoryConfig] = None) -> None:
+        """Store ``level_gait`` and ``learned_gaits`` in a new library and walk the level gait."""
+        config = config or GaitMemoryConfig()
+        super().__init__(GaitLibrary(level_gait, learned_gaits, config.slope_tol_deg),
+                         WalkerConfig(untrained_prior=config.untrained_prior))
 
 
 def _fmt(path: Path) -> str:

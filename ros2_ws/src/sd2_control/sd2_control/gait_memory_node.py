@@ -1,4 +1,4 @@
-"""gait_memory: the paper's memory of programmed and learned gaits (a thin shell on GaitMemory / GaitSequencer).
+"""gait_memory: the paper's memory of programmed and learned gaits (a thin shell on GaitLibrary / GaitWalker).
 
 One setpoint per /joint_states stamp: /joint_setpoints (positions) and
 /gait_state. /pp_corrections from the adaptive unit are applied first; in
@@ -21,7 +21,7 @@ from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_n
 from sd2_msgs.msg import GaitState, PPCorrection
 
 from .config import GAIT_SPECS, gait_from_params
-from .sequencer import store_learned_gait
+from .gait import store_learned_gait
 
 _MODES = {PPCorrection.MODE_STATIC: "static", PPCorrection.MODE_PSEUDO_DYNAMIC: "pseudo_dynamic"}
 
@@ -40,7 +40,7 @@ def correction_delta(msg: PPCorrection) -> tuple[int, np.ndarray, str, int]:
 class GaitMemoryNode(Node):
     def __init__(self) -> None:
         super().__init__("gait_memory")
-        self.p, self.seq = gait_from_params(declare_specs(self, GAIT_SPECS))
+        self.p, self.walker = gait_from_params(declare_specs(self, GAIT_SPECS))
         self.lockstep = self.p["lockstep"]
         self.wait = self.p["lockstep"] and self.p["wait_for_corrections"]
         self.period_ns = int(round(self.p["setpoint_period"] * 1e9))
@@ -58,7 +58,7 @@ class GaitMemoryNode(Node):
         self.create_subscription(JointState, topics.JOINT_STATES, self.on_state, LOCKSTEP_QOS)
         self.create_subscription(PPCorrection, topics.PP_CORRECTIONS, self.on_correction, LOCKSTEP_QOS)
         self.create_service(Trigger, "~/store_learned", self.on_store)
-        g = self.seq.memory.current_gait
+        g = self.walker.current_gait
         self.get_logger().info(
             f"gait '{g.name}' ({'learned' if g.learned else 'designed'}), "
             f"{g.setpoints_per_phase} setpoints/phase, hold_pp={self.p['hold_pp']}, "
@@ -110,14 +110,14 @@ class GaitMemoryNode(Node):
                 del self.corrections[k]
 
     def emit(self, ns: int, corrections: list) -> None:
-        # Corrections first, then the setpoint: the order of GaitSequencer.tick.
+        # Corrections first, then the setpoint: the order of GaitWalker.tick.
         for pp, d, mode, request in corrections:
-            before = self.seq.rejected
+            before = self.walker.rejected
             # an all-zero delta means "no change this step"; a request (climb) comes after the delta
-            self.seq.apply(pp, d, mode, request, pp)
+            self.walker.apply(pp, d, mode, request, pp)
             if np.any(d != 0.0) or request != PPCorrection.REQUEST_NONE:
-                self._count(self.seq.rejected == before)
-        q, gs = self.seq.tick()
+                self._count(self.walker.rejected == before)
+        q, gs = self.walker.tick()
         self.done_ns = max(self.done_ns, ns)
         stamp = to_stamp(ns)
         sp = JointState()
@@ -143,12 +143,12 @@ class GaitMemoryNode(Node):
             self.rejected += 1
             if self.rejected <= 10 or self.rejected % 1000 == 0:
                 self.get_logger().warn(f"correction rejected by the gait memory ({self.rejected} so far; "
-                                       f"{self.seq.memory.counts.rejected})")
+                                       f"{self.walker.counts.rejected})")
 
     def store_learned(self, failed: bool = False) -> str:
         """With `failed` (the launcher died mid-run) into learned_gaits_file + '.failed'."""
         path = self.p["learned_gaits_file"]
-        return store_learned_gait(self.seq.memory, self.p["slope_deg"],
+        return store_learned_gait(self.walker, self.p["slope_deg"],
                                   path + FAILED_SUFFIX if failed and path else path)
 
     def on_store(self, req, res):
