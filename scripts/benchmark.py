@@ -103,7 +103,7 @@ def graph_walk(steps: int, record: bool, workdir: Path, extra: tuple = ()) -> di
 
 
 def sweep_speedup(workdir: Path, seeds: int) -> dict:
-    """The same small sweep with --jobs 1 and --jobs 2 (fresh folders), wall clock."""
+    """Time the same small sweep with --jobs 1 and --jobs 2 (fresh folders), wall clock."""
     walls = {}
     for jobs in (1, 2):
         out = workdir / f"sweep_jobs{jobs}"

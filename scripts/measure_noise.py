@@ -65,9 +65,11 @@ def postures():
 
 
 def hold(q0, slope, robot: dict, pi: dict, seed: int, ticks: int, ramp_joint: int = -1, sign: float = 1.0):
-    """Hold q0 (setpoint q0 from the first tick). ramp_joint >= 0: after SETTLE
-    ticks that joint's setpoint steps by DQ every 4 ticks. Returns per tick
-    (df, true angle of ramp_joint or nan, setpoint of ramp_joint), fell.
+    """Hold q0 (setpoint q0 from the first tick).
+
+    ramp_joint >= 0: after SETTLE ticks that joint's setpoint steps by DQ
+    every 4 ticks. Returns per tick (df, true angle of ramp_joint or nan,
+    setpoint of ramp_joint), fell.
     """
     sim = Simulator(RobotParams(**robot) if robot else RobotParams(), seed=seed)
     obs = sim.reset(Terrain.slope(slope) if slope else Terrain.level(), q0, seed=seed)
@@ -88,9 +90,11 @@ def hold(q0, slope, robot: dict, pi: dict, seed: int, ticks: int, ramp_joint: in
 
 
 def z_sigma(df: np.ndarray) -> float:
-    """sigma of z at a held posture with the driver's default schedule: the
-    change between consecutive training steps (every 4 setpoints) of the mean
-    df of the last 2 setpoints. Slow drift hardly enters it, white noise does.
+    """Return the sigma of z at a held posture with the driver's default schedule.
+
+    z is the change between consecutive training steps (every 4 setpoints)
+    of the mean df of the last 2 setpoints. Slow drift hardly enters it,
+    white noise does.
     """
     w = np.array([df[k + 2:k + 4].mean() for k in range(0, len(df) - 3, 4)])
     return float(np.std(np.diff(w)))

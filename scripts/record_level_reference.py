@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Record the level gait's reference X/L and support margin per PP (the climb's
-sensor-unit target and the margin ratio's denominator) and measure their noise.
+"""Record the level gait's reference X/L and support margin per PP and measure their noise.
+
+They are the climb's sensor-unit target and the margin ratio's denominator.
 
     python scripts/record_level_reference.py              # seeds 0 1 2, 10 steps each (~1 min)
     python scripts/record_level_reference.py --check      # measure only, write nothing
@@ -39,7 +40,7 @@ def _rel(path: str) -> str:
 
 
 def level_walk(gait_file: str, seed: int, steps: int) -> tuple[np.ndarray, np.ndarray]:
-    """(steps, 8) X/L and support margin (m) per step and PP."""
+    """Walk the level gait; return X/L and support margin (m) per step and PP, each (steps, 8)."""
     params = {"sim_node": {"seed": seed, "terrain": "level", "slope_deg": 0.0},
               "gait_memory": {"gait_file": gait_file},
               "adaptive_unit": {"mode": "off", "gait_file": gait_file}}

@@ -297,7 +297,7 @@ def _literal_seed(job):
 
 
 def literal(rep: Report, tmp: Path):
-    """The paper's schedule taken literally: a training step every setpoint."""
+    """Run E1 with the paper's schedule taken literally: a training step every setpoint."""
     res = pmap(_literal_seed, [(tmp, s) for s in rep.seeds[:5]])
     conv = sum(1 for r in res if r["converged"] and not r["fell"])
     fell = sum(1 for r in res if r["fell"])
@@ -399,8 +399,10 @@ def _e5_seed(job):
 
 
 def e5(rep: Report, tmp: Path):
-    """20 deg: the slope raised in stages, each stage placed directly in the PP2
-    learned on the previous one (the level gait cannot stand on 20 deg).
+    """Run E5, 20 deg: the slope raised in stages.
+
+    Each stage is placed directly in the PP2 learned on the previous one
+    (the level gait cannot stand on 20 deg).
     """
     stages = E5_STAGES
     outcome = pmap(_e5_seed, [(tmp, s) for s in rep.seeds[:3]])

@@ -58,9 +58,10 @@ def _load() -> dict:
 
 
 def run(seeds, cells) -> None:
-    """Run the missing (cell, seed) rounds; each result goes into CACHE at once,
-    so an interrupted sweep resumes where it stopped and cells can run in
-    parallel processes.
+    """Run the missing (cell, seed) rounds.
+
+    Each result goes into CACHE at once, so an interrupted sweep resumes
+    where it stopped and cells can run in parallel processes.
     """
     with tempfile.TemporaryDirectory() as td:
         tmp = Path(td)

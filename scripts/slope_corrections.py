@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Posture corrections each PP of the level gait needs on uniform slopes, and
-whether the corrected postures stand: `sd2_bringup.slope_feasibility.main`
-(docs/slope-feasibility.md). Usage (project env): python scripts/slope_corrections.py --help
+"""Posture corrections each PP of the level gait needs on uniform slopes, and whether they stand.
+
+`sd2_bringup.slope_feasibility.main` (docs/slope-feasibility.md). Usage
+(project env): python scripts/slope_corrections.py --help
 """
 import sys
 

@@ -1,7 +1,9 @@
-"""The climb's cores on hand-made inputs: the sensor unit (when to hold, train
-and release a PP), the gait memory's hold/release on request and the prior
-for untrained PPs, the monitor's climb keys; and the three together on a toy
-plant whose gauges follow the PP corrections.
+"""The climb's cores on hand-made inputs.
+
+The sensor unit (when to hold, train and release a PP), the gait memory's
+hold/release on request and the prior for untrained PPs, the monitor's
+climb keys; and the three together on a toy plant whose gauges follow the
+PP corrections.
 """
 import math
 
@@ -280,10 +282,11 @@ def test_monitor_climb_keys():
 
 # ------------------------------------------------------- the cores together
 def toy_climb(prior: bool, steps: int = 4, need: float = 0.05, seed: int = 5):
-    """Gait memory + sensor unit + adaptive unit on a plant whose gauges read
-    df = df_bal(pp) + G (need - c), c the hip-pair plus stance-ankle
-    correction of the emitted setpoint against the level gait: a slope
-    that needs `need` rad of lean at every PP.
+    """Run gait memory + sensor unit + adaptive unit on a toy plant.
+
+    Its gauges read df = df_bal(pp) + G (need - c), c the hip-pair plus
+    stance-ankle correction of the emitted setpoint against the level gait:
+    a slope that needs `need` rad of lean at every PP.
     """
     level = Gait(name="level", pps=np.zeros((8, 8)), setpoints_per_phase=N)
     mem = GaitMemory(level, config=GaitMemoryConfig(untrained_prior=prior))

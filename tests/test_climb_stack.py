@@ -1,7 +1,9 @@
-"""The climb on the simulated robot: the batch runner on -3 deg (one round,
-then every PP at its level X/L with the level margin), and the lockstep graph
-on +3 deg making the same decisions, setpoint for setpoint, as the batch
-runner on the graph's own parameter file.
+"""The climb on the simulated robot.
+
+The batch runner on -3 deg (one round, then every PP at its level X/L with
+the level margin), and the lockstep graph on +3 deg making the same
+decisions, setpoint for setpoint, as the batch runner on the graph's own
+parameter file.
 """
 import glob
 import json
@@ -38,9 +40,11 @@ def check_learned(s, steps):
 
 @pytest.mark.slow
 def test_batch_climb_down_3_deg_learns_at_the_first_pp_off_and_walks_on(tmp_path):
-    """Uniform -3 deg from the start (course start behind the robot): PP1 reads
-    0.18 toeward, is trained on the hip pair alone, and the prior carries the
-    lean to every later PP, which then pass the sensor unit's check.
+    """Uniform -3 deg from the start (course start behind the robot).
+
+    PP1 reads 0.18 toeward, is trained on the hip pair alone, and the prior
+    carries the lean to every later PP, which then pass the sensor unit's
+    check.
     """
     a = scenario_args("climb", slope=-3.0, steps=3, seed=1, course_start=-1.0)
     res = run_scenario(list(episodes(a, tmp_path)))[-1]

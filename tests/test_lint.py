@@ -14,12 +14,6 @@ from ament_pep257.main import main as pep257_main
 ROOT = Path(__file__).resolve().parents[1]
 PATHS = [str(ROOT / "ros2_ws" / "src"), str(ROOT / "scripts"), str(ROOT / "tests")]
 LINE_LENGTH = "120"
-# Docstring-form rules that code merged late in the 2026-12-14 session (climb, sweep,
-# servo, feasibility) does not meet yet: summary/description split (D205), summary
-# punctuation (D400, D415), imperative mood (D401), capitalisation (D403), blank
-# line after a class docstring (D204), closing quotes (D209). Each is a wording
-# fix with no behaviour; remove a code from this tuple once the tree passes it.
-DOCSTRING_FORM_PENDING = ("D204", "D205", "D209", "D400", "D401", "D403", "D415")
 
 
 @pytest.mark.linter
@@ -30,5 +24,5 @@ def test_flake8():
 
 @pytest.mark.linter
 def test_pep257():
-    rc = pep257_main(argv=["--add-ignore", ",".join(("D213",) + DOCSTRING_FORM_PENDING), *PATHS])
+    rc = pep257_main(argv=["--add-ignore", "D213", *PATHS])
     assert rc == 0, "pep257 errors (see the output above)"

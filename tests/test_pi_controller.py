@@ -168,9 +168,11 @@ COUNT = 0.01   # rad per count of the toy plant's quantised sensor
 
 def simulate_quantised(ctrl: PIController, setpoints, K: float = 1.0, load: float = 3.0,
                        friction: float = 0.01, substeps: int = 28):
-    """Geared drive qdot = K (u - load) that sticks while |u - load| <= friction
-    (the gearbox's dry friction, in volts), read by a quantised sensor (round to
-    COUNT): the PI only ever sees whole counts.
+    """Simulate a geared drive qdot = K (u - load) read by a quantised sensor.
+
+    The drive sticks while |u - load| <= friction (the gearbox's dry
+    friction, in volts); the sensor rounds to COUNT: the PI only ever sees
+    whole counts.
     """
     q = 0.0
     qs, ys, us = [], [], []
@@ -219,9 +221,10 @@ def test_deadband_leaves_a_moving_setpoint_to_the_plain_pi():
 
 
 def test_sub_count_setpoint_steps_move_the_joint_in_whole_counts():
-    """dq = a fifth of a count every 4 periods (the adaptive unit's static
-    schedule): the joint stands still until the setpoint has left the band, then
-    moves by one count at a time.
+    """Step the setpoint by a fifth of a count every 4 periods (the adaptive unit's static schedule).
+
+    The joint stands still until the setpoint has left the band, then moves
+    by one count at a time.
     """
     steps = np.repeat(np.arange(60) * 0.2 * COUNT, 4)
     r = np.concatenate([np.zeros(400), steps + 0.0])

@@ -1,5 +1,7 @@
-"""The model lets the adaptive unit's joints restore every PP of the level gait on
-uniform slopes of -10..+20 deg (docs/slope-feasibility.md)."""
+"""The model lets the adaptive unit's joints restore every PP of the level gait on slopes.
+
+Uniform slopes of -10..+20 deg (docs/slope-feasibility.md).
+"""
 import math
 
 import numpy as np

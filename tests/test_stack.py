@@ -110,9 +110,11 @@ SAME_IN_BOTH = ("scenario", "seed", "mode", "slope_deg", "status", "fell", "fall
 
 
 def assert_same_summary(graph: dict, batch: dict) -> None:
-    """The two backends' summary.json: same keys; same numbers (min support
-    margin needs /ground_truth, which only the graph computes; ticks and sim
-    time at the stop depend on when the launcher sees the end).
+    """Compare the two backends' summary.json: same keys; same numbers.
+
+    Except the min support margin (it needs /ground_truth, which only the
+    graph computes) and ticks and sim time at the stop (they depend on when
+    the launcher sees the end).
     """
     assert graph["backend"] == "graph" and batch["backend"] == "batch"
     assert set(batch) <= set(graph), set(batch) - set(graph)
@@ -142,9 +144,11 @@ def test_level_walk_on_the_batch_backend(level_run, tmp_path):
 
 
 def test_static_learning_graph_matches_batch(tmp_path):
-    """Same seed, same decisions: the adaptive unit in the lockstep graph
-    chooses the same joints and directions as in the batch runner; the batch
-    backend of run_stack gives the same rounds and the same learned PPs.
+    """Same seed, same decisions, in the lockstep graph and in the batch runner.
+
+    The adaptive unit in the graph chooses the same joints and directions as
+    in the batch runner; the batch backend of run_stack gives the same
+    rounds and the same learned PPs.
     """
     pfile = tmp_path / "short.yaml"
     pfile.write_text("adaptive_unit:\n  ros__parameters:\n    max_training_steps: 120\n")

@@ -1,6 +1,8 @@
-"""scripts/sweep.py: a grid of batch runs whose table does not depend on
-how it ran (worker processes, one process, a local Ray instance), resumable,
-with the rows the batch backend's summary.json files give."""
+"""scripts/sweep.py: a grid of batch runs whose table does not depend on how it ran.
+
+Worker processes, one process, a local Ray instance; resumable, with the
+rows the batch backend's summary.json files give.
+"""
 import csv
 import json
 import subprocess

@@ -40,7 +40,7 @@ class EpisodeResult:
 
     @property
     def memory(self) -> Any:
-        """The walker under its former name (code written before the gait library/walker split)."""
+        """Return the walker under its former name (code written before the gait library/walker split)."""
         return self.walker
 
 
@@ -130,10 +130,11 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
 
 def run_scenario(episodes, progress=None, record: bool = False,
                  monitor: Optional[RunMonitor] = None) -> list[EpisodeResult]:
-    """The episodes of a scenario (sd2_bringup.scenarios.episodes) in one
-    process, as the launcher runs them as processes: /clock continues,
-    neurons are carried by file, a fall ends the scenario. With `monitor`,
-    every episode feeds that one RunMonitor (the launcher's summary).
+    """Run the episodes of a scenario (sd2_bringup.scenarios.episodes) in one process.
+
+    As the launcher runs them as processes: /clock continues, neurons are
+    carried by file, a fall ends the scenario. With `monitor`, every
+    episode feeds that one RunMonitor (the launcher's summary).
     """
     results: list[EpisodeResult] = []
     t = 0.0

@@ -69,10 +69,12 @@ _PARSED: dict[tuple, dict] = {}   # (path, mtime, size) -> parsed document
 
 
 def load_gait(path: str = "") -> Gait:
-    """A gait file as a new Gait. The parsed document is kept per process
-    (keyed by path, mtime and size): a sweep's episodes load the same level
-    gait many times, and its df_bal trace takes longer to parse than a walk's
-    first hundred ticks take to run.
+    """Load a gait file as a new Gait.
+
+    The parsed document is kept per process (keyed by path, mtime and
+    size): a sweep's episodes load the same level gait many times, and its
+    df_bal trace takes longer to parse than a walk's first hundred ticks
+    take to run.
     """
     path = os.path.realpath(path or default_gait_file())
     st = os.stat(path)

@@ -30,8 +30,9 @@ SWING_ANKLE_NEURON = {"left": 2, "right": 3}
 
 
 def single_support_pp(swing_leg: Sequence[str], pp: int) -> bool:
-    """PP pp (end of phase pp, PP0 = end of phase 8) has one foot in the air:
-    a leg swings in that phase and in the next.
+    """Tell whether PP pp (end of phase pp, PP0 = end of phase 8) has one foot in the air.
+
+    That is, a leg swings in that phase and in the next.
     """
     phase = pp if pp else 8
     return swing_leg[phase - 1] != "none" and swing_leg[phase % 8] != "none"
@@ -39,10 +40,12 @@ def single_support_pp(swing_leg: Sequence[str], pp: int) -> bool:
 
 def disabled_neurons(swing_leg: Sequence[str], pp: int, swing_ankle: bool = True,
                      hips_only_in_double_support: bool = False) -> tuple[int, ...]:
-    """Joint neurons that may not train at PP pp: the swing leg's ankle (its
-    foot is in the air, paper section 4.2) and, with both feet down, both
-    ankles (one ankle alone fights the closed chain of the two knee-less legs;
-    the hip pair bends the torso and does not).
+    """Return the joint neurons that may not train at PP pp.
+
+    The swing leg's ankle (its foot is in the air, paper section 4.2) and,
+    with both feet down, both ankles (one ankle alone fights the closed
+    chain of the two knee-less legs; the hip pair bends the torso and does
+    not).
     """
     if hips_only_in_double_support and not single_support_pp(swing_leg, pp):
         return (2, 3)
@@ -140,7 +143,7 @@ class TickResult:
 
     @property
     def correction_delta(self) -> Optional[np.ndarray]:
-        """rad (8,): the change for correction_pp (None: no change)."""
+        """Return the change for correction_pp, rad (8,) (None: no change)."""
         if self.correction_pp < 0:
             return None
         return self.delta if self.delta is not None else (

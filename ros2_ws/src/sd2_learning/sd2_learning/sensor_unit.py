@@ -51,8 +51,10 @@ ANKLE_PITCH = {"left": 2, "right": 6}
 
 
 def landing_foot(swing_leg: Sequence[str], pp: int) -> Optional[str]:
-    """The foot that touches down at PP pp (its leg swings in the phase that
-    ends there and not in the next: PP3 right, PP7 left), else None.
+    """Return the foot that touches down at PP pp, else None.
+
+    Its leg swings in the phase that ends there and not in the next: PP3
+    right, PP7 left.
     """
     phase = pp if pp else 8
     a, b = swing_leg[phase - 1], swing_leg[phase % 8]
@@ -62,6 +64,7 @@ def landing_foot(swing_leg: Sequence[str], pp: int) -> Optional[str]:
 @dataclass(frozen=True)
 class PPCheck:
     """One end-of-phase comparison of the SU."""
+
     step: int                  # complete steps walked before this phase ended
     pp: int
     x_over_l: float            # mean X/L over the window (eqs. 1-3)
@@ -177,13 +180,14 @@ class SensorUnit:
         return TickResult(None, request=REQUEST_HOLD, request_pp=pp)
 
     def _reflex(self, gauges: Sequence[float]) -> TickResult:
-        """Touch-down reflex at a held landing PP: turn the landing ankle's
-        pitch by su_touchdown_dq_deg per setpoint towards the unloaded end
-        (a positive ankle pitch turns the toe down) until toe and heel both
-        carry su_touchdown_min_load_n for su_touchdown_settle setpoints, or
-        su_touchdown_max_deg is reached; then walk on. The turn stays in the
-        landing PP, and the gait memory's prior carries it while the foot
-        stays down.
+        """Run the touch-down reflex at a held landing PP.
+
+        Turn the landing ankle's pitch by su_touchdown_dq_deg per setpoint
+        towards the unloaded end (a positive ankle pitch turns the toe down)
+        until toe and heel both carry su_touchdown_min_load_n for
+        su_touchdown_settle setpoints, or su_touchdown_max_deg is reached;
+        then walk on. The turn stays in the landing PP, and the gait
+        memory's prior carries it while the foot stays down.
         """
         c = self.config
         toe, heel = (float(gauges[i]) for i in GAUGES[self._foot])

@@ -73,7 +73,7 @@ class Terrain:
         return origin, along, self._normal(th), x0
 
     def normal_at_x(self, x: float) -> np.ndarray:
-        """Unit surface normal of the piece under world x (frame_at_x()[2])."""
+        """Return the unit surface normal of the piece under world x (frame_at_x()[2])."""
         return self._normal(self.slope_at_x(x))
 
     @staticmethod
