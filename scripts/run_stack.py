@@ -60,7 +60,7 @@ def parse_args(argv=None) -> argparse.Namespace:
     ap.add_argument("--mode", choices=("lockstep", "paced"), default="lockstep")
     ap.add_argument("--backend", choices=BACKENDS, default="graph",
                     help="graph: every node a process on DDS; batch: the same cores in one loop "
-                         "(lockstep only; no bag or video yet)")
+                         "(lockstep only; no bag yet)")
     ap.add_argument("--rtf", type=float, default=1.0, help="paced: real-time factor")
     ap.add_argument("--params", default=None, help="ROS 2 parameter file with overrides (node_name: ros__parameters:)")
     ap.add_argument("--no-record", action="store_true", help="do not record a bag")
@@ -89,8 +89,6 @@ def parse_args(argv=None) -> argparse.Namespace:
         ap.error(f"--neurons-in {a.neurons_in} does not exist")
     if a.backend == "batch" and a.mode != "lockstep":
         ap.error("--backend batch runs in lockstep only (there is no wall clock to pace)")
-    if a.backend == "batch" and a.video:
-        ap.error("--video needs --backend graph")
     return a
 
 
@@ -102,6 +100,9 @@ def run_batch_backend(a, out: Path, eps):
         el = time.monotonic() - prog.wall0
         prog.show(f"[batch] t={m.sim_time:7.2f} s  rtf {m.sim_time / el if el > 0 else 0:5.1f}  "
                   f"step {m.steps_completed}  training steps {sum(r.training_steps for r in m.rounds)}")
+    if a.video:   # as the graph's loop below: one GIF per episode
+        for i, ep in enumerate(eps):
+            ep.params["sim_node"]["video_path"] = str(out / f"run{i + 1}.gif")
     try:
         return run_batch(a, out, progress=show, eps=eps)
     finally:

@@ -25,6 +25,7 @@ from sd2_control.gait import store_learned_gait
 from sd2_learning.config import au_from_params
 from sd2_sim.config import sim_setup
 from sd2_sim.simulator import Simulator
+from sd2_sim.visual import FrameRecorder
 
 from .monitor import RunMonitor
 
@@ -61,6 +62,7 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     setup = sim_setup(params.get("sim_node"), q0_default=walker.current_gait.pps[0])
     sim = Simulator(setup.robot, seed=setup.seed)
     obs = sim.reset(setup.terrain, setup.q0, setup.x0, seed=setup.seed)
+    video = FrameRecorder(setup.params["video_path"], setup.params["video_every"], setup.robot.control_period)
     pi_p, pi, _ = pi_from_params(params.get("pi_controller"))
     au_p, driver = au_from_params(params.get("adaptive_unit"))
     dt = float(pi_p["control_period"])
@@ -81,6 +83,7 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     stop_reason = "max_sim_time"
     for k in range(max_ticks):
         t = (offset_ns + k * period_ns) * 1e-9
+        video.on_tick(k, sim)     # the frame of the state published at t, as the sim node renders it
         monitor.on_tick(t, obs.gauges, gs_prev, obs.fell, obs.fall_reason)
         if monitor.wants_ground_truth(gs_prev):
             monitor.on_support_margin(t, sim.ground_truth().support_margin)
@@ -122,6 +125,7 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     if driver.config.mode != "off" and au_p["neurons_out"]:
         driver.au.save(au_p["neurons_out"])
     store_learned_gait(walker, gm_p["slope_deg"], gm_p["learned_gaits_file"])
+    video.close()
     summary = monitor.summary()
     summary["slope_deg"] = setup.terrain.slope_deg
     trace = {k: np.asarray(v) for k, v in rec.items()} if record else {}

@@ -30,7 +30,7 @@ from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_n
 from .config import SIM_SPECS, sim_setup
 from .simulator import Simulator
 from .terrain import Terrain
-from .visual import robot_shapes, write_gif
+from .visual import FrameRecorder, robot_shapes
 
 _MARKER = {"box": Marker.CUBE, "sphere": Marker.SPHERE, "cylinder": Marker.CYLINDER,
            "capsule": Marker.CYLINDER}
@@ -81,8 +81,7 @@ class SimNode(Node):
         self.pub_gt = self.create_publisher(GroundTruth, topics.GROUND_TRUTH, LOCKSTEP_QOS)
         self.marker_every = p["marker_every"]
         self.pub_markers = self.create_publisher(MarkerArray, topics.ROBOT_MARKERS, LOCKSTEP_QOS)
-        self.video_path, self.video_every = p["video_path"], p["video_every"]
-        self.frames: list = []
+        self.video = FrameRecorder(p["video_path"], p["video_every"], self.setup.robot.control_period)
         self.create_subscription(JointCommand, topics.JOINT_COMMANDS, self.on_command, LOCKSTEP_QOS)
         self.create_service(Trigger, "~/start", self.on_start)
         self.create_service(SetTerrain, "~/set_terrain", self.on_set_terrain)
@@ -126,8 +125,7 @@ class SimNode(Node):
             self.pub_gt.publish(self.ground_truth_msg(stamp))
         if self.marker_every and self.tick % self.marker_every == 0:
             self.pub_markers.publish(self.markers(stamp))
-        if self.video_path and self.tick % self.video_every == 0:
-            self.frames.append(self.sim.render(320, 240))
+        self.video.on_tick(self.tick, self.sim)
         if o.fell and not self._fall_logged:
             self._fall_logged = True
             self.get_logger().error(f"robot fell at t={ns * 1e-9:.3f} s: {o.fall_reason}")
@@ -174,10 +172,9 @@ class SimNode(Node):
 
     def close(self) -> None:
         self.rejections.log_summary()
-        if self.video_path and self.frames:
-            fps = 1.0 / (self.setup.robot.control_period * self.video_every)
-            write_gif(self.frames, self.video_path, fps=min(25.0, fps * 4))   # 4x real time
-            self.get_logger().info(f"wrote {len(self.frames)} frames to {self.video_path}")
+        n = self.video.close()
+        if n:
+            self.get_logger().info(f"wrote {n} frames to {self.video.path}")
 
     # ---- commands
     def _parse(self, msg: JointCommand) -> np.ndarray | None:

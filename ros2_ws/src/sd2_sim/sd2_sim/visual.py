@@ -58,3 +58,33 @@ def write_gif(frames: Sequence[np.ndarray], path: str, fps: float = 10.0) -> Non
     tmp = f"{path}.tmp.gif"
     imgs[0].save(tmp, save_all=True, append_images=imgs[1:], duration=int(1000 / fps), loop=0)
     os.replace(tmp, path)
+
+
+class FrameRecorder:
+    """Rendered frames of a run, one every `every` ticks, written as a GIF by close().
+
+    The one video path of the sim node and the batch runner (`video_path`,
+    `video_every` of sd2_sim.config): the same frames for the same run. An
+    empty path records nothing and costs nothing.
+    """
+
+    def __init__(self, path: str, every: int, control_period: float, width: int = 320, height: int = 240) -> None:
+        if every < 1:
+            raise ValueError(f"video_every must be >= 1, got {every}")
+        self.path, self.every, self.period = path, int(every), float(control_period)
+        self.width, self.height = int(width), int(height)
+        self.frames: list[np.ndarray] = []
+
+    def on_tick(self, tick: int, sim) -> None:
+        """Render `sim` (an sd2_sim Simulator) if this tick is a frame's."""
+        if self.path and tick % self.every == 0:
+            self.frames.append(sim.render(self.width, self.height))
+
+    def close(self) -> int:
+        """Write the GIF (4x real time, at most 25 fps); return the number of frames written."""
+        if not (self.path and self.frames):
+            return 0
+        fps = 1.0 / (self.period * self.every)
+        write_gif(self.frames, self.path, fps=min(25.0, fps * 4))
+        n, self.frames = len(self.frames), []
+        return n
