@@ -12,7 +12,7 @@ Every node runs as its own process, with its package's YAML parameters, then
 --params FILE, then the scenario's settings. `--backend batch` runs the same
 episodes through the batch runner instead (the same cores in one loop, no
 DDS; bit-identical to the lockstep graph) and writes the same summary.json
-(no bag yet; no ROS domain is used). Output in --out DIR (default
+(with --record the same bag topics and messages; no ROS domain is used). Output in --out DIR (default
 runs/<time>-<scenario>/): summary.json, params*.yaml, logs/, bag/ (rosbag2
 layout, MCAP). Exit 0 on success, 1 on a failure (message on stderr), 2 on
 refused input (options, parameter files, --out, a busy ROS domain: nothing is
@@ -60,10 +60,13 @@ def parse_args(argv=None) -> argparse.Namespace:
     ap.add_argument("--mode", choices=("lockstep", "paced"), default="lockstep")
     ap.add_argument("--backend", choices=BACKENDS, default="graph",
                     help="graph: every node a process on DDS; batch: the same cores in one loop "
-                         "(lockstep only; no bag yet)")
+                         "(lockstep only; the same summary.json and bag)")
     ap.add_argument("--rtf", type=float, default=1.0, help="paced: real-time factor")
     ap.add_argument("--params", default=None, help="ROS 2 parameter file with overrides (node_name: ros__parameters:)")
-    ap.add_argument("--no-record", action="store_true", help="do not record a bag")
+    ap.add_argument("--no-record", action="store_true", help="graph: do not record a bag (recorded by default)")
+    ap.add_argument("--record", action="store_true",
+                    help="batch: write OUT/bag/ too (the graph's topics and messages; slower). The graph always "
+                         "records unless --no-record")
     ap.add_argument("--video", action="store_true",
                     help="render the run offscreen into OUT/run<N>.gif (one per episode; slower)")
     ap.add_argument("--compose", choices=COMPOSE_CHOICES, default="off",
@@ -87,6 +90,8 @@ def parse_args(argv=None) -> argparse.Namespace:
         ap.error("pseudo-dynamic needs --rounds >= 3 (round 1 level, 2 slope unlearned, learning from 3)")
     if a.neurons_in and not os.path.exists(a.neurons_in):
         ap.error(f"--neurons-in {a.neurons_in} does not exist")
+    if a.record and a.no_record:
+        ap.error("--record and --no-record contradict each other")
     if a.backend == "batch" and a.mode != "lockstep":
         ap.error("--backend batch runs in lockstep only (there is no wall clock to pace)")
     return a
@@ -104,7 +109,7 @@ def run_batch_backend(a, out: Path, eps):
         for i, ep in enumerate(eps):
             ep.params["sim_node"]["video_path"] = str(out / f"run{i + 1}.gif")
     try:
-        return run_batch(a, out, progress=show, eps=eps)
+        return run_batch(a, out, progress=show, eps=eps, bag=a.record)
     finally:
         prog.done()
 

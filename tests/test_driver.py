@@ -124,3 +124,18 @@ def test_tick_pairer_waits_for_the_gait_state_of_t_minus_period():
     tp.reset()                                                  # a new sim continues the clock
     tp.add_forces(1000, "h0")
     assert list(tp.ready()) == [(1000, "h0", None)]
+
+
+def test_tick_pairer_hands_out_a_tick_whose_gait_state_was_lost():
+    """A state published before the subscriber matched never comes: a later one proves it; do not wait forever."""
+    from sd2_common.ticks import TickPairer
+    P = 28
+    tp = TickPairer()
+    tp.add_forces(0, "f0")
+    assert list(tp.ready()) == [(0, "f0", None)]
+    tp.add_forces(28, "f1")
+    assert list(tp.ready()) == []                 # the state of t=0 may still come
+    tp.add_state(28, "g1", P)                     # ... but the state of t=28 came first: t=0's was lost
+    assert list(tp.ready()) == [(28, "f1", None)]
+    tp.add_forces(56, "f2")
+    assert list(tp.ready()) == [(56, "f2", "g1")]  # paired again from here on

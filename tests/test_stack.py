@@ -143,6 +143,44 @@ def test_level_walk_on_the_batch_backend(level_run, tmp_path):
     assert (out / "params_walk.yaml").read_text() == (level_run / "params_walk.yaml").read_text()
 
 
+def _raw_by_stamp(run_dir):
+    """{topic: {stamp ns: [message, ...]}} of a run's bag (stamp from the message header; /clock its time).
+
+    A message as its decoded repr (every field; floats in shortest round-trip
+    form, so equal reprs are equal bits): the CDR bytes differ in their
+    alignment padding, which rclpy's serializer leaves uninitialised.
+    """
+    from mcap_ros2.decoder import DecoderFactory
+    out = {}
+    with open(next((Path(run_dir) / "bag").glob("*.mcap")), "rb") as f:
+        for _, channel, message, ros in make_reader(f, decoder_factories=[DecoderFactory()]).iter_decoded_messages():
+            stamp = ros.clock if channel.topic == "/clock" else getattr(getattr(ros, "header", None), "stamp", None)
+            if stamp is None:      # MarkerArray: its markers carry the stamp
+                stamp = ros.markers[0].header.stamp
+            ns = stamp.sec * 1_000_000_000 + stamp.nanosec
+            out.setdefault(channel.topic, {}).setdefault(ns, []).append(repr(ros))
+    return out
+
+
+def test_batch_backend_bag_holds_the_graphs_messages(level_run, tmp_path):
+    """--backend batch --record writes OUT/bag/ with the graph's topics, and every message is the graph's, bit for bit."""
+    out = tmp_path / "level_batch_bag"
+    p = run_stack("level-walk", "--steps", "1", "--seed", "3", "--backend", "batch", "--record",
+                  "--out", str(out))
+    assert p.returncode == 0, p.stdout + p.stderr
+    g, b = _raw_by_stamp(level_run), _raw_by_stamp(out)
+    assert set(b) == set(g) - {"/rosout", "/parameter_events"}, (sorted(g), sorted(b))
+    for topic in b:
+        common = set(g[topic]) & set(b[topic])
+        # the graph runs a few ticks past the end before the launcher's stop arrives (test_level_walk_summary_and_bag)
+        assert len(common) >= len(b[topic]) - 2 and len(common) > 0, (topic, len(common), len(b[topic]))
+        for ns in common:
+            assert g[topic][ns] == b[topic][ns], (topic, ns)
+    meta = yaml.safe_load((out / "bag" / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    assert meta["storage_identifier"] == "mcap" and meta["message_count"] == sum(
+        len(v) for t in b.values() for v in t.values())
+
+
 @pytest.mark.parametrize("executor", ["single", "events"])
 def test_composed_graph_walks_the_same_walk(level_run, tmp_path, executor):
     """--compose: the four nodes in one stack_container process give the same walk, bit for bit."""

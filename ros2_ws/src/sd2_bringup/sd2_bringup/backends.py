@@ -57,10 +57,11 @@ def prepare_episode(ep) -> Path:
 
 
 def run_batch(a, out: Path, progress: Optional[Callable] = None,
-              eps: Optional[list] = None) -> tuple[RunMonitor, list[dict]]:
+              eps: Optional[list] = None, bag: bool = False) -> tuple[RunMonitor, list[dict]]:
     """Run the scenario's episodes (default: scenarios.episodes(a, out)) through the batch runner.
 
-    Params files as the launcher writes them.
+    Params files as the launcher writes them; with `bag`, OUT/bag/ as the
+    graph's recorder writes it (sd2_bringup.batch_bag).
     Returns the monitor and one dict per episode (label, stop_reason) as the
     launcher's `episodes` list.
     """
@@ -69,7 +70,15 @@ def run_batch(a, out: Path, progress: Optional[Callable] = None,
     for ep in eps:
         prepare_episode(ep)
         write_params_file(ep.params, out / f"params{('_' + ep.label) if ep.label else ''}.yaml")
-    res = run_scenario(eps, progress=progress, monitor=monitor)
+    writer = None
+    if bag:
+        from .batch_bag import BatchBag
+        writer = BatchBag(out / "bag")
+    try:
+        res = run_scenario(eps, progress=progress, monitor=monitor, bag=writer)
+    finally:
+        if writer is not None:
+            writer.close()
     return monitor, [{"label": ep.label, "stop_reason": r.stop_reason} for ep, r in zip(eps, res)]
 
 

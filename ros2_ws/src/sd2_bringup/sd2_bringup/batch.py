@@ -48,7 +48,8 @@ class EpisodeResult:
 def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
                 stop_steps: Optional[int] = None, record: bool = False,
                 progress: Optional[Callable[[int, RunMonitor], None]] = None,
-                round_number: int = 1, monitor: Optional[RunMonitor] = None) -> EpisodeResult:
+                round_number: int = 1, monitor: Optional[RunMonitor] = None,
+                bag: Any = None) -> EpisodeResult:
     """One episode (a walk, or one static-learning round) of the cores.
 
     params: {'sim_node': {...}, 'pi_controller': {...}, 'gait_memory': {...},
@@ -57,6 +58,7 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     gait), when a static round is over, or after max_ticks. record=True keeps
     per-tick arrays. monitor: a RunMonitor to go on feeding (a scenario of
     several episodes, as the launcher's one monitor sees them); default a new one.
+    bag: a batch_bag.BatchBag to write the graph's topics into (None: no bag).
     """
     gm_p, walker = gait_from_params(params.get("gait_memory"))
     setup = sim_setup(params.get("sim_node"), q0_default=walker.current_gait.pps[0])
@@ -81,9 +83,14 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     rec: dict[str, list] = {k: [] for k in ("t", "gauges", "q", "setpoint", "phase", "index", "joint", "z")}
     gs_prev = None
     stop_reason = "max_sim_time"
+    if bag is not None:
+        bag.begin_episode(setup.params, gm_p, driver.config.mode)
     for k in range(max_ticks):
-        t = (offset_ns + k * period_ns) * 1e-9
+        ns = offset_ns + k * period_ns
+        t = ns * 1e-9
         video.on_tick(k, sim)     # the frame of the state published at t, as the sim node renders it
+        if bag is not None:
+            bag.sim_state(ns, k, obs, sim)
         monitor.on_tick(t, obs.gauges, gs_prev, obs.fell, obs.fall_reason)
         if monitor.wants_ground_truth(gs_prev):
             monitor.on_support_margin(t, sim.ground_truth().support_margin)
@@ -95,18 +102,24 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
             break
         res = driver.on_tick(obs.gauges, gs_prev)
         dec = res.decision
+        if bag is not None:
+            bag.adaptive_unit(ns, res)
         if dec is not None:
             monitor.on_training_step(t, obs.gauges, gs_prev.phase, dec,
                                      converged=res.round_converged if res.round_over else None,
                                      round_over=res.done or res.round_over)
         q_sp, gs = walker.tick(res.correction_pp, res.correction_delta,
                                res.correction_mode or "static", res.request, res.request_pp)
+        if bag is not None:
+            bag.gait(ns, q_sp, gs)
         if driver.done:
             # The round's last training step: its correction is in the gait
             # memory; the launcher stops the graph on this step's message.
             stop_reason = "converged" if driver.converged else "max_training_steps"
             break
         cmd = pi.compute(q_sp, obs.q, dt)
+        if bag is not None:
+            bag.command(ns, cmd)
         if record:
             rec["t"].append(t)
             rec["gauges"].append(obs.gauges.copy())
@@ -133,12 +146,13 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
 
 
 def run_scenario(episodes, progress=None, record: bool = False,
-                 monitor: Optional[RunMonitor] = None) -> list[EpisodeResult]:
+                 monitor: Optional[RunMonitor] = None, bag: Any = None) -> list[EpisodeResult]:
     """Run the episodes of a scenario (sd2_bringup.scenarios.episodes) in one process.
 
     As the launcher runs them as processes: /clock continues, neurons are
     carried by file, a fall ends the scenario. With `monitor`, every
-    episode feeds that one RunMonitor (the launcher's summary).
+    episode feeds that one RunMonitor (the launcher's summary). With `bag`,
+    every episode writes into that one bag (the graph's one recorder).
     """
     results: list[EpisodeResult] = []
     t = 0.0
@@ -147,7 +161,7 @@ def run_scenario(episodes, progress=None, record: bool = False,
         max_ticks = int(ep.max_sim_time / 0.028) + 2
         r = run_episode(ep.params, max_ticks=max_ticks, stop_steps=ep.stop_steps,
                         round_number=max(ep.round_number, 1), progress=progress, record=record,
-                        monitor=monitor)
+                        monitor=monitor, bag=bag)
         results.append(r)
         t = r.monitor.sim_time
         if r.summary["fell"]:

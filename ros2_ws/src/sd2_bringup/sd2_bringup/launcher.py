@@ -275,7 +275,7 @@ class Stack:
             if time.monotonic() > end:
                 raise LaunchError(f"graph not connected after {timeout:.0f} s: subscribers (have, want) {missing}")
             self.spin_for(0.025)
-        self.spin_for(0.2)   # the publishers' side of the matching (a lost first state costs a 2 s re-send)
+        self.spin_for(0.5)   # let the publishers' side of the matching settle
 
     def start_recorder(self, params_file: Path) -> None:
         self.recorder = self.group.start("recorder", params_file, (

@@ -13,7 +13,6 @@ import time
 from typing import Any, Callable, Mapping, Optional, Sequence
 
 import rclpy
-from builtin_interfaces.msg import Time
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.exceptions import ParameterException, ParameterUninitializedException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
@@ -24,6 +23,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 from .discovery import local_discovery
 from .params import ParamSpec, resolve
+from .stamps import stamp_ns, to_stamp  # noqa: F401 - the nodes' stamp helpers, re-exported
 
 # Lockstep must lose nothing: reliable, and deep enough for a slow subscriber.
 LOCKSTEP_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=200,
@@ -118,14 +118,6 @@ def check_no_unknown_overrides(node: Node, specs: Mapping[str, Any]) -> None:
     unknown = sorted(given - set(specs) - {"use_sim_time"})
     if unknown:
         raise ValueError(f"{node.get_name()}: unknown parameter(s) {unknown}")
-
-
-def stamp_ns(t: Time) -> int:
-    return int(t.sec) * 1_000_000_000 + int(t.nanosec)
-
-
-def to_stamp(ns: int) -> Time:
-    return Time(sec=int(ns // 1_000_000_000), nanosec=int(ns % 1_000_000_000))
 
 
 def spin_node(factory: Callable[[], Node], args=None) -> int:

@@ -30,8 +30,9 @@ class TickPairer:
     adaptive-unit node and the stack launcher both listen to the graph).
 
     The first force stamp after start (or reset) has no gait state before it;
-    every later one waits until the state of t - period has arrived. A stamp
-    is handed out once: re-sent or older forces are ignored.
+    every later one waits until the state of t - period has arrived, or comes
+    out with None when a later state shows that one was lost. A stamp is
+    handed out once: re-sent or older forces are ignored.
     """
 
     def __init__(self, keep_ns: int = 1_000_000_000) -> None:
@@ -64,9 +65,15 @@ class TickPairer:
             if ns != self._first_ns:
                 keys = sorted(self._states)
                 i, current = judging_state(keys, [self._states[k][1] for k in keys], ns)
-                if not current:
+                if current:
+                    state = self._states[keys[i]][0]
+                elif keys and keys[-1] >= ns:
+                    # A later state is here but not that one: the states come in order on one
+                    # reliable topic, so it was lost (published before this subscriber matched,
+                    # at start-up under load). Hand the tick out unjudged rather than wait forever.
+                    state = None
+                else:
                     return          # the gait state of t - period has not arrived yet
-                state = self._states[keys[i]][0]
             forces = self._forces.pop(ns)
             self.last_ns = ns
             for k in [k for k in self._states if k < ns - self.keep_ns]:

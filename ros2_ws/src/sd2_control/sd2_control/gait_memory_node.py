@@ -16,12 +16,12 @@ from std_srvs.srv import Trigger
 from sd2_common import topics
 from sd2_common import checks
 from sd2_common.fileio import FAILED_SUFFIX
-from sd2_common.robot import JOINT_NAMES
-from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_node, stamp_ns, to_stamp
+from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_node, stamp_ns
 from sd2_msgs.msg import GaitState, PPCorrection
 
 from .config import GAIT_SPECS, gait_from_params
 from .gait import store_learned_gait
+from .messages import gait_state_msg, setpoint_msg
 
 _MODES = {PPCorrection.MODE_STATIC: "static", PPCorrection.MODE_PSEUDO_DYNAMIC: "pseudo_dynamic"}
 
@@ -119,18 +119,8 @@ class GaitMemoryNode(Node):
                 self._count(self.walker.rejected == before)
         q, gs = self.walker.tick()
         self.done_ns = max(self.done_ns, ns)
-        stamp = to_stamp(ns)
-        sp = JointState()
-        sp.header.stamp = stamp
-        sp.name = list(JOINT_NAMES)
-        sp.position = [float(x) for x in q]
-        m = GaitState()
-        m.header.stamp = stamp
-        m.pp, m.phase, m.setpoint_index = gs.pp, gs.phase, gs.setpoint_index
-        m.setpoints_per_phase, m.step_count = gs.setpoints_per_phase, gs.step_count
-        m.setpoint_period = self.p["setpoint_period"]
-        m.gait_id, m.learned, m.gait_slope_deg = gs.gait_id, gs.learned, float(gs.gait_slope_deg)
-        m.holding = gs.holding
+        sp = setpoint_msg(ns, q)
+        m = gait_state_msg(ns, gs, self.p["setpoint_period"])
         # gait state first: the adaptive unit needs it before the next foot forces
         self.pub_gs.publish(m)
         self.pub_sp.publish(sp)

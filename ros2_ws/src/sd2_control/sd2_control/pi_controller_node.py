@@ -16,12 +16,12 @@ from sensor_msgs.msg import JointState
 
 from sd2_common import topics
 from sd2_common import checks
-from sd2_common.robot import JOINT_NAMES
 from sd2_common.ros_utils import (LOCKSTEP_QOS, Rejections, declare_specs, on_live_parameters,
                                   spin_node, stamp_ns)
 from sd2_msgs.msg import JointCommand
 
 from .config import PI_SPECS, pi_from_params
+from .messages import joint_command_msg
 
 
 LIVE = {"p": "the proportional gains from the next command on",
@@ -113,11 +113,7 @@ class PIControllerNode(Node):
             self.publish(ns, u)
 
     def publish(self, ns: int, u: np.ndarray) -> None:
-        m = JointCommand()
-        m.header.stamp.sec, m.header.stamp.nanosec = divmod(ns, 1_000_000_000)
-        m.mode = JointCommand.MODE_VOLTAGE
-        m.name = list(JOINT_NAMES)
-        m.command = [float(x) for x in u]
+        m = joint_command_msg(ns, u)
         self.pub.publish(m)
         self.last_command = m
 

@@ -16,17 +16,14 @@ from rclpy.node import Node
 
 from sd2_common import topics
 from sd2_common import checks
-from sd2_common.robot import JOINT_NAMES
 from sd2_common.ros_utils import (LOCKSTEP_QOS, Rejections, declare_specs, on_live_parameters,
-                                  spin_node, stamp_ns, to_stamp)
+                                  spin_node, stamp_ns)
 from sd2_common.fileio import FAILED_SUFFIX
 from sd2_common.ticks import TickPairer
 from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, PPCorrection
 
 from .config import AU_SPECS, au_from_params
-
-_MODE = {"static": PPCorrection.MODE_STATIC, "pseudo_dynamic": PPCorrection.MODE_PSEUDO_DYNAMIC}
-
+from .messages import correction_msg, publishes_correction, state_msg
 
 LIVE = {k: "the learning constant from the next training step on"
         for k in ("c1", "c2", "dq_deg", "eps_units")}
@@ -113,32 +110,12 @@ class AdaptiveUnitNode(Node):
     def process(self, ns: int, f: np.ndarray, gs: GaitState | None) -> None:
         res = self.driver.on_tick(f, gs)
         self.done_ns = max(self.done_ns, ns)
-        dec = res.decision
-        stamp = to_stamp(ns)
-        if dec is not None or res.request or res.correction_pp >= 0 or self.lockstep:
-            c = PPCorrection()
-            c.header.stamp = stamp
-            c.mode = _MODE.get(res.correction_mode or self.driver.config.mode, PPCorrection.MODE_STATIC)
-            c.pp = res.request_pp if res.request else max(res.correction_pp, 0)
-            c.request = res.request
-            c.training_step = dec.training_step if dec is not None else 0
-            c.name = list(JOINT_NAMES)
-            d = res.correction_delta
-            c.delta = [float(x) for x in (d if d is not None else np.zeros(8))]
+        if publishes_correction(res, self.lockstep):
+            c = correction_msg(ns, res, self.driver.config.mode)
             self.pub_c.publish(c)
             self.last_correction = c
-        if dec is not None:
-            s = AdaptiveUnitState()
-            s.header.stamp = stamp
-            s.training_step, s.round, s.pp = dec.training_step, dec.round, dec.pp
-            s.df, s.df_bal, s.df_error, s.z = dec.df, dec.df_bal, dec.df_error, dec.z
-            s.ud, s.joint, s.direction, s.dq = dec.ud, dec.joint, dec.direction, dec.dq
-            s.w = [float(x) for x in dec.w]
-            s.v = [float(x) for x in dec.v]
-            s.joint_change = [float(x) for x in dec.joint_change]
-            s.converged = res.round_converged if res.round_over else dec.converged
-            s.active = not (res.done or res.round_over)
-            self.pub_s.publish(s)
+        if res.decision is not None:
+            self.pub_s.publish(state_msg(ns, res))
         if res.done and not self.saved:
             self.save()
             self.get_logger().info(f"round over after {self.driver.steps} training steps: "

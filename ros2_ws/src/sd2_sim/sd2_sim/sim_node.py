@@ -8,32 +8,27 @@ steps at real_time_factor with the latest command, as a robot driver would.
 """
 from __future__ import annotations
 
-import math
 import time
 
 import numpy as np
-from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
 from rosgraph_msgs.msg import Clock
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
-from std_msgs.msg import ColorRGBA
 from std_srvs.srv import Trigger
-from visualization_msgs.msg import Marker, MarkerArray
+from visualization_msgs.msg import MarkerArray
 
 from sd2_msgs.msg import FootForces, GroundTruth, JointCommand
 from sd2_msgs.srv import ResetRobot, SetTerrain
 
 from sd2_common import checks, topics
-from sd2_common.robot import JOINT_NAMES, by_joint_name
-from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_node, stamp_ns, to_stamp
+from sd2_common.robot import by_joint_name
+from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_node, stamp_ns
 
 from .config import SIM_SPECS, sim_setup
 from .simulator import Simulator
 from .terrain import Terrain
-from .visual import FrameRecorder, robot_shapes
-
-_MARKER = {"box": Marker.CUBE, "sphere": Marker.SPHERE, "cylinder": Marker.CYLINDER,
-           "capsule": Marker.CYLINDER}
+from .messages import clock_msg, foot_forces_msg, ground_truth_msg, joint_state_msg, markers_msg
+from .visual import FrameRecorder
 
 _KINDS = {SetTerrain.Request.LEVEL: "level", SetTerrain.Request.SLOPE: "slope",
           SetTerrain.Request.COURSE: "course"}
@@ -106,69 +101,19 @@ class SimNode(Node):
     # ---- publishing
     def publish_state(self) -> None:
         ns = self.now_ns()
-        stamp = to_stamp(ns)
         o = self.obs
-        self.pub_clock.publish(Clock(clock=stamp))
-        js = JointState()
-        js.header.stamp = stamp
-        js.name = list(JOINT_NAMES)
-        js.position = o.q.tolist()
-        js.velocity = o.qd.tolist()
-        js.effort = o.effort.tolist()
-        self.pub_js.publish(js)
-        ff = FootForces()
-        ff.header.stamp = stamp
-        ff.header.frame_id = "sole"
-        ff.left_toe, ff.left_heel, ff.right_toe, ff.right_heel = (float(x) for x in o.gauges)
-        self.pub_ff.publish(ff)
+        self.pub_clock.publish(clock_msg(ns))
+        self.pub_js.publish(joint_state_msg(ns, o))
+        self.pub_ff.publish(foot_forces_msg(ns, o))
         if self.gt_enabled:
-            self.pub_gt.publish(self.ground_truth_msg(stamp))
+            self.pub_gt.publish(ground_truth_msg(ns, self.sim.ground_truth()))
         if self.marker_every and self.tick % self.marker_every == 0:
-            self.pub_markers.publish(self.markers(stamp))
+            self.pub_markers.publish(markers_msg(ns, self.sim.model, self.sim.data))
         self.video.on_tick(self.tick, self.sim)
         if o.fell and not self._fall_logged:
             self._fall_logged = True
             self.get_logger().error(f"robot fell at t={ns * 1e-9:.3f} s: {o.fall_reason}")
         self._last_publish_wall = time.monotonic()
-
-    def ground_truth_msg(self, stamp) -> GroundTruth:
-        g = self.sim.ground_truth()
-        m = GroundTruth()
-        m.header.stamp = stamp
-        m.header.frame_id = "world"
-        m.slope_deg = float(g.slope_deg)
-        m.com = Point(x=float(g.com[0]), y=float(g.com[1]), z=float(g.com[2]))
-        m.cog_x_slope = float(g.cog_x_slope)
-        m.cog_y = float(g.cog_y)
-        m.left_heel_x_slope = float(g.left_heel_x_slope)
-        m.right_heel_x_slope = float(g.right_heel_x_slope)
-        m.foot_length = float(g.foot_length)
-        m.torso_roll = float(g.torso_roll)
-        m.torso_pitch = float(g.torso_pitch)
-        m.left_contact = bool(g.left_contact)
-        m.right_contact = bool(g.right_contact)
-        m.contact_forces = [float(x) for x in g.contact_forces]
-        m.support_polygon = [Point(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in g.support_polygon]
-        m.support_margin = float(g.support_margin) if math.isfinite(g.support_margin) else -1.0
-        m.fell = bool(g.fell)
-        m.fall_reason = g.fall_reason
-        return m
-
-    def markers(self, stamp) -> MarkerArray:
-        """Return the links as shapes in the world frame (Foxglove / RViz 3D view)."""
-        arr = MarkerArray()
-        for sh in robot_shapes(self.sim.model, self.sim.data):
-            m = Marker()
-            m.header.stamp = stamp
-            m.header.frame_id = "world"
-            m.ns, m.id, m.type, m.action = "sd2", sh.id, _MARKER[sh.kind], Marker.ADD
-            m.pose = Pose(position=Point(x=float(sh.pos[0]), y=float(sh.pos[1]), z=float(sh.pos[2])),
-                          orientation=Quaternion(x=float(sh.quat[0]), y=float(sh.quat[1]),
-                                                 z=float(sh.quat[2]), w=float(sh.quat[3])))
-            m.scale = Vector3(x=float(sh.size[0]), y=float(sh.size[1]), z=float(sh.size[2]))
-            m.color = ColorRGBA(r=float(sh.rgba[0]), g=float(sh.rgba[1]), b=float(sh.rgba[2]), a=float(sh.rgba[3]))
-            arr.markers.append(m)
-        return arr
 
     def close(self) -> None:
         self.rejections.log_summary()
