@@ -163,7 +163,7 @@ def _raw_by_stamp(run_dir):
 
 
 def test_batch_backend_bag_holds_the_graphs_messages(level_run, tmp_path):
-    """--backend batch --record writes OUT/bag/ with the graph's topics, and every message is the graph's, bit for bit."""
+    """--backend batch --record: OUT/bag/ with the graph's topics, every message the graph's, bit for bit."""
     out = tmp_path / "level_batch_bag"
     p = run_stack("level-walk", "--steps", "1", "--seed", "3", "--backend", "batch", "--record",
                   "--out", str(out))
