@@ -1,4 +1,7 @@
-"""flake8 and pep257 through the pinned ament linters, on every Python file of the project.
+"""flake8 and pep257 through the pinned ament linters, on scripts/ and tests/.
+
+Each package lints itself (ros2_ws/src/<pkg>/test/test_flake8.py and
+test_pep257.py, what `colcon test` runs) with the same settings.
 
 The configuration is ament's (ament_flake8.ini, the 'ament' pep257 convention)
 with two choices that match this code base: lines up to 120 characters, and
@@ -12,7 +15,7 @@ from ament_flake8.main import main_with_errors as flake8_main
 from ament_pep257.main import main as pep257_main
 
 ROOT = Path(__file__).resolve().parents[1]
-PATHS = [str(ROOT / "ros2_ws" / "src"), str(ROOT / "scripts"), str(ROOT / "tests")]
+PATHS = [str(ROOT / "scripts"), str(ROOT / "tests")]
 LINE_LENGTH = "120"
 
 

@@ -17,6 +17,8 @@
   <exec_depend>python3-yaml</exec_depend>
   <!-- mcap==1.6.0 and mcap-ros2-support==0.6.0 have no rosdep key: pinned in requirements.txt -->
 
+  <test_depend>ament_flake8</test_depend>
+  <test_depend>ament_pep257</test_depend>
   <test_depend>python3-pytest</test_depend>
 
   <export>

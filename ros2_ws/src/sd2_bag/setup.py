@@ -12,6 +12,7 @@ setup(
     ],
     install_requires=['setuptools'],
     zip_safe=False,
+    extras_require={'test': ['pytest']},
     maintainer='sd2 developers',
     maintainer_email='dev@example.com',
     description='rosbag2-layout MCAP writer with recovery, recorder node, replay and run analysis for the SD-2 graph.',

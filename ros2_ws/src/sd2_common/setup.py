@@ -12,6 +12,7 @@ setup(
     ],
     install_requires=['setuptools'],
     zip_safe=False,
+    extras_require={'test': ['pytest']},
     maintainer='sd2 developers',
     maintainer_email='dev@example.com',
     description='What every SD-2 node shares: joint order, parameters, files, topic names, tick pairing, rclpy glue.',

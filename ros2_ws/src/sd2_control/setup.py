@@ -15,6 +15,7 @@ setup(
     ],
     install_requires=['setuptools'],
     zip_safe=False,
+    extras_require={'test': ['pytest']},
     maintainer='sd2 developers',
     maintainer_email='dev@example.com',
     description='SD-2 static gait (8 primitive points), gait memory, PI joint control and COG projection.',

@@ -13,6 +13,8 @@
   <exec_depend>sd2_common</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
 
+  <test_depend>ament_flake8</test_depend>
+  <test_depend>ament_pep257</test_depend>
   <test_depend>python3-pytest</test_depend>
 
   <export>

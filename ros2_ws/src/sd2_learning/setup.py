@@ -15,6 +15,7 @@ setup(
     ],
     install_requires=['setuptools'],
     zip_safe=False,
+    extras_require={'test': ['pytest']},
     maintainer='sd2 developers',
     maintainer_email='dev@example.com',
     description=('The adaptive unit of Salatian, Yi and Zheng (1997): neural '

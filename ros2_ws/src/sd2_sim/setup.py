@@ -16,6 +16,7 @@ setup(
     ],
     install_requires=['setuptools'],
     zip_safe=False,
+    extras_require={'test': ['pytest']},
     maintainer='sd2 developers',
     maintainer_email='dev@example.com',
     description=('MuJoCo model of the SD-2 knee-less biped (9 links, 8 joints, toe/heel '

@@ -12,7 +12,7 @@ from sd2_sim import RobotParams, Simulator, Terrain, mjcf
 
 G = 9.81
 L = RobotParams().foot_length
-MODEL_XML = Path(__file__).resolve().parents[1] / "ros2_ws/src/sd2_sim/sd2_sim/model/sd2.xml"
+MODEL_XML = Path(__file__).resolve().parents[1] / "sd2_sim/model/sd2.xml"
 
 
 def hold(sim: Simulator, q: np.ndarray, steps: int, kp: float = 300.0, ki: float = 50.0):
