@@ -26,17 +26,15 @@ import tempfile
 import time
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from sd2_bringup.batch import run_episode, run_scenario  # noqa: E402
-from sd2_bringup.sweep import LOCAL_RAY, parallel_map  # noqa: E402
-from sd2_bringup.scenarios import episodes, scenario_args  # noqa: E402
-from sd2_control.cog import cog_x_over_l  # noqa: E402
-from sd2_control.config import load_gait  # noqa: E402
+from sd2_bag import plots
+from sd2_bag.analysis import training_trace_from_rows
+from sd2_bringup.batch import run_episode, run_scenario
+from sd2_bringup.sweep import LOCAL_RAY, parallel_map
+from sd2_bringup.scenarios import episodes, scenario_args
+from sd2_control.cog import cog_x_over_l
+from sd2_control.config import load_gait
 
 ROOT = Path(__file__).resolve().parents[1]
 NEURON_JOINTS = {1: (0, 4), 2: (2,), 3: (6,)}
@@ -81,40 +79,11 @@ def winner(joint_changes):
 
 
 def plot_training(mon, path, title):
-    tr = mon.training_trace
-    k = np.arange(1, len(tr) + 1)
-    fig, ax = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
-    ax[0].plot(k, [t["x_over_l"] for t in tr], lw=0.8)
-    ax[0].axhline(1.1, color="k", ls="--", lw=0.8, label="target 1.1 (level gait)")
-    ax[0].set_ylabel("COG projection X/L")
-    ax[0].legend(loc="lower right")
-    ax[1].plot(k, [t["z"] for t in tr], lw=0.5)
-    ax[1].set_ylabel("reinforcement z (N)")
-    ax[1].set_xlabel("training step")
-    fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    plots.plot_training(training_trace_from_rows(mon.training_trace), path, title, target_xl=1.1)
 
 
 def plot_joints(mon, path, title):
-    tr = mon.training_trace
-    k = np.arange(1, len(tr) + 1)
-    jc = np.degrees(np.array([t["joint_change"] for t in tr]))
-    w = np.array([t["w"] for t in tr])
-    fig, ax = plt.subplots(3, 2, figsize=(9, 6), sharex=True)
-    for row, j in enumerate((1, 2, 3)):
-        ax[row, 0].plot(k, jc[:, NEURON_JOINTS[j][0]], lw=0.8)
-        ax[row, 0].set_ylabel(f"joint {j} change (deg)", fontsize=8)
-        ax[row, 1].plot(k, w[:, j - 1], lw=0.8, color="C1")
-        ax[row, 1].set_ylabel(f"w({j}) ", fontsize=8)
-        ax[row, 0].set_title(NEURON_NAME[j], fontsize=8)
-    ax[2, 0].set_xlabel("training step")
-    ax[2, 1].set_xlabel("training step")
-    fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    plots.plot_joints_neurons(training_trace_from_rows(mon.training_trace), path, title)
 
 
 def xl_trace(rec):
@@ -173,16 +142,8 @@ def e0(rep: Report, tmp: Path):
     slopes = (0.0, 3.0, 5.0, 7.0, -3.0)
     for slope, (tr, v) in zip(slopes, pmap(_e0_slope, [(tmp, s) for s in slopes])):
         traces[slope], pp2[slope] = tr, v
-    fig, ax = plt.subplots(figsize=(8, 4))
-    ax.plot(traces[0.0], "k-.", lw=1, label="level")
-    ax.plot(traces[5.0], "C0-", lw=1, label="+5 deg")
-    ax.set_xlabel("setpoint in the step")
-    ax.set_ylabel("X/L")
-    ax.legend()
-    ax.set_title("E0 (paper Fig. 5): COG projection, level gait on level ground and on +5 deg")
-    fig.tight_layout()
-    fig.savefig(rep.fig("e0_fig5.png"), dpi=110)
-    plt.close(fig)
+    plots.plot_curves([(traces[0.0], "k-.", "level"), (traces[5.0], "C0-", "+5 deg")], rep.fig("e0_fig5.png"),
+                      "E0 (paper Fig. 5): COG projection, level gait on level ground and on +5 deg")
     m = ", ".join(f"{s:+.0f} deg: {v:.3f}{' (fell)' if f else ''}" for s, (v, f) in pp2.items())
     rep.rows.append(("E0", "level gait on slopes, X/L at PP2", "level 1.1, 3 deg 0.85, 5 deg near the edge",
                      m, "seed 0, one step each"))
@@ -444,38 +405,20 @@ def e6(rep: Report, tmp: Path, n_learn: int = 20):
             keep = (traces, setpoints)
         print(f"  E6 seed {s}: distance per round {[round(x, 3) for x in d]}", flush=True)
     traces, setpoints = keep
-    fig, ax = plt.subplots(figsize=(8, 4))
 
     def k(a):
         return np.convolve(a, np.ones(25) / 25, mode="same")
-    ax.plot(k(traces[0]), "k-.", label="round 1: level")
-    ax.plot(k(traces[1]), label="round 2: 5 deg, no learning")
-    for rnd in (10, 20):
-        if len(traces) > rnd + 1:
-            ax.plot(k(traces[rnd + 1]), label=f"after {rnd} learning rounds")
-    ax.set_xlabel("setpoint in the step")
-    ax.set_ylabel("X/L (25-setpoint moving average)")
-    ax.legend(fontsize=8)
-    ax.set_title("E6 (Fig. 14): pseudo-dynamic learning on 5 deg")
-    fig.tight_layout()
-    fig.savefig(rep.fig("e6_fig14.png"), dpi=110)
-    plt.close(fig)
+    curves = [(k(traces[0]), "k-.", "round 1: level"), (k(traces[1]), "-", "round 2: 5 deg, no learning")]
+    curves += [(k(traces[rnd + 1]), "-", f"after {rnd} learning rounds") for rnd in (10, 20) if len(traces) > rnd + 1]
+    plots.plot_curves(curves, rep.fig("e6_fig14.png"), "E6 (Fig. 14): pseudo-dynamic learning on 5 deg",
+                      ylabel="X/L (25-setpoint moving average)")
     if len(setpoints) > 2:
         sp = setpoints[2]
         lv = setpoints[0][:2000]
         last = sp[-2000:] if len(sp) >= 2000 else sp
-        fig, ax = plt.subplots(2, 2, figsize=(9, 5), sharex=True)
-        for a_, j, name in zip(ax.flat, (0, 2, 4, 6), ("left hip pitch", "left ankle pitch", "right hip pitch",
-                                                       "right ankle pitch")):
-            a_.plot(np.degrees(lv[:, j]), "k", lw=0.6, label="level gait")
-            a_.plot(np.degrees(last[:, j]), "C0", lw=1, label="after learning on 5 deg")
-            a_.set_title(name, fontsize=9)
-            a_.set_ylabel("deg")
-        ax[0, 0].legend(fontsize=7)
-        fig.suptitle("E6 (Fig. 15): the gait after pseudo-dynamic learning")
-        fig.tight_layout()
-        fig.savefig(rep.fig("e6_fig15.png"), dpi=110)
-        plt.close(fig)
+        plots.plot_gait_overlay({1: (np.arange(len(last)), last, "after learning on 5 deg")}, rep.fig("e6_fig15.png"),
+                                reference={0: (np.arange(len(lv)), lv, "level gait")},
+                                title="E6 (Fig. 15): the gait after pseudo-dynamic learning")
     cols = max(len(d) for d in dists)
     med = [statistics.median([d[i] for d in dists if len(d) > i]) for i in range(cols)]
     rep.rows.append(("E6", "pseudo-dynamic, 5 deg, dq 0.02", "trace approaches the level trace after 10 and 20 rounds",

@@ -239,3 +239,20 @@ def test_analyze_script(bag, tmp_path):
     assert out.returncode == 0, out.stderr
     assert f"summary: {tmp_path / 'f' / 'summary.txt'}" in out.stdout
     assert (tmp_path / "f" / "xl_trace.png").stat().st_size > 8000
+
+
+def test_the_batch_runners_training_rows_plot_with_the_bag_figures(tmp_path):
+    # reproduce_paper draws its figures with sd2_bag.plots from RunMonitor.training_trace rows.
+    from sd2_bag import plots
+    from sd2_bag.analysis import training_trace_from_rows
+    rows = [{"round": 1 + (k >= 4), "t": 0.1 * k, "x_over_l": 0.8 + 0.05 * k, "df": 1.0, "df_bal": 0.5,
+             "z": -0.1 * k, "joint": 1, "direction": 1, "joint_change": [0.001 * k] * 8, "w": [0.1, 0.2, 0.3],
+             "converged": k == 3} for k in range(6)]
+    tr = training_trace_from_rows(rows)
+    assert tr.training_step.tolist() == [1, 2, 3, 4, 1, 2] and tr.round.tolist() == [1, 1, 1, 1, 2, 2]
+    assert tr.xl[0] == pytest.approx(0.8) and math.isnan(tr.dq[0]) and tr.w.shape == (6, 3)
+    assert rounds_summary(tr)[0]["training_steps"] == 4          # converged at its 4th step
+    for path in (plots.plot_training(tr, tmp_path / "t.png", "a title", target_xl=1.1),
+                 plots.plot_joints_neurons(tr, tmp_path / "j.png", "a title"),
+                 plots.plot_curves([(np.linspace(0, 1, 50), "k-.", "level")], tmp_path / "c.png", "curves")):
+        assert path.stat().st_size > 5000

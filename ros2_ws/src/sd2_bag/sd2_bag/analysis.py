@@ -20,7 +20,7 @@ import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 from mcap_ros2.decoder import DecoderFactory
@@ -272,6 +272,28 @@ def training_trace(data: BagData, xl: Optional[XLTrace] = None) -> Optional[Trai
         dq=arr("dq"), w=_fixed([m.w for m in ms], 3), v=_fixed([m.v for m in ms], 12),
         joint_change=_fixed([m.joint_change for m in ms], 8),
         converged=arr("converged", bool), active=arr("active", bool), xl=xl_at)
+
+
+def training_trace_from_rows(rows: Sequence[Mapping[str, Any]]) -> TrainingTrace:
+    """Build a TrainingTrace from per-step rows, as the batch runner's RunMonitor.training_trace keeps them.
+
+    The rows carry round, t, x_over_l, df, df_bal, z, joint, direction,
+    joint_change and w; the fields a row lacks (pp, df_error, dq, v) are
+    -1 or NaN; training_step counts from 1 in each round.
+    """
+    def col(key: str, dtype=float, default: Any = math.nan) -> np.ndarray:
+        return np.array([r.get(key, default) for r in rows], dtype=dtype)
+
+    rnd = col("round", np.int64, 1)
+    step = np.zeros(len(rows), np.int64)
+    for i in range(len(rows)):
+        step[i] = step[i - 1] + 1 if i and rnd[i] == rnd[i - 1] else 1
+    return TrainingTrace(
+        t=col("t"), training_step=step, round=rnd, pp=col("pp", np.int64, -1), df=col("df"),
+        df_bal=col("df_bal"), df_error=col("df_error"), z=col("z"), joint=col("joint", np.int64, 0),
+        direction=col("direction", np.int64, 0), dq=col("dq"), w=_fixed([r.get("w", ()) for r in rows], 3),
+        v=_fixed([r.get("v", ()) for r in rows], 12), joint_change=_fixed([r.get("joint_change", ()) for r in rows], 8),
+        converged=col("converged", bool, False), active=col("active", bool, True), xl=col("x_over_l"))
 
 
 def rounds_summary(tr: TrainingTrace) -> List[dict]:

@@ -1,6 +1,9 @@
 """Figures of an sd2 run from the traces of `sd2_bag.analysis` (matplotlib, headless Agg backend).
 
-No ROS here.
+The one plotting module: scripts/analyze_bag.py draws a recorded run with
+it, scripts/reproduce_paper.py the paper's figures from batch runs
+(`analysis.training_trace_from_rows` turns a RunMonitor's training trace
+into the TrainingTrace these functions take). No ROS here.
 """
 from __future__ import annotations
 
@@ -23,6 +26,13 @@ def _plt():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     return plt
+
+
+def _save(fig, path: Path) -> Path:
+    fig.tight_layout()
+    fig.savefig(path, dpi=FIG_DPI)
+    _plt().close(fig)
+    return path
 
 
 def _shade_support(ax, spp: int) -> None:
@@ -48,10 +58,7 @@ def plot_forces(trace: XLTrace, path: Path) -> Path:
     a2.set_xlabel("time since first reading (s, sim time)")
     for a in (a1, a2):
         a.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=FIG_DPI)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def plot_xl_trace(trace: XLTrace, path: Path, reference: Optional[XLTrace] = None,
@@ -80,10 +87,7 @@ def plot_xl_trace(trace: XLTrace, path: Path, reference: Optional[XLTrace] = Non
     ax.set_title("COG projection from the foot gauges, per step (cf. paper Fig. 5)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=4, loc="upper left")
-    fig.tight_layout()
-    fig.savefig(path, dpi=FIG_DPI)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def _training_x(tr: TrainingTrace) -> Tuple[np.ndarray, str]:
@@ -98,11 +102,16 @@ def _round_marks(ax, tr: TrainingTrace, x: np.ndarray) -> None:
         ax.axvline(x[s], color="0.5", lw=0.6, ls=":")
 
 
-def plot_training(tr: TrainingTrace, path: Path) -> Path:
+def plot_training(tr: TrainingTrace, path: Path, title: Optional[str] = None,
+                  target_xl: Optional[float] = None) -> Path:
+    """X/L, df against df_bal and z per training step; ``target_xl`` draws the level gait's X/L."""
     plt = _plt()
     x, xlab = _training_x(tr)
     fig, axes = plt.subplots(3, 1, figsize=(10, 7.5), sharex=True)
     axes[0].plot(x, tr.xl, lw=0.8)
+    if target_xl is not None:
+        axes[0].axhline(target_xl, color="k", ls="--", lw=0.8, label=f"target {target_xl:g} (level gait)")
+        axes[0].legend(fontsize=8, loc="lower right")
     axes[0].set_ylabel("X/L at trained PP")
     axes[1].plot(x, tr.df, lw=0.8, label="df")
     axes[1].plot(x, tr.df_bal, "k--", lw=1.0, label="df_bal (level)")
@@ -111,17 +120,14 @@ def plot_training(tr: TrainingTrace, path: Path) -> Path:
     axes[2].plot(x, tr.z, lw=0.8)
     axes[2].set_ylabel("reinforcement z (N)")
     axes[2].set_xlabel(xlab)
-    axes[0].set_title("Adaptive-unit training (cf. paper Figs. 8 and 12)")
+    axes[0].set_title(title or "Adaptive-unit training (cf. paper Figs. 8 and 12)")
     for a in axes:
         a.grid(alpha=0.3)
         _round_marks(a, tr, x)
-    fig.tight_layout()
-    fig.savefig(path, dpi=FIG_DPI)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
-def plot_joints_neurons(tr: TrainingTrace, path: Path) -> Path:
+def plot_joints_neurons(tr: TrainingTrace, path: Path, title: Optional[str] = None) -> Path:
     plt = _plt()
     x, xlab = _training_x(tr)
     fig, axes = plt.subplots(2, 3, figsize=(12, 6), sharex=True)
@@ -137,11 +143,8 @@ def plot_joints_neurons(tr: TrainingTrace, path: Path) -> Path:
             _round_marks(a, tr, x)
     axes[0, 0].set_ylabel("joint change (deg)")
     axes[1, 0].set_ylabel("joint neuron w")
-    fig.suptitle("Joint changes and joint-neuron values (cf. paper Figs. 9-11)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=FIG_DPI)
-    plt.close(fig)
-    return path
+    fig.suptitle(title or "Joint changes and joint-neuron values (cf. paper Figs. 9-11)")
+    return _save(fig, path)
 
 
 def plot_rounds(rounds: List[dict], path: Path) -> Path:
@@ -162,15 +165,12 @@ def plot_rounds(rounds: List[dict], path: Path) -> Path:
     for a in (a1, a2):
         a.grid(alpha=0.3)
     fig.suptitle("Training rounds (cf. paper Fig. 12)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=FIG_DPI)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def plot_gait_overlay(steps: Dict[int, Tuple[np.ndarray, np.ndarray, str]], path: Path,
-                      reference: Optional[Dict[int, Tuple[np.ndarray, np.ndarray, str]]] = None
-                      ) -> Optional[Path]:
+                      reference: Optional[Dict[int, Tuple[np.ndarray, np.ndarray, str]]] = None,
+                      title: Optional[str] = None) -> Optional[Path]:
     """Joint setpoints of the reference (or first) step against the last step (cf. Fig. 15)."""
     if not steps:
         return None
@@ -195,8 +195,19 @@ def plot_gait_overlay(steps: Dict[int, Tuple[np.ndarray, np.ndarray, str]], path
     axes[0, 0].set_ylabel("setpoint (deg)")
     axes[1, 0].set_ylabel("setpoint (deg)")
     axes[0, 0].legend(fontsize=7)
-    fig.suptitle("Joint setpoint trajectories of a step (cf. paper Fig. 15)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=FIG_DPI)
-    plt.close(fig)
-    return path
+    fig.suptitle(title or "Joint setpoint trajectories of a step (cf. paper Fig. 15)")
+    return _save(fig, path)
+
+
+def plot_curves(curves: List[Tuple[np.ndarray, str, str]], path: Path, title: str,
+                ylabel: str = "X/L", xlabel: str = "setpoint in the step") -> Path:
+    """Labelled curves over one x axis: (y, matplotlib format, label) each (cf. paper Figs. 5 and 14)."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for y, fmt, label in curves:
+        ax.plot(y, fmt, lw=1, label=label)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=8)
+    ax.set_title(title)
+    return _save(fig, path)
