@@ -32,8 +32,8 @@ from datetime import datetime
 from pathlib import Path
 
 from sd2_bringup.backends import BACKENDS, run_batch, scenario_summary
-from sd2_bringup.launcher import (COMPOSE_CHOICES, LaunchError, Progress, Stack, Terminated, choose_domain, domain_arg,
-                                  positive_int, prepare_out_dir, write_results)
+from sd2_bringup.run_io import (COMPOSE_CHOICES, LaunchError, Progress, Terminated, domain_arg, positive_int,
+                                prepare_out_dir, write_results)
 from sd2_bringup.scenarios import SCENARIOS, episodes
 from sd2_bringup.stack_params import check_stack_params
 from sd2_common.discovery import local_discovery
@@ -108,6 +108,12 @@ def run_batch_backend(a, out: Path, eps):
         prog.done()
 
 
+def graph_launcher():
+    """Import the graph launcher (rclpy) for --backend graph only: a batch run never loads rclpy."""
+    from sd2_bringup import launcher
+    return launcher
+
+
 def refuse(msg: str) -> int:
     print(f"run_stack: error: {msg}", file=sys.stderr)
     return 2
@@ -125,7 +131,7 @@ def main(argv=None) -> int:
         return refuse(str(e))
     try:
         if a.backend == "graph":
-            os.environ["ROS_DOMAIN_ID"] = str(choose_domain(a.domain_id, a.join))
+            os.environ["ROS_DOMAIN_ID"] = str(graph_launcher().choose_domain(a.domain_id, a.join))
         prepare_out_dir(out)
     except LaunchError as e:
         return refuse(str(e))
@@ -144,7 +150,7 @@ def main(argv=None) -> int:
         if a.backend == "batch":
             m, results = run_batch_backend(a, out, eps)
         else:
-            stack = Stack(out, record=not a.no_record, wall_timeout=a.timeout, compose=a.compose)
+            stack = graph_launcher().Stack(out, record=not a.no_record, wall_timeout=a.timeout, compose=a.compose)
         for ep in (eps if stack is not None else ()):
             ep.params["sim_node"]["time_offset"] = (stack.monitor.sim_time + 0.028) if results else 0.0
             if a.video:

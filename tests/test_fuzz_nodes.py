@@ -16,6 +16,7 @@ import signal
 import subprocess
 import time
 from collections import Counter
+from contextlib import contextmanager
 
 import numpy as np
 import pytest
@@ -93,6 +94,22 @@ class Harness:
         assert self.until(f.done, 20)
         return json.loads(f.result().message)
 
+    def fuzz(self, seed, message, clock=True):
+        """Send FUZZ messages; ``message(k, rng)`` returns (publisher, message, kind, stamp ns).
+
+        Returns how many of each kind were sent (what ~/rejections must count).
+        """
+        rng = np.random.default_rng(seed)
+        sent = Counter()
+        for k in range(FUZZ):
+            if clock:
+                self.tick_clock()              # as the sim does every tick
+            pub, m, kind, stamp = message(k, rng)
+            m.header.stamp = to_stamp(stamp)
+            pub.publish(m)
+            sent[kind] += 1
+        return sent
+
     def close(self):
         alive = self.p.poll() is None
         self.node.destroy_node()
@@ -101,6 +118,28 @@ class Harness:
         rc = self.p.wait(timeout=20)
         assert alive, f"{self.name} crashed: {self.log.read_text()[-2000:]}"
         assert rc == 0
+
+
+@contextmanager
+def harness(tmp_path, pkg, exe, *params, subs=(), pubs=(), clock=True):
+    """Start node ``exe``, subscribe to ``subs``, publish on ``pubs`` once it listens; stop it after.
+
+    Yields the Harness and the publishers. With ``clock`` the test owns /clock
+    (at NOW) as the sim would; without, the node does.
+    """
+    h = Harness(pkg, exe, tmp_path, *params)
+    try:
+        for typ, topic in subs:
+            h.sub(typ, topic)
+        out = [h.pub(typ, topic) for typ, topic in pubs]
+        for pub in out:
+            h.wait_matched(pub, clock=clock)
+        if clock:
+            h.tick_clock()
+            h.spin(0.5)
+        yield h, out
+    finally:
+        h.close()
 
 
 # ---- adversarial joint vectors: (names, values, expected reason)
@@ -123,28 +162,19 @@ def bad_joint_vector(rng, limit):
 
 
 def test_fuzz_pi_controller(tmp_path):
-    h = Harness("sd2_control", "pi_controller", tmp_path, "use_sim_time:=true")
-    try:
-        h.sub(JointCommand, "/joint_commands")
-        js, sp = h.pub(JointState, "/joint_states"), h.pub(JointState, "/joint_setpoints")
-        h.wait_matched(js), h.wait_matched(sp)
-        h.tick_clock()
-        h.spin(0.5)
-        rng = np.random.default_rng(12)
-        sent = Counter()
-        limit = max(DEFAULT_BANDS.joint_limit_rad) + DEFAULT_BANDS.joint_margin_rad
-        for k in range(FUZZ):
-            h.tick_clock()              # as the sim does every tick
+    limit = max(DEFAULT_BANDS.joint_limit_rad) + DEFAULT_BANDS.joint_margin_rad
+    with harness(tmp_path, "sd2_control", "pi_controller", "use_sim_time:=true",
+                 subs=[(JointCommand, "/joint_commands")],
+                 pubs=[(JointState, "/joint_states"), (JointState, "/joint_setpoints")]) as (h, (js, sp)):
+        def message(k, rng):
             stamp = NOW + k * 28_000_000
             if rng.random() < 0.2:                          # good values, stamp far ahead
                 names, v, kind = N, [0.0] * 8, "future_stamp"
                 stamp = NOW + int(rng.choice([5, 1000, 10**6])) * S
             else:
                 names, v, kind = bad_joint_vector(rng, limit)
-            m = JointState(name=names, position=v)
-            m.header.stamp = to_stamp(stamp)
-            (js if rng.random() < 0.5 else sp).publish(m)
-            sent[kind] += 1
+            return (js if rng.random() < 0.5 else sp), JointState(name=names, position=v), kind, stamp
+        sent = h.fuzz(12, message)
         # a valid pair: the command is the fresh controller's first output
         q, r = np.linspace(-0.1, 0.1, 8), np.linspace(0.05, -0.05, 8)
         t = NOW + FUZZ * 28_000_000
@@ -170,23 +200,13 @@ def test_fuzz_pi_controller(tmp_path):
         assert list(cmds[1].command) == list(cmds[0].command) and cmds[1].header.stamp == cmds[0].header.stamp
         assert h.rejections() == dict(sent)
         assert sum(sent.values()) == FUZZ
-    finally:
-        h.close()
 
 
 def test_fuzz_gait_memory(tmp_path):
-    h = Harness("sd2_control", "gait_memory", tmp_path, "use_sim_time:=true")
-    try:
-        h.sub(JointState, "/joint_setpoints")
-        h.sub(GaitState, "/gait_state")
-        js, pc = h.pub(JointState, "/joint_states"), h.pub(PPCorrection, "/pp_corrections")
-        h.wait_matched(js), h.wait_matched(pc)
-        h.tick_clock()
-        h.spin(0.5)
-        rng = np.random.default_rng(13)
-        sent = Counter()
-        for k in range(FUZZ):
-            h.tick_clock()              # as the sim does every tick
+    with harness(tmp_path, "sd2_control", "gait_memory", "use_sim_time:=true",
+                 subs=[(JointState, "/joint_setpoints"), (GaitState, "/gait_state")],
+                 pubs=[(JointState, "/joint_states"), (PPCorrection, "/pp_corrections")]) as (h, (js, pc)):
+        def message(k, rng):
             stamp = NOW
             if rng.random() < 0.7:         # corrections to PP0, the posture the first setpoint shows
                 names, v, kind = bad_joint_vector(rng, DEFAULT_BANDS.correction_max_rad)
@@ -202,9 +222,8 @@ def test_fuzz_gait_memory(tmp_path):
             else:
                 names, v, kind = bad_joint_vector(rng, 1.0)
                 m = JointState(name=names, position=v)
-            m.header.stamp = to_stamp(stamp)
-            (pc if isinstance(m, PPCorrection) else js).publish(m)
-            sent[kind] += 1
+            return (pc if isinstance(m, PPCorrection) else js), m, kind, stamp
+        sent = h.fuzz(13, message)
         h.spin(1.0)
         assert h.got["/joint_setpoints"] == [], "a malformed joint state produced a setpoint"
         m = JointState(name=N, position=[0.0] * 8)
@@ -220,22 +239,13 @@ def test_fuzz_gait_memory(tmp_path):
         a, b = h.got["/joint_setpoints"][:2]
         assert list(a.position) == list(b.position) and a.header.stamp == b.header.stamp
         assert h.rejections() == dict(sent)
-    finally:
-        h.close()
 
 
 def test_fuzz_adaptive_unit(tmp_path):
-    h = Harness("sd2_learning", "adaptive_unit", tmp_path, "use_sim_time:=true", "mode:=static")
-    try:
-        h.sub(PPCorrection, "/pp_corrections")
-        ff, gs = h.pub(FootForces, "/foot_forces"), h.pub(GaitState, "/gait_state")
-        h.wait_matched(ff), h.wait_matched(gs)
-        h.tick_clock()
-        h.spin(0.5)
-        rng = np.random.default_rng(14)
-        sent = Counter()
-        for k in range(FUZZ):
-            h.tick_clock()              # as the sim does every tick
+    with harness(tmp_path, "sd2_learning", "adaptive_unit", "use_sim_time:=true", "mode:=static",
+                 subs=[(PPCorrection, "/pp_corrections")],
+                 pubs=[(FootForces, "/foot_forces"), (GaitState, "/gait_state")]) as (h, (ff, gs)):
+        def message(k, rng):
             stamp = NOW + k * 28_000_000
             if rng.random() < 0.6:
                 f = list(rng.uniform(0, 40, 4))
@@ -262,9 +272,8 @@ def test_fuzz_adaptive_unit(tmp_path):
                     m.setpoint_period = float(rng.choice([math.nan, -0.028, 0.0, 1e9]))
                     kind = "non_finite" if math.isnan(m.setpoint_period) else "bad_field"
                 pub = gs
-            m.header.stamp = to_stamp(stamp)
-            pub.publish(m)
-            sent[kind] += 1
+            return pub, m, kind, stamp
+        sent = h.fuzz(14, message)
         h.spin(1.0)
         assert h.got["/pp_corrections"] == [], "a malformed reading was answered"
         m = FootForces(left_toe=20.0, left_heel=20.0, right_toe=20.0, right_heel=20.0)
@@ -277,39 +286,28 @@ def test_fuzz_adaptive_unit(tmp_path):
         assert a.header.stamp == b.header.stamp == m.header.stamp and list(a.delta) == list(b.delta)
         assert a.training_step == 0 and not any(a.delta)
         assert h.rejections() == dict(sent)
-    finally:
-        h.close()
 
 
 def test_fuzz_sim_node(tmp_path):
     """Lockstep: a bad command never advances the simulation."""
-    h = Harness("sd2_sim", "sim_node", tmp_path)
-    try:
-        h.sub(JointState, "/joint_states")
-        cmd = h.pub(JointCommand, "/joint_commands")
-        h.wait_matched(cmd, clock=False)     # the sim owns the clock
+    with harness(tmp_path, "sd2_sim", "sim_node", subs=[(JointState, "/joint_states")],
+                 pubs=[(JointCommand, "/joint_commands")], clock=False) as (h, (cmd,)):   # the sim owns the clock
         start = h.node.create_client(Trigger, "/sim_node/start")
         assert start.wait_for_service(timeout_sec=30)
         f = start.call_async(Trigger.Request())
         assert h.until(f.done) and h.until(lambda: len(h.got["/joint_states"]) >= 1)
         t0 = h.got["/joint_states"][0].header.stamp
-        rng = np.random.default_rng(15)
-        sent = Counter()
-        for k in range(FUZZ):
+        t0_ns = t0.sec * S + t0.nanosec
+
+        def message(k, rng):
             if rng.random() < 0.15:
-                m = JointCommand(mode=int(rng.choice([1, 7])), name=N, command=[0.0] * 8)
-                kind = "wrong_mode"
-            else:
-                names, v, kind = bad_joint_vector(rng, 12.0)
-                m = JointCommand(mode=0, name=names, command=v)
-            m.header.stamp = t0
-            cmd.publish(m)
-            sent[kind] += 1
+                return cmd, JointCommand(mode=int(rng.choice([1, 7])), name=N, command=[0.0] * 8), "wrong_mode", t0_ns
+            names, v, kind = bad_joint_vector(rng, 12.0)
+            return cmd, JointCommand(mode=0, name=names, command=v), kind, t0_ns
+        sent = h.fuzz(15, message, clock=False)
         h.spin(1.0)
         stamps = {(s.header.stamp.sec, s.header.stamp.nanosec) for s in h.got["/joint_states"]}
         assert stamps == {(t0.sec, t0.nanosec)}, "a malformed command advanced the simulation"
         cmd.publish(JointCommand(mode=0, name=N, command=[0.0] * 8, header=h.got["/joint_states"][0].header))
         assert h.until(lambda: len({s.header.stamp.nanosec for s in h.got["/joint_states"]}) >= 2)
         assert h.rejections() == dict(sent)
-    finally:
-        h.close()

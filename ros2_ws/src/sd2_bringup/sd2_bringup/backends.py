@@ -21,6 +21,7 @@ from sd2_common.fileio import nan_to_none
 
 from .batch import run_scenario
 from .monitor import RunMonitor
+from .run_io import write_results
 from .scenarios import episodes
 from .stack_params import write_params_file
 
@@ -87,6 +88,5 @@ def run_batch_to_folder(a, out: Path) -> dict[str, Any]:
     except (ValueError, FileNotFoundError) as e:
         status, error = "error", str(e)
     summary = scenario_summary(a, "batch", status, error, time.monotonic() - wall0, results, {}, monitor)
-    from .launcher import write_results     # the one results writer (imports rclpy; no node is made)
     write_results(out, summary, a.neurons_out)
     return json.loads((out / "summary.json").read_text())

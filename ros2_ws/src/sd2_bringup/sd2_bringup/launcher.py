@@ -10,7 +10,6 @@ runner uses, so summary.json means the same thing for both.
 """
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import os
@@ -18,7 +17,7 @@ import signal
 import subprocess
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Optional
 
@@ -31,7 +30,6 @@ from std_srvs.srv import Trigger
 from sd2_bag.mcap_bag import needs_recovery, recover_bag
 from sd2_common import topics
 from sd2_common.discovery import local_discovery
-from sd2_common.fileio import FAILED_SUFFIX, atomic_write_text, write_json
 from sd2_common.ros_utils import LAUNCHER_PID_ENV, LOCKSTEP_QOS, stamp_ns
 from sd2_common.ticks import TickPairer
 from sd2_control.cog import force_difference
@@ -39,6 +37,8 @@ from sd2_control.config import gait_from_params
 from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, GroundTruth
 
 from .monitor import RunMonitor
+from .run_io import (COMPOSE_CHOICES, MAX_DOMAIN_ID, LaunchError, Progress, Terminated, domain_arg,  # noqa: F401
+                     positive_int, prepare_out_dir, write_results)
 from .scenarios import Episode
 from .stack_params import write_params_file
 
@@ -46,11 +46,6 @@ EXECUTABLES = {"sim_node": ("sd2_sim", "sim_node"), "pi_controller": ("sd2_contr
                "gait_memory": ("sd2_control", "gait_memory"),
                "adaptive_unit": ("sd2_learning", "adaptive_unit"), "recorder": ("sd2_bag", "recorder"),
                "stack_container": ("sd2_bringup", "stack_container")}
-COMPOSE_CHOICES = ("off", "single", "events")
-
-
-class LaunchError(RuntimeError):
-    pass
 
 
 def executable(package: str, name: str) -> str:
@@ -197,26 +192,6 @@ class StackMonitor(Node):
             self.au_last = m
             if not m.active:
                 self.au_done = True
-
-
-@dataclass
-class Progress:
-    tty: bool
-    last: float = 0.0
-    wall0: float = field(default_factory=time.monotonic)
-
-    def show(self, text: str, force: bool = False) -> None:
-        if not self.tty:
-            return
-        now = time.monotonic()
-        if force or now - self.last > 0.25:
-            self.last = now
-            sys.stderr.write("\r\033[K" + text)
-            sys.stderr.flush()
-
-    def done(self) -> None:
-        if self.tty:
-            sys.stderr.write("\n")
 
 
 class Stack:
@@ -456,36 +431,10 @@ def free_domain_id(start: int, tries: int = 20, listen_s: float = 3.0) -> int:
     raise LaunchError(f"no free ROS_DOMAIN_ID found in {tries} tries; pass --domain-id")
 
 
-MAX_DOMAIN_ID = 232     # ROS 2: 0..232 (0..101 keep clear of Linux's ephemeral ports)
 # Discovery on loopback: a process's first probe sees a node in ~0.05 s, a
 # later probe in the same process only after 2.2-3.1 s (measured on the
 # loaded 2-core machine); a probe stops as soon as it sees a node.
 DOMAIN_LISTEN_S = 5.0
-
-
-def domain_arg(text: str) -> str:
-    """Parse --domain-id (an argparse type): 'auto' or an integer 0..232."""
-    if text == "auto":
-        return text
-    try:
-        d = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"--domain-id must be 'auto' or an integer 0..{MAX_DOMAIN_ID}, "
-                                         f"got {text!r}") from None
-    if not 0 <= d <= MAX_DOMAIN_ID:
-        raise argparse.ArgumentTypeError(f"--domain-id must be within 0..{MAX_DOMAIN_ID}, got {d}")
-    return str(d)
-
-
-def positive_int(text: str) -> int:
-    """Parse a count such as --steps (an argparse type): an integer >= 1."""
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}") from None
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"must be >= 1, got {n}")
-    return n
 
 
 def choose_domain(requested: Optional[str], join: bool = False, env: Optional[dict] = None,
@@ -518,48 +467,3 @@ def choose_domain(requested: Optional[str], join: bool = False, env: Optional[di
                               f"Stop them, pick another domain (--domain-id N or --domain-id auto), "
                               f"or pass --join to run beside them")
     return d
-
-
-def prepare_out_dir(out: Path) -> None:
-    """Create the run folder; refuse one that holds files or cannot be made."""
-    if out.exists() and not out.is_dir():
-        raise LaunchError(f"--out {out} exists and is not a folder")
-    if out.exists() and any(out.iterdir()):
-        raise LaunchError(f"--out {out} exists and is not empty")
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        probe = out / ".write_test"
-        probe.write_bytes(b"")
-        probe.unlink()
-    except OSError as e:
-        raise LaunchError(f"--out {out}: cannot create a run folder there ({e.strerror})") from None
-
-
-class Terminated(BaseException):
-    """SIGTERM reached the launcher (a job scheduler, `kill`, a timeout)."""
-
-
-def write_results(out: Path, summary: dict, neurons_out: Optional[str] = None) -> dict:
-    """Write a run's results (the one writer).
-
-    Summary.json always; the trained neuron values to `neurons_out` only if the run
-    succeeded (status ok, no fall). A failed run leaves nothing that could pass for
-    a good result: its neuron and learned-gait files in the run folder get the
-    suffix '.failed' and summary.json lists them. Returns what was done.
-    """
-    ok = summary.get("status") == "ok" and not summary.get("fell")
-    done: dict[str, Any] = {"neurons_out": None, "marked_failed": []}
-    produced = sorted(list(out.glob("neurons_*.json")) + list(out.glob("learned_gaits*.yaml")),
-                      key=os.path.getmtime)
-    if ok:
-        last = [p for p in produced if p.name.startswith("neurons_")]
-        if neurons_out and last:
-            atomic_write_text(neurons_out, last[-1].read_text(encoding="utf-8"))
-            done["neurons_out"] = str(neurons_out)
-    else:
-        for p in produced:
-            p.replace(p.with_name(p.name + FAILED_SUFFIX))
-            done["marked_failed"].append(p.name + FAILED_SUFFIX)
-    summary = dict(summary, results=done)
-    write_json(out / "summary.json", summary)
-    return done
