@@ -241,6 +241,7 @@ def test_analyze_script(bag, tmp_path):
     assert (tmp_path / "f" / "xl_trace.png").stat().st_size > 8000
 
 
+@pytest.mark.slow            # matplotlib: seconds
 def test_the_batch_runners_training_rows_plot_with_the_bag_figures(tmp_path):
     # reproduce_paper draws its figures with sd2_bag.plots from RunMonitor.training_trace rows.
     from sd2_bag import plots
