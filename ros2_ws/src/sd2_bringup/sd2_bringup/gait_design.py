@@ -267,7 +267,7 @@ def support_margins(params: dict, max_ticks: int, stop_steps: Optional[int] = No
         n_neg += gt.support_margin <= 0.0
         recent = (recent + [gt.contact_forces > s.params.contact_load_threshold])[-window:]
         used = np.any(recent, axis=0)
-        _, along, _ = s._sphere_bottoms(s.data)   # noqa: SLF001 - measurement only
+        along = s.contact_along()
         if used.any():
             win = min(win, support_margin(_convex_hull(along[used]), np.array([gt.cog_x_slope, gt.cog_y])))
         if obs.fell or (stop_steps is not None and gs.step_count >= stop_steps):

@@ -111,8 +111,7 @@ class SlopeFeasibility:
 
     def torso_tilt_deg(self, q: np.ndarray, pp: int, slope_deg: float) -> float:
         """Torso tilt from the slope normal, deg (what fall_tilt_deg is compared with)."""
-        self.sim.com_and_feet(q, STANCE_BY_PP[pp], self._terrain(slope_deg))
-        z = self.sim._kin.xmat[self.sim._torso].reshape(3, 3)[:, 2]   # noqa: SLF001
+        z = self.sim.com_and_feet(q, STANCE_BY_PP[pp], self._terrain(slope_deg)).torso_up
         th = math.radians(slope_deg)
         normal = np.array([-math.sin(th), 0.0, math.cos(th)])
         return math.degrees(math.acos(float(np.clip(z @ normal, -1.0, 1.0))))
@@ -295,7 +294,7 @@ def hold(q: np.ndarray, pp: int, slope_deg: float, seconds: float = 3.0, seed: i
         recent = (recent + [gt.contact_forces > p.contact_load_threshold])[-5:]
         if k >= n - last:
             used = np.any(recent, axis=0)
-            _, along, _ = sim._sphere_bottoms(sim.data)   # noqa: SLF001 - measurement only
+            along = sim.contact_along()
             ms.append(support_margin(_convex_hull(along[used]), np.array([gt.cog_x_slope, gt.cog_y]))
                       if used.any() else -math.inf)
             xs.append(true_x_over_l(gt.cog_x_slope, gt.left_heel_x_slope, gt.right_heel_x_slope, pp,

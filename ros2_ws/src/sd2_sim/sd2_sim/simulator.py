@@ -76,6 +76,7 @@ class PostureKinematics:
     support_polygon: np.ndarray     # (N, 3) hull of the touching spheres
     #                                 (clearance < self.params.third_point_raise + 1e-5)
     support_margin: float
+    torso_up: "np.ndarray | None" = None   # (3,) world, the torso's z axis
 
 
 def _convex_hull(points: np.ndarray) -> np.ndarray:
@@ -334,6 +335,10 @@ class Simulator:
         along = np.array([self.terrain.project_normal(b) for b in bottoms])
         return bottoms, along, h - self.params.contact_radius
 
+    def contact_along(self) -> np.ndarray:
+        """Return (along, y) ground coordinates of the contact spheres' bottoms now, (6, 2), CONTACT_NAMES order."""
+        return self._sphere_bottoms(self.data)[1]
+
     def ground_truth(self) -> GroundTruth:
         d = self.data
         com = d.subtree_com[self._torso].copy()
@@ -374,13 +379,14 @@ class Simulator:
             bottoms, along, clearance = self._sphere_bottoms(self._kin)
             touching = clearance < self.params.third_point_raise + 1e-5
             poly, margin = self._polygon(along, np.array([cog_s, cog_y]), touching)
+            torso_up = self._kin.xmat[self._torso].reshape(3, 3)[:, 2].copy()
         finally:
             self.terrain = saved
         return PostureKinematics(stance=used, com=com, cog_x_slope=cog_s, cog_y=cog_y,
                                  contact_points=bottoms, contact_along=along, clearance=clearance,
                                  left_heel_x_slope=float(along[1, 0]),
                                  right_heel_x_slope=float(along[4, 0]),
-                                 support_polygon=poly, support_margin=margin)
+                                 support_polygon=poly, support_margin=margin, torso_up=torso_up)
 
     # ---- rendering
     def render(self, width: int = 640, height: int = 480, camera: str | None = None,
