@@ -146,12 +146,13 @@ def main(argv=None) -> int:
     m = None
     results, status, error = [], "ok", ""
 
-    sigterm_seen = []
+    signals_seen: list[int] = []
 
-    def on_sigterm(signum, frame):
-        sigterm_seen.append(signum)
-        raise Terminated
-    signal.signal(signal.SIGTERM, on_sigterm)
+    def on_signal(signum, frame):
+        signals_seen.append(signum)
+        raise (Terminated if signum == signal.SIGTERM else KeyboardInterrupt)
+    signal.signal(signal.SIGTERM, on_signal)
+    signal.signal(signal.SIGINT, on_signal)
     try:
         if a.backend == "batch":
             m, results = run_batch_backend(a, out, eps)
@@ -173,11 +174,13 @@ def main(argv=None) -> int:
     except Terminated:
         status, error = "terminated", "terminated by SIGTERM"
     except RuntimeError:
-        # Raised inside rclpy's C++ take (pybind11 cannot carry the handler's
-        # exception out of it): the SIGTERM is what happened, not an error.
-        if not sigterm_seen:
+        # Raised inside rclpy's C++ take (pybind11 cannot carry the signal
+        # handler's exception out of it, SIGTERM's or Ctrl-C's alike): the
+        # signal is what happened, not an error.
+        if not signals_seen:
             raise
-        status, error = "terminated", "terminated by SIGTERM"
+        status, error = (("interrupted", "interrupted by the user (SIGINT)") if signals_seen[0] == signal.SIGINT
+                         else ("terminated", "terminated by SIGTERM"))
     except (LaunchError, ValueError, FileNotFoundError) as e:
         status, error = "error", str(e)
     finally:
