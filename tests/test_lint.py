@@ -27,5 +27,6 @@ def test_flake8():
 
 @pytest.mark.linter
 def test_pep257():
-    rc = pep257_main(argv=["--add-ignore", "D213", *PATHS])
+    # "--" ends the options: --add-ignore takes several values and would swallow the paths.
+    rc = pep257_main(argv=["--add-ignore", "D213", "--", *PATHS])
     assert rc == 0, "pep257 errors (see the output above)"

@@ -61,7 +61,7 @@ class BatchBag:
         self.writer.write(topic, self._ser(msg), ns)
 
     def sim_state(self, ns: int, tick: int, obs, sim) -> None:
-        """What sim_node publishes for the state of tick `tick` (time ns)."""
+        """Write what sim_node publishes for the state of tick `tick` (time ns)."""
         s = self._sim
         self._put(topics.CLOCK, s.clock_msg(ns), ns)
         self._put("/" + topics.JOINT_STATES, s.joint_state_msg(ns, obs), ns)
@@ -72,14 +72,14 @@ class BatchBag:
             self._put("/" + topics.ROBOT_MARKERS, s.markers_msg(ns, sim.model, sim.data), ns)
 
     def adaptive_unit(self, ns: int, res) -> None:
-        """What adaptive_unit publishes for the forces of time ns (lockstep: a correction every tick)."""
+        """Write what adaptive_unit publishes for the forces of time ns (lockstep: a correction every tick)."""
         if self._au.publishes_correction(res, lockstep=True):
             self._put("/" + topics.PP_CORRECTIONS, self._au.correction_msg(ns, res, self.au_mode), ns)
         if res.decision is not None:
             self._put("/" + topics.ADAPTIVE_UNIT_STATE, self._au.state_msg(ns, res), ns)
 
     def gait(self, ns: int, q_sp, gs) -> None:
-        """What gait_memory publishes: the gait state first, then the setpoint."""
+        """Write what gait_memory publishes: the gait state first, then the setpoint."""
         self._put("/" + topics.GAIT_STATE, self._ctl.gait_state_msg(ns, gs, self.setpoint_period), ns)
         self._put("/" + topics.JOINT_SETPOINTS, self._ctl.setpoint_msg(ns, q_sp), ns)
 

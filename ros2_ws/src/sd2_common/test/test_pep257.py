@@ -13,5 +13,6 @@ PACKAGE = Path(__file__).resolve().parents[1]
 
 @pytest.mark.linter
 def test_pep257():
-    rc = main(argv=["--add-ignore", "D213", str(PACKAGE)])
+    # "--" ends the options: --add-ignore takes several values and would swallow the paths.
+    rc = main(argv=["--add-ignore", "D213", "--", str(PACKAGE)])
     assert rc == 0, "pep257 errors (see the output above)"
