@@ -48,6 +48,19 @@ class RobotParams:
     X/L 1.3, -3 deg downhill). f_heel - f_toe stays monotonic in the COG
     position; the unsensed third point takes ~10 % of the load in single
     support (double support: none, see third_point_raise)."""
+    third_point_sensed: bool = True
+    """The gauges see the third point's load: the toe and heel gauges carry the
+    foot plate, so a load on the third point reaches them by the lever rule
+    (a quarter L from the heel: 1/4 to the toe gauge, 3/4 to the heel gauge),
+    and eqs. (1)-(3) read the centre of pressure of the whole foot. Was False
+    (the third point outside the gauges' load path): then a foot that stands
+    on its third point reads as unloaded, which is what happens on the crease
+    of a level-to-slope edge (a foot across it stands on toe, heel and third
+    point at different heights): on +5 deg the gauges read the COG 0.2 L
+    ahead of where it was, and the sensor unit trained the robot backwards
+    into a fall (docs/climb.md, "The transition"). On level ground the third
+    point carries ~10 % in single support, so the level gait's PP2 now reads
+    X/L 1.065 (the true COG, 1.067) instead of 1.12."""
     third_point_raise: float = 0.0001
     """The third sphere sits 0.1 mm above the toe-heel sole plane. Under load
     the stiff contacts sink 0.025 mm at 30 N, 0.07 mm at 87 N, so while the toe-heel lines carry the

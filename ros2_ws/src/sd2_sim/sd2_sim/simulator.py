@@ -315,10 +315,24 @@ class Simulator:
         self._update_contacts()
         d = self.data
         q = self._pots.measure(d.qpos[self._qadr], self._rng)
-        gauges = self._gauges.measure(self._forces[self._gauge_slots], self._rng)
+        gauges = self._gauges.measure(self._gauge_loads(), self._rng)
         return Observation(t=float(d.time), q=q, qd=d.qvel[self._dadr].copy(),
                            effort=d.actuator_force[self._act].copy(), gauges=gauges,
                            fell=self._fell, fall_reason=self._fall_reason)
+
+    def _gauge_loads(self) -> np.ndarray:
+        """Return the loads the toe and heel gauges carry, N [lt, lh, rt, rh].
+
+        The third point's load reaches the gauges through the foot plate by the
+        lever rule (third_point_sensed) or not at all.
+        """
+        f = self._forces[self._gauge_slots].copy()
+        if self.params.third_point_sensed:
+            a = 0.5 - self.params.third_point_back       # the third point's place from the heel, in L
+            third = self._forces[[2, 5]]
+            f[[0, 2]] += a * third
+            f[[1, 3]] += (1.0 - a) * third
+        return f
 
     # ---- ground truth
     def _polygon(self, along: np.ndarray, cog2: np.ndarray, use: np.ndarray) -> tuple[np.ndarray, float]:
