@@ -9,8 +9,8 @@ Walks the level gait on level ground (batch runner, default sensor noise),
 takes per step and PP the mean gauge X/L of the PP window (eqs. 1-3, the
 last 5 setpoints of the phase, as the sensor unit reads it) and the largest
 ground-truth support margin over the same window (monitor.py says why), drops step 0 (the start
-from rest), and stores the mean over seeds and steps into the gait file as
-`x_over_l_level` and `support_margin_level_m` (appended; the rest of the
+from rest), and stores the mean X/L and the smallest margin over seeds and steps into the gait
+file as `x_over_l_level` and `support_margin_level_m` (appended; the rest of the
 file, written by scripts/design_gait.py, is left byte for byte). Re-run it
 after design_gait.py. The spread printed (and written to
 docs/figures/level_reference.yaml) is what su_tolerance_xl is set from
@@ -84,8 +84,8 @@ def main(argv=None) -> int:
         "x_over_l_level": ref_xl.round(4).tolist(),
         "x_over_l_std": xl.std(axis=0).round(4).tolist(),
         "x_over_l_max_abs_dev": dev.max(axis=0).round(4).tolist(),
-        "support_margin_level_m": ref_m.round(5).tolist(),
-        "support_margin_min_m": m.min(axis=0).round(5).tolist(),
+        "support_margin_mean_m": ref_m.round(5).tolist(),
+        "support_margin_level_m": m.min(axis=0).round(5).tolist(),   # = the minimum, stored as the reference
         "support_margin_max_m": m.max(axis=0).round(5).tolist(),
     }
     print(yaml.safe_dump(res, sort_keys=False, default_flow_style=None, width=120))
@@ -93,7 +93,11 @@ def main(argv=None) -> int:
           f"(PP {int(dev.max(axis=0).argmax())}); largest std {xl.std(axis=0).max():.4f}")
     if a.check:
         return 0
-    write_keys(Path(a.gait_file), {KEYS[0]: ref_xl.tolist(), KEYS[1]: ref_m.tolist()})
+    # The margin reference is the smallest level value, not the mean: at the landing
+    # PPs (3, 7) the level margin is two-valued (25 mm when the landed foot touches
+    # within the PP window, 15 mm when it does not, both seen on level ground), and a
+    # ratio over the mean would call a level step 0.6 of level (docs/climb.md).
+    write_keys(Path(a.gait_file), {KEYS[0]: ref_xl.tolist(), KEYS[1]: m.min(axis=0).tolist()})
     g = load_gait(a.gait_file)
     assert g.x_over_l_level is not None and g.support_margin_level_m is not None
     a.numbers.write_text(yaml.safe_dump(res, sort_keys=False, default_flow_style=None, width=120))

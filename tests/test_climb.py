@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from sd2_bringup.monitor import RunMonitor
+from sd2_control.cog import cog_x_over_l_pp, pp_to_phase
 from sd2_control.gait import Gait, GaitMemory, GaitMemoryConfig, GaitStateData, prior_correction
 from sd2_control.sequencer import REQUEST_HOLD, REQUEST_NONE, REQUEST_RELEASE, GaitSequencer
 from sd2_learning.adaptive_unit import AdaptiveUnit, AUParams
@@ -42,7 +43,9 @@ def cfg(**kw):
 
 
 DF_BAL = np.array([0.0, -4.0, -20.0, -20.0, 0.0, -4.0, -20.0, -20.0])
-REF = xl_of(DF_BAL)
+# What the sensor unit reads from these gauges at each PP (at PP3/PP7 the landed
+# foot's positions, sd2_control.cog.cog_x_over_l_pp): the level reference.
+REF = np.array([cog_x_over_l_pp(left_foot(DF_BAL[pp]), pp_to_phase(pp)) for pp in range(8)])
 
 
 class Recorder(AdaptiveUnit):
@@ -154,7 +157,9 @@ def test_touch_down_reflex_turns_the_landing_ankle_until_toe_and_heel_carry_load
     out = [su.on_tick([0.0, 30.0, 30.0, 30.0], held) for _ in range(8)]
     turned = [o.delta[2] for o in out if o.delta is not None]
     assert turned == [pytest.approx(math.radians(0.5))] * 5       # 6 x 0.5 would pass the 3 deg cap
-    assert out[5].request == REQUEST_RELEASE and su.reflexes[-1]["loaded"] is False
+    # the reflex is over (cap); its X/L reads off the reference: PP7 is trained on the spot, still held
+    assert out[5].request == REQUEST_NONE and su.state == "train" and su.reflexes[-1]["loaded"] is False
+    assert su.checks[-1].pp == 7 and su.checks[-1].off
 
 
 def test_sensor_unit_rejects_a_missing_reference():
@@ -328,3 +333,44 @@ def test_toy_climb_without_the_prior_trains_every_pp():
     assert sorted(r["pp"] for r in su.rounds) == list(range(8))
     assert all(r["converged"] for r in su.rounds)
     assert max(trained) <= 1 and not any(c.off for c in su.checks if c.step >= 2)
+
+
+def test_landed_foot_equation_at_the_landing_pps():
+    """PP3: the landed right foot at L-2L (eq. 2); PP7: the left at 1.5L-2.5L; elsewhere eqs. (1)/(2)."""
+    f = [30.0, 30.0, 20.0, 20.0]
+    assert cog_x_over_l_pp(f, 3) == pytest.approx((45 + 15 + 40 + 20) / 100)
+    assert cog_x_over_l_pp(f, 7) == pytest.approx((75 + 45 + 40 + 20) / 100)
+    assert cog_x_over_l_pp(f, 2) == pytest.approx((45 + 15 + 20 + 0) / 100)
+    assert math.isnan(cog_x_over_l_pp([0.0] * 4, 3))
+
+
+def test_landing_rule_turns_the_landing_ankle_towards_the_end_that_has_not_touched():
+    c = cfg(su_landing_dq_deg=0.5, su_landing_load_n=4.0, su_landing_max_deg=1.2, su_landing_from=0.5)
+    su = SensorUnit(Recorder(), c, REF, DF_BAL, SWING)
+    # first half of the landing phase 3: nothing, even with the toe down
+    assert su.on_tick([50.0, 50.0, 10.0, 0.0], pos(3, 2)).correction_pp == -1
+    # second half: toe down, heel up -> toe up (negative right ankle pitch) into PP3, capped at 1.2 deg
+    out = [su.on_tick([50.0, 50.0, 10.0, 0.0], pos(3, i)) for i in range(5, 8)]
+    assert [o.correction_pp for o in out] == [3, 3, -1]
+    assert out[0].correction_mode == "static" and out[0].delta[6] == pytest.approx(-math.radians(0.5))
+    # both ends down, or neither: nothing to follow
+    assert su.on_tick([50.0, 50.0, 10.0, 10.0], pos(4, 0)).correction_pp == -1    # (the cap is per phase)
+    # the weight-taking phase 4: heel only -> toe down into PP4
+    r = su.on_tick([50.0, 50.0, 0.0, 10.0], pos(4, 4))
+    assert r.correction_pp == 4 and r.delta[6] == pytest.approx(math.radians(0.5))
+    assert su.landings[-1] == {"step": 0, "pp": 4, "foot": "right", "turn_deg": pytest.approx(0.5)}
+
+
+def test_gait_memory_takes_a_static_change_of_the_pp_the_phase_heads_for():
+    g = Gait.from_half("t", np.zeros((4, 8)))
+    mem = GaitMemory(g)
+    for _ in range(2 * g.setpoints_per_phase + 10):     # into phase 3
+        mem.advance()
+    d = np.zeros(8)
+    d[6] = 0.01
+    assert not mem.apply_correction(2, d, "static")       # not the PP of this phase, not held
+    assert mem.apply_correction(3, d, "static")
+    assert mem.correction(3)[6] == pytest.approx(0.01)
+    for _ in range(g.setpoints_per_phase):                 # phase 4 starts from PP3's change (the prior)
+        q, gs = mem.advance()
+    assert gs.phase == 4 and mem.correction(4)[6] == pytest.approx(0.01)

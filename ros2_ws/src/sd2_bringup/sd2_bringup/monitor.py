@@ -15,7 +15,7 @@ from typing import Any, Optional, Sequence
 
 import numpy as np
 
-from sd2_control.cog import cog_x_over_l, force_difference
+from sd2_control.cog import cog_x_over_l_pp, force_difference
 
 PP_WINDOW = 5   # setpoints at the end of a phase that count as "at the PP" (5 x 28 ms = 0.14 s)
 
@@ -133,7 +133,7 @@ class RunMonitor:
         self._df_trace_n[phase - 1, i] += 1
         if i >= self.n - PP_WINDOW:
             pp = phase % 8
-            xl = cog_x_over_l(gauges, phase)
+            xl = cog_x_over_l_pp(gauges, phase)
             self._xl_by_pp[pp].append(xl)
             step = int(gs_prev.step_count) - (1 if phase == 8 and i == self.n - 1 else 0)
             self._xl_by_step.setdefault(step, [[] for _ in range(8)])[pp].append(xl)
@@ -160,7 +160,7 @@ class RunMonitor:
         self._trained_steps.add(self._step_now)
         r = self.rounds[-1]
         self.decisions.append((int(decision.joint), int(decision.direction), float(decision.df)))
-        xl = cog_x_over_l(gauges, phase)
+        xl = cog_x_over_l_pp(gauges, phase)
         if r.cog_x_over_l_start is None:
             r.cog_x_over_l_start, r.df_start = xl, float(decision.df)
         r.training_steps += 1

@@ -84,6 +84,34 @@ def cog_x_over_l(
     return cog_projection(forces, phase, min_total_force).x_over_l
 
 
+# At the end of the landing phases the swing foot has landed one step ahead of where
+# eqs. (1)/(2) put it (phase 3: the right foot at L-2L, which is eq. (2); phase 7:
+# the left foot at 1.5L-2.5L, eq. (1) moved on by one L in eq. (2)'s frame).
+_LANDED = {3: np.array([1.5, 0.5, 2.0, 1.0]), 7: np.array([2.5, 1.5, 2.0, 1.0])}
+
+
+def cog_x_over_l_pp(
+    forces: ForceLike, phase: int, min_total_force: float = DEFAULT_MIN_TOTAL_FORCE
+) -> float:
+    """X/L at the end of phase `phase` (its PP window), with each foot where it stands then.
+
+    Eqs. (1)-(3) as cog_x_over_l, except at the landing PPs (PP3, PP7): there
+    the landed foot's load is placed at its new position (PP3: eq. (2); PP7:
+    eq. (1) plus one L, in eq. (2)'s frame). The paper's eq. (1) for phase 3
+    puts the right foot's load a foot length behind the foot, which the level
+    gait hides (the landed foot carries almost nothing at PP3) and a foot that
+    lands on a rising surface does not (docs/climb.md).
+    """
+    ph = _check_phase(phase)
+    if ph not in _LANDED:
+        return cog_x_over_l(forces, ph, min_total_force)
+    f = _check_forces(forces)
+    total = float(f.sum())
+    if total < min_total_force:
+        return math.nan
+    return float(_LANDED[ph] @ f) / total
+
+
 def x_over_l_array(forces: np.ndarray, phases: np.ndarray,
                    min_total_force: float = DEFAULT_MIN_TOTAL_FORCE) -> np.ndarray:
     """Apply eqs. (1)-(3) to N samples at once (bag analysis).

@@ -547,8 +547,12 @@ class GaitMemory:
     def apply_correction(self, pp: int, delta: ArrayLike, mode: str = "static") -> bool:
         """Add an adaptive-unit joint change ``delta`` (8,) rad to PP ``pp``.
 
-        static: accepted only while holding PP pp; the PP (and so the held
-        setpoint) moves by delta at once.
+        static: accepted while holding PP pp (the PP, and so the held
+        setpoint, moves by delta at once), or while walking in the phase that
+        moves towards PP pp (the landing reflex of the climb's sensor unit: the
+        rest of the phase heads for the changed PP; the PP becomes the source
+        of the prior for the PPs after it, so the next phase does not undo the
+        change).
         pseudo_dynamic: accepted only while walking, for the PP the current
         phase moves towards, during the first half of the phase (next setpoint
         index < n//2); accumulated into the offset D (see advance()).
@@ -559,9 +563,12 @@ class GaitMemory:
         if mode not in CORRECTION_MODES:
             raise ValueError(f"mode must be one of {CORRECTION_MODES}, got {mode!r}")
         if mode == "static":
-            if self._hold_pp != pp:
+            walking_to_pp = self._hold_pp is None and pp == self._phase % 8 and self._index > 0
+            if self._hold_pp != pp and not walking_to_pp:
                 return self.counts.reject("static_not_holding_this_pp")
             self._current.pps[pp] += d
+            if walking_to_pp:
+                self._last_trained = pp
         else:
             if self._hold_pp is not None:
                 return self.counts.reject("pseudo_dynamic_while_holding")

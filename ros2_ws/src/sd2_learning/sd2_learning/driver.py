@@ -91,7 +91,7 @@ class DriverConfig:
     disable_swing_ankle: bool = True  # static: exclude the swing leg's ankle neuron (always in pseudo-dynamic)
     double_support_hips_only: bool = True  # pseudo-dynamic and climb: only the hip pair at PPs with both feet down
     # climb (the sensor unit, sd2_learning.sensor_unit, docs/climb.md):
-    su_tolerance_xl: float = 0.08   # X/L off the level reference by more than this -> hold and train the PP
+    su_tolerance_xl: float = 0.10   # X/L off the level reference by more than this -> hold and train the PP
     su_xl_window: int = 5           # setpoints at the end of a phase whose X/L (eqs. 1-3) are averaged
     # 'window': |mean df error of the last su_converge_window steps| < eps; 'paper': one step within eps
     su_converge_rule: str = "window"
@@ -103,6 +103,13 @@ class DriverConfig:
     su_touchdown_dq_deg: float = 0.05   # deg of landing-ankle pitch per setpoint while it does not
     su_touchdown_max_deg: float = 8.0   # deg, the most the reflex turns the ankle at one landing
     su_touchdown_settle: int = 5        # setpoints both must carry load in a row before the walk goes on
+    # climb, landing-ankle rule while the landing foot comes down (phases 3 and 7, docs/climb.md):
+    su_landing_follow: bool = True      # turn the landing ankle towards the end that has not touched yet
+    su_landing_load_n: float = 4.0      # N on a gauge that counts as "this end has touched" (noise sigma 0.6 N)
+    su_landing_dq_deg: float = 0.15     # deg of landing-ankle pitch per setpoint while only one end has touched
+    su_landing_max_deg: float = 25.0    # deg, the most the rule turns the ankle in one landing phase
+    su_landing_from: float = 0.5        # part of the landing phase after which the rule acts
+    su_landing_weight_phase: bool = True  # also in the phase after the landing (the landed foot takes the weight)
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -122,6 +129,9 @@ class DriverConfig:
         if not (self.su_touchdown_min_load_n > 0.0 and self.su_touchdown_dq_deg > 0.0
                 and self.su_touchdown_max_deg > 0.0 and int(self.su_touchdown_settle) >= 1):
             raise ValueError("su_touchdown_min_load_n, _dq_deg, _max_deg must be > 0 and _settle >= 1")
+        if not (self.su_landing_load_n > 0.0 and self.su_landing_dq_deg > 0.0 and self.su_landing_max_deg > 0.0
+                and 0.0 <= self.su_landing_from < 1.0):
+            raise ValueError("su_landing_load_n, _dq_deg, _max_deg must be > 0 and su_landing_from in [0, 1)")
         if self.su_converge_rule not in CONVERGE_RULES:
             raise ValueError(f"su_converge_rule must be one of {CONVERGE_RULES}, got {self.su_converge_rule!r}")
 

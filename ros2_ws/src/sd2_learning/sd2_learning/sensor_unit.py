@@ -38,7 +38,7 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from sd2_control.cog import cog_x_over_l, force_difference
+from sd2_control.cog import cog_x_over_l_pp, force_difference, pp_to_phase
 
 from .adaptive_unit import AdaptiveUnit
 from .driver import (REQUEST_HOLD, REQUEST_RELEASE, DriverConfig, GaitPosition, TickResult,
@@ -97,6 +97,9 @@ class SensorUnit:
         self._foot = ""
         self._turn = 0.0
         self._loaded = 0
+        self._land_turn = 0.0
+        self._reflex_n = 0
+        self.landings: list[dict] = []    # landing phases the landing-ankle rule turned the ankle in
 
     # ------------------------------------------------------------------ tick
     def on_tick(self, gauges: Sequence[float], g: GaitPosition) -> TickResult:
@@ -145,8 +148,8 @@ class SensorUnit:
         if g.setpoint_index < n - c.su_xl_window:
             self._xl.clear()
             self._gauges.clear()
-            return TickResult(None)
-        xl = cog_x_over_l(gauges, g.phase)
+            return self._landing(gauges, g)
+        xl = cog_x_over_l_pp(gauges, g.phase)
         if math.isfinite(xl):
             self._xl.append(xl)
         self._gauges.append(np.asarray(gauges, dtype=float))
@@ -158,10 +161,10 @@ class SensorUnit:
         foot = landing_foot(self.swing_leg, pp)
         if c.su_touchdown_reflex and foot is not None:
             toe, heel = window[list(GAUGES[foot])]
-            if min(toe, heel) < c.su_touchdown_min_load_n:
-                # the landing foot stands on one end (or on its unsensed third point)
+            if min(toe, heel) < c.su_touchdown_min_load_n <= max(toe, heel):
+                # the landing foot stands on one end only (on level ground at PP3 it carries ~0 at both: no reflex)
                 self.state, self.pp, self._foot = REFLEX_ASKED, pp, foot
-                self._turn, self._loaded = 0.0, 0
+                self._turn, self._loaded, self._xl, self._reflex_n = 0.0, 0, [], 0
                 self.reflexes.append({"step": g.step_count, "pp": pp, "foot": foot, "toe_n": float(toe),
                                       "heel_n": float(heel), "turn_deg": 0.0, "loaded": False})
                 return TickResult(None, request=REQUEST_HOLD, request_pp=pp)
@@ -176,6 +179,48 @@ class SensorUnit:
         self.state, self.pp = HOLD_ASKED, pp
         return TickResult(None, request=REQUEST_HOLD, request_pp=pp)
 
+    def _landing(self, gauges: Sequence[float], g: GaitPosition) -> TickResult:
+        """Landing-ankle rule while the landing foot comes down (phases 3 and 7).
+
+        From su_landing_from of the phase on, when one end of the landing foot
+        carries su_landing_load_n and the other does not (the toe has struck a
+        surface that rises ahead, or the heel one that falls away), turn the
+        landing ankle's pitch by su_landing_dq_deg per setpoint towards the end
+        that has not touched, at most su_landing_max_deg per landing. The turn
+        goes into the landing PP (the rest of the phase heads for it) and the
+        gait memory carries it to the next PPs while the foot stays down.
+        Without it the landing leg goes on pushing its toe into a rising
+        surface and rolls the robot over the stance foot's outer edge (measured
+        at the level-to-slope edge, docs/climb.md).
+        """
+        c = self.config
+        pp = g.phase % 8
+        foot = landing_foot(self.swing_leg, pp)
+        if foot is None and c.su_landing_weight_phase:
+            foot = landing_foot(self.swing_leg, (pp - 1) % 8)   # the next phase: the foot takes the weight
+        n = g.setpoints_per_phase
+        if g.setpoint_index == 0:
+            self._land_turn = 0.0
+        start = c.su_landing_from * n if landing_foot(self.swing_leg, pp) else 0
+        if (not c.su_landing_follow or foot is None or g.setpoint_index < start
+                or g.setpoint_index >= n - 2):
+            return TickResult(None)
+        toe, heel = (float(gauges[i]) for i in GAUGES[foot])
+        f = c.su_landing_load_n
+        if (toe >= f) == (heel >= f):
+            return TickResult(None)            # both ends down, or neither: nothing to follow
+        dq = math.radians(c.su_landing_dq_deg)
+        if abs(self._land_turn) + dq > math.radians(c.su_landing_max_deg):
+            return TickResult(None)
+        step = -dq if toe >= f else dq         # toe down only: toe up; heel down only: toe down
+        self._land_turn += step
+        if not self.landings or self.landings[-1]["step"] != g.step_count or self.landings[-1]["pp"] != pp:
+            self.landings.append({"step": g.step_count, "pp": pp, "foot": foot, "turn_deg": 0.0})
+        self.landings[-1]["turn_deg"] = math.degrees(self._land_turn)
+        delta = np.zeros(8)
+        delta[ANKLE_PITCH[foot]] = step
+        return TickResult(None, pp, "static", delta=delta)
+
     def _reflex(self, gauges: Sequence[float]) -> TickResult:
         """Touch-down reflex at a held landing PP: turn the landing ankle's
         pitch by su_touchdown_dq_deg per setpoint towards the unloaded end
@@ -189,9 +234,31 @@ class SensorUnit:
         toe, heel = (float(gauges[i]) for i in GAUGES[self._foot])
         loaded = min(toe, heel) >= c.su_touchdown_min_load_n
         self._loaded = self._loaded + 1 if loaded else 0
+        xl = cog_x_over_l_pp(gauges, pp_to_phase(self.pp))
+        if math.isfinite(xl):
+            self._xl = (self._xl + [xl])[-int(c.su_xl_window):]
         dq = math.radians(c.su_touchdown_dq_deg)
-        if self._loaded >= c.su_touchdown_settle or abs(self._turn) + dq > math.radians(c.su_touchdown_max_deg):
+        self._reflex_n += 1
+        # ends when settled, at the largest turn, or after as many setpoints as
+        # that turn takes (toe and heel taking turns at being unloaded make the
+        # turn go back and forth: measured on -5 deg, a hold that never ended)
+        if (self._loaded >= c.su_touchdown_settle or abs(self._turn) + dq > math.radians(c.su_touchdown_max_deg)
+                or self._reflex_n * c.su_touchdown_dq_deg > c.su_touchdown_max_deg):
             self.reflexes[-1].update(turn_deg=math.degrees(self._turn), loaded=loaded)
+            # The end-of-phase check the reflex came before, on the settled foot:
+            # a landing PP off its level X/L is trained on the spot (still held).
+            if self._xl:
+                mean = float(np.mean(self._xl))
+                off = abs(mean - self.reference[self.pp]) > c.su_tolerance_xl
+                self.checks.append(PPCheck(self.reflexes[-1]["step"], self.pp, mean,
+                                           float(self.reference[self.pp]), off))
+                self._xl = []
+                if off:
+                    self.state, self._held = TRAIN, 0
+                    self._dfs.clear()
+                    self._errors.clear()
+                    self.round_steps = 0
+                    return TickResult(None)
             self.state = RELEASE_ASKED
             return TickResult(None, request=REQUEST_RELEASE, request_pp=self.pp)
         if loaded:
