@@ -12,7 +12,7 @@ Every node runs as its own process, with its package's YAML parameters, then
 --params FILE, then the scenario's settings. `--backend batch` runs the same
 episodes through the batch runner instead (the same cores in one loop, no
 DDS; bit-identical to the lockstep graph) and writes the same summary.json
-(no bag yet; no ROS domain is used). Output in --out DIR (default
+(with --record the same bag topics and messages; no ROS domain is used). Output in --out DIR (default
 runs/<time>-<scenario>/): summary.json, params*.yaml, logs/, bag/ (rosbag2
 layout, MCAP). Exit 0 on success, 1 on a failure (message on stderr), 2 on
 refused input (options, parameter files, --out, a busy ROS domain: nothing is
@@ -32,8 +32,8 @@ from datetime import datetime
 from pathlib import Path
 
 from sd2_bringup.backends import BACKENDS, run_batch, scenario_summary
-from sd2_bringup.launcher import (LaunchError, Progress, Stack, Terminated, choose_domain, domain_arg,
-                                  positive_int, prepare_out_dir, write_results)
+from sd2_bringup.run_io import (COMPOSE_CHOICES, LaunchError, Progress, Terminated, domain_arg, positive_int,
+                                prepare_out_dir, write_results)
 from sd2_bringup.scenarios import SCENARIOS, episodes
 from sd2_bringup.stack_params import check_stack_params
 from sd2_common.discovery import local_discovery
@@ -60,12 +60,18 @@ def parse_args(argv=None) -> argparse.Namespace:
     ap.add_argument("--mode", choices=("lockstep", "paced"), default="lockstep")
     ap.add_argument("--backend", choices=BACKENDS, default="graph",
                     help="graph: every node a process on DDS; batch: the same cores in one loop "
-                         "(lockstep only; no bag or video yet)")
+                         "(lockstep only; the same summary.json and bag)")
     ap.add_argument("--rtf", type=float, default=1.0, help="paced: real-time factor")
     ap.add_argument("--params", default=None, help="ROS 2 parameter file with overrides (node_name: ros__parameters:)")
-    ap.add_argument("--no-record", action="store_true", help="do not record a bag")
+    ap.add_argument("--no-record", action="store_true", help="graph: do not record a bag (recorded by default)")
+    ap.add_argument("--record", action="store_true",
+                    help="batch: write OUT/bag/ too (the graph's topics and messages; slower). The graph always "
+                         "records unless --no-record")
     ap.add_argument("--video", action="store_true",
                     help="render the run offscreen into OUT/run<N>.gif (one per episode; slower)")
+    ap.add_argument("--compose", choices=COMPOSE_CHOICES, default="off",
+                    help="graph: 'off' runs each node in its own process (as `ros2 run`); 'single' or 'events' "
+                         "runs them all in one stack_container process on that rclpy executor")
     ap.add_argument("--timeout", type=float, default=3000.0, help="wall-clock limit, s")
     ap.add_argument("--domain-id", type=domain_arg, default=None,
                     help="ROS_DOMAIN_ID of the graph: an integer, or 'auto' for one on which no other "
@@ -84,10 +90,10 @@ def parse_args(argv=None) -> argparse.Namespace:
         ap.error("pseudo-dynamic needs --rounds >= 3 (round 1 level, 2 slope unlearned, learning from 3)")
     if a.neurons_in and not os.path.exists(a.neurons_in):
         ap.error(f"--neurons-in {a.neurons_in} does not exist")
+    if a.record and a.no_record:
+        ap.error("--record and --no-record contradict each other")
     if a.backend == "batch" and a.mode != "lockstep":
         ap.error("--backend batch runs in lockstep only (there is no wall clock to pace)")
-    if a.backend == "batch" and a.video:
-        ap.error("--video needs --backend graph")
     return a
 
 
@@ -99,10 +105,19 @@ def run_batch_backend(a, out: Path, eps):
         el = time.monotonic() - prog.wall0
         prog.show(f"[batch] t={m.sim_time:7.2f} s  rtf {m.sim_time / el if el > 0 else 0:5.1f}  "
                   f"step {m.steps_completed}  training steps {sum(r.training_steps for r in m.rounds)}")
+    if a.video:   # as the graph's loop below: one GIF per episode
+        for i, ep in enumerate(eps):
+            ep.params["sim_node"]["video_path"] = str(out / f"run{i + 1}.gif")
     try:
-        return run_batch(a, out, progress=show, eps=eps)
+        return run_batch(a, out, progress=show, eps=eps, bag=a.record)
     finally:
         prog.done()
+
+
+def graph_launcher():
+    """Import the graph launcher (rclpy) for --backend graph only: a batch run never loads rclpy."""
+    from sd2_bringup import launcher
+    return launcher
 
 
 def refuse(msg: str) -> int:
@@ -122,7 +137,7 @@ def main(argv=None) -> int:
         return refuse(str(e))
     try:
         if a.backend == "graph":
-            os.environ["ROS_DOMAIN_ID"] = str(choose_domain(a.domain_id, a.join))
+            os.environ["ROS_DOMAIN_ID"] = str(graph_launcher().choose_domain(a.domain_id, a.join))
         prepare_out_dir(out)
     except LaunchError as e:
         return refuse(str(e))
@@ -141,7 +156,7 @@ def main(argv=None) -> int:
         if a.backend == "batch":
             m, results = run_batch_backend(a, out, eps)
         else:
-            stack = Stack(out, record=not a.no_record, wall_timeout=a.timeout)
+            stack = graph_launcher().Stack(out, record=not a.no_record, wall_timeout=a.timeout, compose=a.compose)
         for ep in (eps if stack is not None else ()):
             ep.params["sim_node"]["time_offset"] = (stack.monitor.sim_time + 0.028) if results else 0.0
             if a.video:

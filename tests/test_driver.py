@@ -7,8 +7,7 @@ import numpy as np
 import pytest
 
 from sd2_bringup.monitor import RunMonitor
-from sd2_control.gait import Gait, GaitMemory, GaitStateData
-from sd2_control.sequencer import GaitSequencer, SequencerConfig
+from sd2_control.gait import Gait, GaitLibrary, GaitStateData, GaitWalker, WalkerConfig
 from sd2_learning.adaptive_unit import AdaptiveUnit, AUParams
 from sd2_learning.driver import DriverConfig, LearningDriver
 
@@ -82,13 +81,13 @@ def test_sequencer_holds_the_pp_once_reached_and_from_start():
     for k in range(8):
         pps[k, 0] = 0.01 * k
     g = Gait(name="level", pps=pps, setpoints_per_phase=N)
-    seq = GaitSequencer(GaitMemory(g), SequencerConfig(hold_pp=2))
+    seq = GaitWalker(GaitLibrary(g), WalkerConfig(hold_pp=2))
     out = [seq.tick() for _ in range(4 * N)]
     held = [s for _, s in out if s.holding]
     assert held and all(s.pp == 2 for s in held)
     assert out[2 * N - 1][1].phase == 2 and not out[2 * N - 1][1].holding     # PP2 emitted walking
     assert all(q[0] == pytest.approx(0.02) for q, s in out[2 * N:])
-    seq2 = GaitSequencer(GaitMemory(g), SequencerConfig(hold_pp=5, hold_from_start=True))
+    seq2 = GaitWalker(GaitLibrary(g), WalkerConfig(hold_pp=5, hold_from_start=True))
     q, s = seq2.tick()
     assert s.holding and s.pp == 5 and q[0] == pytest.approx(0.05)
 
@@ -125,3 +124,18 @@ def test_tick_pairer_waits_for_the_gait_state_of_t_minus_period():
     tp.reset()                                                  # a new sim continues the clock
     tp.add_forces(1000, "h0")
     assert list(tp.ready()) == [(1000, "h0", None)]
+
+
+def test_tick_pairer_hands_out_a_tick_whose_gait_state_was_lost():
+    """A state published before the subscriber matched never comes: a later one proves it; do not wait forever."""
+    from sd2_common.ticks import TickPairer
+    P = 28
+    tp = TickPairer()
+    tp.add_forces(0, "f0")
+    assert list(tp.ready()) == [(0, "f0", None)]
+    tp.add_forces(28, "f1")
+    assert list(tp.ready()) == []                 # the state of t=0 may still come
+    tp.add_state(28, "g1", P)                     # ... but the state of t=28 came first: t=0's was lost
+    assert list(tp.ready()) == [(28, "f1", None)]
+    tp.add_forces(56, "f2")
+    assert list(tp.ready()) == [(56, "f2", "g1")]  # paired again from here on

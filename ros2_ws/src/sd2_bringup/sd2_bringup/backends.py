@@ -21,6 +21,7 @@ from sd2_common.fileio import nan_to_none
 
 from .batch import run_scenario
 from .monitor import RunMonitor
+from .run_io import write_results
 from .scenarios import episodes
 from .stack_params import write_params_file
 
@@ -51,16 +52,17 @@ def prepare_episode(ep) -> Path:
     The robot in the home posture of the gait it will walk (PP0), unless given.
     """
     if not ep.params["sim_node"].get("initial_positions"):
-        _, seq = gait_from_params(ep.params["gait_memory"])
-        ep.params["sim_node"]["initial_positions"] = [float(x) for x in seq.memory.current_gait.pps[0]]
+        _, walker = gait_from_params(ep.params["gait_memory"])
+        ep.params["sim_node"]["initial_positions"] = [float(x) for x in walker.current_gait.pps[0]]
     return ep
 
 
 def run_batch(a, out: Path, progress: Optional[Callable] = None,
-              eps: Optional[list] = None) -> tuple[RunMonitor, list[dict]]:
+              eps: Optional[list] = None, bag: bool = False) -> tuple[RunMonitor, list[dict]]:
     """Run the scenario's episodes (default: scenarios.episodes(a, out)) through the batch runner.
 
-    Params files as the launcher writes them.
+    Params files as the launcher writes them; with `bag`, OUT/bag/ as the
+    graph's recorder writes it (sd2_bringup.batch_bag).
     Returns the monitor and one dict per episode (label, stop_reason) as the
     launcher's `episodes` list.
     """
@@ -69,7 +71,15 @@ def run_batch(a, out: Path, progress: Optional[Callable] = None,
     for ep in eps:
         prepare_episode(ep)
         write_params_file(ep.params, out / f"params{('_' + ep.label) if ep.label else ''}.yaml")
-    res = run_scenario(eps, progress=progress, monitor=monitor)
+    writer = None
+    if bag:
+        from .batch_bag import BatchBag
+        writer = BatchBag(out / "bag")
+    try:
+        res = run_scenario(eps, progress=progress, monitor=monitor, bag=writer)
+    finally:
+        if writer is not None:
+            writer.close()
     return monitor, [{"label": ep.label, "stop_reason": r.stop_reason} for ep, r in zip(eps, res)]
 
 
@@ -87,6 +97,5 @@ def run_batch_to_folder(a, out: Path) -> dict[str, Any]:
     except (ValueError, FileNotFoundError) as e:
         status, error = "error", str(e)
     summary = scenario_summary(a, "batch", status, error, time.monotonic() - wall0, results, {}, monitor)
-    from .launcher import write_results     # the one results writer (imports rclpy; no node is made)
     write_results(out, summary, a.neurons_out)
     return json.loads((out / "summary.json").read_text())

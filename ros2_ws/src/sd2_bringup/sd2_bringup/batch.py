@@ -21,10 +21,11 @@ from typing import Any, Callable, Mapping, Optional
 import numpy as np
 
 from sd2_control.config import gait_from_params, pi_from_params
-from sd2_control.sequencer import store_learned_gait
+from sd2_control.gait import store_learned_gait
 from sd2_learning.config import au_from_params
 from sd2_sim.config import sim_setup
 from sd2_sim.simulator import Simulator
+from sd2_sim.visual import FrameRecorder
 
 from .monitor import RunMonitor
 
@@ -34,15 +35,21 @@ class EpisodeResult:
     summary: dict
     monitor: RunMonitor
     driver: Any
-    memory: Any
+    walker: Any               # the gait walker (sd2_control.gait.GaitWalker) as the episode left it
     trace: dict = field(default_factory=dict)
     stop_reason: str = ""     # as the launcher's: fell, steps, converged, max_training_steps, max_sim_time
+
+    @property
+    def memory(self) -> Any:
+        """Return the walker under its former name (code written before the gait library/walker split)."""
+        return self.walker
 
 
 def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
                 stop_steps: Optional[int] = None, record: bool = False,
                 progress: Optional[Callable[[int, RunMonitor], None]] = None,
-                round_number: int = 1, monitor: Optional[RunMonitor] = None) -> EpisodeResult:
+                round_number: int = 1, monitor: Optional[RunMonitor] = None,
+                bag: Any = None) -> EpisodeResult:
     """One episode (a walk, or one static-learning round) of the cores.
 
     params: {'sim_node': {...}, 'pi_controller': {...}, 'gait_memory': {...},
@@ -51,11 +58,13 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     gait), when a static round is over, or after max_ticks. record=True keeps
     per-tick arrays. monitor: a RunMonitor to go on feeding (a scenario of
     several episodes, as the launcher's one monitor sees them); default a new one.
+    bag: a batch_bag.BatchBag to write the graph's topics into (None: no bag).
     """
-    gm_p, seq = gait_from_params(params.get("gait_memory"))
-    setup = sim_setup(params.get("sim_node"), q0_default=seq.memory.current_gait.pps[0])
+    gm_p, walker = gait_from_params(params.get("gait_memory"))
+    setup = sim_setup(params.get("sim_node"), q0_default=walker.current_gait.pps[0])
     sim = Simulator(setup.robot, seed=setup.seed)
     obs = sim.reset(setup.terrain, setup.q0, setup.x0, seed=setup.seed)
+    video = FrameRecorder(setup.params["video_path"], setup.params["video_every"], setup.robot.control_period)
     pi_p, pi, _ = pi_from_params(params.get("pi_controller"))
     au_p, driver = au_from_params(params.get("adaptive_unit"))
     dt = float(pi_p["control_period"])
@@ -63,9 +72,9 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     # Time as the graph stamps it: integer ns, offset + k * period (no float drift).
     offset_ns = int(round(t0 * 1e9))
     period_ns = int(round(setup.robot.control_period * 1e9))
-    n = seq.memory.setpoints_per_phase
+    n = walker.setpoints_per_phase
     monitor = RunMonitor(n) if monitor is None else monitor
-    level = seq.memory.level_gait
+    level = walker.library.level_gait
     monitor.set_reference(level.x_over_l_level, level.support_margin_level_m)
     if driver.config.mode == "static":
         monitor.start_round(round_number, driver.config.pp, t0)
@@ -74,8 +83,14 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     rec: dict[str, list] = {k: [] for k in ("t", "gauges", "q", "setpoint", "phase", "index", "joint", "z")}
     gs_prev = None
     stop_reason = "max_sim_time"
+    if bag is not None:
+        bag.begin_episode(setup.params, gm_p, driver.config.mode)
     for k in range(max_ticks):
-        t = (offset_ns + k * period_ns) * 1e-9
+        ns = offset_ns + k * period_ns
+        t = ns * 1e-9
+        video.on_tick(k, sim)     # the frame of the state published at t, as the sim node renders it
+        if bag is not None:
+            bag.sim_state(ns, k, obs, sim)
         monitor.on_tick(t, obs.gauges, gs_prev, obs.fell, obs.fall_reason)
         if monitor.wants_ground_truth(gs_prev):
             monitor.on_support_margin(t, sim.ground_truth().support_margin)
@@ -87,18 +102,24 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
             break
         res = driver.on_tick(obs.gauges, gs_prev)
         dec = res.decision
+        if bag is not None:
+            bag.adaptive_unit(ns, res)
         if dec is not None:
             monitor.on_training_step(t, obs.gauges, gs_prev.phase, dec,
                                      converged=res.round_converged if res.round_over else None,
                                      round_over=res.done or res.round_over)
-        q_sp, gs = seq.tick(res.correction_pp, res.correction_delta,
-                            res.correction_mode or "static", res.request, res.request_pp)
+        q_sp, gs = walker.tick(res.correction_pp, res.correction_delta,
+                               res.correction_mode or "static", res.request, res.request_pp)
+        if bag is not None:
+            bag.gait(ns, q_sp, gs)
         if driver.done:
             # The round's last training step: its correction is in the gait
             # memory; the launcher stops the graph on this step's message.
             stop_reason = "converged" if driver.converged else "max_training_steps"
             break
         cmd = pi.compute(q_sp, obs.q, dt)
+        if bag is not None:
+            bag.command(ns, cmd)
         if record:
             rec["t"].append(t)
             rec["gauges"].append(obs.gauges.copy())
@@ -116,19 +137,22 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     # the gait memory stores a learned gait under its slope.
     if driver.config.mode != "off" and au_p["neurons_out"]:
         driver.au.save(au_p["neurons_out"])
-    store_learned_gait(seq.memory, gm_p["slope_deg"], gm_p["learned_gaits_file"])
+    store_learned_gait(walker, gm_p["slope_deg"], gm_p["learned_gaits_file"])
+    video.close()
     summary = monitor.summary()
     summary["slope_deg"] = setup.terrain.slope_deg
     trace = {k: np.asarray(v) for k, v in rec.items()} if record else {}
-    return EpisodeResult(summary, monitor, driver, seq.memory, trace, stop_reason)
+    return EpisodeResult(summary, monitor, driver, walker, trace, stop_reason)
 
 
 def run_scenario(episodes, progress=None, record: bool = False,
-                 monitor: Optional[RunMonitor] = None) -> list[EpisodeResult]:
-    """The episodes of a scenario (sd2_bringup.scenarios.episodes) in one
-    process, as the launcher runs them as processes: /clock continues,
-    neurons are carried by file, a fall ends the scenario. With `monitor`,
-    every episode feeds that one RunMonitor (the launcher's summary).
+                 monitor: Optional[RunMonitor] = None, bag: Any = None) -> list[EpisodeResult]:
+    """Run the episodes of a scenario (sd2_bringup.scenarios.episodes) in one process.
+
+    As the launcher runs them as processes: /clock continues, neurons are
+    carried by file, a fall ends the scenario. With `monitor`, every
+    episode feeds that one RunMonitor (the launcher's summary). With `bag`,
+    every episode writes into that one bag (the graph's one recorder).
     """
     results: list[EpisodeResult] = []
     t = 0.0
@@ -137,7 +161,7 @@ def run_scenario(episodes, progress=None, record: bool = False,
         max_ticks = int(ep.max_sim_time / 0.028) + 2
         r = run_episode(ep.params, max_ticks=max_ticks, stop_steps=ep.stop_steps,
                         round_number=max(ep.round_number, 1), progress=progress, record=record,
-                        monitor=monitor)
+                        monitor=monitor, bag=bag)
         results.append(r)
         t = r.monitor.sim_time
         if r.summary["fell"]:
