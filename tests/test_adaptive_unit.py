@@ -367,3 +367,22 @@ def test_decision_arrays_are_read_only_copies():
         d.delta[0] = 1.0
     assert np.count_nonzero(d.delta) == (2 if d.joint == 1 else 1)
     assert json.dumps(d.as_dict())
+
+
+def test_memory_per_pp_keeps_df_old_and_the_pending_change_of_each_pp():
+    # Paper STEP 0 as read: a new PP drops df_old (no reward across PPs). memory_per_pp keeps
+    # them per PP, so a PP visited once per round is rewarded by its next visit.
+    for keep in (False, True):
+        au = AdaptiveUnit(AUParams(memory_per_pp=keep), seed=3)
+        a = au.step(30.0, 0.0, 2)
+        b = au.step(50.0, 0.0, 3)
+        c = au.step(25.0, 0.0, 2)
+        assert a.joint and b.joint and not a.updated and not b.updated
+        assert c.updated is keep
+        if keep:
+            assert c.z == pytest.approx(-5.0)          # df_old - df_new = (0 - 30) - (0 - 25)
+            w = np.zeros(3)
+            w[a.joint - 1] = 0.008 * np.sign(-25.0 / 0.1) * (-5.0 / 0.1)
+            np.testing.assert_allclose(c.w, w)          # the neuron of PP2's change, eq. 13
+    with pytest.raises(ValueError, match="memory_per_pp"):
+        AUParams(memory_per_pp=1)

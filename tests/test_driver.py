@@ -77,6 +77,38 @@ def test_pseudo_dynamic_first_half_only_and_which_neurons():
     assert first[1] == pytest.approx(np.mean(trace[0, 0:2]))
 
 
+def test_pseudo_dynamic_round_reward_one_step_per_phase_on_the_window_mean():
+    # pd_reward 'round': per phase one training step, as setpoint h-1 is next, on the mean df of
+    # the readings of setpoints 0..h-2 against the level trace's mean over the same setpoints;
+    # the unit keeps df_old per PP, so round 2's step at PP2 rewards round 1's change there.
+    au = Recorder()
+    au.params.memory_per_pp = True
+    au.params.dq_deg = 1.0
+    trace = np.arange(8 * N, dtype=float).reshape(8, N)
+    d = LearningDriver(au, DriverConfig(mode="pseudo_dynamic", pd_reward="round", pd_ankles=False,
+                                        df_bal_source="trace"), df_bal=[0.0] * 8, df_bal_trace=trace)
+    h = N // 2
+    decisions = []
+    for rnd, df in ((0, 300.0), (1, 290.0)):
+        for phase in range(1, 9):
+            for i in range(-1, N - 1):      # gs_prev: the setpoint before; i = -1 is the previous phase's last
+                prev = gs(phase % 8, phase, i) if i >= 0 else gs((phase - 1) % 8, (phase - 2) % 8 + 1, N - 1)
+                r = d.on_tick(forces(df + i), prev)
+                if r.decision is not None:
+                    decisions.append((rnd, phase, i, r.decision))
+    assert [(rnd, ph, i) for rnd, ph, i, _ in decisions] == [(r, ph, h - 2) for r in (0, 1) for ph in range(1, 9)]
+    first = au.calls[0]
+    assert first[0] == pytest.approx(300.0 + np.mean(np.arange(0, h - 1)))    # readings of setpoints 0..h-2
+    assert first[1] == pytest.approx(np.mean(trace[0, 0:h - 1]))
+    assert all(c[3] == (2, 3) for c in au.calls)                               # pd_ankles False: hip pair only
+    r1 = [dec for rnd, _, _, dec in decisions if rnd == 0]
+    r2 = [dec for rnd, _, _, dec in decisions if rnd == 1]
+    assert not any(dec.updated for dec in r1)
+    assert all(dec.updated for dec in r2)
+    # z = the same PP's error one round earlier minus now: df fell by 10 N, error = df_bal - df rose by 10 N
+    assert all(dec.z == pytest.approx(-10.0) for dec in r2)
+
+
 def test_sequencer_holds_the_pp_once_reached_and_from_start():
     pps = np.zeros((8, 8))
     for k in range(8):

@@ -240,6 +240,66 @@ def test_trajectory_continuous_with_pseudo_dynamic_corrections():
     assert worst < plain + 1.2e-3
 
 
+def test_hold_blend_holds_last_rounds_correction_over_the_learning_window():
+    # pd_store hold_blend: D of phase 2 goes into C_2, which next round is added in full over
+    # the whole first half of phase 2 (the learning window) and blended into C_3 over the
+    # second half; under 'pp' the same D reaches the window with weight (i+1)/n < 1/2.
+    mem = GaitMemory(level_gait(), config=GaitMemoryConfig(pd_store="hold_blend"))
+    g = mem.level_gait
+    d2 = np.array([0.02, 0, 0, 0, 0.02, 0, 0, 0])
+    d3 = np.array([-0.03, 0, 0, 0, -0.03, 0, 0, 0])
+    da = np.array([0, 0, -0.01, 0, 0, 0, 0, 0])      # an ankle change: into PP2, as under 'pp'
+    walk_to(mem, 2, 5)
+    assert mem.apply_correction(2, da, "pseudo_dynamic")
+    walk_to(mem, 2, 10)
+    assert mem.apply_correction(2, d2, "pseudo_dynamic")
+    walk_to(mem, 3, 0)
+    np.testing.assert_allclose(mem.pd_corrections[2], d2, rtol=0, atol=0)
+    np.testing.assert_allclose(mem.current_gait.pps[2], g.pps[2] + da, rtol=0, atol=1e-15)  # hips not in the PP
+    np.testing.assert_array_equal(np.delete(mem.current_gait.pps, 2, 0), np.delete(g.pps, 2, 0))
+    g = mem.current_gait
+    assert mem.apply_correction(3, d3, "pseudo_dynamic")
+    walk_to(mem, 1, 0)      # next round
+    walk_to(mem, 2, 0)
+    for i in range(N):
+        q, st = mem.advance()
+        assert (st.phase, st.setpoint_index) == (2, i)
+        if i < N // 2:
+            want = g.setpoint(2, i) + d2
+        else:
+            b = (i - N // 2 + 1) / (N - N // 2)
+            want = g.setpoint(2, i) + (1 - b) * d2 + b * d3
+        np.testing.assert_allclose(q, want, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(q, g.pps[2] + d3, rtol=0, atol=1e-15)   # PP2 reached with C_3
+    q, _ = mem.advance()
+    np.testing.assert_allclose(q, g.setpoint(3, 0) + d3, rtol=0, atol=1e-15)
+    # store_learned bakes the corrections into the PPs reached: PP k + C_{k+1}
+    mem.store_learned(5.0)
+    np.testing.assert_allclose(mem.current_gait.pps[2], g.pps[2] + d3, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(mem.current_gait.pps[1], g.pps[1] + d2, rtol=0, atol=1e-15)
+    assert not np.any(mem.pd_corrections)
+    with pytest.raises(ValueError, match="pd_store"):
+        GaitMemoryConfig(pd_store="blend")
+
+
+def test_hold_blend_trajectory_continuous():
+    mem = GaitMemory(level_gait(), config=GaitMemoryConfig(pd_store="hold_blend"))
+    rng = np.random.Generator(np.random.PCG64(12))
+    pps = made_up_pps()
+    plain = np.abs(np.diff(np.vstack([pps, pps[:1]]), axis=0)).max() / N
+    prev = mem.advance()[0]
+    worst = 0.0
+    for _ in range(3 * 8 * N):
+        if mem.setpoint_index < N // 2:
+            assert mem.apply_correction(mem.phase % 8, rng.uniform(-1e-3, 1e-3, 8), "pseudo_dynamic")
+        q, _ = mem.advance()
+        worst = max(worst, np.abs(q - prev).max())
+        prev = q
+    assert np.abs(mem.pd_corrections).max() > 5e-3
+    # one interpolation step + one correction + one blend step of |C_k + D - C_k+1| / 125
+    assert worst < plain + 1e-3 + 2 * np.abs(mem.pd_corrections).max() / 125 + 1e-12
+
+
 def test_select_for_slope_and_store_learned():
     mem = GaitMemory(level_gait())
     assert mem.select_for_slope(3.0) == "level"

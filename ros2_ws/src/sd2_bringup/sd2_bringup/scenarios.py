@@ -37,12 +37,19 @@ def scenario_args(scenario: str, **kw) -> argparse.Namespace:
     return argparse.Namespace(scenario=scenario, **d)
 
 
-# Pseudo-dynamic learning (paper section 4.2: dq 0.02 deg). A training step
-# every 16 setpoints on the mean df of those 16, against the level walk's df at
-# the same setpoints: per setpoint, z is buried under ~5 N of df noise and the
-# PP random-walked until the robot fell (docs/adaptive_unit.md).
-PSEUDO_DYNAMIC = {"mode": "pseudo_dynamic", "dq_deg": 0.02, "train_every": 16, "df_window": 16,
-                  "df_bal_source": "trace"}
+# Pseudo-dynamic learning (paper section 4.2; docs/adaptive_unit.md "Pseudo-dynamic
+# learning"). While walking the PI never reaches its in-position deadband: df
+# carries ~5 N of noise per setpoint and z between training steps 4 setpoints
+# apart ~6 N against ~0.2 N per dq, and z also carries the change of the slope
+# walk's df along the phase that the level trace does not remove. So one training
+# step per PP per round on the mean df of the first half of the phase (the paper's
+# window) against the level walk's mean over the same setpoints, rewarded by the
+# same PP's window one round later (memory_per_pp), of dq = 1 deg (the paper's
+# window allows 125 setpoints x 0.02 deg = 2.5 deg per round); the hip pair only,
+# held over the whole window next round (gait memory pd_store: hold_blend).
+PSEUDO_DYNAMIC = {"mode": "pseudo_dynamic", "dq_deg": 1.0, "pd_reward": "round", "memory_per_pp": True,
+                  "pd_ankles": False, "df_bal_source": "trace"}
+PSEUDO_DYNAMIC_GAIT = {"pd_store": "hold_blend"}
 
 STEP_TIME = 8 * 250 * 0.028   # s of sim time per step at the default gait
 
@@ -115,7 +122,7 @@ def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
                       max_sim_time=STEP_TIME + 60)
         steps = a.rounds - 2
         p = layer(base, sim_node={**terrain(slope), "round": 3},
-                  gait_memory={"wait_for_corrections": lock, "slope_deg": slope,
+                  gait_memory={**PSEUDO_DYNAMIC_GAIT, "wait_for_corrections": lock, "slope_deg": slope,
                                "learned_gaits_file": str(out / "learned_gaits.yaml")},
                   adaptive_unit={**PSEUDO_DYNAMIC, "round": 3,
                                  "neurons_in": a.neurons_in or "",
@@ -126,7 +133,7 @@ def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
         slope = a.slope if a.slope is not None else 5.0
         steps = a.steps or 6
         p = layer(base, sim_node=terrain(slope, COURSE_START if a.course_start is None else a.course_start),
-                  gait_memory={"wait_for_corrections": lock, "slope_deg": slope,
+                  gait_memory={**PSEUDO_DYNAMIC_GAIT, "wait_for_corrections": lock, "slope_deg": slope,
                                "learned_gaits_file": str(out / "learned_gaits.yaml")},
                   adaptive_unit={**PSEUDO_DYNAMIC,
                                  "neurons_in": a.neurons_in or "",

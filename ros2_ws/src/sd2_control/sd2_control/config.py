@@ -48,6 +48,9 @@ GAIT_SPECS: dict[str, ParamSpec] = {
     "hold_from_start": (False, "hold hold_pp from the first setpoint (start the robot in that posture)", None),
     "untrained_prior": (True, "climb: a PP not yet trained starts from the last trained PP's correction "
                         "(gait.prior_correction, docs/climb.md)", None),
+    "pd_store": ("pp", "pseudo-dynamic: 'pp' (paper: the phase's offset into PP k) or 'hold_blend' "
+                 "(into a correction held over the first half of phase k, blended into the next over "
+                 "the second; gait.GaitMemory.advance)", None),
     "setpoint_period": (0.028, "s between setpoints", (0.0005, 1.0)),
     "wait_for_corrections": (False, "lockstep: wait for the adaptive unit's correction of each tick", None),
     "lockstep": (True, "emit the setpoint for each joint-state stamp", None),
@@ -105,7 +108,8 @@ def pi_from_params(values: Mapping[str, Any] | None) -> tuple[dict, PIController
 def gait_from_params(values: Mapping[str, Any] | None) -> tuple[dict, GaitSequencer]:
     p = resolve(GAIT_SPECS, values, "gait_memory")
     level = load_gait(p["gait_file"])
-    memory = GaitMemory(level, config=GaitMemoryConfig(untrained_prior=p["untrained_prior"]))
+    memory = GaitMemory(level, config=GaitMemoryConfig(untrained_prior=p["untrained_prior"],
+                                                       pd_store=p["pd_store"]))
     lf = p["learned_gaits_file"]
     if lf and os.path.exists(lf):
         stored = GaitMemory.load(lf)

@@ -39,6 +39,11 @@ SWING_LEGS = ("none", "left", "right")
 # Phases 1..8: the right leg swings in phases 2-3, the left in 6-7 (Fig. 4).
 DEFAULT_SWING_LEG: tuple[str, ...] = ("none", "right", "right", "none", "none", "left", "left", "none")
 CORRECTION_MODES = ("static", "pseudo_dynamic")
+PD_STORES = ("pp", "hold_blend")
+# hold_blend holds the hip pitch pair only: a stance-ankle correction held in from the preceding
+# phase would act during double support and fight the closed chain of the two legs (measured: the
+# robot fell in E6's second learning round); ankle corrections go into the PP as under 'pp'.
+HOLD_BLEND_JOINTS = (0, 4)
 
 ArrayLike = Union[Sequence[float], np.ndarray]
 
@@ -283,6 +288,16 @@ class GaitStateData:
 class GaitMemoryConfig:
     slope_tol_deg: float = 0.5  # select_for_slope: a learned gait within this of the slope is used
     untrained_prior: bool = True  # climb: an untrained PP starts from the last trained PP's correction
+    # pseudo-dynamic: where a phase's accumulated offset goes (advance() has the formulas).
+    # 'pp' (paper literal): into PP k, which the next round reaches by linear interpolation, so
+    # during the first half of phase k (the learning window) it acts with weight < 50 %.
+    # 'hold_blend': the hip pair's part into a correction C_k held in full over the first half of
+    # phase k next round and blended linearly into C_{k+1} over the second half (ankles as 'pp').
+    pd_store: str = "pp"
+
+    def __post_init__(self) -> None:
+        if self.pd_store not in PD_STORES:
+            raise ValueError(f"pd_store must be one of {PD_STORES}, got {self.pd_store!r}")
 
 
 @dataclass
@@ -338,6 +353,7 @@ class GaitMemory:
         self._current = self._gaits[self.level_name].copy()
         self._current_source = self.level_name
         self._base = self._current.pps.copy()
+        self._pd_corr = np.zeros((N_PPS, N_JOINTS))   # pd_store 'hold_blend': C_k, rad
         self.counts = _CorrectionCounts()
         self.reset_walk()
 
@@ -384,6 +400,7 @@ class GaitMemory:
         self._current_source = name
         self._base = self._current.pps.copy()
         self._offset[:] = 0.0
+        self._pd_corr = np.zeros((N_PPS, N_JOINTS))
         if reset_walk:
             self.reset_walk()
 
@@ -414,6 +431,11 @@ class GaitMemory:
         name = name or f"slope_{slope_deg:+.1f}deg"
         if name == self.level_name:
             raise ValueError("a learned gait cannot replace the level gait")
+        if np.any(self._pd_corr != 0.0):
+            # hold_blend: PP k is reached with C_{k+1} added (the end of phase k's blend);
+            # the stored gait interpolates between those PPs (the holds become ramps).
+            self._current.pps += np.roll(self._pd_corr, -1, axis=0)
+            self._pd_corr[:] = 0.0
         self._current.name = name
         self._current.learned = True
         self._current.slope_deg = float(slope_deg)
@@ -466,6 +488,11 @@ class GaitMemory:
     def offset(self) -> np.ndarray:
         """Return the pseudo-dynamic offset D of the current phase (rad)."""
         return self._offset.copy()
+
+    @property
+    def pd_corrections(self) -> np.ndarray:
+        """Return the hold_blend corrections C_k (rad, (8 PPs, 8 joints)); zero under pd_store 'pp'."""
+        return self._pd_corr.copy()
 
     def reset_walk(self) -> None:
         """Back to the home posture PP0: phase 1, index 0, no steps, walking."""
@@ -591,6 +618,14 @@ class GaitMemory:
 
         After index n-1, D is added to PP k of the working gait and cleared;
         after phase 8 the step count goes up by one.
+
+        With ``pd_store: hold_blend`` the hip pitch pair's part of D goes into a
+        correction C_k instead of PP k (HOLD_BLEND_JOINTS; b = (i - h + 1) / (n - h))::
+
+            q    = base + C_k + D                            i <  h
+            q    = base + (1 - b) (C_k + D) + b C_{k+1}      i >= h  (base + C_{k+1} at i = n-1)
+
+        so next round the learning window of phase k sees all of C_k.
         """
         n = self._n
         if self._hold_pp is not None:
@@ -602,7 +637,14 @@ class GaitMemory:
             self._apply_prior(target_pp)
         base = interpolate(self._phase_start, self._current.pps[target_pp], i, n)
         h = n // 2
-        if i < h:
+        if self.config.pd_store == "hold_blend":
+            held = self._pd_corr[target_pp] + self._offset
+            if i < h:
+                q = base + held
+            else:
+                b = (i - h + 1) / (n - h)
+                q = base + (1.0 - b) * held + b * self._pd_corr[(target_pp + 1) % 8]
+        elif i < h:
             q = base + self._offset
         elif i < n - 1:
             q = base + self._offset * (1.0 - (i - h + 1) / (n - h))
@@ -610,7 +652,13 @@ class GaitMemory:
             q = base.copy()
         if i == n - 1:
             if np.any(self._offset != 0.0):
-                self._current.pps[target_pp] += self._offset
+                if self.config.pd_store == "hold_blend":
+                    held = np.zeros(N_JOINTS)
+                    held[list(HOLD_BLEND_JOINTS)] = self._offset[list(HOLD_BLEND_JOINTS)]
+                    self._pd_corr[target_pp] += held
+                    self._current.pps[target_pp] += self._offset - held
+                else:
+                    self._current.pps[target_pp] += self._offset
                 self._offset[:] = 0.0
             self._phase_start = base
             self._index = 0

@@ -73,6 +73,10 @@ class AUParams:
     s2_threshold: float = 10.0  # S2: joint neurons stop learning at this value
     noise_amplitude: float = 1.0  # selection noise uniform on [-a, a], eqs. 7-8
     ud_signal: str = "error"  # 'error': sign of df_bal - df; 'df': sign of df (literal)
+    # False (paper STEP 0 as read): a new PP drops df_old and the pending change. True: df_old
+    # and the pending change are kept per PP, so a PP trained once per round (pseudo-dynamic,
+    # driver pd_reward 'round') is rewarded by the next round's reading at the same PP.
+    memory_per_pp: bool = False
     n_pp: int = 8  # primitive points per step
 
     def __post_init__(self) -> None:
@@ -86,6 +90,9 @@ class AUParams:
         if a < 0.0:
             raise ValueError(f"noise_amplitude must be >= 0, got {a}")
         self.noise_amplitude = a
+        if not isinstance(self.memory_per_pp, (bool, np.bool_)):
+            raise ValueError(f"memory_per_pp must be a bool, got {self.memory_per_pp!r}")
+        self.memory_per_pp = bool(self.memory_per_pp)
         if self.ud_signal not in UD_SIGNALS:
             raise ValueError(f"ud_signal must be one of {UD_SIGNALS}, got {self.ud_signal!r}")
         if isinstance(self.n_pp, bool) or not isinstance(self.n_pp, (int, np.integer)):
@@ -192,6 +199,7 @@ class AdaptiveUnit:
         self._pending: _Pending | None = None
         self._old_error_u: float | None = None  # df_old (eq. 9), paper units
         self._last_pp: int | None = None
+        self._kept: dict[int, tuple[_Pending | None, float | None]] = {}  # memory_per_pp: pp -> state
         self._steps = 0
         self._change = np.zeros((self.params.n_pp, N_JOINTS))
 
@@ -286,9 +294,14 @@ class AdaptiveUnit:
         c = self.params
         unit = c.force_unit_n
 
-        if pp != self._last_pp:  # STEP 0: a new PP has no df_old and no pending change
-            self._pending = None
-            self._old_error_u = None
+        if pp != self._last_pp:
+            if c.memory_per_pp:     # STEP 0, per PP: this PP's own df_old and pending change
+                if self._last_pp is not None:
+                    self._kept[self._last_pp] = (self._pending, self._old_error_u)
+                self._pending, self._old_error_u = self._kept.pop(pp, (None, None))
+            else:                   # STEP 0: a new PP has no df_old and no pending change
+                self._pending = None
+                self._old_error_u = None
         self._last_pp = pp
         self._steps += 1
 

@@ -27,6 +27,8 @@ from .adaptive_unit import AdaptiveUnit, Decision
 MODES = ("off", "static", "pseudo_dynamic", "climb")
 CONVERGE_RULES = ("window", "paper")
 SWING_ANKLE_NEURON = {"left": 2, "right": 3}
+SUPPORT_FROM = ("pp", "window")
+PD_REWARDS = ("step", "round")
 
 
 def single_support_pp(swing_leg: Sequence[str], pp: int) -> bool:
@@ -38,13 +40,22 @@ def single_support_pp(swing_leg: Sequence[str], pp: int) -> bool:
 
 
 def disabled_neurons(swing_leg: Sequence[str], pp: int, swing_ankle: bool = True,
-                     hips_only_in_double_support: bool = False) -> tuple[int, ...]:
+                     hips_only_in_double_support: bool = False, support_from: str = "pp") -> tuple[int, ...]:
     """Joint neurons that may not train at PP pp: the swing leg's ankle (its
     foot is in the air, paper section 4.2) and, with both feet down, both
     ankles (one ankle alone fights the closed chain of the two knee-less legs;
     the hip pair bends the torso and does not).
+
+    support_from: 'pp' judges "both feet down" at PP pp itself (a held PP);
+    'window' over phase pp, where pseudo-dynamic learning trains PP pp: PP3
+    and PP7 have both feet down, but during phases 3 and 7 one foot swings
+    and the stance ankle can act.
     """
-    if hips_only_in_double_support and not single_support_pp(swing_leg, pp):
+    if support_from not in SUPPORT_FROM:
+        raise ValueError(f"support_from must be one of {SUPPORT_FROM}, got {support_from!r}")
+    double = (swing_leg[(pp if pp else 8) - 1] == "none" if support_from == "window"
+              else not single_support_pp(swing_leg, pp))
+    if hips_only_in_double_support and double:
         return (2, 3)
     swing = swing_leg[(pp if pp else 8) - 1]
     return (SWING_ANKLE_NEURON[swing],) if swing_ankle and swing in SWING_ANKLE_NEURON else ()
@@ -90,6 +101,14 @@ class DriverConfig:
     df_window: int = 2              # setpoints of df averaged for each training step
     disable_swing_ankle: bool = True  # static: exclude the swing leg's ankle neuron (always in pseudo-dynamic)
     double_support_hips_only: bool = True  # pseudo-dynamic and climb: only the hip pair at PPs with both feet down
+    # pseudo-dynamic: "both feet down" judged at the PP ('pp') or over the phase that trains it ('window')
+    pd_support_from: str = "pp"
+    # pseudo-dynamic: 'step' a training step every train_every setpoints of the window, z between
+    # consecutive steps (paper); 'round' one training step per PP per round on the window's mean df
+    # against the level trace's mean over the same setpoints, z against the same PP's window in the
+    # previous round (needs the unit's memory_per_pp; docs/adaptive_unit.md)
+    pd_reward: str = "step"
+    pd_ankles: bool = True          # pseudo-dynamic: the stance ankle may train where one foot is down
     # climb (the sensor unit, sd2_learning.sensor_unit, docs/climb.md):
     su_tolerance_xl: float = 0.08   # X/L off the level reference by more than this -> hold and train the PP
     su_xl_window: int = 5           # setpoints at the end of a phase whose X/L (eqs. 1-3) are averaged
@@ -122,6 +141,10 @@ class DriverConfig:
         if not (self.su_touchdown_min_load_n > 0.0 and self.su_touchdown_dq_deg > 0.0
                 and self.su_touchdown_max_deg > 0.0 and int(self.su_touchdown_settle) >= 1):
             raise ValueError("su_touchdown_min_load_n, _dq_deg, _max_deg must be > 0 and _settle >= 1")
+        if self.pd_support_from not in SUPPORT_FROM:
+            raise ValueError(f"pd_support_from must be one of {SUPPORT_FROM}, got {self.pd_support_from!r}")
+        if self.pd_reward not in PD_REWARDS:
+            raise ValueError(f"pd_reward must be one of {PD_REWARDS}, got {self.pd_reward!r}")
         if self.su_converge_rule not in CONVERGE_RULES:
             raise ValueError(f"su_converge_rule must be one of {CONVERGE_RULES}, got {self.su_converge_rule!r}")
 
@@ -225,6 +248,8 @@ class LearningDriver:
             ref = float(self.df_bal_trace[g.phase - 1, g.setpoint_index])
         else:
             ref = float(self.df_bal[pp])
+        if c.pd_reward == "round":
+            return self._pd_round(df, ref, pp, index, g.setpoints_per_phase // 2)
         self._dfs.append((df, ref))
         if index >= g.setpoints_per_phase // 2:     # learning in the first half only
             return TickResult(None)
@@ -234,8 +259,28 @@ class LearningDriver:
         self._dfs.clear()
         df_used = float(np.mean([w[0] for w in window]))
         df_bal = float(np.mean([w[1] for w in window]))
-        disabled = disabled_neurons(self.swing_leg, pp, True, c.double_support_hips_only)
-        dec = self.au.step(df_used, df_bal, pp, disabled)
+        dec = self.au.step(df_used, df_bal, pp, self._pd_disabled(pp))
+        self.steps += 1
+        return TickResult(dec, pp if dec.joint else -1, "pseudo_dynamic", False)
+
+    def _pd_disabled(self, pp: int) -> tuple[int, ...]:
+        c = self.config
+        if not c.pd_ankles:
+            return (2, 3)
+        return disabled_neurons(self.swing_leg, pp, True, c.double_support_hips_only, c.pd_support_from)
+
+    def _pd_round(self, df: float, ref: float, pp: int, index: int, h: int) -> TickResult:
+        """pd_reward 'round': the readings of setpoints 0..h-2 of the phase, one step as setpoint h-1 is next."""
+        if index == 0:
+            self._dfs.clear()                   # this reading is the previous phase's last setpoint
+        elif index < h:
+            self._dfs.append((df, ref))
+        if index != h - 1 or not self._dfs:
+            return TickResult(None)
+        df_used = float(np.mean([w[0] for w in self._dfs]))
+        df_bal = float(np.mean([w[1] for w in self._dfs]))
+        self._dfs.clear()
+        dec = self.au.step(df_used, df_bal, pp, self._pd_disabled(pp))
         self.steps += 1
         return TickResult(dec, pp if dec.joint else -1, "pseudo_dynamic", False)
 
