@@ -122,23 +122,25 @@ def xl_trace(rec):
 
 
 class Report:
-    """Rows and sections per experiment.
+    """Rows, sections and per-seed data per experiment.
 
-    Kept in docs/figures/reproduction.json so that `--only E6` re-runs E6
-    and keeps the others' measured results.
+    Kept in OUT/reproduction.json (the report's machine-readable form) so
+    that `--only E6` re-runs E6 and keeps the others' measured results.
     """
 
-    CACHE = ROOT / "docs" / "figures" / "reproduction.json"
-    ORDER = ("E0", "Z", "E1", "DOWN", "LIT", "E4", "E5", "E6")
+    ORDER = ("E0", "Z", "E1", "2X2", "DOWN", "LIT", "E4", "E5", "E6")
 
-    def __init__(self, seeds):
+    def __init__(self, seeds, out: Path):
         import json
         self.seeds = seeds
-        self.store = json.loads(self.CACHE.read_text()) if self.CACHE.exists() else {}
+        self.out = out
+        self.cache = out / "reproduction.json"
+        self.store = json.loads(self.cache.read_text()) if self.cache.exists() else {}
         self.current = None
         self.rows = []      # (id, experiment, paper, measured, note)
         self.sections = []
-        self.figdir = ROOT / "docs" / "figures"
+        self.data = {}
+        self.figdir = out / "figures"
         self.figdir.mkdir(parents=True, exist_ok=True)
 
     def fig(self, name):
@@ -146,17 +148,17 @@ class Report:
 
     def begin(self, name):
         self.current = name
-        self.rows, self.sections = [], []
+        self.rows, self.sections, self.data = [], [], {}
 
     def end(self, wall):
         self.store[self.current] = {"rows": self.rows, "sections": self.sections,
-                                    "seeds": self.seeds, "wall_s": wall}
+                                    "seeds": self.seeds, "wall_s": wall, **self.data}
 
     def save(self):
         import json
-        tmp = self.CACHE.with_suffix(".tmp")
+        tmp = self.cache.with_suffix(".tmp")
         tmp.write_text(json.dumps(self.store, indent=1))
-        os.replace(tmp, self.CACHE)
+        os.replace(tmp, self.cache)
 
 
 def _e0_slope(job):
@@ -250,6 +252,11 @@ def e1_e2_e3(rep: Report, tmp: Path):
                   for s, a, b, c, d, e in zip(rep.seeds, res["s3"], res["s7"], res["c3_7"], res["c5"], res["f5"]))
         + "\n")
     rep.e_res = res
+    rep.data["per_seed"] = [
+        {"seed": sd, **{k: {"steps": res[k][i]["training_steps"], "converged": bool(res[k][i]["converged"]),
+                            "fell": bool(res[k][i]["fell"]), "winner": winner(res[k][i]["joint_changes_rad"]),
+                            "xl_start": res[k][i]["cog_x_over_l_start"], "xl_end": res[k][i]["cog_x_over_l_end"]}
+                        for k in res}} for i, sd in enumerate(rep.seeds)]
 
 
 def sensitivity(rep: Report, tmp: Path):
@@ -281,7 +288,9 @@ def sensitivity(rep: Report, tmp: Path):
     rows = []
     for name in ("hip pitch pair", "left ankle pitch"):
         per_step = (out[name][0] - out["none"][0]) * dq / math.radians(1.0)
+        rep.data[f"df_per_dq_{name.replace(' ', '_')}_n"] = per_step
         rows.append(f"{name}: {per_step:+.3f} N per dq step")
+    rep.data["df_sigma_held_n"] = sigma
     rep.sensitivity = (sigma, rows)
     rep.rows.append(("z", "df change per dq = 0.015 deg vs noise (PP2, 3 deg)",
                      "z per step of the order of the noise (inferred)",
@@ -335,6 +344,32 @@ def downhill(rep: Report, tmp: Path):
                      f"{n} seeds"))
 
 
+def _2x2_job(job):
+    tmp, label, au, s, max_steps = job
+    r, _, _, _ = static_round(tmp, 3.0, s, f"x22_{label[:20]}_{s}".replace(" ", "_"),
+                              extra={"adaptive_unit": {**au, "max_training_steps": max_steps}})
+    r = r[0]
+    return {"seed": s, "steps": int(r["training_steps"]), "fell": bool(r["fell"]),
+            "converged": bool(r["converged"]) and not r["fell"], "xl_end": r["cog_x_over_l_end"]}
+
+
+def schedule_2x2(rep: Report, tmp: Path):
+    """E1's schedule as a 2x2: a step every setpoint or every 4, swing ankle enabled or not (docs/servo.md)."""
+    import schedule_2x2 as x22
+    jobs = [(tmp, label, au, s, x22.MAX_STEPS) for label, au in x22.CELLS for s in rep.seeds]
+    out = pmap(_2x2_job, jobs)
+    n = len(rep.seeds)
+    cells = [{"label": label, "runs": out[i * n:(i + 1) * n]} for i, (label, _) in enumerate(x22.CELLS)]
+    rep.data["cells"] = cells
+    text = x22.section(cells, rep.seeds).replace(x22.BEGIN, "").replace(x22.END, "").strip()
+    text = text.replace("Written by `scripts/schedule_2x2.py`", "Measured")
+    summary = "; ".join(f"{c['label']}: converged {sum(r['converged'] for r in c['runs'])}/{n}, "
+                        f"fell {sum(r['fell'] for r in c['runs'])}/{n}" for c in cells)
+    rep.rows.append(("E1-2x2", "E1's schedule: every setpoint vs every 4, swing ankle enabled vs disabled",
+                     "every setpoint (swing ankle enabled in static learning)", summary, f"{n} seeds per cell"))
+    rep.sections.append("## E1's schedule as a 2x2\n\n" + text + "\n")
+
+
 def _e4_seed(job):
     tmp, s, keep = job
     rounds, mons, _, _ = static_round(tmp, 3.0, s, f"e4_{s}", rounds=5)
@@ -360,12 +395,26 @@ def e4(rep: Report, tmp: Path):
         cls = "torso bent (hip pair)" if j == 1 else "ankle adjusted"
         classes[cls] = classes.get(cls, 0) + 1
     st5 = [rs[-1]["training_steps"] for rs in per_round if len(rs) == 5]
+    rep.data["per_seed"] = [{"seed": s, "steps_by_round": [r["training_steps"] for r in rs],
+                             "converged_by_round": [bool(r["converged"]) and not r["fell"] for r in rs],
+                             "fell_round": next((i + 1 for i, r in enumerate(rs) if r["fell"]), None)}
+                            for s, rs in zip(rep.seeds, per_round)]
+    fell4 = sum(1 for p in rep.data["per_seed"] if p["fell_round"] is not None)
     rep.rows.append(("E4", "five rounds at 3 deg, neurons kept", "5th round 0.42 s (~150 steps); two posture classes",
                      f"5th round {med_range(st5)} steps; final posture: " +
-                     ", ".join(f"{k} {v}/{len(per_round)}" for k, v in classes.items()), f"{len(rep.seeds)} seeds"))
+                     ", ".join(f"{k} {v}/{len(per_round)}" for k, v in classes.items()) +
+                     f"; fell {fell4}/{len(per_round)}", f"{len(rep.seeds)} seeds"))
     rep.sections.append("## E4: five rounds (Fig. 12)\n\n![Fig 12](figures/e4_fig12.png)\n\n"
+                        f"{len(per_round)} seeds, {fell4} fell. Each round has its own noise seeds "
+                        "(sd2_common.params.round_seed), so rounds 3-5 are not replays.\n\n"
                         "| round | training steps, median [range] | total joint modification, deg |\n|---|---|---|\n"
-                        + "\n".join(lines) + "\n")
+                        + "\n".join(lines) + "\n\nPer seed, training steps by round:\n\n"
+                        + "\n".join(_e4_line(p) for p in rep.data["per_seed"]) + "\n")
+
+
+def _e4_line(p):
+    return f"- seed {p['seed']}: {p['steps_by_round']}" + (
+        f" (fell in round {p['fell_round']})" if p["fell_round"] else "")
 
 
 E5_STAGES = [7.0, 10.0, 13.0, 16.0, 20.0]
@@ -416,57 +465,150 @@ def e5(rep: Report, tmp: Path):
                         "\n".join(f"- seed {s}: {log}" for s, log in zip(rep.seeds, outcome)) + "\n")
 
 
+E6_SLOPE = 5.0
+STEP = 2000          # setpoints per step (one E6 round)
+
+
+def _distance(tr, level):
+    """Mean |X/L - level X/L| over the setpoints of one step (the paper's Fig. 14 distance)."""
+    return float(np.nanmean(np.abs(tr - level[:len(tr)])))
+
+
+def _level_walk(job):
+    """X/L trace of one level step (E6's noise floor: the same distance between two level walks)."""
+    tmp, s = job
+    a = scenario_args("level-walk", steps=1, seed=s)
+    ep = next(episodes(a, tmp / f"lvl_{s}"))
+    r = run_episode(ep.params, max_ticks=STEP + 100, stop_steps=1, record=True)
+    g = r.trace["gauges"][:STEP]
+    return xl_trace(r.trace)[:STEP], (g[:, 1] + g[:, 3]) - (g[:, 0] + g[:, 2])
+
+
+def _walking_noise(dfa, dfb):
+    """df noise while walking: sigma per setpoint and of z (2-setpoint means 4 apart), N.
+
+    From two level walks with different seeds: their difference at the same setpoint is noise
+    only (the gait is the same), with sigma * sqrt(2).
+    """
+    e = (dfa - dfb) / math.sqrt(2.0)
+    m = np.array([e[i - 2:i].mean() for i in range(4, len(e), 4)])
+    return float(np.std(e)), float(np.std(np.diff(m)))
+
+
 def _e6_seed(job):
-    tmp, s, n_learn, keep = job
-    a = scenario_args("pseudo-dynamic", slope=5.0, rounds=n_learn + 2, seed=s)
-    (tmp / f"e6_{s}").mkdir(parents=True, exist_ok=True)
-    recs = run_scenario(list(episodes(a, tmp / f"e6_{s}")), record=True)
-    level = xl_trace(recs[0].trace)[:2000]
-    traces = [level, xl_trace(recs[1].trace)[:2000]] if len(recs) > 1 else [level]
+    """One seed of E6: round 1 level, round 2 slope without learning, then n_learn learning rounds.
+
+    neurons 'static': start from neurons trained statically at PP2 on 3 then 7 deg (the
+    paper's second pseudo-dynamic experiment); None: fresh (all zero).
+    """
+    tmp, s, n_learn, keep, neurons = job
+    out = tmp / f"e6_{neurons or 'fresh'}_{s}"
+    out.mkdir(parents=True, exist_ok=True)
+    neurons_in = None
+    if neurons == "static":
+        _, _, n3, _ = static_round(tmp, 3.0, s, f"e6s3_{s}")
+        _, _, neurons_in, _ = static_round(tmp, 7.0, s, f"e6s37_{s}", neurons_in=n3)
+    a = scenario_args("pseudo-dynamic", slope=E6_SLOPE, rounds=n_learn + 2, seed=s, neurons_in=neurons_in)
+    recs = run_scenario(list(episodes(a, out)), record=True)
+    level = xl_trace(recs[0].trace)[:STEP]
+    traces = [level] + ([xl_trace(recs[1].trace)[:STEP]] if len(recs) > 1 else [])
     if len(recs) > 2:
         x = xl_trace(recs[2].trace)
-        traces += [x[i * 2000:(i + 1) * 2000] for i in range(len(x) // 2000)]
-    d = [float(np.nanmean(np.abs(tr - level[:len(tr)]))) for tr in traces]
-    # what the figures need of the first seed's runs: the setpoints (the traces above)
+        traces += [x[i * STEP:(i + 1) * STEP] for i in range(len(x) // STEP)]   # complete rounds only
+    d = [_distance(tr, level) for tr in traces]
+    last = recs[-1].summary
+    fell_round = None
+    if last["fell"]:
+        fell_round = len(recs) if len(recs) <= 2 else 3 + int(last["steps_completed"])
+    hip = None
+    if len(recs) > 2:
+        m = recs[2].memory      # corrections baked into the PPs at the end (store_learned)
+        hip = [round(float(np.degrees(x)), 2) for x in (m.current_gait.pps - m.level_gait.pps)[:, 0]]
     setpoints = [r.trace["setpoint"] for r in recs] if keep else None
-    return d, (traces if keep else None), setpoints
+    return {"seed": s, "distance_by_round": d, "fell_round": fell_round,
+            "fall_reason": last["fall_reason"] if last["fell"] else None, "hip_correction_deg_by_pp": hip,
+            "steps_learned": int(recs[2].summary["steps_completed"]) if len(recs) > 2 else 0}, \
+        (traces if keep else None), setpoints
+
+
+def _median_with_falls(per, i):
+    """Median over all seeds of round i's distance; a seed that fell before it counts as +inf."""
+    return statistics.median([p["distance_by_round"][i] if len(p["distance_by_round"]) > i else math.inf
+                              for p in per])
+
+
+def _rounds_to_half(p):
+    """Learning rounds until the distance is at most half of round 2's (None: never)."""
+    d = p["distance_by_round"]
+    return next((i - 1 for i in range(2, len(d)) if d[i] <= 0.5 * d[1]), None)
+
+
+def _fmt(x):
+    return "fell" if x is None or x == math.inf else f"{x:.3f}"
 
 
 def e6(rep: Report, tmp: Path, n_learn: int = 20):
-    dists = []
-    keep = None
-    seeds = rep.seeds[:5]
-    for s, (d, traces, setpoints) in zip(seeds, pmap(_e6_seed, [(tmp, s, n_learn, s == seeds[0]) for s in seeds])):
-        dists.append(d)
-        if keep is None:
-            keep = (traces, setpoints)
-        print(f"  E6 seed {s}: distance per round {[round(x, 3) for x in d]}", flush=True)
-    traces, setpoints = keep
+    seeds = rep.seeds
+    jobs = [(tmp, s, n_learn, s == seeds[0], None) for s in seeds]
+    n_static = min(len(seeds), 5)
+    jobs += [(tmp, s, n_learn, False, "static") for s in seeds[:n_static]]
+    res = pmap(_e6_seed, jobs)
+    per = [r[0] for r in res[:len(seeds)]]
+    per_static = [r[0] for r in res[len(seeds):]]
+    traces, setpoints = res[0][1], res[0][2]
+    # noise floor: the distance between seed s's level walk (E6 round 1) and one with seed s + 1000
+    floors = pmap(_level_walk, [(tmp, s + 1000) for s in seeds])
+    levels = pmap(_level_walk, [(tmp, s) for s in seeds])
+    floor_d = [_distance(b[0], a[0]) for a, b in zip(levels, floors)]
+    noise_floor = statistics.median(floor_d)
+    walk_noise = [_walking_noise(a[1], b[1]) for a, b in zip(levels, floors)]
+    rep.data["walking_df_sigma_n"] = statistics.median(w[0] for w in walk_noise)
+    rep.data["walking_z_sigma_n"] = statistics.median(w[1] for w in walk_noise)
+    for p, f in zip(per, floor_d):
+        p["noise_floor"] = f
+        print(f"  E6 seed {p['seed']}: fell {p['fell_round']}, "
+              f"distance {[round(x, 3) for x in p['distance_by_round']]}", flush=True)
+    for p in per_static:
+        print(f"  E6 static-neurons seed {p['seed']}: fell {p['fell_round']}, "
+              f"distance {[round(x, 3) for x in p['distance_by_round']]}", flush=True)
+    n_rounds = n_learn + 2
+    med = [_median_with_falls(per, i) for i in range(n_rounds)]
+    fell = [p for p in per if p["fell_round"] is not None]
+    ratios = [p["distance_by_round"][-1] / p["distance_by_round"][1]
+              if p["fell_round"] is None else math.inf for p in per]
+    rep.data.update({"per_seed": per, "noise_floor": noise_floor, "noise_floor_by_seed": floor_d,
+                     "median_distance_by_round": [None if x == math.inf else x for x in med],
+                     "static_neurons": {"per_seed": per_static,
+                                        "rounds_to_half": [_rounds_to_half(p) for p in per_static],
+                                        "rounds_to_half_fresh": [_rounds_to_half(p) for p in per[:n_static]]},
+                     "n_learning_rounds": n_learn, "slope_deg": E6_SLOPE})
+    # figures: the first seed
     fig, ax = plt.subplots(figsize=(8, 4))
 
     def k(a):
         return np.convolve(a, np.ones(25) / 25, mode="same")
     ax.plot(k(traces[0]), "k-.", label="round 1: level")
-    ax.plot(k(traces[1]), label="round 2: 5 deg, no learning")
+    if len(traces) > 1:
+        ax.plot(k(traces[1]), label="round 2: 5 deg, no learning")
     for rnd in (10, 20):
         if len(traces) > rnd + 1:
             ax.plot(k(traces[rnd + 1]), label=f"after {rnd} learning rounds")
     ax.set_xlabel("setpoint in the step")
     ax.set_ylabel("X/L (25-setpoint moving average)")
     ax.legend(fontsize=8)
-    ax.set_title("E6 (Fig. 14): pseudo-dynamic learning on 5 deg")
+    ax.set_title(f"E6 (Fig. 14): pseudo-dynamic learning on 5 deg, seed {seeds[0]}")
     fig.tight_layout()
     fig.savefig(rep.fig("e6_fig14.png"), dpi=110)
     plt.close(fig)
     if len(setpoints) > 2:
+        lv = setpoints[0][:STEP]
         sp = setpoints[2]
-        lv = setpoints[0][:2000]
-        last = sp[-2000:] if len(sp) >= 2000 else sp
+        last = sp[-STEP:] if len(sp) >= STEP else sp
         fig, ax = plt.subplots(2, 2, figsize=(9, 5), sharex=True)
         for a_, j, name in zip(ax.flat, (0, 2, 4, 6), ("left hip pitch", "left ankle pitch", "right hip pitch",
                                                        "right ankle pitch")):
             a_.plot(np.degrees(lv[:, j]), "k", lw=0.6, label="level gait")
-            a_.plot(np.degrees(last[:, j]), "C0", lw=1, label="after learning on 5 deg")
+            a_.plot(np.degrees(last[:, j]), "C0", lw=1, label="last learning round on 5 deg")
             a_.set_title(name, fontsize=9)
             a_.set_ylabel("deg")
         ax[0, 0].legend(fontsize=7)
@@ -474,20 +616,65 @@ def e6(rep: Report, tmp: Path, n_learn: int = 20):
         fig.tight_layout()
         fig.savefig(rep.fig("e6_fig15.png"), dpi=110)
         plt.close(fig)
-    cols = max(len(d) for d in dists)
-    med = [statistics.median([d[i] for d in dists if len(d) > i]) for i in range(cols)]
-    rep.rows.append(("E6", "pseudo-dynamic, 5 deg, dq 0.02", "trace approaches the level trace after 10 and 20 rounds",
-                     f"mean abs(X/L - level): round 2 {med[1]:.3f}" +
-                     (f", after 10 rounds {med[11]:.3f}" if cols > 11 else "") +
-                     (f", after 20 rounds {med[21]:.3f}" if cols > 21 else ""), f"{len(dists)} seeds"))
-    rep.sections.append("## E6: pseudo-dynamic learning (Figs. 14-15)\n\n![Fig 14](figures/e6_fig14.png)\n"
-                        "![Fig 15](figures/e6_fig15.png)\n\nMedian distance of each round's X/L trace from the "
-                        "level trace (round 1 level, 2 slope without learning, 3.. learning):\n\n" +
-                        ", ".join(f"{i + 1}: {x:.3f}" for i, x in enumerate(med)) + "\n")
+    n = len(per)
+    fin = med[-1]
+    rep.rows.append(("E6", "pseudo-dynamic, 5 deg, round 1 level, round 2 slope, then learning",
+                     "trace approaches the level trace after 10 and 20 rounds",
+                     f"median distance of the X/L trace from the level trace: round 2 {_fmt(med[1])}, "
+                     f"after 10 rounds {_fmt(med[11]) if n_rounds > 11 else '-'}, after {n_learn} rounds "
+                     f"{_fmt(fin)} (median final/round-2 ratio {_fmt(statistics.median(ratios))}); noise floor "
+                     f"{noise_floor:.3f} (two level walks); fell {len(fell)}/{n}", f"{n} seeds"))
+    rth_s = rep.data["static_neurons"]["rounds_to_half"]
+    rth_f = rep.data["static_neurons"]["rounds_to_half_fresh"]
+    rep.rows.append(("E6-static", "the same from statically trained neurons (PP2, 3 + 7 deg)",
+                     "faster than from untrained neurons (no number)",
+                     "learning rounds to half of round 2's distance, per seed, from static neurons vs fresh: " +
+                     ", ".join(f"{r1 if r1 is not None else '-'} vs {r2 if r2 is not None else '-'}"
+                               for r1, r2 in zip(rth_s, rth_f)) +
+                     f"; fell {sum(1 for p in per_static if p['fell_round'] is not None)}/{len(per_static)}",
+                     f"{len(per_static)} seeds"))
+    rows = []
+    for p in per:
+        d = p["distance_by_round"]
+        rows.append(f"| {p['seed']} | {_fmt(d[1]) if len(d) > 1 else 'fell'} | "
+                    f"{_fmt(d[11]) if len(d) > 11 else 'fell'} | "
+                    f"{_fmt(d[-1]) if p['fell_round'] is None else 'fell'} | "
+                    f"{_fmt(d[-1] / d[1]) if p['fell_round'] is None else 'fell'} | {p['noise_floor']:.3f} | "
+                    f"{p['fell_round'] or '-'} | {p['fall_reason'] or '-'} | "
+                    f"{_rounds_to_half(p) if _rounds_to_half(p) is not None else '-'} |")
+    srows = []
+    for p, r2 in zip(per_static, rth_f):
+        d = p["distance_by_round"]
+        srows.append(f"| {p['seed']} | {_fmt(d[1]) if len(d) > 1 else 'fell'} | "
+                     f"{_fmt(d[-1]) if p['fell_round'] is None else 'fell'} | {p['fell_round'] or '-'} | "
+                     f"{_rounds_to_half(p) if _rounds_to_half(p) is not None else '-'} | "
+                     f"{r2 if r2 is not None else '-'} |")
+    rep.sections.append(
+        "## E6: pseudo-dynamic learning (Figs. 14-15)\n\n![Fig 14](figures/e6_fig14.png)\n"
+        "![Fig 15](figures/e6_fig15.png)\n\n"
+        f"{n} seeds, {len(fell)} fell. Distance: mean |X/L - X/L of the same seed's level walk (round 1)| over "
+        "the 2000 setpoints of a round (gauges, eqs. 1-3). Noise floor: the same distance between two level walks "
+        f"with different seeds (s and s + 1000), median {noise_floor:.3f}. A seed that fell counts as a failure "
+        "(+inf) in every median. df noise while walking (the same two level walks): sigma "
+        f"{rep.data['walking_df_sigma_n']:.2f} N per setpoint, z between training steps 4 setpoints apart on "
+        f"2-setpoint means {rep.data['walking_z_sigma_n']:.2f} N.\n\n"
+        "| seed | round 2 (slope, no learning) | after 10 learning rounds | after "
+        f"{n_learn} | final / round 2 | noise floor | fell in round | cause | learning rounds to half |\n"
+        "|---|---|---|---|---|---|---|---|---|\n" + "\n".join(rows) + "\n\n"
+        "Median over all seeds by round (1 level, 2 slope without learning, 3.. learning): " +
+        ", ".join(f"{i + 1}: {_fmt(x)}" for i, x in enumerate(med)) + "\n\n"
+        "Hip pitch correction at the end, deg per PP 0-7 (seed: values): " +
+        "; ".join(f"{p['seed']}: {p['hip_correction_deg_by_pp']}" for p in per) + "\n\n"
+        f"### From statically trained neurons ({len(per_static)} seeds, "
+        f"{sum(1 for p in per_static if p['fell_round'] is not None)} fell)\n\n"
+        "Neurons from static learning at PP2 on 3 deg, then 7 deg (as E3), loaded before round 3; the other PPs "
+        "start untrained.\n\n"
+        f"| seed | round 2 | after {n_learn} | fell in round | learning rounds to half, static neurons | "
+        "... fresh neurons |\n|---|---|---|---|---|---|\n" + "\n".join(srows) + "\n")
 
 
 def write_report(rep: Report, wall: float, notes: str):
-    path = ROOT / "docs" / "reproduction.md"
+    path = rep.out / "reproduction.md"
     done = [k for k in rep.ORDER if k in rep.store]
     total = sum(rep.store[k]["wall_s"] for k in done)
     lines = ["# Reproducing Salatian, Yi & Zheng (1997) on the simulated SD-2", "",
@@ -510,9 +697,11 @@ def write_report(rep: Report, wall: float, notes: str):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--seeds", type=int, default=10)
-    ap.add_argument("--only", default="E0,Z,E1,DOWN,LIT,E4,E5,E6",
-                    help="comma list of E0, Z (sensitivity), E1 (E1-E3), DOWN (downhill), "
+    ap.add_argument("--only", default="E0,Z,E1,2X2,DOWN,LIT,E4,E5,E6",
+                    help="comma list of E0, Z (sensitivity), E1 (E1-E3), 2X2 (E1's schedule), DOWN (downhill), "
                          "LIT (paper-literal schedule), E4, E5, E6")
+    ap.add_argument("--out", default=str(ROOT / "docs"),
+                    help="folder for reproduction.md, reproduction.json and figures/ (default docs/)")
     ap.add_argument("--notes", default=str(ROOT / "docs" / "reproduction_notes.md"),
                     help="markdown inserted after the table (discussion)")
     ap.add_argument("--jobs", type=int, default=1,
@@ -523,13 +712,15 @@ def main(argv=None) -> int:
     if a.jobs < 0:
         ap.error("--jobs must be >= 0")
     POOL.update(jobs=a.jobs or None, ray=a.ray)
-    rep = Report(list(range(a.seeds)))
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    rep = Report(list(range(a.seeds)), out)
     only = {x.strip().upper() for x in a.only.split(",")}
     t0 = time.monotonic()
     with tempfile.TemporaryDirectory() as td:
         tmp = Path(td)
-        for name, fn in (("E0", e0), ("Z", sensitivity), ("E1", e1_e2_e3), ("DOWN", downhill), ("LIT", literal),
-                         ("E4", e4), ("E5", e5), ("E6", e6)):
+        for name, fn in (("E0", e0), ("Z", sensitivity), ("E1", e1_e2_e3), ("2X2", schedule_2x2),
+                         ("DOWN", downhill), ("LIT", literal), ("E4", e4), ("E5", e5), ("E6", e6)):
             if name in only:
                 print(f"{name} ...", flush=True)
                 t1 = time.monotonic()
