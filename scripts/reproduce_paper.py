@@ -306,7 +306,7 @@ def _literal_seed(job):
 
 
 def literal(rep: Report, tmp: Path):
-    """The paper's schedule taken literally: a training step every setpoint."""
+    """Run E1 with the paper's schedule taken literally: a training step every setpoint."""
     res = pmap(_literal_seed, [(tmp, s) for s in rep.seeds[:5]])
     conv = sum(1 for r in res if r["converged"] and not r["fell"])
     fell = sum(1 for r in res if r["fell"])
@@ -438,7 +438,7 @@ def _e5_seed(job):
         if r["fell"] or not r["converged"]:
             break
         neurons = n_out
-        g = res[0].memory.current_gait
+        g = res[0].walker.current_gait
         gait_file = str(tmp / f"e5_{s}_{i}" / "learned_pp2.yaml")
         import yaml
         d = g.to_dict()
@@ -448,8 +448,10 @@ def _e5_seed(job):
 
 
 def e5(rep: Report, tmp: Path):
-    """20 deg: the slope raised in stages, each stage placed directly in the PP2
-    learned on the previous one (the level gait cannot stand on 20 deg).
+    """Run E5, 20 deg: the slope raised in stages.
+
+    Each stage is placed directly in the PP2 learned on the previous one
+    (the level gait cannot stand on 20 deg).
     """
     stages = E5_STAGES
     outcome = pmap(_e5_seed, [(tmp, s) for s in rep.seeds[:3]])
@@ -522,8 +524,8 @@ def _e6_seed(job):
         fell_round = len(recs) if len(recs) <= 2 else 3 + int(last["steps_completed"])
     hip = None
     if len(recs) > 2:
-        m = recs[2].memory      # corrections baked into the PPs at the end (store_learned)
-        hip = [round(float(np.degrees(x)), 2) for x in (m.current_gait.pps - m.level_gait.pps)[:, 0]]
+        m = recs[2].walker      # corrections baked into the PPs at the end (store_learned)
+        hip = [round(float(np.degrees(x)), 2) for x in (m.current_gait.pps - m.library.level_gait.pps)[:, 0]]
     setpoints = [r.trace["setpoint"] for r in recs] if keep else None
     return {"seed": s, "distance_by_round": d, "fell_round": fell_round,
             "fall_reason": last["fall_reason"] if last["fell"] else None, "hip_correction_deg_by_pp": hip,

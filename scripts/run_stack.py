@@ -32,7 +32,7 @@ from datetime import datetime
 from pathlib import Path
 
 from sd2_bringup.backends import BACKENDS, run_batch, scenario_summary
-from sd2_bringup.launcher import (LaunchError, Progress, Stack, Terminated, choose_domain, domain_arg,
+from sd2_bringup.launcher import (COMPOSE_CHOICES, LaunchError, Progress, Stack, Terminated, choose_domain, domain_arg,
                                   positive_int, prepare_out_dir, write_results)
 from sd2_bringup.scenarios import SCENARIOS, episodes
 from sd2_bringup.stack_params import check_stack_params
@@ -60,12 +60,15 @@ def parse_args(argv=None) -> argparse.Namespace:
     ap.add_argument("--mode", choices=("lockstep", "paced"), default="lockstep")
     ap.add_argument("--backend", choices=BACKENDS, default="graph",
                     help="graph: every node a process on DDS; batch: the same cores in one loop "
-                         "(lockstep only; no bag or video yet)")
+                         "(lockstep only; no bag yet)")
     ap.add_argument("--rtf", type=float, default=1.0, help="paced: real-time factor")
     ap.add_argument("--params", default=None, help="ROS 2 parameter file with overrides (node_name: ros__parameters:)")
     ap.add_argument("--no-record", action="store_true", help="do not record a bag")
     ap.add_argument("--video", action="store_true",
                     help="render the run offscreen into OUT/run<N>.gif (one per episode; slower)")
+    ap.add_argument("--compose", choices=COMPOSE_CHOICES, default="off",
+                    help="graph: 'off' runs each node in its own process (as `ros2 run`); 'single' or 'events' "
+                         "runs them all in one stack_container process on that rclpy executor")
     ap.add_argument("--timeout", type=float, default=3000.0, help="wall-clock limit, s")
     ap.add_argument("--domain-id", type=domain_arg, default=None,
                     help="ROS_DOMAIN_ID of the graph: an integer, or 'auto' for one on which no other "
@@ -86,8 +89,6 @@ def parse_args(argv=None) -> argparse.Namespace:
         ap.error(f"--neurons-in {a.neurons_in} does not exist")
     if a.backend == "batch" and a.mode != "lockstep":
         ap.error("--backend batch runs in lockstep only (there is no wall clock to pace)")
-    if a.backend == "batch" and a.video:
-        ap.error("--video needs --backend graph")
     return a
 
 
@@ -99,6 +100,9 @@ def run_batch_backend(a, out: Path, eps):
         el = time.monotonic() - prog.wall0
         prog.show(f"[batch] t={m.sim_time:7.2f} s  rtf {m.sim_time / el if el > 0 else 0:5.1f}  "
                   f"step {m.steps_completed}  training steps {sum(r.training_steps for r in m.rounds)}")
+    if a.video:   # as the graph's loop below: one GIF per episode
+        for i, ep in enumerate(eps):
+            ep.params["sim_node"]["video_path"] = str(out / f"run{i + 1}.gif")
     try:
         return run_batch(a, out, progress=show, eps=eps)
     finally:
@@ -141,7 +145,7 @@ def main(argv=None) -> int:
         if a.backend == "batch":
             m, results = run_batch_backend(a, out, eps)
         else:
-            stack = Stack(out, record=not a.no_record, wall_timeout=a.timeout)
+            stack = Stack(out, record=not a.no_record, wall_timeout=a.timeout, compose=a.compose)
         for ep in (eps if stack is not None else ()):
             ep.params["sim_node"]["time_offset"] = (stack.monitor.sim_time + 0.028) if results else 0.0
             if a.video:

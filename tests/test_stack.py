@@ -82,7 +82,12 @@ def test_lockstep_graph_is_bit_identical_to_batch(level_run):
     params = read_params_file(level_run / "params_walk.yaml")
     res = run_episode(params, max_ticks=2001, stop_steps=1, record=True)
     msgs = bag_messages(level_run, ["/foot_forces", "/joint_commands"])
-    graph = np.array([[m.left_toe, m.left_heel, m.right_toe, m.right_heel] for m in msgs["/foot_forces"]])
+    # A state the sim re-sent (no command within 2 s: a node slow to start under load) is
+    # recorded twice with one stamp; the batch runner has each tick once.
+    by_stamp = {}
+    for m in msgs["/foot_forces"]:
+        by_stamp.setdefault((m.header.stamp.sec, m.header.stamp.nanosec), m)
+    graph = np.array([[m.left_toe, m.left_heel, m.right_toe, m.right_heel] for m in by_stamp.values()])
     batch = res.trace["gauges"]
     n = min(len(graph), len(batch))
     assert n >= 1990
@@ -105,9 +110,11 @@ SAME_IN_BOTH = ("scenario", "seed", "mode", "slope_deg", "status", "fell", "fall
 
 
 def assert_same_summary(graph: dict, batch: dict) -> None:
-    """The two backends' summary.json: same keys; same numbers (min support
-    margin needs /ground_truth, which only the graph computes; ticks and sim
-    time at the stop depend on when the launcher sees the end).
+    """Compare the two backends' summary.json: same keys; same numbers.
+
+    Except the min support margin (it needs /ground_truth, which only the
+    graph computes) and ticks and sim time at the stop (they depend on when
+    the launcher sees the end).
     """
     assert graph["backend"] == "graph" and batch["backend"] == "batch"
     assert set(batch) <= set(graph), set(batch) - set(graph)
@@ -136,10 +143,25 @@ def test_level_walk_on_the_batch_backend(level_run, tmp_path):
     assert (out / "params_walk.yaml").read_text() == (level_run / "params_walk.yaml").read_text()
 
 
+@pytest.mark.parametrize("executor", ["single", "events"])
+def test_composed_graph_walks_the_same_walk(level_run, tmp_path, executor):
+    """--compose: the four nodes in one stack_container process give the same walk, bit for bit."""
+    out = tmp_path / f"composed_{executor}"
+    p = run_stack("level-walk", "--steps", "1", "--seed", "3", "--compose", executor, "--no-record", "--out", str(out))
+    assert p.returncode == 0, p.stdout + p.stderr
+    g, c = (json.loads((d / "summary.json").read_text()) for d in (level_run, out))
+    for k in SAME_IN_BOTH:
+        assert g[k] == c[k], (k, g[k], c[k])
+    assert c["episodes"][0]["exit_codes"] == {"stack_container": 0}
+    assert abs(g["ticks"] - c["ticks"]) <= 12
+
+
 def test_static_learning_graph_matches_batch(tmp_path):
-    """Same seed, same decisions: the adaptive unit in the lockstep graph
-    chooses the same joints and directions as in the batch runner; the batch
-    backend of run_stack gives the same rounds and the same learned PPs.
+    """Same seed, same decisions, in the lockstep graph and in the batch runner.
+
+    The adaptive unit in the graph chooses the same joints and directions as
+    in the batch runner; the batch backend of run_stack gives the same
+    rounds and the same learned PPs.
     """
     pfile = tmp_path / "short.yaml"
     pfile.write_text("adaptive_unit:\n  ros__parameters:\n    max_training_steps: 120\n")

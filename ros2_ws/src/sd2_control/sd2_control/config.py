@@ -10,9 +10,8 @@ import numpy as np
 
 from sd2_common.params import ParamSpec, resolve
 
-from .gait import Gait, GaitMemory, GaitMemoryConfig, load_yaml
+from .gait import Gait, GaitLibrary, GaitWalker, WalkerConfig, load_yaml
 from .pi_controller import ANTIWINDUP_STRATEGIES, InputWatchdog, PIController
-from .sequencer import GaitSequencer, SequencerConfig
 
 PI_SPECS: dict[str, ParamSpec] = {
     # Tuned on the level gait with the N = 700 gearbox (docs/gait.md): stiff hips
@@ -49,8 +48,8 @@ GAIT_SPECS: dict[str, ParamSpec] = {
     "untrained_prior": (True, "climb: a PP not yet trained starts from the last trained PP's correction "
                         "(gait.prior_correction, docs/climb.md)", None),
     "pd_store": ("pp", "pseudo-dynamic: 'pp' (paper: the phase's offset into PP k) or 'hold_blend' "
-                 "(into a correction held over the first half of phase k, blended into the next over "
-                 "the second; gait.GaitMemory.advance)", None),
+                 "(the hip pair's part into a correction held over the first half of phase k, blended into "
+                 "the next over the second; gait.GaitWalker.advance)", None),
     "setpoint_period": (0.028, "s between setpoints", (0.0005, 1.0)),
     "wait_for_corrections": (False, "lockstep: wait for the adaptive unit's correction of each tick", None),
     "lockstep": (True, "emit the setpoint for each joint-state stamp", None),
@@ -73,10 +72,12 @@ _PARSED: dict[tuple, dict] = {}   # (path, mtime, size) -> parsed document
 
 
 def load_gait(path: str = "") -> Gait:
-    """A gait file as a new Gait. The parsed document is kept per process
-    (keyed by path, mtime and size): a sweep's episodes load the same level
-    gait many times, and its df_bal trace takes longer to parse than a walk's
-    first hundred ticks take to run.
+    """Load a gait file as a new Gait.
+
+    The parsed document is kept per process (keyed by path, mtime and
+    size): a sweep's episodes load the same level gait many times, and its
+    df_bal trace takes longer to parse than a walk's first hundred ticks
+    take to run.
     """
     path = os.path.realpath(path or default_gait_file())
     st = os.stat(path)
@@ -105,19 +106,13 @@ def pi_from_params(values: Mapping[str, Any] | None) -> tuple[dict, PIController
     return p, pi, InputWatchdog(timeout=p["joint_state_timeout"])
 
 
-def gait_from_params(values: Mapping[str, Any] | None) -> tuple[dict, GaitSequencer]:
+def gait_from_params(values: Mapping[str, Any] | None) -> tuple[dict, GaitWalker]:
     p = resolve(GAIT_SPECS, values, "gait_memory")
-    level = load_gait(p["gait_file"])
-    memory = GaitMemory(level, config=GaitMemoryConfig(untrained_prior=p["untrained_prior"],
-                                                       pd_store=p["pd_store"]))
+    library = GaitLibrary(load_gait(p["gait_file"]))
     lf = p["learned_gaits_file"]
     if lf and os.path.exists(lf):
-        stored = GaitMemory.load(lf)
-        for name in stored.gait_names:
-            g = stored.get(name)
-            if g.learned:
-                memory._put(g)  # noqa: SLF001 - same package
-    if not math.isnan(p["slope_deg"]):
-        memory.select(memory.select_for_slope(p["slope_deg"]), reset_walk=True)
-    seq = GaitSequencer(memory, SequencerConfig(p["hold_pp"], p["hold_after_steps"], p["hold_from_start"]))
-    return p, seq
+        library.store_learned_from(GaitLibrary.load(lf))
+    gait = None if math.isnan(p["slope_deg"]) else library.nearest(p["slope_deg"])
+    config = WalkerConfig(p["hold_pp"], p["hold_after_steps"], p["hold_from_start"], p["untrained_prior"],
+                          p["pd_store"])
+    return p, GaitWalker(library, config, gait)
