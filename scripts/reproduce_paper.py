@@ -199,7 +199,30 @@ def _e1_seed(job):
     r37, _, n37, _ = static_round(tmp, 7.0, s, f"c37_{s}", neurons_in=n3)
     c5, mc5, _, _ = static_round(tmp, 5.0, s, f"c5_{s}", neurons_in=n37)
     f5, _, _, _ = static_round(tmp, 5.0, s, f"f5_{s}")
+    r3[0]["trace_stats"] = _trace_stats(m3[0].training_trace)
+    c5[0]["trace_stats"] = _trace_stats(mc5[0].training_trace)
     return r3, r7, r37, c5, f5, ({"s3": m3[0], "s7": m7[0], "c5": mc5[0]} if keep else None)
+
+
+def _trace_stats(tr):
+    """What the paper says of its training traces, measured on one round's (monitor.training_trace).
+
+    first_move_step: the first training step at which a joint has moved 0.5 deg from the round's
+    start (the paper: "joint position changes stay near zero ... the first 1000 steps");
+    joints_moved: the joint neurons whose joints moved more than 0.1 deg in the round (E3: "only
+    joint 1"); w_end: the joint neurons' values at the end (E3: "saturated at 10"); z: mean and
+    sigma (N) of the reward that followed each (joint neuron, direction) choice.
+    """
+    first = next((i + 1 for i, t in enumerate(tr) if np.max(np.abs(t["joint_change"])) > math.radians(0.5)), None)
+    jc = np.abs(np.asarray(tr[-1]["joint_change"])) if tr else np.zeros(8)
+    moved = [j for j in NEURON_JOINTS if jc[list(NEURON_JOINTS[j])].max() > math.radians(0.1)]
+    z = {}
+    for a, b in zip(tr[:-1], tr[1:]):
+        if a["joint"]:
+            z.setdefault(f"{a['joint']}{'+' if a['direction'] > 0 else '-'}", []).append(b["z"])
+    return {"first_move_step": first, "joints_moved": moved,
+            "w_end": [float(x) for x in tr[-1]["w"]] if tr else None,
+            "z": {k: [float(np.mean(v)), float(np.std(v)), len(v)] for k, v in sorted(z.items())}}
 
 
 def e1_e2_e3(rep: Report, tmp: Path):
@@ -255,8 +278,35 @@ def e1_e2_e3(rep: Report, tmp: Path):
     rep.data["per_seed"] = [
         {"seed": sd, **{k: {"steps": res[k][i]["training_steps"], "converged": bool(res[k][i]["converged"]),
                             "fell": bool(res[k][i]["fell"]), "winner": winner(res[k][i]["joint_changes_rad"]),
-                            "xl_start": res[k][i]["cog_x_over_l_start"], "xl_end": res[k][i]["cog_x_over_l_end"]}
+                            "xl_start": res[k][i]["cog_x_over_l_start"], "xl_end": res[k][i]["cog_x_over_l_end"],
+                            **({"trace_stats": res[k][i]["trace_stats"]} if "trace_stats" in res[k][i] else {})}
                         for k in res}} for i, sd in enumerate(rep.seeds)]
+    _e1_claims(rep)
+
+
+def _e1_claims(rep: Report):
+    """E1's and E3's qualitative claims, measured beside the paper's words, and z from the traces."""
+    per = rep.data["per_seed"]
+    n = len(per)
+    first = [p["s3"]["trace_stats"]["first_move_step"] for p in per]
+    steps = [p["s3"]["steps"] for p in per]
+    only_one = sum(1 for p in per if len(p["c5"]["trace_stats"]["joints_moved"]) == 1)
+    sat = sum(1 for p in per if max(p["c5"]["trace_stats"]["w_end"]) >= 10.0)
+    zs = {}
+    for p in per:
+        for k, (m, sd, cnt) in p["s3"]["trace_stats"]["z"].items():
+            zs.setdefault(k, []).append((m, sd, cnt))
+    zrow = "; ".join(
+        f"{NEURON_NAME[int(k[0])]} {k[1]}: mean {np.average([x[0] for x in v], weights=[x[2] for x in v]):+.3f} N, "
+        f"sigma {np.average([x[1] for x in v], weights=[x[2] for x in v]):.2f} N ({sum(x[2] for x in v)} steps)"
+        for k, v in sorted(zs.items()))
+    rep.rows.append(("E1-claims", "E1: joint changes near zero early; E3: only joint 1 moves, its neuron at 10",
+                     "near zero for the first ~1000 of 1850 steps; after 3 + 7 deg only joint 1 moves, saturated",
+                     f"E1: first training step with a joint 0.5 deg from the start {med_range(first)} of "
+                     f"{med_range(steps)} steps; E3 carried: one joint neuron moved in {only_one}/{n} rounds, the "
+                     f"winner's w at the threshold 10 in {sat}/{n}", f"{n} seeds"))
+    rep.rows.append(("z-traces", "z after each choice, E1 training traces (3 deg, first round)",
+                     "(not given)", zrow, f"{n} seeds, all training steps"))
 
 
 def sensitivity(rep: Report, tmp: Path):
