@@ -246,6 +246,7 @@ def e1_e2_e3(rep: Report, tmp: Path):
 
     def steps(k): return [r["training_steps"] for r in res[k]]
     def conv(k): return sum(1 for r in res[k] if r["converged"] and not r["fell"])
+    def nfell(k): return sum(1 for r in res[k] if r["fell"])
 
     def wins(k):
         c = {}
@@ -257,22 +258,25 @@ def e1_e2_e3(rep: Report, tmp: Path):
     xs = med_range([r["cog_x_over_l_start"] for r in res["s3"]])
     xe = med_range([r["cog_x_over_l_end"] for r in res["s3"]])
     rep.rows.append(("E1", "static, PP2, 3 deg, first round", "1850 steps (5.18 s); X/L 0.85 -> 1.1; joint 1 wins",
-                     f"{med_range(steps('s3'))} steps, converged {conv('s3')}/{n}; X/L {xs} -> {xe}; "
+                     f"{med_range(steps('s3'))} steps, converged {conv('s3')}/{n}, fell {nfell('s3')}/{n}; "
+                     f"X/L {xs} -> {xe}; "
                      f"winner: {wins('s3')}",
                      f"{n} seeds"))
     rep.rows.append(("E2", "static, PP2, 7 deg, first round", "converges (count not given)",
-                     f"{med_range(steps('s7'))} steps, converged {conv('s7')}/{n}; winner: {wins('s7')}", f"{n} seeds"))
+                     f"{med_range(steps('s7'))} steps, converged {conv('s7')}/{n}, fell {nfell('s7')}/{n}; "
+                     f"winner: {wins('s7')}", f"{n} seeds"))
     rep.rows.append(("E3", "5 deg with neurons from 3 + 7 deg", "550 steps (1.54 s), only joint 1 moves",
                      f"carried {med_range(steps('c5'))} vs fresh {med_range(steps('f5'))} steps; "
-                     f"converged {conv('c5')}/{n} and {conv('f5')}/{n}; winner carried: {wins('c5')}", f"{n} seeds"))
+                     f"converged {conv('c5')}/{n} and {conv('f5')}/{n}, fell {nfell('c5')}/{n} and {nfell('f5')}/{n}; "
+                     f"winner carried: {wins('c5')}", f"{n} seeds"))
     rep.sections.append(
         "## E1-E3: static learning at PP2\n\n"
         "![Fig 8](figures/e1_fig8.png)\n![Fig 9](figures/e1_fig9.png)\n"
         "![Fig 10](figures/e2_fig10.png)\n![Fig 11](figures/e3_fig11.png)\n\n"
+        "Training steps per seed; h: the hip pair (torso) moved most, else the stance ankle; F: fell, "
+        f"-: not converged. Fell: {', '.join(f'{k} {nfell(k)}/{n}' for k in res)}.\n\n"
         "| seed | 3 deg | 7 deg | 7 deg after 3 | 5 deg carried | 5 deg fresh |\n|---|---|---|---|---|---|\n" +
-        "\n".join(f"| {s} | {a['training_steps']} | {b['training_steps']} | {c['training_steps']} | "
-                  f"{d['training_steps']} | {e['training_steps']} |"
-                  for s, a, b, c, d, e in zip(rep.seeds, res["s3"], res["s7"], res["c3_7"], res["c5"], res["f5"]))
+        "\n".join(_row(s, rs) for s, *rs in zip(rep.seeds, res["s3"], res["s7"], res["c3_7"], res["c5"], res["f5"]))
         + "\n")
     rep.e_res = res
     rep.data["per_seed"] = [
@@ -307,6 +311,15 @@ def _e1_claims(rep: Report):
                      f"winner's w at the threshold 10 in {sat}/{n}", f"{n} seeds"))
     rep.rows.append(("z-traces", "z after each choice, E1 training traces (3 deg, first round)",
                      "(not given)", zrow, f"{n} seeds, all training steps"))
+
+
+def _row(s, rs):
+    return f"| {s} | " + " | ".join(_cell(r) for r in rs) + " |"
+
+
+def _cell(r):
+    tag = " F" if r["fell"] else ("" if r["converged"] else " -")
+    return f"{r['training_steps']}{' h' if winner(r['joint_changes_rad']) == 1 else ''}{tag}"
 
 
 def sensitivity(rep: Report, tmp: Path):
@@ -390,7 +403,8 @@ def downhill(rep: Report, tmp: Path):
                      f"fresh {med_range([r['training_steps'] for r in res])} steps, converged {conv(res)}/{n}, "
                      f"X/L {med_range([r['cog_x_over_l_start'] for r in res])} -> "
                      f"{med_range([r['cog_x_over_l_end'] for r in res])}; after 3 deg uphill training "
-                     f"{med_range([r['training_steps'] for r in carried])} steps, converged {conv(carried)}/{n}",
+                     f"{med_range([r['training_steps'] for r in carried])} steps, converged {conv(carried)}/{n}; "
+                     f"fell {sum(r['fell'] for r in res)}/{n} and {sum(r['fell'] for r in carried)}/{n}",
                      f"{n} seeds"))
 
 
@@ -509,7 +523,8 @@ def e5(rep: Report, tmp: Path):
         print(f"  E5 seed {s}: {log}", flush=True)
     reached = [max((st for st, _, c, f in log if c and not f), default=None) for log in outcome]
     rep.rows.append(("E5", "trained robot on 20 deg", "stabilised quickly",
-                     "highest slope converged: " + ", ".join(str(x) for x in reached),
+                     "highest slope converged: " + ", ".join(str(x) for x in reached) +
+                     f"; fell at the next stage {sum(1 for log in outcome if log and log[-1][3])}/{len(outcome)}",
                      f"stages {stages}, each from the previous stage's learned PP2, {len(outcome)} seeds"))
     rep.sections.append("## E5: 20 deg\n\nStages " + ", ".join(f"{x:g}" for x in stages) +
                         " deg; each stage starts with the robot placed in the PP2 posture learned on the previous "
@@ -725,6 +740,88 @@ def e6(rep: Report, tmp: Path, n_learn: int = 20):
         "... fresh neurons |\n|---|---|---|---|---|---|\n" + "\n".join(srows) + "\n")
 
 
+def notes(store) -> str:
+    """The discussion after the table, every number from the store (nothing hand-copied)."""
+    out = ["## How to read this against the paper", ""]
+    e1 = store.get("E1", {}).get("per_seed")
+    z = store.get("Z", {})
+    if e1:
+        n = len(e1)
+        s3 = [p["s3"]["steps"] for p in e1]
+        hip3 = sum(1 for p in e1 if p["s3"]["winner"] == 1)
+        out += [f"**Units of time.** The setpoint period is 28 ms, as the paper states; its own conversions "
+                "(1850 steps = 5.18 s, 550 = 1.54 s) imply 2.8 ms. A static training step here is 4 setpoints "
+                f"(112 ms), so step counts compare with the paper's, seconds do not: the median first round on "
+                f"3 deg, {statistics.median(s3):g} steps, is {statistics.median(s3) * 0.112:.1f} s.", "",
+                "**Which joint is \"joint 1\", and the two posture classes.** Joint neurons here: 1 the hip "
+                "pitch pair (torso), 2 and 3 the ankles. The paper's figures number the hips 2 and 3, so its "
+                f"\"joint 1\" is an ankle. In the first 3 deg round the stance ankle moved most in {n - hip3} of "
+                f"{n} seeds and the hip pair in {hip3}: the paper's \"ankle adjusted\" and \"torso bent\" "
+                "classes, fixed by the joint first rewarded.", ""]
+        c5 = [p["c5"]["steps"] for p in e1]
+        f5 = [p["f5"]["steps"] for p in e1]
+        c5h = [p["c5"]["steps"] for p in e1 if p["c5"]["winner"] == 1]
+        c5a = [p["c5"]["steps"] for p in e1 if p["c5"]["winner"] != 1]
+        f5a = [p["f5"]["steps"] for p in e1 if p["f5"]["winner"] != 1]
+        line = (f"**Carried neurons (E3).** Carried from 3 + 7 deg the 5 deg round takes {med_range(c5)} steps, "
+                f"fresh {med_range(f5)}. A carried round moves only the joint the 3 deg round locked (its joint "
+                "and direction neurons reach the threshold 10 on 7 deg and are never updated again, eqs. 12-13), "
+                "so it runs at that joint's minimum: ")
+        if c5a:
+            line += f"{med_range(c5a)} steps when the ankle was locked ({len(c5a)} seeds)"
+        if c5h:
+            line += (f"{', ' if c5a else ''}{med_range(c5h)} when the hip pair was ({len(c5h)} seeds), "
+                     "because the torso must bend about twice as far as the ankle turns for the same COG shift "
+                     "(model README, torso authority)")
+        line += (f". Fresh rounds that find the ankle take {med_range(f5a)}. So carried neurons are faster than "
+                 "fresh ones for the same joint, but a network locked on the hip pair is slower than a fresh one "
+                 "that happens to pick the ankle: with the new model the median comparison of a few seeds depends "
+                 "on which joint the seeds' 3 deg rounds locked. The z rows show why the unit cannot tell the "
+                 "joints apart early: their rewards per step differ by less than the noise.")
+        out += [line, ""]
+    if z.get("df_sigma_held_n") is not None:
+        out += [f"**z against the noise.** Held at PP2 on 3 deg (deadband PI, docs/servo.md) df has sigma "
+                f"{z['df_sigma_held_n']:.2f} N per setpoint; one dq (0.015 deg) of the hip pair changes it by "
+                f"{z['df_per_dq_hip_pitch_pair_n']:+.3f} N, of the stance ankle by "
+                f"{z['df_per_dq_left_ankle_pitch_n']:+.3f} N, so a round needs many steps to tell a right from "
+                "a wrong direction; eps (1 N) is below the noise and a round ends on the first reading within "
+                "eps (the paper's rule, kept).", ""]
+    e6 = store.get("E6")
+    if e6 and e6.get("per_seed"):
+        per = e6["per_seed"]
+        fell = sum(1 for p in per if p["fell_round"] is not None)
+        med = e6["median_distance_by_round"]
+        ratios = [p["distance_by_round"][-1] / p["distance_by_round"][1] if p["fell_round"] is None
+                  else math.inf for p in per]
+        out += [f"**Pseudo-dynamic learning (E6).** While walking the PI never rests in its in-position "
+                f"deadband: df has sigma {e6['walking_df_sigma_n']:.2f} N per setpoint (two level walks with "
+                f"different seeds), and z between training steps 4 setpoints apart {e6['walking_z_sigma_n']:.2f} "
+                "N, against a few tenths of a newton per dq; z between two steps also carries the change of the "
+                "slope walk's df along the phase, which the level trace does not remove. Trained per step, the "
+                "direction neurons were rewarded by noise and the saturation (s = 0 at 10) froze random "
+                "directions. So E6 makes one training step per PP per round, on the mean df of the paper's "
+                "window (the first half of the phase) against the level walk's mean over the same setpoints, "
+                "rewarded one round later by the same PP's window (memory_per_pp), with dq = 1 deg (the window "
+                "allows 125 x 0.02 = 2.5 deg per round at the paper's rate); the correction of the hip pair is "
+                "held over the whole window the next round (pd_store hold_blend) so the reward sees all of it; "
+                "the ankles are off (docs/adaptive_unit.md says why). Eqs. 5-13 are unchanged. Result: median "
+                f"distance {_fmt(med[1])} in round 2, {_fmt(med[-1])} after {e6['n_learning_rounds']} learning "
+                f"rounds (median ratio {_fmt(statistics.median(ratios))}), noise floor {e6['noise_floor']:.3f} "
+                f"(twice it: {2 * e6['noise_floor']:.3f}); {fell} of {len(per)} seeds fell.", ""]
+        st = e6.get("static_neurons", {})
+        if st.get("per_seed"):
+            pairs = [(a, b) for a, b in zip(st["rounds_to_half"], st["rounds_to_half_fresh"])
+                     if a is not None and b is not None]
+            faster = sum(1 for a, b in pairs if a < b)
+            same = sum(1 for a, b in pairs if a == b)
+            out += [f"**From statically trained neurons.** Only PP2 was trained statically (3 then 7 deg), and "
+                    "E6 trains the hip pair only, so the carried neurons help only where the static rounds "
+                    f"chose the hip pair: rounds to half the round-2 distance were fewer in {faster}, equal in "
+                    f"{same} of {len(pairs)} paired seeds (per seed in the E6 section). The paper reports "
+                    "faster learning without a number.", ""]
+    return "\n".join(out)
+
+
 def write_report(rep: Report, wall: float, notes: str):
     path = rep.out / "reproduction.md"
     done = [k for k in rep.ORDER if k in rep.store]
@@ -754,8 +851,6 @@ def main(argv=None) -> int:
                          "LIT (paper-literal schedule), E4, E5, E6")
     ap.add_argument("--out", default=str(ROOT / "docs"),
                     help="folder for reproduction.md, reproduction.json and figures/ (default docs/)")
-    ap.add_argument("--notes", default=str(ROOT / "docs" / "reproduction_notes.md"),
-                    help="markdown inserted after the table (discussion)")
     ap.add_argument("--jobs", type=int, default=1,
                     help="worker processes for the independent runs (default 1: this process; 0: all cores)")
     ap.add_argument("--ray", nargs="?", const=LOCAL_RAY, default=None, metavar="ADDRESS",
@@ -780,8 +875,7 @@ def main(argv=None) -> int:
                 fn(rep, tmp)
                 rep.end(time.monotonic() - t1)
                 rep.save()
-    notes = Path(a.notes).read_text() if os.path.exists(a.notes) else ""
-    write_report(rep, time.monotonic() - t0, notes)
+    write_report(rep, time.monotonic() - t0, notes(rep.store))
     return 0
 
 
