@@ -205,7 +205,7 @@ def _e1_seed(job):
 
 
 def _trace_stats(tr):
-    """What the paper says of its training traces, measured on one round's (monitor.training_trace).
+    """Measure what the paper says of its training traces on one round's (monitor.training_trace).
 
     first_move_step: the first training step at which a joint has moved 0.5 deg from the round's
     start (the paper: "joint position changes stay near zero ... the first 1000 steps");
@@ -552,7 +552,7 @@ def _level_walk(job):
 
 
 def _walking_noise(dfa, dfb):
-    """df noise while walking: sigma per setpoint and of z (2-setpoint means 4 apart), N.
+    """Return the df noise while walking: sigma per setpoint and of z (2-setpoint means 4 apart), N.
 
     From two level walks with different seeds: their difference at the same setpoint is noise
     only (the gait is the same), with sigma * sqrt(2).
@@ -741,7 +741,7 @@ def e6(rep: Report, tmp: Path, n_learn: int = 20):
 
 
 def notes(store) -> str:
-    """The discussion after the table, every number from the store (nothing hand-copied)."""
+    """Write the discussion after the table, every number from the store (nothing hand-copied)."""
     out = ["## How to read this against the paper", ""]
     e1 = store.get("E1", {}).get("per_seed")
     z = store.get("Z", {})

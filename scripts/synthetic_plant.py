@@ -35,7 +35,7 @@ DQ = math.radians(0.015)
 
 
 def cell(g_hip: float, sigma: float):
-    """Steps per round (None: capped) per seed, and how many seeds ended round 5 on the hip."""
+    """Return the steps per round (None: capped) per seed, and how many seeds ended round 5 on the hip."""
     steps, hip = [], 0
     for s in range(SEEDS):
         unit = AdaptiveUnit(seed=s)
