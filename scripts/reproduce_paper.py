@@ -409,8 +409,10 @@ def downhill(rep: Report, tmp: Path):
 
 
 def _2x2_job(job):
-    tmp, label, au, s, max_steps = job
-    r, _, _, _ = static_round(tmp, 3.0, s, f"x22_{label[:20]}_{s}".replace(" ", "_"),
+    # One folder per (cell, seed): a static round stores its learned gait there and the next
+    # round in the same folder would start from it (labels share their first 20 characters).
+    tmp, cell, au, s, max_steps = job
+    r, _, _, _ = static_round(tmp, 3.0, s, f"x22_cell{cell}_{s}",
                               extra={"adaptive_unit": {**au, "max_training_steps": max_steps}})
     r = r[0]
     return {"seed": s, "steps": int(r["training_steps"]), "fell": bool(r["fell"]),
@@ -420,7 +422,7 @@ def _2x2_job(job):
 def schedule_2x2(rep: Report, tmp: Path):
     """E1's schedule as a 2x2: a step every setpoint or every 4, swing ankle enabled or not (docs/servo.md)."""
     import schedule_2x2 as x22
-    jobs = [(tmp, label, au, s, x22.MAX_STEPS) for label, au in x22.CELLS for s in rep.seeds]
+    jobs = [(tmp, i, au, s, x22.MAX_STEPS) for i, (_, au) in enumerate(x22.CELLS) for s in rep.seeds]
     out = pmap(_2x2_job, jobs)
     n = len(rep.seeds)
     cells = [{"label": label, "runs": out[i * n:(i + 1) * n]} for i, (label, _) in enumerate(x22.CELLS)]

@@ -69,7 +69,9 @@ def run(seeds, cells) -> None:
             for s in seeds:
                 if str(s) in _load().get(label, {}):
                     continue
-                r, _, _, _ = static_round(tmp, 3.0, s, f"{label[:20]}_{s}".replace(" ", "_"),
+                # one folder per (cell, seed): a round stores its learned gait there, and a later
+                # round in the same folder would start from it (the labels share 20 characters)
+                r, _, _, _ = static_round(tmp, 3.0, s, f"cell{CELLS.index((label, au))}_{s}",
                                           extra={"adaptive_unit": {**au, "max_training_steps": MAX_STEPS}})
                 r = r[0]
                 res = {"seed": s, "steps": int(r["training_steps"]), "fell": bool(r["fell"]),
