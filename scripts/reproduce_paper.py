@@ -507,6 +507,8 @@ def _e5_seed(job):
         g = res[0].walker.current_gait
         gait_file = str(tmp / f"e5_{s}_{i}" / "learned_pp2.yaml")
         import yaml
+        # the next stage walks it as its designed gait (a gait library's level gait is not a learned one)
+        g.learned, g.name = False, f"e5_stage{i}_pp2"
         d = g.to_dict()
         with open(gait_file, "w") as f:
             yaml.safe_dump(d, f)
