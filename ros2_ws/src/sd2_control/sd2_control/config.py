@@ -47,6 +47,9 @@ GAIT_SPECS: dict[str, ParamSpec] = {
     "hold_from_start": (False, "hold hold_pp from the first setpoint (start the robot in that posture)", None),
     "untrained_prior": (True, "climb: a PP not yet trained starts from the last trained PP's correction "
                         "(gait.prior_correction, docs/climb.md)", None),
+    "pd_store": ("pp", "pseudo-dynamic: 'pp' (paper: the phase's offset into PP k) or 'hold_blend' "
+                 "(the hip pair's part into a correction held over the first half of phase k, blended into "
+                 "the next over the second; gait.GaitWalker.advance)", None),
     "setpoint_period": (0.028, "s between setpoints", (0.0005, 1.0)),
     "wait_for_corrections": (False, "lockstep: wait for the adaptive unit's correction of each tick", None),
     "lockstep": (True, "emit the setpoint for each joint-state stamp", None),
@@ -110,5 +113,6 @@ def gait_from_params(values: Mapping[str, Any] | None) -> tuple[dict, GaitWalker
     if lf and os.path.exists(lf):
         library.store_learned_from(GaitLibrary.load(lf))
     gait = None if math.isnan(p["slope_deg"]) else library.nearest(p["slope_deg"])
-    config = WalkerConfig(p["hold_pp"], p["hold_after_steps"], p["hold_from_start"], p["untrained_prior"])
+    config = WalkerConfig(p["hold_pp"], p["hold_after_steps"], p["hold_from_start"], p["untrained_prior"],
+                          p["pd_store"])
     return p, GaitWalker(library, config, gait)

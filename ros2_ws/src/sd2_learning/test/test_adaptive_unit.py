@@ -16,36 +16,9 @@ import pytest
 
 from sd2_learning import JOINT_NEURON_TO_JOINTS, AdaptiveUnit, AUParams
 
-PP = 2
-DF_BAL = -10.0  # N; toe-loaded at PP2 on level ground, as the paper's gait
+from sd2_learning.synthetic import DF_BAL, PP, Plant, run_round  # noqa: F401 (the shared plant)
+
 DQ = math.radians(0.015)
-
-
-class Plant:
-    """df responds linearly to the hip pair and the two ankles, with gauge noise."""
-
-    def __init__(self, gains, offset: float, sigma: float = 0.05, seed: int = 0,
-                 df_bal: float = DF_BAL) -> None:
-        self.gains = np.asarray(gains, dtype=float)  # N/rad for j = 1, 2, 3
-        self.df0 = df_bal + offset  # offset > 0: heel loaded, uphill
-        self.sigma = sigma
-        self.rng = np.random.Generator(np.random.PCG64(seed))
-
-    def df(self, change: np.ndarray) -> float:
-        q = np.array([change[0], change[2], change[6]])
-        return float(self.df0 + self.gains @ q + self.rng.normal(0.0, self.sigma))
-
-
-def run_round(unit: AdaptiveUnit, plant: Plant, pp: int = PP, max_steps: int = 20000,
-              disabled=(), df_bal: float = DF_BAL):
-    """Drive one static-learning round; return (steps to converge or None, decisions)."""
-    decisions = []
-    for _ in range(max_steps):
-        d = unit.step(plant.df(unit.joint_change(pp)), df_bal, pp, disabled)
-        decisions.append(d)
-        if d.converged:
-            return d.training_step, decisions
-    return None, decisions
 
 
 EFFECTIVE = (400.0, 100.0, 0.0)  # hip pair strong, left ankle weak, right ankle none
@@ -367,3 +340,22 @@ def test_decision_arrays_are_read_only_copies():
         d.delta[0] = 1.0
     assert np.count_nonzero(d.delta) == (2 if d.joint == 1 else 1)
     assert json.dumps(d.as_dict())
+
+
+def test_memory_per_pp_keeps_df_old_and_the_pending_change_of_each_pp():
+    # Paper STEP 0 as read: a new PP drops df_old (no reward across PPs). memory_per_pp keeps
+    # them per PP, so a PP visited once per round is rewarded by its next visit.
+    for keep in (False, True):
+        au = AdaptiveUnit(AUParams(memory_per_pp=keep), seed=3)
+        a = au.step(30.0, 0.0, 2)
+        b = au.step(50.0, 0.0, 3)
+        c = au.step(25.0, 0.0, 2)
+        assert a.joint and b.joint and not a.updated and not b.updated
+        assert c.updated is keep
+        if keep:
+            assert c.z == pytest.approx(-5.0)          # df_old - df_new = (0 - 30) - (0 - 25)
+            w = np.zeros(3)
+            w[a.joint - 1] = 0.008 * np.sign(-25.0 / 0.1) * (-5.0 / 0.1)
+            np.testing.assert_allclose(c.w, w)          # the neuron of PP2's change, eq. 13
+    with pytest.raises(ValueError, match="memory_per_pp"):
+        AUParams(memory_per_pp=1)
