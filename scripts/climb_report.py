@@ -1,0 +1,124 @@
+#!/usr/bin/env python3
+"""Summarise a climb sweep (scripts/sweep.py climb ...) as the robustness table and figures of docs/climb.md.
+
+    python scripts/climb_report.py runs/sweep_climb                       # table to stdout
+    python scripts/climb_report.py runs/sweep_climb --figures docs/figures
+
+Reads OUT/runs/<cell>/summary.json only. Per slope: climbed (no fall and the
+asked steps done), falls (with the step they happened in), training steps
+and PPs trained (over all seeds, falls included), the smallest support-margin
+ratio of the last complete step (climbed runs), the largest |X/L - level
+reference| of the last complete step (climbed runs), the wall time. With
+--figures: per slope class (downhill, uphill) the X/L at each PP of every
+complete step of one seed's climb against the level reference.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+
+def load(sweep: Path) -> list[dict]:
+    out = []
+    for f in sorted((sweep / "runs").glob("*/summary.json")):
+        s = json.loads(f.read_text())
+        s["_cell"] = f.parent.name
+        out.append(s)
+    return out
+
+
+def climbed(s: dict, steps: int) -> bool:
+    return s.get("status") == "ok" and not s.get("fell") and (s.get("steps_completed") or 0) >= steps
+
+
+def last_dev(s: dict) -> float:
+    ref, last = s.get("reference_x_over_l_by_pp"), (s.get("cog_x_over_l_by_step") or [None])[-1]
+    if not ref or not last:
+        return float("nan")
+    d = [abs(a - b) for a, b in zip(last, ref) if a is not None and b is not None]
+    return max(d) if len(d) == 8 else float("nan")
+
+
+def table(rows: list[dict], steps: int) -> str:
+    by: dict[float, list[dict]] = {}
+    for s in rows:
+        by.setdefault(float(s["slope_deg"]), []).append(s)
+    lines = ["| slope, deg | climbed | falls (in step) | training steps, mean (max) | PPs trained | "
+             "min margin ratio (climbed) | max abs X/L - ref, last step (climbed) | wall s, mean |",
+             "|---|---|---|---|---|---|---|---|"]
+    for slope in sorted(by):
+        ss = by[slope]
+        ok = [s for s in ss if climbed(s, steps)]
+        falls = [s for s in ss if s.get("fell")]
+        ts = [sum(r["training_steps"] for r in s.get("rounds") or []) for s in ss]
+        pps = sorted({r["pp"] for s in ss for r in s.get("rounds") or []})
+        ratios = [min(r for r in s["support_margin_ratio_by_pp"] if r is not None)
+                  for s in ok if s.get("support_margin_ratio_by_pp")]
+        devs = [last_dev(s) for s in ok]
+        walls = [s.get("wall_time_s", float("nan")) for s in ss]
+        fall_steps = ", ".join(str(s.get("steps_completed")) for s in falls)
+        lines.append(
+            f"| {slope:+.0f} | {len(ok)}/{len(ss)} | {len(falls)}" + (f" ({fall_steps})" if falls else "")
+            + f" | {np.mean(ts):.0f} ({max(ts)}) | {','.join(map(str, pps)) or '-'} | "
+            + (f"{min(ratios):.2f}" if ratios else "-") + " | "
+            + (f"{np.nanmax(devs):.3f}" if devs else "-") + f" | {np.nanmean(walls):.0f} |")
+    return "\n".join(lines)
+
+
+def figures(rows: list[dict], out: Path, steps: int) -> list[Path]:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    made = []
+    for name, sign in (("downhill", -1), ("uphill", 1)):
+        ss = sorted((s for s in rows if np.sign(float(s["slope_deg"])) == sign),
+                    key=lambda s: (-climbed(s, steps), abs(float(s["slope_deg"])), s["_cell"]))
+        slopes = sorted({float(s["slope_deg"]) for s in ss}, key=abs)
+        if not slopes:
+            continue
+        fig, axes = plt.subplots(1, len(slopes), figsize=(3.2 * len(slopes), 3.2), sharey=True, squeeze=False)
+        for ax, slope in zip(axes[0], slopes):
+            s = next(x for x in ss if float(x["slope_deg"]) == slope)
+            ref = s.get("reference_x_over_l_by_pp")
+            if ref:
+                ax.plot(range(8), ref, "k-", lw=2, label="level reference")
+            for k, xl in enumerate(s.get("cog_x_over_l_by_step") or []):
+                ax.plot(range(8), [np.nan if v is None else v for v in xl], ".-", lw=0.8,
+                        color=plt.cm.viridis(k / max(1, steps)), label=f"step {k}" if slope == slopes[0] else None)
+            state = "climbed" if climbed(s, steps) else f"fell in step {s.get('steps_completed')}"
+            ax.set_title(f"{slope:+.0f} deg, {s['_cell']}: {state}", fontsize=8)
+            ax.set_xlabel("PP")
+        axes[0][0].set_ylabel("X/L (gauges)")
+        axes[0][0].legend(fontsize=6)
+        fig.tight_layout()
+        p = out / f"climb_xl_{name}.png"
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        made.append(p)
+    return made
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("sweep", type=Path)
+    ap.add_argument("--steps", type=int, default=8)
+    ap.add_argument("--figures", type=Path, default=None)
+    a = ap.parse_args(argv)
+    rows = load(a.sweep)
+    if not rows:
+        print(f"no summary.json under {a.sweep}/runs", file=sys.stderr)
+        return 1
+    print(table(rows, a.steps))
+    if a.figures:
+        a.figures.mkdir(parents=True, exist_ok=True)
+        for p in figures(rows, a.figures, a.steps):
+            print(f"wrote {p}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
