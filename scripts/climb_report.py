@@ -47,7 +47,7 @@ def table(rows: list[dict], steps: int) -> str:
     by: dict[float, list[dict]] = {}
     for s in rows:
         by.setdefault(float(s["slope_deg"]), []).append(s)
-    lines = ["| slope, deg | climbed | falls (in step) | training steps, mean (max) | PPs trained | "
+    lines = ["| slope, deg | climbed | falls (after N complete steps) | training steps, mean (max) | PPs trained | "
              "min margin ratio (climbed) | max abs X/L - ref, last step (climbed) | wall s, mean |",
              "|---|---|---|---|---|---|---|---|"]
     for slope in sorted(by):
@@ -89,7 +89,7 @@ def figures(rows: list[dict], out: Path, steps: int) -> list[Path]:
             for k, xl in enumerate(s.get("cog_x_over_l_by_step") or []):
                 ax.plot(range(8), [np.nan if v is None else v for v in xl], ".-", lw=0.8,
                         color=plt.cm.viridis(k / max(1, steps)), label=f"step {k}" if slope == slopes[0] else None)
-            state = "climbed" if climbed(s, steps) else f"fell in step {s.get('steps_completed')}"
+            state = "climbed" if climbed(s, steps) else f"fell after {s.get('steps_completed')} steps"
             ax.set_title(f"{slope:+.0f} deg, {s['_cell']}: {state}", fontsize=8)
             ax.set_xlabel("PP")
         axes[0][0].set_ylabel("X/L (gauges)")
