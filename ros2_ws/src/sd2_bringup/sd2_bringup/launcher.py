@@ -125,6 +125,9 @@ class ProcessGroup:
         return codes
 
 
+FORCES_KEPT_NS = 60 * 10**9     # sim time the monitor keeps the forces of each tick for the training steps
+
+
 class StackMonitor(Node):
     """Watches the graph for the launcher.
 
@@ -172,8 +175,15 @@ class StackMonitor(Node):
             self.monitor.on_tick(ns * 1e-9, g, gs, self.fell, self.fall_reason, self.margin)
             self.forces_by_ns[ns] = (g, gs.phase if gs is not None else 8)
         self._drain_au()
-        for k in [k for k in self.forces_by_ns if k < self.pairer.last_ns - 10**9]:
-            del self.forces_by_ns[k]
+        # Keep a minute of sim time: under load this executor has taken /adaptive_unit/state
+        # more than 1 s (the old window) behind /foot_forces, and the training steps whose
+        # forces were already pruned went uncounted (35 of 1817 seen; bag and summary disagreed).
+        cut = self.pairer.last_ns - FORCES_KEPT_NS
+        while self.forces_by_ns:          # handed out in stamp order: the oldest is first
+            oldest = next(iter(self.forces_by_ns))
+            if oldest >= cut:
+                break
+            del self.forces_by_ns[oldest]
 
     def on_au(self, m: AdaptiveUnitState) -> None:
         self.au_pending.append(m)
