@@ -24,13 +24,14 @@ from typing import Any, Optional
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 from std_srvs.srv import Trigger
 
 from sd2_bag.mcap_bag import needs_recovery, recover_bag
 from sd2_common import topics
 from sd2_common.discovery import local_discovery
-from sd2_common.ros_utils import LAUNCHER_PID_ENV, LOCKSTEP_QOS, stamp_ns
+from sd2_common.ros_utils import LAUNCHER_PID_ENV, stamp_ns
 from sd2_common.ticks import TickPairer
 from sd2_control.cog import force_difference
 from sd2_control.config import gait_from_params
@@ -126,6 +127,10 @@ class ProcessGroup:
 
 
 FORCES_KEPT_NS = 60 * 10**9     # sim time the monitor keeps the forces of each tick for the training steps
+# The monitor only watches, and may fall behind the lockstep graph under load: a reader history of
+# LOCKSTEP_QOS's 200 overwrote forces it had not taken yet (training steps then went uncounted).
+MONITOR_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100_000, reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.VOLATILE)
 
 
 class StackMonitor(Node):
@@ -146,10 +151,10 @@ class StackMonitor(Node):
         self.au_pending: list[AdaptiveUnitState] = []
         self.au_done = False
         self.df = math.nan
-        self.create_subscription(GaitState, topics.GAIT_STATE, self.on_gait, LOCKSTEP_QOS)
-        self.create_subscription(FootForces, topics.FOOT_FORCES, self.on_forces, LOCKSTEP_QOS)
-        self.create_subscription(GroundTruth, topics.GROUND_TRUTH, self.on_gt, LOCKSTEP_QOS)
-        self.create_subscription(AdaptiveUnitState, topics.ADAPTIVE_UNIT_STATE, self.on_au, LOCKSTEP_QOS)
+        self.create_subscription(GaitState, topics.GAIT_STATE, self.on_gait, MONITOR_QOS)
+        self.create_subscription(FootForces, topics.FOOT_FORCES, self.on_forces, MONITOR_QOS)
+        self.create_subscription(GroundTruth, topics.GROUND_TRUTH, self.on_gt, MONITOR_QOS)
+        self.create_subscription(AdaptiveUnitState, topics.ADAPTIVE_UNIT_STATE, self.on_au, MONITOR_QOS)
         self.start_client = self.create_client(Trigger, topics.SIM_START)
         self.rejection_clients = {n: self.create_client(Trigger, topics.rejections_service(n))
                                   for n in Stack.NODES}
