@@ -7,7 +7,8 @@ nodes of this project: the same node classes, parameters (one file, one
 section per node name), topics and services as when each node runs as its
 own process, but one Python interpreter (one import of rclpy and MuJoCo:
 faster start-up) and no context switch between processes per lockstep tick.
-`run_stack.py --compose` starts this instead of one process per node;
+`run_stack.py --compose` starts this instead of one process per node
+(with $SD2_CONTAINER_PROFILE=PATH set, under --profile PATH);
 scripts/benchmark.py measures both. Ctrl-C / SIGTERM stops every node,
 each closing its own files, as their own main() would.
 """

@@ -294,7 +294,7 @@ class Stack:
             write_params_file({n: (dict(v) if n == "sim_node" else {**v, "use_sim_time": True})
                                for n, v in ep.params.items()}, cfile)
             pre = ("--nodes", ",".join(self.NODES), "--executor", self.compose)
-            if os.environ.get("SD2_CONTAINER_PROFILE"):     # scripts/benchmark.py --profile
+            if os.environ.get("SD2_CONTAINER_PROFILE"):     # by hand: the per-tick profile in docs/benchmarks.md
                 pre += ("--profile", os.environ["SD2_CONTAINER_PROFILE"])
             self.group.start("stack_container", cfile, pre=pre)
         learning = ep.params["adaptive_unit"].get("mode", "off") != "off"
