@@ -72,3 +72,16 @@ def test_forces_pair_with_the_state_of_the_previous_period():
     p.add_state(0, "s0", 10)
     assert list(p.ready()) == [(10, "f10", "s0")]
     assert not p.add_forces(10, "f10 again")             # each stamp is handed out once
+
+
+def test_localhost_profile_only_on_localhost_and_never_over_the_users(tmp_path, monkeypatch):
+    from sd2_common.discovery import LOCALHOST_PROFILE, PROFILE_VARS, localhost_profile
+    monkeypatch.chdir(tmp_path)
+    env = localhost_profile({})
+    assert env["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "LOCALHOST" and env[PROFILE_VARS[0]] == str(LOCALHOST_PROFILE)
+    assert LOCALHOST_PROFILE.is_file() and "leaseAnnouncement" in LOCALHOST_PROFILE.read_text()
+    assert PROFILE_VARS[0] not in localhost_profile({"ROS_AUTOMATIC_DISCOVERY_RANGE": "SUBNET"})
+    for var in PROFILE_VARS:          # the user's profile (even an empty variable) wins
+        assert localhost_profile({var: "/mine.xml"}) == {var: "/mine.xml", "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}
+    (tmp_path / "DEFAULT_FASTRTPS_PROFILES.xml").write_text("<dds/>")
+    assert PROFILE_VARS[0] not in localhost_profile({})
