@@ -93,3 +93,14 @@ def test_refusal_from_the_command_line_has_no_traceback(tmp_path):
     p = subprocess.run([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk", "--params",
                         str(bad), "--out", str(tmp_path / "r")], capture_output=True, text=True, timeout=120)
     assert p.returncode == 2 and "Traceback" not in p.stderr and str(bad) in p.stderr
+
+
+def test_start_up_handshake_waits_for_every_endpoint_to_match_every_other():
+    from sd2_bringup.launcher import unmatched
+    sim = {"pub": {"/joint_states": [2]}, "sub": {"/joint_commands": [1]}}
+    pi = {"pub": {"/joint_commands": [1]}, "sub": {"/joint_states": [1]}}
+    gait = {"pub": {}, "sub": {"/joint_states": [1]}}
+    assert unmatched({"sim": sim, "pi": pi, "gait": gait}) == []
+    rec = {"pub": {}, "sub": {"/joint_states": [0], "/joint_commands": [1]}}   # not matched by the sim yet
+    assert unmatched({"sim": sim, "pi": pi, "gait": gait, "rec": rec}) == [
+        "sim pub /joint_states 2/3", "pi pub /joint_commands 1/2", "rec sub /joint_states 0/1"]

@@ -29,7 +29,7 @@ from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSPro
 from rclpy.signals import SignalHandlerOptions
 from sd2_common.discovery import local_discovery
 from sd2_bag.mcap_bag import DEFAULT_CHUNK_SIZE, BagWriter, QosProfile, qos_profiles_yaml
-from sd2_common.ros_utils import ParentWatch
+from sd2_common.ros_utils import ParentWatch, serve_matched
 
 
 def get_message_class(type_name: str):
@@ -201,6 +201,7 @@ def main(args: Optional[List[str]] = None) -> int:
     parent = ParentWatch().start()     # SIGTERM to this process when the launcher dies
     try:
         node = RecorderNode()
+        serve_matched(node)      # the launcher's start-up handshake
         executor.add_node(node)
         while not stop["requested"] and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)

@@ -30,8 +30,8 @@ from std_srvs.srv import Trigger
 
 from sd2_bag.mcap_bag import needs_recovery, recover_bag
 from sd2_common import topics
-from sd2_common.discovery import local_discovery
-from sd2_common.ros_utils import LAUNCHER_PID_ENV, stamp_ns
+from sd2_common.discovery import localhost_profile
+from sd2_common.ros_utils import LAUNCHER_PID_ENV, matched_counts, stamp_ns
 from sd2_common.ticks import TickPairer
 from sd2_control.cog import force_difference
 from sd2_control.config import gait_from_params
@@ -63,7 +63,7 @@ def executable(package: str, name: str) -> str:
 
 
 def child_env() -> dict[str, str]:
-    env = local_discovery(dict(os.environ))
+    env = localhost_profile(dict(os.environ))   # DDS on loopback; the faster discovery profile unless the user has one
     env["PYTHONUNBUFFERED"] = "1"
     env[LAUNCHER_PID_ENV] = str(os.getpid())    # the nodes stop when this process is gone
     return env
@@ -126,11 +126,33 @@ class ProcessGroup:
         return codes
 
 
+TRACE_ENV = "SD2_STARTUP_TRACE"   # a file: one JSON line per episode, the start-up's events (seconds from launch)
 FORCES_KEPT_NS = 60 * 10**9     # sim time the monitor keeps the forces of each tick for the training steps
 # The monitor only watches, and may fall behind the lockstep graph under load: a reader history of
 # LOCKSTEP_QOS's 200 overwrote forces it had not taken yet (training steps then went uncounted).
 MONITOR_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100_000, reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.VOLATILE)
+
+
+def unmatched(reports: dict[str, dict]) -> list[str]:
+    """List the endpoints in `reports` (node -> sd2_common.ros_utils.matched_counts) not yet matched with all others.
+
+    A publisher must have matched at least every subscription of its topic that the
+    reports name, a subscription every publisher: ["node pub /topic 1/2", ...].
+    """
+    n_pub: dict[str, int] = {}
+    n_sub: dict[str, int] = {}
+    for r in reports.values():
+        for t, ms in r["pub"].items():
+            n_pub[t] = n_pub.get(t, 0) + len(ms)
+        for t, ms in r["sub"].items():
+            n_sub[t] = n_sub.get(t, 0) + len(ms)
+    short = []
+    for node, r in reports.items():
+        for kind, want in (("pub", n_sub), ("sub", n_pub)):
+            for t, ms in r[kind].items():
+                short += [f"{node} {kind} {t} {m}/{want.get(t, 0)}" for m in ms if m < want.get(t, 0)]
+    return short
 
 
 class StackMonitor(Node):
@@ -158,6 +180,8 @@ class StackMonitor(Node):
         self.start_client = self.create_client(Trigger, topics.SIM_START)
         self.rejection_clients = {n: self.create_client(Trigger, topics.rejections_service(n))
                                   for n in Stack.NODES}
+        self.matched_clients = {n: self.create_client(Trigger, topics.matched_service(n))
+                                for n in (*Stack.NODES, "recorder")}
 
     def on_gt(self, m: GroundTruth) -> None:
         if m.fell and not self.fell:
@@ -226,6 +250,7 @@ class Stack:
         self.record = record
         self.wall_timeout = wall_timeout
         self.progress = Progress(sys.stderr.isatty())
+        localhost_profile()     # this process's participant too, before rclpy.init
         # Ctrl-C must reach run_stack as KeyboardInterrupt (so it stops the nodes
         # and finishes the bag), not shut the context down mid-take: that makes
         # the executor raise a RuntimeError instead (seen: exit 1, not 130).
@@ -239,6 +264,13 @@ class Stack:
         self.wall0 = time.monotonic()
         self.interrupted = False
         self.rejected: dict[str, dict[str, int]] = {}     # node -> reason -> messages
+        self.trace_path = os.environ.get(TRACE_ENV)
+        self.trace: list[tuple[float, str]] = []
+        self.trace_t0 = time.monotonic()
+
+    def _mark(self, what: str) -> None:
+        if self.trace_path:
+            self.trace.append((round(time.monotonic() - self.trace_t0, 4), what))
 
     # ---- graph plumbing
     def spin_for(self, seconds: float) -> None:
@@ -253,19 +285,58 @@ class Stack:
             tail = (self.log_dir / f"{p.name}.log").read_text(errors="replace").strip().splitlines()[-5:]
             raise LaunchError(f"{p.name} exited with code {p.popen.returncode}:\n  " + "\n  ".join(tail))
 
-    def wait_connected(self, topics_subs: dict[str, int], timeout: float = 60.0) -> None:
-        """Until every topic has at least the given number of subscribers and the sim's start service answers."""
+    def wait_connected(self, topics_subs: dict[str, int], matched: tuple[str, ...] = (),
+                       timeout: float = 60.0) -> None:
+        """Until every topic has at least the given number of subscribers and the sim's start service answers.
+
+        And the ~/matched services of the nodes named in `matched` (see wait_matched).
+        """
         end = time.monotonic() + timeout
+        seen: dict[str, int] = {}
         while True:
             self._check_children()
-            missing = {t: (self.node.count_subscribers(t), n) for t, n in topics_subs.items()
-                       if self.node.count_subscribers(t) < n}
-            if not missing and self.node.start_client.service_is_ready():
+            counts = {t: self.node.count_subscribers(t) for t in topics_subs}
+            if self.trace_path:
+                counts["(start service)"] = int(self.node.start_client.service_is_ready())
+                for t, c in counts.items():
+                    if c != seen.get(t, 0):
+                        self._mark(f"{t} {c}")
+                        seen[t] = c
+            missing = {t: (counts[t], n) for t, n in topics_subs.items() if counts[t] < n}
+            services = [self.node.start_client] + [self.node.matched_clients[n] for n in matched]
+            if not missing and all(c.service_is_ready() for c in services):
                 break
             if time.monotonic() > end:
                 raise LaunchError(f"graph not connected after {timeout:.0f} s: subscribers (have, want) {missing}")
             self.spin_for(0.025)
-        self.spin_for(0.5)   # let the publishers' side of the matching settle
+        self._mark("connected")
+
+    def wait_matched(self, names: list[str], timeout: float = 20.0) -> dict:
+        """Until every publisher of the graph has matched every subscription of its topic, and back.
+
+        Asks each node's ~/matched (its DDS endpoints' match counts) and compares them with the
+        endpoints that the nodes and this monitor report: a lockstep message published before its
+        publisher has matched a subscription never reaches it (the first tick's gait state was
+        lost so under load). This replaced a fixed 0.5 s wait ("let the matching settle"), which
+        cost 0.5 s of every start-up. Returns the last reports.
+        """
+        end = time.monotonic() + timeout
+        while True:
+            self._check_children()
+            futs = {n: self.node.matched_clients[n].call_async(Trigger.Request()) for n in names}
+            t_ask = time.monotonic()
+            while not all(f.done() for f in futs.values()) and time.monotonic() - t_ask < 2.0:
+                self.executor.spin_once(timeout_sec=0.01)
+            reports = {n: json.loads(f.result().message) for n, f in futs.items()
+                       if f.done() and f.result() is not None}
+            reports["(launcher)"] = matched_counts(self.node)
+            short = unmatched(reports) if len(reports) == len(names) + 1 else ["(no answer)"]
+            if not short:
+                self._mark("matched")
+                return reports
+            if time.monotonic() > end:
+                raise LaunchError(f"graph not matched after {timeout:.0f} s: {short[:4]}")
+            self.spin_for(0.01)
 
     def start_recorder(self, params_file: Path) -> None:
         self.recorder = self.group.start("recorder", params_file, (
@@ -282,6 +353,7 @@ class Stack:
         pfile = self.out / f"params{('_' + ep.label) if ep.label else ''}.yaml"
         write_params_file(ep.params, pfile)
         wall_launch = time.monotonic()
+        self.trace, self.trace_t0 = [], wall_launch
         if self.record and self.recorder is None:
             self.start_recorder(pfile)
         if self.compose == "off":
@@ -297,6 +369,7 @@ class Stack:
             if os.environ.get("SD2_CONTAINER_PROFILE"):     # by hand: the per-tick profile in docs/benchmarks.md
                 pre += ("--profile", os.environ["SD2_CONTAINER_PROFILE"])
             self.group.start("stack_container", cfile, pre=pre)
+        self._mark("processes started")
         learning = ep.params["adaptive_unit"].get("mode", "off") != "off"
         want = {topics.JOINT_STATES: 2, topics.FOOT_FORCES: 2 if learning else 1, topics.JOINT_COMMANDS: 1,
                 topics.JOINT_SETPOINTS: 1, topics.GAIT_STATE: 2 if learning else 1}
@@ -305,9 +378,12 @@ class Stack:
         if self.record:
             want = {t: n + 1 for t, n in want.items()}
             want[topics.GROUND_TRUTH] = 2
-        self.wait_connected(want)
+        handshake = (*self.NODES, *(("recorder",) if self.record else ()))
+        self.wait_connected(want, handshake)
         if self.record:
             self._wait_recorder_topics(want)
+            self._mark("recorder subscribed")
+        self.wait_matched(list(handshake))
         if ep.learning:   # the round starts at the episode's first tick (as in the batch runner)
             self.monitor.start_round(ep.round_number, ep.pp, float(ep.params["sim_node"].get("time_offset", 0.0)))
         self.node.au_done = False
@@ -315,10 +391,15 @@ class Stack:
         fut = self.node.start_client.call_async(Trigger.Request())
         t_start = time.monotonic()
         while not fut.done():
-            self.spin_for(0.05)
+            self.executor.spin_once(timeout_sec=0.01)     # not spin_for: it would wait out its 0.05 s
             if time.monotonic() - t_start > 10:
                 raise LaunchError("sim_node did not answer ~/start")
         wall_first_tick = time.monotonic()
+        self._mark("first tick")
+        if self.trace_path:
+            with open(self.trace_path, "a") as f:
+                f.write(json.dumps({"compose": self.compose, "record": self.record, "wall_launch_epoch":
+                                    time.time() - (time.monotonic() - wall_launch), "events": self.trace}) + "\n")
         sim_t0 = self.monitor.sim_time
         reason = self._watch(ep)
         wall_stop = time.monotonic()
@@ -414,6 +495,7 @@ class Stack:
 
 def nodes_on_domain(domain: int, listen_s: float = 1.0) -> list[str]:
     """List the nodes seen on ROS_DOMAIN_ID `domain` within listen_s (this probe's own node excluded)."""
+    localhost_profile()     # Fast DDS reads its profile once per process: set it before the first participant
     ctx = rclpy.Context()
     rclpy.init(context=ctx, domain_id=domain, signal_handler_options=SignalHandlerOptions.NO)
     try:

@@ -157,6 +157,7 @@ def spin_nodes(factories: Sequence[Callable[[], Node]], args=None, events_execut
     try:
         for factory in factories:
             nodes.append(factory())
+            serve_matched(nodes[-1])
             executor.add_node(nodes[-1])
         while rclpy.ok() and not stop["requested"]:
             executor.spin_once(timeout_sec=0.1)
@@ -228,6 +229,39 @@ class Rejections:
         if self.counter.total:
             self.node.get_logger().warn(f"messages rejected: {self.counter.by_reason} "
                                         f"(by topic {self.counter.by_topic})")
+
+
+# Topics every rclpy node has, which no sd2 node relies on: left out of ~/matched.
+UNMATCHED_TOPICS = ("/rosout", "/parameter_events")
+
+
+def matched_counts(node: Node) -> dict:
+    """{"pub": {topic: [matched subscriptions of each publisher]}, "sub": {topic: [matched publishers ...]}}.
+
+    The DDS side of each of the node's endpoints (what the launcher's graph view
+    cannot see): a reliable message reaches a subscription only once its publisher
+    has matched it, so a lockstep graph's first tick waits for these.
+    """
+    out: dict = {"pub": {}, "sub": {}}
+    for p in node.publishers:
+        if p.topic_name not in UNMATCHED_TOPICS:
+            out["pub"].setdefault(p.topic_name, []).append(p.get_subscription_count())
+    for s in node.subscriptions:
+        if s.topic_name not in UNMATCHED_TOPICS:
+            out["sub"].setdefault(s.topic_name, []).append(s.get_publisher_count())
+    return out
+
+
+def serve_matched(node: Node) -> None:
+    """Give `node` the `~/matched` service (std_srvs/Trigger, JSON of matched_counts) the launcher asks at start-up."""
+    import json
+
+    from std_srvs.srv import Trigger
+
+    def serve(req, res):
+        res.success, res.message = True, json.dumps(matched_counts(node), sort_keys=True)
+        return res
+    node.create_service(Trigger, "~/matched", serve)
 
 
 LAUNCHER_PID_ENV = "SD2_LAUNCHER_PID"

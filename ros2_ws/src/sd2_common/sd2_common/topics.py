@@ -32,6 +32,11 @@ def rejections_service(node: str) -> str:
     return f"{node}/rejections"
 
 
+def matched_service(node: str) -> str:
+    """Every node's `~/matched` (std_srvs/Trigger: JSON of its endpoints' match counts, sd2_common.ros_utils)."""
+    return f"{node}/matched"
+
+
 def resolved(name: str, namespace: str = "/") -> str:
     """Resolve a relative name as it appears in `namespace` ('/': the root)."""
     if name.startswith("/"):
