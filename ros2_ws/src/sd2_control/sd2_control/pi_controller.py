@@ -127,6 +127,11 @@ class PIController:
         self._has_deadband = bool((self.deadband > 0.0).any())
         self._setpoints: deque[np.ndarray] = deque(maxlen=self.settle_periods + 1)   # the last setpoints
         self._i_term = np.zeros(n)
+        # The per-joint constants as Python floats for compute().
+        self._p_l, self._inv_tt_l = self.p.tolist(), self._inv_tt.tolist()
+        self._cmin_l, self._cmax_l = self.i_clamp_min.tolist(), self.i_clamp_max.tolist()
+        self._deadband_l = self.deadband.tolist()
+        self._dt_cached, self._i_dt_cached = math.nan, []
 
     @property
     def i_term(self) -> np.ndarray:
@@ -148,9 +153,58 @@ class PIController:
             raise ValueError(
                 f"setpoint and measured must have shape ({self.n_joints},), got {r.shape} and {y.shape}"
             )
+        # Per joint in Python floats: the same IEEE operations, in the same order, as the
+        # array law (kept as _compute_arrays: test_pi_controller.py compares them bit for bit),
+        # at a third of its cost for 8 joints (this runs every tick of every run).
+        rl, yl = r.tolist(), y.tolist()
+        e = [a - b for a, b in zip(rl, yl)]
+        if not all(map(math.isfinite, e)):
+            # State untouched: a bad sample must not poison the integral.
+            raise ValueError(f"non-finite error: setpoint={rl} measured={yl}")
+        if self._has_deadband:
+            self._setpoints.append(r.copy())
+            # holding (the setpoint moved by less than the deadband over settle_periods calls): d = deadband
+            old = self._setpoints[0].tolist() if len(self._setpoints) > self.settle_periods else None
+            for j, ek in enumerate(e):
+                db = self._deadband_l[j]
+                d = db if old is not None and abs(rl[j] - old[j]) < db else 0.0
+                m = abs(ek) - d
+                m = m if m > 0.0 else 0.0     # np.maximum(m, 0.0)
+                e[j] = (1.0 if ek > 0.0 else -1.0 if ek < 0.0 else 0.0) * m     # np.sign(e) * m
+        lo, hi = self.u_min, self.u_max
+        back, cond = self.antiwindup_strategy == "back_calculation", \
+            self.antiwindup_strategy == "conditional_integration"
+        u = [0.0] * len(e)
+        i_new = [0.0] * len(e)
+        for j, (ek, pk, ik, itk) in enumerate(zip(e, self._p_l, self._i_dt_l(dt), self._i_term.tolist())):
+            v = pk * ek + itk
+            # np.maximum / np.minimum give their second operand when both are equal (the sign
+            # of a zero), Python's max / min their first: written out so.
+            uk = v if v > lo else lo
+            uk = uk if uk < hi else hi
+            integ = itk + ik * ek             # ik = dt * i (the array law's dt * self.i)
+            if back:
+                integ = integ + dt * (uk - v) * self._inv_tt_l[j]
+            elif cond and uk != v and ek * v > 0.0:
+                integ = itk
+            cmin, cmax = self._cmin_l[j], self._cmax_l[j]
+            integ = integ if integ > cmin else cmin
+            u[j], i_new[j] = uk, (integ if integ < cmax else cmax)
+        self._i_term = np.array(i_new)
+        return np.array(u)
+
+    def _i_dt_l(self, dt: float) -> list[float]:
+        """Return dt * i per joint as Python floats (cached for the last dt)."""
+        if dt != self._dt_cached:
+            self._dt_cached, self._i_dt_cached = dt, (dt * self.i).tolist()
+        return self._i_dt_cached
+
+    def _compute_arrays(self, setpoint: ArrayLike, measured: ArrayLike, dt: float) -> np.ndarray:
+        """Run the same law on arrays (what compute() did before it ran per joint in floats); for the tests."""
+        r = np.asarray(setpoint, dtype=float)
+        y = np.asarray(measured, dtype=float)
         e = r - y
         if not np.isfinite(e).all():
-            # State untouched: a bad sample must not poison the integral.
             raise ValueError(f"non-finite error: setpoint={r.tolist()} measured={y.tolist()}")
         if self._has_deadband:
             self._setpoints.append(r.copy())

@@ -245,3 +245,23 @@ def test_deadband_validation():
         PIController(p=1.0, i=1.0, deadband=-0.1)
     with pytest.raises(ValueError):
         PIController(p=1.0, i=1.0, deadband=0.01, settle_periods=0)
+
+
+@pytest.mark.parametrize("strategy", ["back_calculation", "conditional_integration", "none"])
+@pytest.mark.parametrize("deadband", [0.0, 0.0012783])
+def test_per_joint_float_law_is_bit_identical_to_the_array_law(strategy, deadband):
+    """compute() (Python floats per joint) against _compute_arrays() (numpy): every bit, zeros' signs too."""
+    rng = np.random.default_rng(5)
+    kw = dict(p=[200.0, 200, 100, 100, 200, 200, 100, 100], i=[1000.0, 1000, 300, 300, 1000, 1000, 0, 300],
+              antiwindup_strategy=strategy, deadband=deadband, i_clamp_min=-3.0, i_clamp_max=3.0)
+    fast, ref = PIController(**kw), PIController(**kw)
+    r = np.zeros(8)
+    for k in range(3000):
+        if k % 40 == 0:    # hold a setpoint for a while (the deadband engages), then move it
+            r = rng.normal(0.0, 0.05, 8) * (k % 80 == 0)
+        y = r + rng.normal(0.0, 0.002, 8) * (rng.random(8) < 0.7)    # some joints exactly on the setpoint
+        y[rng.random(8) < 0.1] *= -0.0 if k % 3 else 1.0
+        dt = 0.028 if k % 500 else 0.014
+        a, b = fast.compute(r, y, dt), ref._compute_arrays(r, y, dt)
+        assert a.tobytes() == b.tobytes(), k
+        assert fast._i_term.tobytes() == ref._i_term.tobytes(), k
