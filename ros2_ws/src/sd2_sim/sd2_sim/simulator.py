@@ -156,7 +156,9 @@ class Simulator:
         self._renderer: mujoco.Renderer | None = None
         self._fell, self._fall_reason = False, ""
         self._forces = np.zeros(6)
-        self._gauge_slots = np.array([0, 1, 3, 4])    # contact spheres under the toe/heel gauges
+        self._forces_l = [0.0] * 6                     # the same, as Python floats
+        self._f6 = np.zeros(6)                         # mj_contactForce's output
+        self._substeps_of, self._substeps = None, 0    # step(): params.substeps, for this params
         self.terrain = Terrain.level()
         self.reset(Terrain.level())
 
@@ -277,7 +279,10 @@ class Simulator:
         """
         cmd = self._check_vec(command, "command")
         self.data.ctrl[self._act] = cmd
-        mujoco.mj_step(self.model, self.data, nstep=self.params.substeps)
+        p = self.params
+        if p is not self._substeps_of:      # RobotParams is frozen: its substeps once per params
+            self._substeps_of, self._substeps = p, p.substeps
+        mujoco.mj_step(self.model, self.data, nstep=self._substeps)
         # mj_step leaves derived quantities (contacts, forces, poses) one substep
         # behind qpos; recompute them so the observation is consistent.
         mujoco.mj_forward(self.model, self.data)
@@ -286,8 +291,8 @@ class Simulator:
     def _update_contacts(self) -> None:
         """Update the true normal force per contact sphere and the non-foot ground-contact check."""
         m, d = self.model, self.data
-        forces = np.zeros(6)
-        f6 = np.zeros(6)
+        forces = [0.0] * 6    # Python floats: the same float64 sums, in the same order, as an array's
+        f6 = self._f6
         bad = ""
         con = d.contact       # one view of the contact arrays, not one per access
         slot, ground = self._slot, self._ground
@@ -295,10 +300,11 @@ class Simulator:
             mujoco.mj_contactForce(m, d, i, f6)
             for g, other in ((g1, g2), (g2, g1)):
                 if g in slot:
-                    forces[slot[g]] += f6[0]
+                    forces[slot[g]] += float(f6[0])
                 elif other in ground and g not in ground and not bad:
                     bad = f"ground contact with {mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or g}"
-        self._forces = forces
+        self._forces_l = forces
+        self._forces = np.array(forces)
         if not self._fell:
             tilt = self._torso_tilt()
             if bad:
@@ -317,8 +323,8 @@ class Simulator:
         d = self.data
         q = self._pots.measure(d.qpos[self._qadr], self._rng)
         gauges = self._gauges.measure(self._gauge_loads(), self._rng)
-        return Observation(t=float(d.time), q=q, qd=d.qvel[self._dadr].copy(),
-                           effort=d.actuator_force[self._act].copy(), gauges=gauges,
+        return Observation(t=float(d.time), q=q, qd=d.qvel[self._dadr],   # index arrays: copies already
+                           effort=d.actuator_force[self._act], gauges=gauges,
                            fell=self._fell, fall_reason=self._fall_reason)
 
     def _gauge_loads(self) -> np.ndarray:
@@ -327,13 +333,14 @@ class Simulator:
         The third point's load reaches the gauges through the foot plate by the
         lever rule (third_point_sensed) or not at all.
         """
-        f = self._forces[self._gauge_slots].copy()
+        # In Python floats, the operations of f = forces[[0, 1, 3, 4]]; f[[0, 2]] += a * forces[[2, 5]];
+        # f[[1, 3]] += (1 - a) * forces[[2, 5]] one by one (the same float64 results).
+        lt, lh, lthird, rt, rh, rthird = self._forces_l
         if self.params.third_point_sensed:
             a = 0.5 - self.params.third_point_back       # the third point's place from the heel, in L
-            third = self._forces[[2, 5]]
-            f[[0, 2]] += a * third
-            f[[1, 3]] += (1.0 - a) * third
-        return f
+            b = 1.0 - a
+            return np.array([lt + a * lthird, lh + b * lthird, rt + a * rthird, rh + b * rthird])
+        return np.array([lt, lh, rt, rh])
 
     # ---- ground truth
     def _polygon(self, along: np.ndarray, cog2: np.ndarray, use: np.ndarray) -> tuple[np.ndarray, float]:
