@@ -46,3 +46,41 @@ class StrainGauges:
             raise ValueError(f"expected 4 gauge forces, got shape {f.shape}")
         noise = rng.normal(0.0, self.noise_std, 4) if self.noise_std > 0 else 0.0
         return _quantise(f + self.bias + noise, self.resolution)
+
+
+class SensorPair:
+    """The pots and the gauges read together: Potentiometers.measure then StrainGauges.measure, bit for bit.
+
+    One noise draw of 8 + 4 values from the generator is the same stream as the two
+    draws (numpy's normal(0, s) is 0.0 + s * standard_normal, value by value), and the
+    sums, divisions and roundings are the same float64 operations, on one array of 12
+    instead of two (a dozen fewer numpy calls per tick). Where either sensor has no
+    noise or no quantisation the two measure() calls run as they are.
+    """
+
+    def __init__(self, pots: Potentiometers, gauges: StrainGauges) -> None:
+        self.pots, self.gauges = pots, gauges
+        n = pots.n
+        self.fused = min(pots.noise_std, gauges.noise_std, pots.resolution, gauges.resolution) > 0
+        self._n = n
+        self._std = np.array([pots.noise_std] * n + [gauges.noise_std] * 4)
+        self._res = np.array([pots.resolution] * n + [gauges.resolution] * 4)
+        self._bias = gauges.bias.tolist()
+
+    def measure(self, q: np.ndarray, forces: list, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+        """Return (pot readings, gauge readings) of true joint angles q (n,) and gauge loads `forces` (4 floats)."""
+        if not self.fused:
+            return self.pots.measure(q, rng), self.gauges.measure(np.array(forces, float), rng)
+        q = np.asarray(q, float)
+        if q.shape != (self._n,) or len(forces) != 4:
+            raise ValueError(f"expected {self._n} joint angles and 4 gauge forces, got {q.shape} and {len(forces)}")
+        # f + bias per gauge (Python floats: the same float64 sums as the array's f + self.bias)
+        truth = np.concatenate((q, [f + b for f, b in zip(forces, self._bias)]))
+        noise = 0.0 + self._std * rng.standard_normal(self._n + 4)
+        x = _quantise_each(truth + noise, self._res)
+        return x[:self._n], x[self._n:]
+
+
+def _quantise_each(x: np.ndarray, resolution: np.ndarray) -> np.ndarray:
+    """_quantise with a resolution per value (all > 0)."""
+    return (x / resolution).round() * resolution

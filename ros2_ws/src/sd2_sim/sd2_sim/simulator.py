@@ -18,7 +18,7 @@ from sd2_common.arrays import checked_array  # noqa: E402
 from sd2_common.robot import JOINT_NAMES, N_JOINTS  # noqa: E402
 
 from .robot_params import CONTACT_NAMES, RobotParams, mjcf  # noqa: E402
-from .sensors import Potentiometers, StrainGauges  # noqa: E402
+from .sensors import Potentiometers, SensorPair, StrainGauges  # noqa: E402
 from .terrain import Terrain  # noqa: E402
 
 STANCES = ("auto", "left", "right")
@@ -152,6 +152,7 @@ class Simulator:
             m.geom_sameframe[gid] = 0  # body" and would ignore the new geom_quat
         self._pots = Potentiometers(p.pot_noise_std, p.pot_resolution)
         self._gauges = StrainGauges(p.gauge_bias, p.gauge_noise_std, p.gauge_resolution)
+        self._sensors = SensorPair(self._pots, self._gauges)
         self._rng = np.random.Generator(np.random.PCG64(seed))
         self._renderer: mujoco.Renderer | None = None
         self._fell, self._fall_reason = False, ""
@@ -321,14 +322,13 @@ class Simulator:
     def _observe(self) -> Observation:
         self._update_contacts()
         d = self.data
-        q = self._pots.measure(d.qpos[self._qadr], self._rng)
-        gauges = self._gauges.measure(self._gauge_loads(), self._rng)
+        q, gauges = self._sensors.measure(d.qpos[self._qadr], self._gauge_loads(), self._rng)
         return Observation(t=float(d.time), q=q, qd=d.qvel[self._dadr],   # index arrays: copies already
                            effort=d.actuator_force[self._act], gauges=gauges,
                            fell=self._fell, fall_reason=self._fall_reason)
 
-    def _gauge_loads(self) -> np.ndarray:
-        """Return the loads the toe and heel gauges carry, N [lt, lh, rt, rh].
+    def _gauge_loads(self) -> list[float]:
+        """Return the loads the toe and heel gauges carry, N [lt, lh, rt, rh] (Python floats).
 
         The third point's load reaches the gauges through the foot plate by the
         lever rule (third_point_sensed) or not at all.
@@ -339,8 +339,8 @@ class Simulator:
         if self.params.third_point_sensed:
             a = 0.5 - self.params.third_point_back       # the third point's place from the heel, in L
             b = 1.0 - a
-            return np.array([lt + a * lthird, lh + b * lthird, rt + a * rthird, rh + b * rthird])
-        return np.array([lt, lh, rt, rh])
+            return [lt + a * lthird, lh + b * lthird, rt + a * rthird, rh + b * rthird]
+        return [lt, lh, rt, rh]
 
     # ---- ground truth
     def _polygon(self, along: np.ndarray, cog2: np.ndarray, use: np.ndarray) -> tuple[np.ndarray, float]:

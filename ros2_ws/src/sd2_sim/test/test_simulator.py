@@ -219,3 +219,19 @@ def test_render_returns_image(sim):
     sim.reset(Terrain.level())
     img = sim.render(64, 48)
     assert img.shape == (48, 64, 3) and img.dtype == np.uint8 and img.std() > 5
+
+
+@pytest.mark.parametrize("pot_std,gauge_res", [(0.0005, 0.05), (0.0, 0.05), (0.0005, 0.0)])
+def test_sensor_pair_reads_as_the_two_sensors_do_bit_for_bit(pot_std, gauge_res):
+    """Read with SensorPair (one draw, one array) as Potentiometers.measure then StrainGauges.measure do."""
+    from sd2_sim.sensors import Potentiometers, SensorPair, StrainGauges
+    pots, gauges = Potentiometers(pot_std, 0.0012783), StrainGauges((0.3, -0.2, 0.1, 0.0), 0.4, gauge_res)
+    pair = SensorPair(pots, gauges)
+    r1, r2 = np.random.Generator(np.random.PCG64(11)), np.random.Generator(np.random.PCG64(11))
+    src = np.random.default_rng(2)
+    for k in range(2000):
+        q = src.normal(0.0, 0.3, 8) * (k % 7 != 0)          # some all-zero postures
+        f = (src.normal(5.0, 8.0, 4) * (src.random(4) < 0.8)).tolist()
+        a = pair.measure(q, f, r1)
+        b = (pots.measure(q, r2), gauges.measure(np.array(f), r2))
+        assert a[0].tobytes() == b[0].tobytes() and a[1].tobytes() == b[1].tobytes(), k
