@@ -339,8 +339,10 @@ class Stack:
             self.spin_for(0.01)
 
     def start_recorder(self, params_file: Path) -> None:
+        # discovery_period 0.1 s (default 0.5 s): the recorder subscribes to a topic at its first poll
+        # after it has seen the topic's publisher, and the first tick waits for that (start-up).
         self.recorder = self.group.start("recorder", params_file, (
-            "-p", f"bag_dir:={self.out / 'bag'}", "-p", "use_sim_time:=true"))
+            "-p", f"bag_dir:={self.out / 'bag'}", "-p", "use_sim_time:=true", "-p", "discovery_period:=0.1"))
 
     # ---- one episode
     def run_episode(self, ep: Episode) -> dict:

@@ -34,7 +34,7 @@ def localhost_profile(env: Optional[MutableMapping[str, str]] = None) -> Mutable
     Only when discovery stays on this machine (ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, the default
     set by local_discovery) and the user has no Fast DDS profile of their own (either variable set, even
     empty, or the file Fast DDS looks for in the working directory): theirs always wins. The profile
-    announces each participant every 0.5 s instead of 3 s, so that a graph whose processes start at
+    announces each participant every 0.2 s instead of 3 s, so that a graph whose processes start at
     different times is connected sooner (docs/benchmarks.md). `env` defaults to this process's
     environment; call it before rclpy.init.
     """
