@@ -200,7 +200,9 @@ def main(argv=None) -> int:
               f"fell {summary.get('fell')}; X/L by PP: {xl}")
         for r in summary.get("rounds", []):
             print(f"  round {r['round']}: {r['training_steps']} training steps, converged {r['converged']}, "
-                  f"X/L {r['cog_x_over_l_start']} -> {r['cog_x_over_l_end']}")
+                  f"X/L {r['cog_x_over_l_start']} -> {r['cog_x_over_l_end']}"
+                  + (f" (mean over 1 s held after: {r['cog_x_over_l_after']:.4f})"
+                     if r.get("cog_x_over_l_after") is not None else ""))
     if status != "ok":
         print(f"error: {error}", file=sys.stderr)
         return {"interrupted": 130, "terminated": 143}.get(status, 1)

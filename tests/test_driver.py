@@ -47,13 +47,60 @@ def test_static_waits_for_the_hold_and_the_settling_then_trains_every_k():
     assert all(c[3] == (3,) for c in au.calls)            # swing (right) ankle disabled at PP2
 
 
-def test_static_round_ends_on_convergence():
+def test_static_round_ends_on_convergence_paper_rule():
+    au = AdaptiveUnit(AUParams(), seed=0)
+    d = LearningDriver(au, DriverConfig(mode="static", pp=2, settle_setpoints=0, train_every=1,
+                                        df_window=1, converge_rule="paper"), df_bal=[0.0] * 8)
+    r = d.on_tick(forces(0.2), gs(2, 2, N - 1, holding=True))   # |df - df_bal| < eps = 1 N
+    assert r.done and d.converged and r.decision.converged and r.correction_pp == -1
+    assert r.round_converged and d.first_within_eps_step == 1
+    assert d.on_tick(forces(20.0), gs(2, 2, N - 1, holding=True)).decision is None
+
+
+def test_static_window_rule_is_not_ended_by_one_lucky_reading():
+    # default rule 'window' (10 steps): a reading within eps between readings 3 N off makes no change
+    # (the AU's STEP 2) but does not end the round; ten readings whose mean error is within eps do.
     au = AdaptiveUnit(AUParams(), seed=0)
     d = LearningDriver(au, DriverConfig(mode="static", pp=2, settle_setpoints=0, train_every=1,
                                         df_window=1), df_bal=[0.0] * 8)
-    r = d.on_tick(forces(0.2), gs(2, 2, N - 1, holding=True))   # |df - df_bal| < eps = 1 N
-    assert r.done and d.converged and r.decision.converged and r.correction_pp == -1
-    assert d.on_tick(forces(20.0), gs(2, 2, N - 1, holding=True)).decision is None
+    assert d.config.converge_rule == "window" and d.config.converge_window == 10
+    held = gs(2, 2, N - 1, holding=True)
+    r = d.on_tick(forces(3.0), held)
+    r = d.on_tick(forces(0.2), held)                        # lucky: STEP 2 holds, the paper's rule would stop
+    assert r.decision.converged and r.decision.joint == 0 and not r.done and d.first_within_eps_step == 2
+    for df in (3.0, 2.5, 1.5, 0.5, -0.5, 0.4, -0.3, 0.2):    # 10 steps: mean df error -1.05 N, still off
+        r = d.on_tick(forces(df), held)
+        assert not r.done
+    r = d.on_tick(forces(-0.5), held)                       # last 10 from 0.2 on: mean error -0.70 N
+    assert r.done and d.converged and r.round_converged and d.steps == 11
+    assert not r.decision.converged or abs(r.decision.df_error) < 1.0
+
+
+def test_static_window_rule_caps_at_max_training_steps_not_converged():
+    au = AdaptiveUnit(AUParams(), seed=0)
+    d = LearningDriver(au, DriverConfig(mode="static", pp=2, settle_setpoints=0, train_every=1, df_window=1,
+                                        max_training_steps=5), df_bal=[0.0] * 8)
+    held = gs(2, 2, N - 1, holding=True)
+    res = [d.on_tick(forces(df), held) for df in (0.1, 0.2, 0.1, 0.3, 0.2)]   # all within eps, window of 10 unfilled
+    assert [r.done for r in res] == [False] * 4 + [True]
+    assert not d.converged and not res[-1].round_converged and d.first_within_eps_step == 1
+
+
+def test_convergence_rule_is_the_sensor_units():
+    # sensor_unit.SensorUnit._converged and driver.ConvergenceRule give the same verdicts on the same steps
+    from types import SimpleNamespace
+    from collections import deque
+    from sd2_learning.driver import ConvergenceRule
+    from sd2_learning.sensor_unit import SensorUnit
+    rng = np.random.default_rng(3)
+    errors = list(rng.normal(0.0, 1.5, 200) + np.linspace(6.0, 0.0, 200))
+    for rule in ("window", "paper"):
+        cr = ConvergenceRule(rule, 10, 1.0)
+        su = SimpleNamespace(config=SimpleNamespace(su_converge_rule=rule), _errors=deque(maxlen=10),
+                             au=SimpleNamespace(params=SimpleNamespace(eps_n=1.0)))
+        a = [cr.update(e, abs(e) < 1.0) for e in errors]
+        b = [SensorUnit._converged(su, SimpleNamespace(df_error=e, converged=abs(e) < 1.0)) for e in errors]
+        assert a == b and any(a)
 
 
 def test_pseudo_dynamic_first_half_only_and_which_neurons():
@@ -171,3 +218,62 @@ def test_tick_pairer_hands_out_a_tick_whose_gait_state_was_lost():
     assert list(tp.ready()) == [(28, "f1", None)]
     tp.add_forces(56, "f2")
     assert list(tp.ready()) == [(56, "f2", "g1")]  # paired again from here on
+
+
+def _fake_decision(step, converged=False):
+    from types import SimpleNamespace
+    return SimpleNamespace(round=1, pp=2, joint=0 if converged else 1, direction=0 if converged else -1,
+                           df=0.0, df_bal=0.0, z=0.0, converged=converged, joint_change=np.zeros(8),
+                           w=np.zeros(3), training_step=step)
+
+
+@pytest.mark.parametrize("au_state_late", [False, True])
+def test_monitor_round_end_x_over_l_is_the_mean_over_1s_held_after_the_round(au_state_late):
+    # X/L of the converging reading is 1.2; the 36 held setpoints after it read 1.0 and 1.1 in turn:
+    # the round's end X/L is their mean (1.05), whether the AU's last state comes before the ticks after
+    # it or (the graph under load) 5 ticks late.
+    from sd2_bringup.monitor import POST_ROUND_SETPOINTS
+    from sd2_control.cog import cog_x_over_l_pp
+    assert POST_ROUND_SETPOINTS == 36
+    m = RunMonitor(setpoints_per_phase=N)
+    m.start_round(1, 2, 0.0)
+    held = gs(2, 2, N - 1, holding=True)
+
+    def gauges_for(xl):      # left foot alone at PP2 (phase 2): toe at 1.5 L, heel at 0.5 L (eq. 1)
+        g = [100.0 * (xl - 0.5), 100.0 * (1.5 - xl), 0.0, 0.0]
+        assert cog_x_over_l_pp(g, 2) == pytest.approx(xl)
+        return g
+    g12, g10, g11 = gauges_for(1.2), gauges_for(1.0), gauges_for(1.1)
+    m.on_tick(0.0, g12, held)
+    m.on_training_step(0.0, g12, 2, _fake_decision(1))
+    m.on_tick(0.028, g12, held)
+    after = [g10 if k % 2 == 0 else g11 for k in range(POST_ROUND_SETPOINTS + 10)]
+    t_end = 0.028
+    if not au_state_late:
+        m.on_training_step(t_end, g12, 2, _fake_decision(2, True), converged=True, round_over=True)
+        assert m.post_round_pending()
+    for k, g in enumerate(after):
+        m.on_tick(t_end + 0.028 * (k + 1), g, held)
+        if au_state_late and k == 4:
+            m.on_training_step(t_end, g12, 2, _fake_decision(2, True), converged=True, round_over=True)
+        if k == POST_ROUND_SETPOINTS - 2:
+            assert m.post_round_pending()
+    assert not m.post_round_pending()
+    r = m.summary()["rounds"][0]
+    assert r["cog_x_over_l_end"] == pytest.approx(1.2)          # the single converging reading
+    assert r["cog_x_over_l_after"] == pytest.approx(1.05)       # mean over the 36 setpoints after
+    assert r["cog_x_over_l_after_sd"] == pytest.approx(0.05)
+    assert r["converged"] and r["training_steps"] == 2
+
+
+def test_monitor_round_end_x_over_l_is_none_when_the_pp_is_released():
+    m = RunMonitor(setpoints_per_phase=N)
+    m.start_round(1, 2, 0.0)
+    g = [40.0, 60.0, 0.0, 0.0]
+    m.on_tick(0.0, g, gs(2, 2, N - 1, holding=True))
+    m.on_training_step(0.0, g, 2, _fake_decision(1, True), converged=True, round_over=True)
+    for k in range(5):
+        m.on_tick(0.028 * (k + 1), g, gs(2, 2, N - 1, holding=True))
+    m.on_tick(0.2, g, gs(3, 3, 0))                      # released (a climb walks on)
+    assert not m.post_round_pending()
+    assert m.summary()["rounds"][0]["cog_x_over_l_after"] is None

@@ -27,7 +27,7 @@ from sd2_sim.config import sim_setup
 from sd2_sim.simulator import Simulator
 from sd2_sim.visual import FrameRecorder
 
-from .monitor import RunMonitor
+from .monitor import POST_ROUND_SETPOINTS, RunMonitor
 
 
 @dataclass
@@ -83,6 +83,7 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     rec: dict[str, list] = {k: [] for k in ("t", "gauges", "q", "setpoint", "phase", "index", "joint", "z")}
     gs_prev = None
     stop_reason = "max_sim_time"
+    done_k = -1         # tick of a static round's last training step
     if bag is not None:
         bag.begin_episode(setup.params, gm_p, driver.config.mode)
     for k in range(max_ticks):
@@ -100,23 +101,26 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
         if stop_steps is not None and gs_prev is not None and gs_prev.step_count >= stop_steps:
             stop_reason = "steps"
             break
+        if driver.done and (not monitor.post_round_pending() or k - done_k > POST_ROUND_SETPOINTS + 2):
+            # The round's last training step was made and its correction is in the gait
+            # memory; the PP was held for 1 s more (the round's end X/L, RunMonitor). The
+            # launcher stops the graph the same way.
+            stop_reason = "converged" if driver.converged else "max_training_steps"
+            break
         res = driver.on_tick(obs.gauges, gs_prev)
         dec = res.decision
         if bag is not None:
             bag.adaptive_unit(ns, res)
         if dec is not None:
             monitor.on_training_step(t, obs.gauges, gs_prev.phase, dec,
-                                     converged=res.round_converged if res.round_over else None,
+                                     converged=res.round_converged if (res.round_over or res.done) else None,
                                      round_over=res.done or res.round_over)
         q_sp, gs = walker.tick(res.correction_pp, res.correction_delta,
                                res.correction_mode or "static", res.request, res.request_pp)
         if bag is not None:
             bag.gait(ns, q_sp, gs)
-        if driver.done:
-            # The round's last training step: its correction is in the gait
-            # memory; the launcher stops the graph on this step's message.
-            stop_reason = "converged" if driver.converged else "max_training_steps"
-            break
+        if driver.done and done_k < 0:
+            done_k = k
         cmd = pi.compute(q_sp, obs.q, dt)
         if bag is not None:
             bag.command(ns, cmd)

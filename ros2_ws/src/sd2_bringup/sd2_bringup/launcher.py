@@ -381,7 +381,8 @@ class Stack:
                 return "fell"
             if ep.stop_steps is not None and m.steps_completed >= ep.stop_steps:
                 return "steps"
-            if ep.stop_on_au_done and self.node.au_done:
+            if ep.stop_on_au_done and self.node.au_done and not m.post_round_pending():
+                # after the round's end X/L (1 s held, RunMonitor.POST_ROUND_SETPOINTS), as the batch runner
                 return "converged" if (au is not None and au.converged) else "max_training_steps"
             if m.sim_time - t_ep0 > ep.max_sim_time:
                 return "max_sim_time"

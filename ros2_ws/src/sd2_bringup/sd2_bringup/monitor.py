@@ -10,6 +10,7 @@ both write the same summary.json fields.
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import dataclass, field
 from typing import Any, Optional, Sequence
 
@@ -18,6 +19,10 @@ import numpy as np
 from sd2_control.cog import cog_x_over_l_pp, force_difference
 
 PP_WINDOW = 5   # setpoints at the end of a phase that count as "at the PP" (5 x 28 ms = 0.14 s)
+# A round's end X/L: the mean over this many setpoints (1 s at 28 ms) with the PP still held after
+# the round's last training step, not that step's single reading (which a noisy reading within eps
+# may have ended). The batch runner and the launcher run a static round's episode on until it is taken.
+POST_ROUND_SETPOINTS = 36
 
 
 def _max(xs: Sequence[float]) -> Optional[float]:
@@ -46,6 +51,9 @@ class RoundRecord:
     w_end: Optional[list] = None
     sim_time_start_s: Optional[float] = None
     sim_time_end_s: Optional[float] = None
+    # mean and sigma of X/L over the POST_ROUND_SETPOINTS held after the round ended (None: not held that long)
+    cog_x_over_l_after: Optional[float] = None
+    cog_x_over_l_after_sd: Optional[float] = None
 
     def as_dict(self) -> dict[str, Any]:
         d = dict(self.__dict__)
@@ -79,6 +87,9 @@ class RunMonitor:
         self._margin_at: dict[float, float] = {}           # t -> ground-truth support margin, m
         self.reference_x_over_l: Optional[list] = None
         self.reference_support_margin: Optional[list] = None
+        # (t, X/L or None if not holding) of recent ticks, and the round waiting for its end X/L
+        self._held_xl: deque = deque(maxlen=4 * POST_ROUND_SETPOINTS)
+        self._after: Optional[tuple[RoundRecord, float]] = None
 
     def set_reference(self, x_over_l_level, support_margin_level_m) -> None:
         """Set the level gait's X/L and support margin per PP.
@@ -125,6 +136,8 @@ class RunMonitor:
             return
         self.steps_completed = max(self.steps_completed, int(gs_prev.step_count))
         self._step_now = int(gs_prev.step_count)
+        self._held_xl.append((t, cog_x_over_l_pp(gauges, int(gs_prev.phase)) if gs_prev.holding else None))
+        self._take_after()
         if gs_prev.holding:
             return
         phase, i = int(gs_prev.phase), int(gs_prev.setpoint_index)
@@ -172,7 +185,8 @@ class RunMonitor:
                                     "joint": j0 if (j0 := int(decision.joint)) else 0,
                                     "direction": int(decision.direction),
                                     "joint_change": r.joint_changes_rad, "w": [float(x) for x in decision.w],
-                                    "converged": bool(decision.converged)})
+                                    # the round's verdict on its last step (as the graph's message carries it)
+                                    "converged": bool(decision.converged if converged is None else converged)})
         r.w_end = [float(x) for x in decision.w]
         r.sim_time_end_s = t
         j = int(decision.joint)
@@ -182,6 +196,36 @@ class RunMonitor:
             r.converged = bool(converged)
         if round_over:
             self._round_closed = True
+            self._after = (r, t)
+            self._take_after()
+
+    def _take_after(self) -> None:
+        """Fill the closed round's end X/L from the held ticks after its last training step, once there are enough.
+
+        By stamp, so the order in which the graph hands over forces and AU states does not matter;
+        a tick that does not hold the PP (a climb releases it) before enough were seen: no value.
+        """
+        if self._after is None:
+            return
+        r, t_end = self._after
+        xs = []
+        for t, xl in self._held_xl:
+            if t <= t_end + 1e-9:
+                continue
+            if xl is None:
+                self._after = None
+                return
+            xs.append(xl)
+            if len(xs) == POST_ROUND_SETPOINTS:
+                ok = [x for x in xs if math.isfinite(x)]
+                r.cog_x_over_l_after = float(np.mean(ok)) if ok else None
+                r.cog_x_over_l_after_sd = float(np.std(ok)) if ok else None
+                self._after = None
+                return
+
+    def post_round_pending(self) -> bool:
+        """Tell whether a closed round still waits for held ticks to give its end X/L."""
+        return self._after is not None
 
     # ---- results
     def cog_x_over_l_by_pp(self) -> list[Optional[float]]:

@@ -20,6 +20,8 @@ adaptive_unit:
     train_every: 4  # DriverConfig.train_every [1, 1000]
     df_window: 2  # DriverConfig.df_window [1, 1000]
     disable_swing_ankle: true  # DriverConfig.disable_swing_ankle
+    converge_rule: window  # DriverConfig.converge_rule (window: mean df error of the last converge_window steps within eps; paper: the first reading within eps)
+    converge_window: 10  # DriverConfig.converge_window [1, 10000]
     seed: 0  # selection-noise seed [0, 2147483647]
     round: 1  # training round number (neurons carried between rounds by file) [1, 100000]
     neurons_in: ''  # JSON of neuron values to start from (empty: all zero, paper STEP 1)

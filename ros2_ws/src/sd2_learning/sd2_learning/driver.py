@@ -14,6 +14,7 @@ make the same decisions.
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass
 from typing import Optional, Sequence
 
@@ -64,6 +65,40 @@ def disabled_neurons(swing_leg: Sequence[str], pp: int, swing_ankle: bool = True
     return (SWING_ANKLE_NEURON[swing],) if swing_ankle and swing in SWING_ANKLE_NEURON else ()
 
 
+class ConvergenceRule:
+    """When a round of STEPS 0-11 is over, judged on its training steps' df errors.
+
+    'paper': the first reading within eps (STEP 2 as written: one reading
+    |df_bal - df| < eps ends the round). With df's noise near eps at a held
+    posture (sigma ~1.3-1.5 N against eps = 1 N, docs/servo.md) a lucky reading
+    ends a round that is still off. 'window': the mean df error of the last
+    `window` training steps is within eps (the noise of the mean is
+    sigma / sqrt(window)). The AU's own STEP 2 is unchanged either way: it
+    makes no change on a reading within eps; under 'window' the round goes on
+    and the next reading decides again.
+    """
+
+    def __init__(self, rule: str, window: int, eps_n: float) -> None:
+        if rule not in CONVERGE_RULES:
+            raise ValueError(f"converge rule must be one of {CONVERGE_RULES}, got {rule!r}")
+        if int(window) < 1 or not eps_n > 0.0:
+            raise ValueError("converge window must be >= 1 and eps > 0")
+        self.rule = rule
+        self.eps_n = float(eps_n)
+        self._errors: deque[float] = deque(maxlen=int(window))
+
+    def reset(self) -> None:
+        self._errors.clear()
+
+    def update(self, df_error: float, step_converged: bool) -> bool:
+        """Take one training step (its df_bal - df in N and its STEP 2 verdict); tell whether the round is over."""
+        if self.rule == "paper":
+            return bool(step_converged)
+        self._errors.append(float(df_error))
+        return (len(self._errors) == self._errors.maxlen
+                and abs(float(np.mean(self._errors))) < self.eps_n)
+
+
 @dataclass(frozen=True)
 class GaitPosition:
     """The fields of a gait state the driver needs (sd2_msgs/GaitState or sd2_control.gait.GaitStateData both fit)."""
@@ -103,6 +138,10 @@ class DriverConfig:
     train_every: int = 4            # setpoints per training step
     df_window: int = 2              # setpoints of df averaged for each training step
     disable_swing_ankle: bool = True  # static: exclude the swing leg's ankle neuron (always in pseudo-dynamic)
+    # static: when a round is over (ConvergenceRule). 'window': |mean df error of the last converge_window
+    # training steps| < eps, robust to df's noise; 'paper': the first reading within eps (STEP 2 literally)
+    converge_rule: str = "window"
+    converge_window: int = 10       # static: training steps in the window rule
     double_support_hips_only: bool = True  # pseudo-dynamic and climb: only the hip pair at PPs with both feet down
     # pseudo-dynamic: "both feet down" judged at the PP ('pp') or over the phase that trains it ('window')
     pd_support_from: str = "pp"
@@ -158,6 +197,10 @@ class DriverConfig:
             raise ValueError(f"pd_support_from must be one of {SUPPORT_FROM}, got {self.pd_support_from!r}")
         if self.pd_reward not in PD_REWARDS:
             raise ValueError(f"pd_reward must be one of {PD_REWARDS}, got {self.pd_reward!r}")
+        if self.converge_rule not in CONVERGE_RULES:
+            raise ValueError(f"converge_rule must be one of {CONVERGE_RULES}, got {self.converge_rule!r}")
+        if int(self.converge_window) < 1:
+            raise ValueError("converge_window must be >= 1")
         if self.su_converge_rule not in CONVERGE_RULES:
             raise ValueError(f"su_converge_rule must be one of {CONVERGE_RULES}, got {self.su_converge_rule!r}")
 
@@ -171,7 +214,8 @@ class TickResult:
     request: int = 0                   # climb: REQUEST_NONE / REQUEST_HOLD / REQUEST_RELEASE (PPCorrection)
     request_pp: int = -1               # climb: the PP the request is about
     round_over: bool = False           # climb: this step ended a round (the PP is released)
-    round_converged: bool = False      # climb: ... and the sensor unit's convergence rule held
+    round_converged: bool = False      # climb: ... and the sensor unit's convergence rule held; static (done):
+    #                                    the round's verdict under converge_rule (not the last reading's STEP 2)
     delta: Optional[np.ndarray] = None  # rad (8,): a change that is not an AU decision's (the touch-down reflex)
 
     @property
@@ -206,6 +250,8 @@ class LearningDriver:
         self.done = False
         self.converged = False
         self.steps = 0
+        self.first_within_eps_step: Optional[int] = None  # static: where the paper's rule would have ended the round
+        self.converge_rule = ConvergenceRule(config.converge_rule, config.converge_window, au.params.eps_n)
         self.sensor_unit = None         # climb: set by attach_sensor_unit (sd2_learning.config)
 
     def attach_sensor_unit(self, su) -> None:
@@ -246,10 +292,14 @@ class LearningDriver:
         disabled = disabled_neurons(self.swing_leg, pp, c.disable_swing_ankle)
         dec = self.au.step(df_used, float(self.df_bal[pp]), pp, disabled)
         self.steps += 1
-        if dec.converged or self.steps >= self.config.max_training_steps:
+        if dec.converged and self.first_within_eps_step is None:
+            self.first_within_eps_step = self.steps
+        over = self.converge_rule.update(dec.df_error, dec.converged)
+        if over or self.steps >= self.config.max_training_steps:
             self.done = True
-            self.converged = dec.converged
-        return TickResult(dec, pp if dec.joint else -1, "static", self.done)
+            self.converged = over
+        return TickResult(dec, pp if dec.joint else -1, "static", self.done,
+                          round_converged=self.converged if self.done else False)
 
     def _pseudo_dynamic(self, df: float, g: GaitPosition) -> TickResult:
         if g.holding:

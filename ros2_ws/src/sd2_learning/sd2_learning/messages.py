@@ -40,7 +40,7 @@ def state_msg(ns: int, res) -> AdaptiveUnitState:
     s.w = [float(x) for x in dec.w]
     s.v = [float(x) for x in dec.v]
     s.joint_change = [float(x) for x in dec.joint_change]
-    s.converged = res.round_converged if res.round_over else dec.converged
+    s.converged = res.round_converged if (res.round_over or res.done) else dec.converged
     s.active = not (res.done or res.round_over)
     return s
 
