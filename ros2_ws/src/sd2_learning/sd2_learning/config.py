@@ -21,7 +21,8 @@ AU_SPECS: dict[str, ParamSpec] = {
     **dataclass_specs(DriverConfig, ranges={
         "pp": (0, 7), "settle_setpoints": (0, 100000), "max_training_steps": (1, 10**7),
         "train_every": (1, 1000), "df_window": (1, 1000), "su_tolerance_xl": (1e-4, 10.0),
-        "su_xl_window": (1, 10000), "su_converge_window": (1, 10000), "converge_window": (1, 10000), "su_max_training_steps": (1, 10**7)}),
+        "su_xl_window": (1, 10000), "su_converge_window": (1, 10000),
+        "converge_window": (1, 10000), "su_max_training_steps": (1, 10**7)}),
     "seed": (0, "run seed; the selection noise of round r uses round_seed(seed, r)", (0, 2**31 - 1)),
     "round": (1, "training round number (neurons carried between rounds by file)", (1, 100000)),
     "neurons_in": ("", "JSON of neuron values to start from (empty: all zero, paper STEP 1)", None),
