@@ -72,6 +72,14 @@ def static_round(tmp: Path, slope: float, seed: int, tag: str, neurons_in: str |
     return rounds_, [r.monitor for r in res], str(out / f"neurons_round{len(res)}.json"), res
 
 
+def _rule_text():
+    """Say which convergence rule the static rounds used (the adaptive_unit defaults)."""
+    from sd2_learning.driver import DriverConfig
+    c = DriverConfig()
+    return ("rule: mean df error of the last {} steps within eps".format(c.converge_window)
+            if c.converge_rule == "window" else "rule: the first reading within eps (paper)")
+
+
 def winner(joint_changes):
     """Return the joint neuron whose joints moved most (by |change|)."""
     jc = np.abs(np.asarray(joint_changes))
@@ -157,22 +165,33 @@ def _e1_seed(job):
     tmp, s, keep = job
     r3, m3, n3, _ = static_round(tmp, 3.0, s, f"s3_{s}")
     r7, m7, _, _ = static_round(tmp, 7.0, s, f"s7_{s}")
-    r37, _, n37, _ = static_round(tmp, 7.0, s, f"c37_{s}", neurons_in=n3)
+    r37, m37, n37, _ = static_round(tmp, 7.0, s, f"c37_{s}", neurons_in=n3)
     c5, mc5, _, _ = static_round(tmp, 5.0, s, f"c5_{s}", neurons_in=n37)
-    f5, _, _, _ = static_round(tmp, 5.0, s, f"f5_{s}")
-    r3[0]["trace_stats"] = _trace_stats(m3[0].training_trace)
-    c5[0]["trace_stats"] = _trace_stats(mc5[0].training_trace)
+    f5, mf5, _, _ = static_round(tmp, 5.0, s, f"f5_{s}")
+    for rs, ms in ((r3, m3), (r7, m7), (r37, m37), (c5, mc5), (f5, mf5)):
+        rs[0]["trace_stats"] = _trace_stats(ms[0].training_trace)
     return r3, r7, r37, c5, f5, ({"s3": m3[0], "s7": m7[0], "c5": mc5[0]} if keep else None)
 
 
-def _trace_stats(tr):
+EPS_N = 1.0          # the paper's eps, 10 x 0.1 N (AUParams default)
+Z_LAGS = 4           # training steps back over which z is regressed on the choices made
+
+
+def _trace_stats(tr, eps_n: float = EPS_N):
     """Measure what the paper says of its training traces on one round's (monitor.training_trace).
 
     first_move_step: the first training step at which a joint has moved 0.5 deg from the round's
     start (the paper: "joint position changes stay near zero ... the first 1000 steps");
+    commit_step: the first step from which on the round's winner is chosen in at least 90 % of the
+    remaining choices (the paper: "after 1500 steps ... joint 1 is selected");
     joints_moved: the joint neurons whose joints moved more than 0.1 deg in the round (E3: "only
     joint 1"); w_end: the joint neurons' values at the end (E3: "saturated at 10"); z: mean and
-    sigma (N) of the reward that followed each (joint neuron, direction) choice.
+    sigma (N) of the reward that followed each (joint neuron, direction) choice;
+    first_within_eps: the first step whose reading is within eps, where the paper's convergence rule
+    (STEP 2 literally) ends the round; the run is the same up to there under either rule;
+    z_lag: sums for a least-squares fit of the signed reward sign(df_bal - df) * z of each step on
+    the choices (direction, per joint neuron 1-2) made 1..Z_LAGS steps before: eq. 11 credits z to
+    the choice one step before, the fit says how much of a choice's effect arrives there.
     """
     first = next((i + 1 for i, t in enumerate(tr) if np.max(np.abs(t["joint_change"])) > math.radians(0.5)), None)
     jc = np.abs(np.asarray(tr[-1]["joint_change"])) if tr else np.zeros(8)
@@ -181,9 +200,45 @@ def _trace_stats(tr):
     for a, b in zip(tr[:-1], tr[1:]):
         if a["joint"]:
             z.setdefault(f"{a['joint']}{'+' if a['direction'] > 0 else '-'}", []).append(b["z"])
-    return {"first_move_step": first, "joints_moved": moved,
+    win = winner(tr[-1]["joint_change"]) if tr else None
+    chosen = [t["joint"] for t in tr if t["joint"]]
+    commit = None
+    for i in range(len(chosen)):
+        rest = chosen[i:]
+        if sum(1 for j in rest if j == win) >= 0.9 * len(rest):
+            commit = i + 1
+            break
+    within = next((i + 1 for i, t in enumerate(tr) if abs(t["df_bal"] - t["df"]) < eps_n), None)
+    x = np.zeros((len(tr), 2))
+    for i, t in enumerate(tr):
+        if t["joint"] in (1, 2):
+            x[i, t["joint"] - 1] = t["direction"]
+    rows, ys = [], []
+    for i in range(Z_LAGS + 1, len(tr)):
+        rows.append(np.concatenate([x[i - lag] for lag in range(1, Z_LAGS + 1)] + [[1.0]]))
+        ys.append(np.sign(tr[i]["df_bal"] - tr[i]["df"]) * tr[i]["z"])
+    A, y = np.asarray(rows).reshape(-1, 2 * Z_LAGS + 1), np.asarray(ys)
+    return {"first_move_step": first, "commit_step": commit, "joints_moved": moved,
+            "first_within_eps": within,
             "w_end": [float(x) for x in tr[-1]["w"]] if tr else None,
-            "z": {k: [float(np.mean(v)), float(np.std(v)), len(v)] for k, v in sorted(z.items())}}
+            "z": {k: [float(np.mean(v)), float(np.std(v)), len(v)] for k, v in sorted(z.items())},
+            "z_lag": {"AtA": (A.T @ A).tolist(), "Aty": (A.T @ y).tolist(), "yty": float(y @ y), "n": len(y)}}
+
+
+def z_lag_fit(stats):
+    """Pool the z_lag sums of several rounds; return {joint neuron: [(coefficient, se) per lag 1..]} in N per dq.
+
+    The coefficient is the signed reward that a +dq choice of that joint brings at that lag (the
+    right-way choice brings minus it).
+    """
+    AtA = sum(np.asarray(s["z_lag"]["AtA"]) for s in stats)
+    Aty = sum(np.asarray(s["z_lag"]["Aty"]) for s in stats)
+    yty = sum(s["z_lag"]["yty"] for s in stats)
+    n = sum(s["z_lag"]["n"] for s in stats)
+    coef = np.linalg.solve(AtA, Aty)
+    resid = (yty - 2 * coef @ Aty + coef @ AtA @ coef) / max(n - len(coef), 1)
+    se = np.sqrt(np.diag(np.linalg.inv(AtA)) * resid)
+    return {j + 1: [(float(coef[2 * lag + j]), float(se[2 * lag + j])) for lag in range(Z_LAGS)] for j in (0, 1)}
 
 
 def e1_e2_e3(rep: Report, tmp: Path):
@@ -215,19 +270,28 @@ def e1_e2_e3(rep: Report, tmp: Path):
             j = winner(r["joint_changes_rad"])
             c[j] = c.get(j, 0) + 1
         return ", ".join(f"{NEURON_NAME[j]} {n}/{len(res[k])}" for j, n in sorted(c.items()))
+
+    def paper_steps(k): return [r["trace_stats"]["first_within_eps"] for r in res[k]]
     n = len(rep.seeds)
+    rule = _rule_text()
     xs = med_range([r["cog_x_over_l_start"] for r in res["s3"]])
-    xe = med_range([r["cog_x_over_l_end"] for r in res["s3"]])
+    xe = med_range([r.get("cog_x_over_l_after") for r in res["s3"]])
+    x1 = med_range([r["cog_x_over_l_end"] for r in res["s3"]])
     rep.rows.append(("E1", "static, PP2, 3 deg, first round", "1850 steps (5.18 s); X/L 0.85 -> 1.1; joint 1 wins",
-                     f"{med_range(steps('s3'))} steps, converged {conv('s3')}/{n}, fell {nfell('s3')}/{n}; "
-                     f"X/L {xs} -> {xe}; "
+                     f"{med_range(steps('s3'))} steps ({rule}), converged {conv('s3')}/{n}, fell {nfell('s3')}/{n}; "
+                     "the paper's rule (first reading within eps) would have stopped at "
+                     f"{med_range(paper_steps('s3'))}; "
+                     f"X/L {xs} -> {xe} (mean over 1 s held after the round; the last step's single reading {x1}); "
                      f"winner: {wins('s3')}",
                      f"{n} seeds"))
     rep.rows.append(("E2", "static, PP2, 7 deg, first round", "converges (count not given)",
-                     f"{med_range(steps('s7'))} steps, converged {conv('s7')}/{n}, fell {nfell('s7')}/{n}; "
+                     f"{med_range(steps('s7'))} steps, converged {conv('s7')}/{n}, fell {nfell('s7')}/{n}; paper's "
+                     f"rule {med_range(paper_steps('s7'))}; X/L after "
+                     f"{med_range([r.get('cog_x_over_l_after') for r in res['s7']])}; "
                      f"winner: {wins('s7')}", f"{n} seeds"))
     rep.rows.append(("E3", "5 deg with neurons from 3 + 7 deg", "550 steps (1.54 s), only joint 1 moves",
-                     f"carried {med_range(steps('c5'))} vs fresh {med_range(steps('f5'))} steps; "
+                     f"carried {med_range(steps('c5'))} vs fresh {med_range(steps('f5'))} steps "
+                     f"(paper's rule: {med_range(paper_steps('c5'))} vs {med_range(paper_steps('f5'))}); "
                      f"converged {conv('c5')}/{n} and {conv('f5')}/{n}, fell {nfell('c5')}/{n} and {nfell('f5')}/{n}; "
                      f"winner carried: {wins('c5')}", f"{n} seeds"))
     rep.sections.append(
@@ -244,6 +308,8 @@ def e1_e2_e3(rep: Report, tmp: Path):
         {"seed": sd, **{k: {"steps": res[k][i]["training_steps"], "converged": bool(res[k][i]["converged"]),
                             "fell": bool(res[k][i]["fell"]), "winner": winner(res[k][i]["joint_changes_rad"]),
                             "xl_start": res[k][i]["cog_x_over_l_start"], "xl_end": res[k][i]["cog_x_over_l_end"],
+                            "xl_after": res[k][i].get("cog_x_over_l_after"),
+                            "xl_after_sd": res[k][i].get("cog_x_over_l_after_sd"),
                             **({"trace_stats": res[k][i]["trace_stats"]} if "trace_stats" in res[k][i] else {})}
                         for k in res}} for i, sd in enumerate(rep.seeds)]
     _e1_claims(rep)
@@ -254,9 +320,11 @@ def _e1_claims(rep: Report):
     per = rep.data["per_seed"]
     n = len(per)
     first = [p["s3"]["trace_stats"]["first_move_step"] for p in per]
+    commit = [p["s3"]["trace_stats"]["commit_step"] for p in per]
     steps = [p["s3"]["steps"] for p in per]
     only_one = sum(1 for p in per if len(p["c5"]["trace_stats"]["joints_moved"]) == 1)
     sat = sum(1 for p in per if max(p["c5"]["trace_stats"]["w_end"]) >= 10.0)
+    sat7 = sum(1 for p in per if max(p["c3_7"]["trace_stats"]["w_end"]) >= 10.0)
     zs = {}
     for p in per:
         for k, (m, sd, cnt) in p["s3"]["trace_stats"]["z"].items():
@@ -265,13 +333,24 @@ def _e1_claims(rep: Report):
         f"{NEURON_NAME[int(k[0])]} {k[1]}: mean {np.average([x[0] for x in v], weights=[x[2] for x in v]):+.3f} N, "
         f"sigma {np.average([x[1] for x in v], weights=[x[2] for x in v]):.2f} N ({sum(x[2] for x in v)} steps)"
         for k, v in sorted(zs.items()))
-    rep.rows.append(("E1-claims", "E1: joint changes near zero early; E3: only joint 1 moves, its neuron at 10",
-                     "near zero for the first ~1000 of 1850 steps; after 3 + 7 deg only joint 1 moves, saturated",
+    rep.rows.append(("E1-claims", "E1: joint changes near zero early, joint 1 chosen late; E3: only joint 1 moves, "
+                     "its neuron at 10",
+                     "near zero for the first ~1000 of 1850 steps, joint 1 chosen after ~1500; after 3 + 7 deg only "
+                     "joint 1 moves, saturated",
                      f"E1: first training step with a joint 0.5 deg from the start {med_range(first)} of "
-                     f"{med_range(steps)} steps; E3 carried: one joint neuron moved in {only_one}/{n} rounds, the "
-                     f"winner's w at the threshold 10 in {sat}/{n}", f"{n} seeds"))
+                     f"{med_range(steps)} steps; from step {med_range(commit)} on the winner takes 90 % of the "
+                     f"choices; E3 carried: one joint neuron moved in {only_one}/{n} rounds, the winner's w at the "
+                     f"threshold 10 in {sat}/{n} (reached on 7 deg after 3 in {sat7}/{n})", f"{n} seeds"))
     rep.rows.append(("z-traces", "z after each choice, E1 training traces (3 deg, first round)",
                      "(not given)", zrow, f"{n} seeds, all training steps"))
+    fit = z_lag_fit([p[k]["trace_stats"] for p in per for k in ("s3", "f5")])
+    rep.data["z_lag_fit"] = fit
+    lag = "; ".join(f"{NEURON_NAME[j]}: " + ", ".join(f"lag {i + 1} {-c:+.3f} +- {se:.3f}"
+                                                      for i, (c, se) in enumerate(fit[j])) for j in (1, 2))
+    rep.rows.append(("z-lag", "how much of a -dq choice's effect z credits to it (eq. 11: one step later) and to "
+                     "the choices after it", "(not given; eq. 11 assumes one step)",
+                     f"signed reward sign(df_bal - df) z per -dq choice, N, fitted on the choices {Z_LAGS} steps "
+                     f"back: {lag}", f"{n} seeds, fresh rounds on 3 and 5 deg"))
 
 
 def _row(s, rs):
@@ -363,7 +442,8 @@ def downhill(rep: Report, tmp: Path):
     rep.rows.append(("E1-down", "static, PP2, -3 deg (downhill), first round", "(not in the paper)",
                      f"fresh {med_range([r['training_steps'] for r in res])} steps, converged {conv(res)}/{n}, "
                      f"X/L {med_range([r['cog_x_over_l_start'] for r in res])} -> "
-                     f"{med_range([r['cog_x_over_l_end'] for r in res])}; after 3 deg uphill training "
+                     f"{med_range([r.get('cog_x_over_l_after') for r in res])} (1 s after); "
+                     "after 3 deg uphill training "
                      f"{med_range([r['training_steps'] for r in carried])} steps, converged {conv(carried)}/{n}; "
                      f"fell {sum(r['fell'] for r in res)}/{n} and {sum(r['fell'] for r in carried)}/{n}",
                      f"{n} seeds"))
@@ -377,7 +457,8 @@ def _2x2_job(job):
                               extra={"adaptive_unit": {**au, "max_training_steps": max_steps}})
     r = r[0]
     return {"seed": s, "steps": int(r["training_steps"]), "fell": bool(r["fell"]),
-            "converged": bool(r["converged"]) and not r["fell"], "xl_end": r["cog_x_over_l_end"]}
+            "converged": bool(r["converged"]) and not r["fell"], "xl_end": r["cog_x_over_l_end"],
+            "xl_after": r.get("cog_x_over_l_after")}
 
 
 def schedule_2x2(rep: Report, tmp: Path):
@@ -415,7 +496,8 @@ def e4(rep: Report, tmp: Path):
     for i in range(5):
         st = [rs[i]["training_steps"] for rs in per_round if len(rs) > i]
         mod = [sum(abs(x) for x in rs[i]["joint_changes_deg"]) for rs in per_round if len(rs) > i]
-        lines.append(f"| {i + 1} | {med_range(st)} | {med_range(mod)} |")
+        xla = [rs[i].get("cog_x_over_l_after") for rs in per_round if len(rs) > i]
+        lines.append(f"| {i + 1} | {med_range(st)} | {med_range(mod)} | {med_range(xla)} |")
     classes = {}
     for rs in per_round:
         j = winner(rs[-1]["joint_changes_rad"])
@@ -423,6 +505,7 @@ def e4(rep: Report, tmp: Path):
         classes[cls] = classes.get(cls, 0) + 1
     st5 = [rs[-1]["training_steps"] for rs in per_round if len(rs) == 5]
     rep.data["per_seed"] = [{"seed": s, "steps_by_round": [r["training_steps"] for r in rs],
+                             "xl_after_by_round": [r.get("cog_x_over_l_after") for r in rs],
                              "converged_by_round": [bool(r["converged"]) and not r["fell"] for r in rs],
                              "fell_round": next((i + 1 for i, r in enumerate(rs) if r["fell"]), None)}
                             for s, rs in zip(rep.seeds, per_round)]
@@ -434,7 +517,9 @@ def e4(rep: Report, tmp: Path):
     rep.sections.append("## E4: five rounds (Fig. 12)\n\n![Fig 12](figures/e4_fig12.png)\n\n"
                         f"{len(per_round)} seeds, {fell4} fell. Each round has its own noise seeds "
                         "(sd2_common.params.round_seed), so rounds 3-5 are not replays.\n\n"
-                        "| round | training steps, median [range] | total joint modification, deg |\n|---|---|---|\n"
+                        f"Static rounds end by the {_rule_text()[6:]}.\n\n"
+                        "| round | training steps, median [range] | total joint modification, deg | "
+                        "X/L, mean over 1 s after the round |\n|---|---|---|---|\n"
                         + "\n".join(lines) + "\n\nPer seed, training steps by round:\n\n"
                         + "\n".join(_e4_line(p) for p in rep.data["per_seed"]) + "\n")
 
@@ -722,7 +807,21 @@ def notes(store) -> str:
             line += (f"{', ' if c5a else ''}{med_range(c5h)} when the hip pair was ({len(c5h)} seeds), "
                      "because the torso must bend about twice as far as the ankle turns for the same COG shift "
                      "(model README, torso authority)")
-        line += (f". Fresh rounds that find the ankle take {med_range(f5a)}. So carried neurons are faster than "
+        fit = store.get("E1", {}).get("z_lag_fit")
+        lagtxt = ""
+        if fit:
+            fit = {int(k): v for k, v in fit.items()}
+            share = [-fit[2][i][0] for i in range(len(fit[2]))]
+            lagtxt = (" Why the first round is a lottery: eq. 11 credits z to the choice one step before, but on "
+                      "this robot a -dq of the stance ankle changes the signed reward by " +
+                      ", ".join(f"{x:+.3f}" for x in share) + " N at 1.." + str(len(share)) +
+                      " steps later (z-lag row): the servo and the body take longer than a training step to "
+                      "show a change in df, so a choice is mostly rewarded for its predecessors' effects, and "
+                      "while the unit still alternates the reward does not tell the joints apart; the joint that "
+                      "happens to be chosen in a run collects the telescoping z and locks.")
+        line += ((f". Fresh rounds that find the ankle take {med_range(f5a)}." if f5a else ".") +
+                 f"{lagtxt} So carried neurons are "
+                 "faster than "
                  "fresh ones for the same joint, but a network locked on the hip pair is slower than a fresh one "
                  "that happens to pick the ankle: with the new model the median comparison of a few seeds depends "
                  "on which joint the seeds' 3 deg rounds locked. The z rows show why the unit cannot tell the "
@@ -733,8 +832,11 @@ def notes(store) -> str:
                 f"{z['df_sigma_held_n']:.2f} N per setpoint; one dq (0.015 deg) of the hip pair changes it by "
                 f"{z['df_per_dq_hip_pitch_pair_n']:+.3f} N, of the stance ankle by "
                 f"{z['df_per_dq_left_ankle_pitch_n']:+.3f} N, so a round needs many steps to tell a right from "
-                "a wrong direction; eps (1 N) is below the noise and a round ends on the first reading within "
-                "eps (the paper's rule, kept).", ""]
+                "a wrong direction. eps (1 N) is below the noise, so single readings fall within eps while the "
+                "posture is still off: a static round ends when the mean df error of its last 10 training steps "
+                "is within eps (converge_rule window, the climb's rule); the paper's rule, the first reading "
+                "within eps, is kept as converge_rule paper and its count is given beside (the runs are the same "
+                "up to that step). End X/L is the mean over the 1 s the PP is held after the round.", ""]
     e6 = store.get("E6")
     if e6 and e6.get("per_seed"):
         per = e6["per_seed"]
