@@ -277,3 +277,32 @@ def test_monitor_round_end_x_over_l_is_none_when_the_pp_is_released():
     m.on_tick(0.2, g, gs(3, 3, 0))                      # released (a climb walks on)
     assert not m.post_round_pending()
     assert m.summary()["rounds"][0]["cog_x_over_l_after"] is None
+
+
+def test_batch_static_round_runs_1s_on_and_the_paper_rule_stops_at_the_first_reading_within_eps(tmp_path):
+    # A static round on level ground (df near df_bal from the start): under the window rule the round
+    # ends when 10 steps average within eps, then the PP is held 36 setpoints more for the end X/L;
+    # under the paper's rule the same run stops at its first reading within eps.
+    from sd2_bringup.batch import run_scenario
+    from sd2_bringup.monitor import POST_ROUND_SETPOINTS
+    from sd2_bringup.scenarios import episodes, scenario_args
+
+    def run(rule):
+        a = scenario_args("static", slope=0.0, pp=2, rounds=1, seed=3)
+        (tmp_path / rule).mkdir()
+        eps = list(episodes(a, tmp_path / rule))
+        eps[0].params["adaptive_unit"]["converge_rule"] = rule
+        res = run_scenario(eps)[0]
+        return res.summary, res.monitor.training_trace, res.stop_reason
+    s, tr, why = run("window")
+    r = s["rounds"][0]
+    assert why == "converged" and r["converged"] and not s["fell"]
+    assert r["training_steps"] >= 10 and len(tr) == r["training_steps"]
+    assert s["sim_time_s"] - r["sim_time_end_s"] == pytest.approx(POST_ROUND_SETPOINTS * 0.028, abs=1e-6)
+    assert abs(r["cog_x_over_l_after"] - r["cog_x_over_l_end"]) < 0.05 and 0 < r["cog_x_over_l_after_sd"] < 0.05
+    errs = [t["df_bal"] - t["df"] for t in tr]
+    assert abs(np.mean(errs[-10:])) < 1.0
+    first = next(i + 1 for i, e in enumerate(errs) if abs(e) < 1.0)
+    sp, trp, _ = run("paper")
+    assert sp["rounds"][0]["training_steps"] == first <= r["training_steps"]
+    assert [t["df"] for t in trp] == [t["df"] for t in tr[:first]]     # the same run up to there
