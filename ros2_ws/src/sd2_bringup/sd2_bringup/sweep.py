@@ -32,7 +32,7 @@ from typing import Any, Callable, Iterable, Optional, Sequence
 LOCAL_RAY = "local"      # ray_address for a local instance with this machine's CPUs
 
 COLUMNS = ("cell", "scenario", "slope_deg", "seed", "status", "fell", "fall_reason", "steps_completed",
-           "rounds", "training_steps", "converged", "cog_x_over_l_end", "sim_time_s", "ticks",
+           "rounds", "training_steps", "converged", "cog_x_over_l_end", "cog_x_over_l_after", "sim_time_s", "ticks",
            "wall_time_s")
 
 
@@ -174,6 +174,7 @@ def row_of(cell: Cell, summary: dict) -> dict:
         "training_steps": sum(int(r.get("training_steps", 0)) for r in rounds),
         "converged": bool(last.get("converged")) if rounds else "",
         "cog_x_over_l_end": "" if last.get("cog_x_over_l_end") is None else repr(last["cog_x_over_l_end"]),
+        "cog_x_over_l_after": "" if last.get("cog_x_over_l_after") is None else repr(last["cog_x_over_l_after"]),
         "sim_time_s": repr(summary.get("sim_time_s")), "ticks": summary.get("ticks"),
         "wall_time_s": f"{summary.get('wall_time_s', math.nan):.3f}",
     }
