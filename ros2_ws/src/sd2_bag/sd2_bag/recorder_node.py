@@ -27,6 +27,7 @@ from rclpy.parameter import Parameter
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSProfile,
                        ReliabilityPolicy)
 from rclpy.signals import SignalHandlerOptions
+from rclpy.utilities import remove_ros_args
 from sd2_common.discovery import local_discovery
 from sd2_bag.mcap_bag import DEFAULT_CHUNK_SIZE, BagWriter, QosProfile, qos_profiles_yaml
 from sd2_common.ros_utils import ParentWatch, serve_matched
@@ -197,7 +198,20 @@ def main(args: Optional[List[str]] = None) -> int:
     signal.signal(signal.SIGINT, on_signal)
     signal.signal(signal.SIGTERM, on_signal)
     node = None
-    executor = SingleThreadedExecutor()
+    # recorder [--executor single|events] --ros-args ...: the launcher asks for rclpy's EventsExecutor,
+    # which takes a message with less Python per callback than the SingleThreadedExecutor (it does not
+    # rebuild a wait set each time): running RTF of a recorded per-node walk 2.67-3.31 with single,
+    # 2.88-3.76 with events, 4 alternating pairs (docs/benchmarks.md).
+    argv = remove_ros_args(list(sys.argv if args is None else args))[1:]
+    choice = argv[argv.index("--executor") + 1] if "--executor" in argv[:-1] else "single"
+    if choice not in ("single", "events"):
+        print(f"[error] --executor must be single or events, not {choice!r}", flush=True)
+        return 2
+    if choice == "events":
+        from rclpy.experimental import EventsExecutor
+        executor = EventsExecutor()
+    else:
+        executor = SingleThreadedExecutor()
     parent = ParentWatch().start()     # SIGTERM to this process when the launcher dies
     try:
         node = RecorderNode()

@@ -341,8 +341,10 @@ class Stack:
     def start_recorder(self, params_file: Path) -> None:
         # discovery_period 0.1 s (default 0.5 s): the recorder subscribes to a topic at its first poll
         # after it has seen the topic's publisher, and the first tick waits for that (start-up).
+        # --executor events: rclpy's EventsExecutor takes each message with less Python (recording RTF).
         self.recorder = self.group.start("recorder", params_file, (
-            "-p", f"bag_dir:={self.out / 'bag'}", "-p", "use_sim_time:=true", "-p", "discovery_period:=0.1"))
+            "-p", f"bag_dir:={self.out / 'bag'}", "-p", "use_sim_time:=true", "-p", "discovery_period:=0.1"),
+            pre=("--executor", "events"))
 
     # ---- one episode
     def run_episode(self, ep: Episode) -> dict:
