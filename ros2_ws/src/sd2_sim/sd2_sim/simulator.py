@@ -178,6 +178,7 @@ class Simulator:
         self._forces_l = [0.0] * 6                     # the same, as Python floats
         self._f6 = np.zeros(6)                         # mj_contactForce's output
         self._substeps_of, self._substeps = None, 0    # step(): params.substeps, for this params
+        self._normals: dict[float, np.ndarray] = {}    # _torso_tilt: slope angle -> surface normal
         self.terrain = Terrain.level()
         self.reset(Terrain.level())
 
@@ -315,7 +316,7 @@ class Simulator:
         bad = ""
         con = d.contact       # one view of the contact arrays, not one per access
         slot, ground = self._slot, self._ground
-        for i, (g1, g2) in enumerate(zip(con.geom1.tolist(), con.geom2.tolist())):
+        for i, (g1, g2) in enumerate(con.geom.tolist()):     # (ncon, 2): geom1, geom2 of each contact
             mujoco.mj_contactForce(m, d, i, f6)
             for g, other in ((g1, g2), (g2, g1)):
                 if g in slot:
@@ -334,16 +335,23 @@ class Simulator:
 
     def _torso_tilt(self) -> float:
         z_axis = self.data.xmat[self._torso].reshape(3, 3)[:, 2]
-        normal = self.terrain.normal_at_x(float(self.data.subtree_com[self._torso][0]))
+        # terrain.normal_at_x(x), one array per slope angle (the same values, made once)
+        th = self.terrain.slope_at_x(float(self.data.subtree_com[self._torso][0]))
+        normal = self._normals.get(th)
+        if normal is None:
+            normal = self._normals[th] = Terrain._normal(th)
         return math.acos(min(max(float(np.dot(z_axis, normal)), -1.0), 1.0))
 
     def _observe(self) -> Observation:
         self._update_contacts()
         d = self.data
         q, gauges = self._sensors.measure(d.qpos[self._qadr], self._gauge_loads(), self._rng)
-        return Observation(t=float(d.time), q=q, qd=d.qvel[self._dadr],   # index arrays: copies already
-                           effort=d.actuator_force[self._act], gauges=gauges,
-                           fell=self._fell, fall_reason=self._fall_reason)
+        # index arrays: copies already. Filled in without the frozen dataclass's __init__ (its
+        # object.__setattr__ per field cost 3 of this tick's few microseconds); the same fields.
+        o = object.__new__(Observation)
+        o.__dict__.update(t=float(d.time), q=q, qd=d.qvel[self._dadr], effort=d.actuator_force[self._act],
+                          gauges=gauges, fell=self._fell, fall_reason=self._fall_reason)
+        return o
 
     def _gauge_loads(self) -> list[float]:
         """Return the loads the toe and heel gauges carry, N [lt, lh, rt, rh] (Python floats).
