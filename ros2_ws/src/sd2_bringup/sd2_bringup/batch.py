@@ -49,7 +49,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
                 stop_steps: Optional[int] = None, record: bool = False,
                 progress: Optional[Callable[[int, RunMonitor], None]] = None,
                 round_number: int = 1, monitor: Optional[RunMonitor] = None,
-                bag: Any = None) -> EpisodeResult:
+                bag: Any = None,
+                observer: Optional[Callable[[int, Any, Any, Any], None]] = None) -> EpisodeResult:
     """One episode (a walk, or one static-learning round) of the cores.
 
     params: {'sim_node': {...}, 'pi_controller': {...}, 'gait_memory': {...},
@@ -59,6 +60,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     per-tick arrays. monitor: a RunMonitor to go on feeding (a scenario of
     several episodes, as the launcher's one monitor sees them); default a new one.
     bag: a batch_bag.BatchBag to write the graph's topics into (None: no bag).
+    observer: called as observer(k, sim, obs, gait_state_prev) on every tick,
+    before the cores act (scripts/climb_trace.py logs contacts with it).
     """
     gm_p, walker = gait_from_params(params.get("gait_memory"))
     setup = sim_setup(params.get("sim_node"), q0_default=walker.current_gait.pps[0])
@@ -91,6 +94,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
         video.on_tick(k, sim)     # the frame of the state published at t, as the sim node renders it
         if bag is not None:
             bag.sim_state(ns, k, obs, sim)
+        if observer is not None:
+            observer(k, sim, obs, gs_prev)
         monitor.on_tick(t, obs.gauges, gs_prev, obs.fell, obs.fall_reason)
         if monitor.wants_ground_truth(gs_prev):
             monitor.on_support_margin(t, sim.ground_truth().support_margin)
