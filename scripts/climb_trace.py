@@ -34,9 +34,10 @@ def line(k: int, sim, obs, gs) -> str:
     where = "" if gs is None else (f"s{gs.step_count} ph{gs.phase} i{gs.setpoint_index:3d}"
                                    f"{' H' if gs.holding else '  '}")
     f = gt.contact_forces
+    mm = [f'{1000 * c:4.1f}' for c in clear]
     return (f"k{k:6d} t{obs.t:8.2f} {where:16s} g[{' '.join(f'{x:5.1f}' for x in obs.gauges)}] "
             f"F L[{f[0]:5.1f} {f[1]:5.1f} {f[2]:5.1f}] R[{f[3]:5.1f} {f[4]:5.1f} {f[5]:5.1f}] "
-            f"h L[{' '.join(f'{1000 * c:4.1f}' for c in clear[:3])}] R[{' '.join(f'{1000 * c:4.1f}' for c in clear[3:])}] "
+            f"h L[{' '.join(mm[:3])}] R[{' '.join(mm[3:])}] "
             f"m {1000 * gt.support_margin:6.1f} roll {math.degrees(gt.torso_roll):6.2f} "
             f"pitch {math.degrees(gt.torso_pitch):6.2f} cog({gt.cog_x_slope:.3f},{gt.cog_y:+.3f}) "
             f"Lx[{along[0, 0]:.3f} {along[1, 0]:.3f}] Rx[{along[3, 0]:.3f} {along[4, 0]:.3f}]")
