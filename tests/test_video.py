@@ -11,9 +11,11 @@ class FakeSim:
 
     def __init__(self):
         self.renders = 0
+        self.views = []
 
-    def render(self, width, height):
+    def render(self, width, height, **view):
         self.renders += 1
+        self.views.append(view)
         return np.full((height, width, 3), 10 * self.renders, dtype=np.uint8)
 
 
@@ -29,6 +31,18 @@ def test_frames_every_n_ticks_into_a_gif(tmp_path):
         # 25 ticks of 28 ms = 0.7 s of sim time per frame, shown at 4x real time: 175 ms
         assert im.info["duration"] in (170, 180)     # GIF stores centiseconds
     assert not list(tmp_path.glob("*.tmp*"))     # written atomically
+    # the default view: from the robot's right side, the slope in profile
+    assert sim.views[0] == {"azimuth": 90.0, "elevation": -8.0, "distance": 1.7}
+
+
+def test_view_from_the_sim_node_parameters(tmp_path):
+    from sd2_common.params import resolve
+    from sd2_sim.config import SIM_SPECS
+    p = resolve(SIM_SPECS, {"video_path": str(tmp_path / "v.gif"), "video_width": 48, "video_height": 30,
+                            "video_azimuth": 145.0}, "sim_node")
+    rec, sim = FrameRecorder.from_params(p, 0.028), FakeSim()
+    rec.on_tick(0, sim)
+    assert (rec.width, rec.height) == (48, 30) and sim.views[0]["azimuth"] == 145.0
 
 
 def test_no_path_renders_nothing(tmp_path):

@@ -67,7 +67,7 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     setup = sim_setup(params.get("sim_node"), q0_default=walker.current_gait.pps[0])
     sim = Simulator(setup.robot, seed=setup.seed)
     obs = sim.reset(setup.terrain, setup.q0, setup.x0, seed=setup.seed)
-    video = FrameRecorder(setup.params["video_path"], setup.params["video_every"], setup.robot.control_period)
+    video = FrameRecorder.from_params(setup.params, setup.robot.control_period)
     pi_p, pi, _ = pi_from_params(params.get("pi_controller"))
     au_p, driver = au_from_params(params.get("adaptive_unit"))
     dt = float(pi_p["control_period"])

@@ -30,6 +30,12 @@ SIM_SPECS: dict[str, ParamSpec] = {
     "marker_every": (10, "publish /robot_markers every N ticks (0: never)", (0, 100000)),
     "video_path": ("", "write a rendered GIF of the run here at shutdown (empty: no rendering)", None),
     "video_every": (25, "ticks between video frames", (1, 100000)),
+    "video_width": (640, "px, video frame width", (16, 1280)),
+    "video_height": (360, "px, video frame height", (16, 960)),
+    "video_azimuth": (90.0, "deg, camera azimuth (90: from the robot's right side, the slope in profile)",
+                      (-360.0, 360.0)),
+    "video_elevation": (-8.0, "deg, camera elevation (negative: from above)", (-90.0, 90.0)),
+    "video_distance": (1.7, "m, camera distance from the robot's COG", (0.2, 20.0)),
     "command_timeout": (0.5, "paced mode: s of wall time without commands before commanding zero", (0.001, 60.0)),
 }
 

@@ -76,7 +76,7 @@ class SimNode(Node):
         self.pub_gt = self.create_publisher(GroundTruth, topics.GROUND_TRUTH, LOCKSTEP_QOS)
         self.marker_every = p["marker_every"]
         self.pub_markers = self.create_publisher(MarkerArray, topics.ROBOT_MARKERS, LOCKSTEP_QOS)
-        self.video = FrameRecorder(p["video_path"], p["video_every"], self.setup.robot.control_period)
+        self.video = FrameRecorder.from_params(p, self.setup.robot.control_period)
         self.create_subscription(JointCommand, topics.JOINT_COMMANDS, self.on_command, LOCKSTEP_QOS)
         self.create_service(Trigger, "~/start", self.on_start)
         self.create_service(SetTerrain, "~/set_terrain", self.on_set_terrain)

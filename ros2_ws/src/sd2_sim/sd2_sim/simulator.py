@@ -79,6 +79,9 @@ class PostureKinematics:
     torso_up: "np.ndarray | None" = None   # (3,) world, the torso's z axis
 
 
+SLOPE_TINT = np.array([1.0, 0.78, 0.5, 1.0])   # rgba of the slope's ground box (the level one: the grid's)
+
+
 def _convex_hull(points: np.ndarray) -> np.ndarray:
     """Counter-clockwise 2D hull (monotone chain); collinear points dropped."""
     pts = sorted(set(map(tuple, np.round(points, 12))))
@@ -193,7 +196,9 @@ class Simulator:
             pos, quat, enabled = terrain.geoms()[name]
             m.geom_pos[gid], m.geom_quat[gid] = pos, quat
             m.geom_contype[gid], m.geom_conaffinity[gid] = (2, 1) if enabled else (0, 0)
-            m.geom_rgba[gid] = self._ground_rgba if enabled else (0, 0, 0, 0)
+            # the slope tinted warm so that an edge and a few degrees show in a video
+            rgba = self._ground_rgba if name == "ground_level" else SLOPE_TINT
+            m.geom_rgba[gid] = rgba if enabled else (0, 0, 0, 0)
         self.terrain = terrain
         mujoco.mj_forward(m, self.data)
 

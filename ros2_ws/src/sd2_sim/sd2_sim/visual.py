@@ -68,17 +68,25 @@ class FrameRecorder:
     empty path records nothing and costs nothing.
     """
 
-    def __init__(self, path: str, every: int, control_period: float, width: int = 320, height: int = 240) -> None:
+    def __init__(self, path: str, every: int, control_period: float, width: int = 640, height: int = 360,
+                 azimuth: float = 90.0, elevation: float = -8.0, distance: float = 1.7) -> None:
         if every < 1:
             raise ValueError(f"video_every must be >= 1, got {every}")
         self.path, self.every, self.period = path, int(every), float(control_period)
         self.width, self.height = int(width), int(height)
+        self.view = {"azimuth": float(azimuth), "elevation": float(elevation), "distance": float(distance)}
         self.frames: list[np.ndarray] = []
+
+    @classmethod
+    def from_params(cls, p, control_period: float) -> "FrameRecorder":
+        """Build it from the sim node's video_* parameters (sd2_sim.config)."""
+        return cls(p["video_path"], p["video_every"], control_period, p["video_width"], p["video_height"],
+                   p["video_azimuth"], p["video_elevation"], p["video_distance"])
 
     def on_tick(self, tick: int, sim) -> None:
         """Render `sim` (an sd2_sim Simulator) if this tick is a frame's."""
         if self.path and tick % self.every == 0:
-            self.frames.append(sim.render(self.width, self.height))
+            self.frames.append(sim.render(self.width, self.height, **self.view))
 
     def close(self) -> int:
         """Write the GIF (4x real time, at most 25 fps); return the number of frames written."""
