@@ -86,21 +86,24 @@ def test_static_window_rule_caps_at_max_training_steps_not_converged():
     assert not d.converged and not res[-1].round_converged and d.first_within_eps_step == 1
 
 
-def test_convergence_rule_is_the_sensor_units():
-    # sensor_unit.SensorUnit._converged and driver.ConvergenceRule give the same verdicts on the same steps
+def test_the_sensor_unit_judges_a_climb_round_with_the_convergence_rule():
+    # one piece of code: SensorUnit._converged is driver.ConvergenceRule's verdict on the same steps
     from types import SimpleNamespace
-    from collections import deque
     from sd2_learning.driver import ConvergenceRule
     from sd2_learning.sensor_unit import SensorUnit
     rng = np.random.default_rng(3)
     errors = list(rng.normal(0.0, 1.5, 200) + np.linspace(6.0, 0.0, 200))
+    first = {}
     for rule in ("window", "paper"):
         cr = ConvergenceRule(rule, 10, 1.0)
-        su = SimpleNamespace(config=SimpleNamespace(su_converge_rule=rule), _errors=deque(maxlen=10),
-                             au=SimpleNamespace(params=SimpleNamespace(eps_n=1.0)))
+        su = SensorUnit(SimpleNamespace(params=SimpleNamespace(eps_n=1.0)),
+                        DriverConfig(mode="climb", su_converge_rule=rule, su_converge_window=10),
+                        [1.0] * 8, [0.0] * 8, ["none"] * 8)
         a = [cr.update(e, abs(e) < 1.0) for e in errors]
-        b = [SensorUnit._converged(su, SimpleNamespace(df_error=e, converged=abs(e) < 1.0)) for e in errors]
+        b = [su._converged(SimpleNamespace(df_error=e, converged=abs(e) < 1.0)) for e in errors]
         assert a == b and any(a)
+        first[rule] = a.index(True)
+    assert first["paper"] < first["window"]      # one lucky reading ends the paper's round early
 
 
 def test_pseudo_dynamic_first_half_only_and_which_neurons():

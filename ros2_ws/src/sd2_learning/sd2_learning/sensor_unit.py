@@ -32,7 +32,6 @@ position. Units: forces N, X/L in foot lengths.
 from __future__ import annotations
 
 import math
-from collections import deque
 from dataclasses import dataclass
 from typing import Optional, Sequence
 
@@ -41,7 +40,7 @@ import numpy as np
 from sd2_control.cog import cog_x_over_l_pp, force_difference, pp_to_phase
 
 from .adaptive_unit import AdaptiveUnit
-from .driver import (REQUEST_HOLD, REQUEST_RELEASE, DriverConfig, GaitPosition, TickResult,
+from .driver import (REQUEST_HOLD, REQUEST_RELEASE, ConvergenceRule, DriverConfig, GaitPosition, TickResult,
                      disabled_neurons)
 
 WALK, HOLD_ASKED, TRAIN, RELEASE_ASKED = "walk", "hold_asked", "train", "release_asked"
@@ -90,7 +89,7 @@ class SensorUnit:
         self._xl: list[float] = []
         self._held = 0
         self._dfs: list[float] = []
-        self._errors: deque[float] = deque(maxlen=int(config.su_converge_window))
+        self._rule = ConvergenceRule(config.su_converge_rule, config.su_converge_window, au.params.eps_n)
         self.round_steps = 0
         self.checks: list[PPCheck] = []
         self.rounds: list[dict] = []      # {round, pp, training_steps, converged}
@@ -112,7 +111,7 @@ class SensorUnit:
             if g.holding and g.pp == self.pp:
                 self.state, self._held = TRAIN, 0
                 self._dfs.clear()
-                self._errors.clear()
+                self._rule.reset()
                 self.round_steps = 0
                 return self._train(gauges, g)
             self.rejected_requests += 1      # the memory walked on: check again next time
@@ -260,7 +259,7 @@ class SensorUnit:
                 if off:
                     self.state, self._held = TRAIN, 0
                     self._dfs.clear()
-                    self._errors.clear()
+                    self._rule.reset()
                     self.round_steps = 0
                     return TickResult(None)
             self.state = RELEASE_ASKED
@@ -274,12 +273,7 @@ class SensorUnit:
         return TickResult(None, self.pp, "static", delta=delta)
 
     def _converged(self, dec) -> bool:
-        c = self.config
-        if c.su_converge_rule == "paper":
-            return bool(dec.converged)
-        self._errors.append(dec.df_error)
-        return (len(self._errors) == self._errors.maxlen
-                and abs(float(np.mean(self._errors))) < self.au.params.eps_n)
+        return self._rule.update(dec.df_error, dec.converged)
 
     def _train(self, gauges: Sequence[float], g: GaitPosition) -> TickResult:
         c = self.config
