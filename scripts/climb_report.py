@@ -3,6 +3,7 @@
 
     python scripts/climb_report.py runs/sweep_climb                       # table to stdout
     python scripts/climb_report.py runs/sweep_climb --figures docs/figures
+    python scripts/climb_report.py runs/sweep_climb --reclimb runs/reclimb   # second climbs, neurons carried
 
 Reads OUT/runs/<cell>/summary.json only. Per slope: climbed (no fall and the
 asked steps done), falls (with the step they happened in), training steps
@@ -102,17 +103,42 @@ def figures(rows: list[dict], out: Path, steps: int) -> list[Path]:
     return made
 
 
+def reclimb_table(first: list[dict], second: list[dict], steps: int) -> str:
+    """Re-climbing: per cell, the first climb's training steps against the second's (its neurons carried)."""
+    by_cell = {s["_cell"]: s for s in first}
+    lines = ["| cell | first climb: climbed, training steps | re-climb: climbed, training steps |",
+             "|---|---|---|"]
+    tot1 = tot2 = 0
+    for s2 in sorted(second, key=lambda s: s["_cell"]):
+        s1 = by_cell.get(s2["_cell"])
+        if s1 is None:
+            continue
+        n1, n2 = (sum(r["training_steps"] for r in s.get("rounds", [])) for s in (s1, s2))
+        lines.append(f"| {s2['_cell']} | {'yes' if climbed(s1, steps) else 'no'}, {n1} | "
+                     f"{'yes' if climbed(s2, steps) else 'no'}, {n2} |")
+        tot1, tot2 = tot1 + n1, tot2 + n2
+    ratio = f"{tot2 / tot1:.2f}" if tot1 else "-"
+    lines.append(f"\ntotal training steps: first {tot1}, re-climb {tot2} (ratio {ratio}; every cell counted, "
+                 "falls included)")
+    return "\n".join(lines)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("sweep", type=Path)
     ap.add_argument("--steps", type=int, default=8)
     ap.add_argument("--figures", type=Path, default=None)
+    ap.add_argument("--reclimb", type=Path, default=None,
+                    help="a folder of second climbs (runs/<cell>/summary.json, started from the first's neurons)")
     a = ap.parse_args(argv)
     rows = load(a.sweep)
     if not rows:
         print(f"no summary.json under {a.sweep}/runs", file=sys.stderr)
         return 1
     print(table(rows, a.steps))
+    if a.reclimb:
+        print()
+        print(reclimb_table(rows, load(a.reclimb), a.steps))
     if a.figures:
         a.figures.mkdir(parents=True, exist_ok=True)
         for p in figures(rows, a.figures, a.steps):

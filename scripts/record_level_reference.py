@@ -12,8 +12,8 @@ last 5 setpoints of the phase, as the sensor unit reads it) and the largest
 ground-truth support margin over the same window (monitor.py says why), drops step 0 (the start
 from rest), and stores the mean X/L and the smallest margin over seeds and steps into the gait
 file as `x_over_l_level` and `support_margin_level_m` (appended; the rest of the
-file, written by scripts/design_gait.py, is left byte for byte). Re-run it
-after design_gait.py. The spread printed (and written to
+file, written by `python -m sd2_bringup.gait_design`, is left byte for byte). Re-run it
+after the gait design. The spread printed (and written to
 docs/figures/level_reference.yaml) is what su_tolerance_xl is set from
 (docs/climb.md).
 """
