@@ -7,6 +7,7 @@ command, as `control_period / timestep` MuJoCo steps done inside C.
 """
 from __future__ import annotations
 
+import copy
 import math
 import os
 from dataclasses import dataclass
@@ -18,7 +19,7 @@ from sd2_common.arrays import checked_array  # noqa: E402
 from sd2_common.robot import JOINT_NAMES, N_JOINTS  # noqa: E402
 
 from .robot_params import CONTACT_NAMES, RobotParams, mjcf  # noqa: E402
-from .sensors import Potentiometers, StrainGauges  # noqa: E402
+from .sensors import Potentiometers, SensorPair, StrainGauges  # noqa: E402
 from .terrain import Terrain  # noqa: E402
 
 STANCES = ("auto", "left", "right")
@@ -130,13 +131,30 @@ def _rot_y(angle: float) -> np.ndarray:
     return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
 
 
+_COMPILED: dict[str, mujoco.MjModel] = {}    # MJCF text -> its compiled model, per process
+
+
+def _compiled_model(xml: str) -> mujoco.MjModel:
+    """Return a new copy (mj_copyModel) of the model compiled from `xml`, compiling it once per process.
+
+    A batch sweep builds a Simulator per episode: compiling took 10 ms, a copy 1 ms. The copy is
+    the compiler's output value for value; each Simulator changes its own (the ground geoms).
+    """
+    base = _COMPILED.get(xml)
+    if base is None:
+        if len(_COMPILED) >= 8:     # a sweep over robot parameters: keep the last few
+            _COMPILED.pop(next(iter(_COMPILED)))
+        base = _COMPILED[xml] = mujoco.MjModel.from_xml_string(xml)
+    return copy.copy(base)
+
+
 class Simulator:
     """SD-2 in MuJoCo. Commands are volts (default) or N m (torque mode)."""
 
     def __init__(self, params: RobotParams | None = None, seed: int = 0) -> None:
         self.params = params or RobotParams()
         p = self.params
-        self.model = mujoco.MjModel.from_xml_string(mjcf(p))
+        self.model = _compiled_model(mjcf(p))
         self.data = mujoco.MjData(self.model)
         self._kin = mujoco.MjData(self.model)   # scratch data for com_and_feet
         m = self.model
@@ -155,11 +173,15 @@ class Simulator:
             m.geom_sameframe[gid] = 0  # body" and would ignore the new geom_quat
         self._pots = Potentiometers(p.pot_noise_std, p.pot_resolution)
         self._gauges = StrainGauges(p.gauge_bias, p.gauge_noise_std, p.gauge_resolution)
+        self._sensors = SensorPair(self._pots, self._gauges)
         self._rng = np.random.Generator(np.random.PCG64(seed))
         self._renderer: mujoco.Renderer | None = None
         self._fell, self._fall_reason = False, ""
         self._forces = np.zeros(6)
-        self._gauge_slots = np.array([0, 1, 3, 4])    # contact spheres under the toe/heel gauges
+        self._forces_l = [0.0] * 6                     # the same, as Python floats
+        self._f6 = np.zeros(6)                         # mj_contactForce's output
+        self._substeps_of, self._substeps = None, 0    # step(): params.substeps, for this params
+        self._normals: dict[float, np.ndarray] = {}    # _torso_tilt: slope angle -> surface normal
         self.terrain = Terrain.level()
         self.reset(Terrain.level())
 
@@ -282,7 +304,10 @@ class Simulator:
         """
         cmd = self._check_vec(command, "command")
         self.data.ctrl[self._act] = cmd
-        mujoco.mj_step(self.model, self.data, nstep=self.params.substeps)
+        p = self.params
+        if p is not self._substeps_of:      # RobotParams is frozen: its substeps once per params
+            self._substeps_of, self._substeps = p, p.substeps
+        mujoco.mj_step(self.model, self.data, nstep=self._substeps)
         # mj_step leaves derived quantities (contacts, forces, poses) one substep
         # behind qpos; recompute them so the observation is consistent.
         mujoco.mj_forward(self.model, self.data)
@@ -291,19 +316,20 @@ class Simulator:
     def _update_contacts(self) -> None:
         """Update the true normal force per contact sphere and the non-foot ground-contact check."""
         m, d = self.model, self.data
-        forces = np.zeros(6)
-        f6 = np.zeros(6)
+        forces = [0.0] * 6    # Python floats: the same float64 sums, in the same order, as an array's
+        f6 = self._f6
         bad = ""
         con = d.contact       # one view of the contact arrays, not one per access
         slot, ground = self._slot, self._ground
-        for i, (g1, g2) in enumerate(zip(con.geom1.tolist(), con.geom2.tolist())):
+        for i, (g1, g2) in enumerate(con.geom.tolist()):     # (ncon, 2): geom1, geom2 of each contact
             mujoco.mj_contactForce(m, d, i, f6)
             for g, other in ((g1, g2), (g2, g1)):
                 if g in slot:
-                    forces[slot[g]] += f6[0]
+                    forces[slot[g]] += float(f6[0])
                 elif other in ground and g not in ground and not bad:
                     bad = f"ground contact with {mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or g}"
-        self._forces = forces
+        self._forces_l = forces
+        self._forces = np.array(forces)
         if not self._fell:
             tilt = self._torso_tilt()
             if bad:
@@ -314,31 +340,38 @@ class Simulator:
 
     def _torso_tilt(self) -> float:
         z_axis = self.data.xmat[self._torso].reshape(3, 3)[:, 2]
-        normal = self.terrain.normal_at_x(float(self.data.subtree_com[self._torso][0]))
+        # terrain.normal_at_x(x), one array per slope angle (the same values, made once)
+        th = self.terrain.slope_at_x(float(self.data.subtree_com[self._torso][0]))
+        normal = self._normals.get(th)
+        if normal is None:
+            normal = self._normals[th] = Terrain._normal(th)
         return math.acos(min(max(float(np.dot(z_axis, normal)), -1.0), 1.0))
 
     def _observe(self) -> Observation:
         self._update_contacts()
         d = self.data
-        q = self._pots.measure(d.qpos[self._qadr], self._rng)
-        gauges = self._gauges.measure(self._gauge_loads(), self._rng)
-        return Observation(t=float(d.time), q=q, qd=d.qvel[self._dadr].copy(),
-                           effort=d.actuator_force[self._act].copy(), gauges=gauges,
-                           fell=self._fell, fall_reason=self._fall_reason)
+        q, gauges = self._sensors.measure(d.qpos[self._qadr], self._gauge_loads(), self._rng)
+        # index arrays: copies already. Filled in without the frozen dataclass's __init__ (its
+        # object.__setattr__ per field cost 3 of this tick's few microseconds); the same fields.
+        o = object.__new__(Observation)
+        o.__dict__.update(t=float(d.time), q=q, qd=d.qvel[self._dadr], effort=d.actuator_force[self._act],
+                          gauges=gauges, fell=self._fell, fall_reason=self._fall_reason)
+        return o
 
-    def _gauge_loads(self) -> np.ndarray:
-        """Return the loads the toe and heel gauges carry, N [lt, lh, rt, rh].
+    def _gauge_loads(self) -> list[float]:
+        """Return the loads the toe and heel gauges carry, N [lt, lh, rt, rh] (Python floats).
 
         The third point's load reaches the gauges through the foot plate by the
         lever rule (third_point_sensed) or not at all.
         """
-        f = self._forces[self._gauge_slots].copy()
+        # In Python floats, the operations of f = forces[[0, 1, 3, 4]]; f[[0, 2]] += a * forces[[2, 5]];
+        # f[[1, 3]] += (1 - a) * forces[[2, 5]] one by one (the same float64 results).
+        lt, lh, lthird, rt, rh, rthird = self._forces_l
         if self.params.third_point_sensed:
             a = 0.5 - self.params.third_point_back       # the third point's place from the heel, in L
-            third = self._forces[[2, 5]]
-            f[[0, 2]] += a * third
-            f[[1, 3]] += (1.0 - a) * third
-        return f
+            b = 1.0 - a
+            return [lt + a * lthird, lh + b * lthird, rt + a * rthird, rh + b * rthird]
+        return [lt, lh, rt, rh]
 
     # ---- ground truth
     def _polygon(self, along: np.ndarray, cog2: np.ndarray, use: np.ndarray) -> tuple[np.ndarray, float]:
