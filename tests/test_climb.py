@@ -195,17 +195,19 @@ def test_hold_on_request_only_right_after_the_pp_and_release_walks_on():
 
 def test_prior_correction_hips_as_is_ankles_while_their_foot_stays_down():
     c = np.array([0.1, 0.0, 0.2, 0.0, 0.1, 0.0, 0.3, 0.0])    # hips 0.1, left ankle 0.2, right 0.3
-    # PP2 (left stance, right foot in the air) -> PP2: the left ankle kept, the swing ankle never
-    assert prior_correction(c, 2, 2).tolist() == [0.1, 0, 0.2, 0, 0.1, 0, 0, 0]
-    # PP2 -> PP3, PP4, PP5: the left foot stays down until it swings in phase 6
+    # PP2 (left stance, right foot in the air) -> PP2: the left ankle kept; the swing ankle takes the
+    # stance ankle's change (its sole parallel to the stance sole), not its own
+    assert prior_correction(c, 2, 2).tolist() == [0.1, 0, 0.2, 0, 0.1, 0, 0.2, 0]
+    assert prior_correction(c, 2, 2, parallel_swing_sole=False).tolist() == [0.1, 0, 0.2, 0, 0.1, 0, 0, 0]
+    # PP2 -> PP3, PP4, PP5: the left foot stays down until it swings in phase 6; the right lands parallel
     for dst in (3, 4, 5):
-        assert prior_correction(c, 2, dst).tolist() == [0.1, 0, 0.2, 0, 0.1, 0, 0, 0]
+        assert prior_correction(c, 2, dst).tolist() == [0.1, 0, 0.2, 0, 0.1, 0, 0.2, 0]
     # PP2 -> PP6 (right stance, the mirrored PP): the left ankle's change goes to the right ankle
     assert prior_correction(c, 2, 6).tolist() == [0.1, 0, 0, 0, 0.1, 0, 0.2, 0]
     # PP3 (the right foot has just landed) -> PP4 .. PP1: the right foot stays down until phase 2
     for dst in (4, 5, 6, 7, 0, 1):
         assert prior_correction(c, 3, dst)[6] == 0.3
-    assert prior_correction(c, 3, 2)[6] == 0.0
+    assert prior_correction(c, 3, 2)[6] == 0.0        # neither foot stays down from PP3 to PP2
     # PP7 (the left foot has landed) -> PP0: both feet down in phase 8
     assert prior_correction(c, 7, 0).tolist() == c.tolist()
 

@@ -47,6 +47,8 @@ GAIT_SPECS: dict[str, ParamSpec] = {
     "hold_from_start": (False, "hold hold_pp from the first setpoint (start the robot in that posture)", None),
     "untrained_prior": (True, "climb: a PP not yet trained starts from the last trained PP's correction "
                         "(gait.prior_correction, docs/climb.md)", None),
+    "parallel_swing_sole": (True, "climb's prior: a foot that swings takes the ankle-pitch change of the foot that "
+                            "stays down, so its sole stays parallel to the stance sole (gait.prior_correction)", None),
     "pd_store": ("pp", "pseudo-dynamic: 'pp' (paper: the phase's offset into PP k) or 'hold_blend' "
                  "(the hip pair's part into a correction held over the first half of phase k, blended into "
                  "the next over the second; gait.GaitWalker.advance)", None),
@@ -114,5 +116,5 @@ def gait_from_params(values: Mapping[str, Any] | None) -> tuple[dict, GaitWalker
         library.store_learned_from(GaitLibrary.load(lf))
     gait = None if math.isnan(p["slope_deg"]) else library.nearest(p["slope_deg"])
     config = WalkerConfig(p["hold_pp"], p["hold_after_steps"], p["hold_from_start"], p["untrained_prior"],
-                          p["pd_store"])
+                          p["pd_store"], p["parallel_swing_sole"])
     return p, GaitWalker(library, config, gait)

@@ -96,7 +96,8 @@ def foot_down_until(swing_leg: Sequence[str], foot: str, src_pp: int, dst_pp: in
 
 
 def prior_correction(correction: ArrayLike, src_pp: int, dst_pp: int,
-                     swing_leg: Sequence[str] = DEFAULT_SWING_LEG) -> np.ndarray:
+                     swing_leg: Sequence[str] = DEFAULT_SWING_LEG,
+                     parallel_swing_sole: bool = True) -> np.ndarray:
     """Return the correction an untrained PP ``dst_pp`` starts from.
 
     Given the one learned at ``src_pp`` (rad, (8,)):
@@ -108,7 +109,14 @@ def prior_correction(correction: ArrayLike, src_pp: int, dst_pp: int,
       touch-down reflex's and the stance ankle's changes);
     - at a mirrored single-support PP (PP2 <-> PP6) the stance ankle's change
       onto the other stance ankle;
-    - nothing else (a foot that swung in between starts from its level angle).
+    - a foot that swung in between: the ankle pitch of the foot that stayed
+      down (parallel_swing_sole; both hips share the hip pair's change, so the
+      swing sole stays parallel to the stance sole, as on level ground, and
+      lands flat on the surface the stance foot stands on; at its level angle
+      the toe of a swing foot over a rising slope hangs lower by L tan(slope):
+      +7 deg, step 3, the toe dragged on the slope in phase 6 and the robot
+      fell, docs/climb.md);
+    - nothing else.
     """
     c = _vector(correction, (N_JOINTS,), "correction")
     out = np.zeros(N_JOINTS)
@@ -119,6 +127,11 @@ def prior_correction(correction: ArrayLike, src_pp: int, dst_pp: int,
     a, b = stance_ankle(swing_leg, src_pp), stance_ankle(swing_leg, dst_pp)
     if a is not None and b is not None and a != b:
         out[b] = c[a]
+    if parallel_swing_sole:
+        down = {f: foot_down_until(swing_leg, f, src_pp, dst_pp) for f in ANKLE_PITCH}
+        for foot, other in (("left", "right"), ("right", "left")):
+            if not down[foot] and down[other]:
+                out[ANKLE_PITCH[foot]] = out[ANKLE_PITCH[other]]
     return out
 
 
@@ -304,6 +317,7 @@ class WalkerConfig:
     # 'hold_blend': the hip pair's part into a correction C_k held in full over the first half of
     # phase k next round and blended linearly into C_{k+1} over the second half (ankles as 'pp').
     pd_store: str = "pp"
+    parallel_swing_sole: bool = True  # climb's prior: the swing ankle takes the stance ankle's change
 
     def __post_init__(self) -> None:
         if self.pd_store not in PD_STORES:
@@ -671,7 +685,7 @@ class GaitWalker:
             return
         src = self._last_trained
         self._current.pps[pp] = self._base[pp] + prior_correction(
-            self.correction(src), src, pp, self._current.swing_leg)
+            self.correction(src), src, pp, self._current.swing_leg, self.config.parallel_swing_sole)
 
     def apply_correction(self, pp: int, delta: ArrayLike, mode: str = "static") -> bool:
         """Add an adaptive-unit joint change ``delta`` (8,) rad to PP ``pp``.
