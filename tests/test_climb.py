@@ -195,13 +195,14 @@ def test_hold_on_request_only_right_after_the_pp_and_release_walks_on():
 
 def test_prior_correction_hips_as_is_ankles_while_their_foot_stays_down():
     c = np.array([0.1, 0.0, 0.2, 0.0, 0.1, 0.0, 0.3, 0.0])    # hips 0.1, left ankle 0.2, right 0.3
-    # PP2 (left stance, right foot in the air) -> PP2: the left ankle kept; the swing ankle takes the
-    # stance ankle's change (its sole parallel to the stance sole), not its own
-    assert prior_correction(c, 2, 2).tolist() == [0.1, 0, 0.2, 0, 0.1, 0, 0.2, 0]
-    assert prior_correction(c, 2, 2, parallel_swing_sole=False).tolist() == [0.1, 0, 0.2, 0, 0.1, 0, 0, 0]
-    # PP2 -> PP3, PP4, PP5: the left foot stays down until it swings in phase 6; the right lands parallel
+    # PP2 (left stance, right foot in the air) -> PP2: the left ankle kept, the swing ankle at its level angle;
+    # with parallel_swing_sole the swing ankle takes the stance ankle's change (sole parallel to the stance sole)
+    assert prior_correction(c, 2, 2).tolist() == [0.1, 0, 0.2, 0, 0.1, 0, 0, 0]
+    assert prior_correction(c, 2, 2, parallel_swing_sole=True).tolist() == [0.1, 0, 0.2, 0, 0.1, 0, 0.2, 0]
+    # PP2 -> PP3, PP4, PP5: the left foot stays down until it swings in phase 6
     for dst in (3, 4, 5):
-        assert prior_correction(c, 2, dst).tolist() == [0.1, 0, 0.2, 0, 0.1, 0, 0.2, 0]
+        assert prior_correction(c, 2, dst).tolist() == [0.1, 0, 0.2, 0, 0.1, 0, 0, 0]
+        assert prior_correction(c, 2, dst, parallel_swing_sole=True)[6] == 0.2     # the right lands parallel
     # PP2 -> PP6 (right stance, the mirrored PP): the left ankle's change goes to the right ankle
     assert prior_correction(c, 2, 6).tolist() == [0.1, 0, 0, 0, 0.1, 0, 0.2, 0]
     # PP3 (the right foot has just landed) -> PP4 .. PP1: the right foot stays down until phase 2

@@ -47,8 +47,9 @@ GAIT_SPECS: dict[str, ParamSpec] = {
     "hold_from_start": (False, "hold hold_pp from the first setpoint (start the robot in that posture)", None),
     "untrained_prior": (True, "climb: a PP not yet trained starts from the last trained PP's correction "
                         "(gait.prior_correction, docs/climb.md)", None),
-    "parallel_swing_sole": (True, "climb's prior: a foot that swings takes the ankle-pitch change of the foot that "
-                            "stays down, so its sole stays parallel to the stance sole (gait.prior_correction)", None),
+    "parallel_swing_sole": (False, "climb's prior: a foot that swings takes the ankle-pitch change of the foot that "
+                            "stays down, so its sole stays parallel to the stance sole (gait.prior_correction; off: "
+                            "measured worse over 10 seeds, docs/climb.md)", None),
     "pd_store": ("pp", "pseudo-dynamic: 'pp' (paper: the phase's offset into PP k) or 'hold_blend' "
                  "(the hip pair's part into a correction held over the first half of phase k, blended into "
                  "the next over the second; gait.GaitWalker.advance)", None),

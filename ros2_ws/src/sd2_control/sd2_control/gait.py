@@ -97,7 +97,7 @@ def foot_down_until(swing_leg: Sequence[str], foot: str, src_pp: int, dst_pp: in
 
 def prior_correction(correction: ArrayLike, src_pp: int, dst_pp: int,
                      swing_leg: Sequence[str] = DEFAULT_SWING_LEG,
-                     parallel_swing_sole: bool = True) -> np.ndarray:
+                     parallel_swing_sole: bool = False) -> np.ndarray:
     """Return the correction an untrained PP ``dst_pp`` starts from.
 
     Given the one learned at ``src_pp`` (rad, (8,)):
@@ -109,14 +109,16 @@ def prior_correction(correction: ArrayLike, src_pp: int, dst_pp: int,
       touch-down reflex's and the stance ankle's changes);
     - at a mirrored single-support PP (PP2 <-> PP6) the stance ankle's change
       onto the other stance ankle;
-    - a foot that swung in between: the ankle pitch of the foot that stayed
-      down (parallel_swing_sole; both hips share the hip pair's change, so the
+    - with parallel_swing_sole (off by default: measured worse, docs/climb.md
+      "The swing sole"), a foot that swung in between: the ankle pitch of the
+      foot that stayed down (both hips share the hip pair's change, so the
       swing sole stays parallel to the stance sole, as on level ground, and
       lands flat on the surface the stance foot stands on; at its level angle
       the toe of a swing foot over a rising slope hangs lower by L tan(slope):
       +7 deg, step 3, the toe dragged on the slope in phase 6 and the robot
       fell, docs/climb.md);
-    - nothing else.
+    - nothing else (without parallel_swing_sole a foot that swung in between
+      starts from its level angle).
     """
     c = _vector(correction, (N_JOINTS,), "correction")
     out = np.zeros(N_JOINTS)
@@ -317,7 +319,8 @@ class WalkerConfig:
     # 'hold_blend': the hip pair's part into a correction C_k held in full over the first half of
     # phase k next round and blended linearly into C_{k+1} over the second half (ankles as 'pp').
     pd_store: str = "pp"
-    parallel_swing_sole: bool = True  # climb's prior: the swing ankle takes the stance ankle's change
+    parallel_swing_sole: bool = False  # climb's prior: the swing ankle takes the stance ankle's change (measured
+    #                                    worse over 10 seeds: docs/climb.md "The swing sole")
 
     def __post_init__(self) -> None:
         if self.pd_store not in PD_STORES:
