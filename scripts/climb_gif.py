@@ -6,7 +6,7 @@
 
 The climb runs through the batch runner (the same episode as `run_stack.py
 climb --backend batch`); frames are rendered with the sim node's video view
-(sd2_sim.visual.FrameRecorder) every --every ticks while the robot walks and
+(sd2_sim.visual.SIDE_VIEW) every --every ticks while the robot walks and
 every --every-held ticks while a PP is held for training, between complete
 steps --from-step and --to-step. Each frame carries a caption: step, phase,
 what the sensor unit is doing. Prints the run's result.
@@ -23,7 +23,7 @@ from PIL import Image, ImageDraw
 
 from sd2_bringup.batch import run_episode
 from sd2_bringup.scenarios import episodes, scenario_args
-from sd2_sim.visual import FrameRecorder, write_gif
+from sd2_sim.visual import SIDE_VIEW, write_gif
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -44,7 +44,6 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     run_dir = Path(tempfile.mkdtemp(prefix="sd2-gif-"))
     (ep,) = list(episodes(scenario_args("climb", slope=a.slope, seed=a.seed, steps=a.steps), run_dir))
-    rec = FrameRecorder("", 1, 0.028, a.width, a.height)   # its view; frames taken by hand below
     frames: list[np.ndarray] = []
 
     def observer(k, sim, obs, gs):
@@ -52,7 +51,7 @@ def main(argv=None) -> int:
             return
         if k % (a.every_held if gs.holding else a.every):
             return
-        img = Image.fromarray(sim.render(a.width, a.height, **rec.view))
+        img = Image.fromarray(sim.render(a.width, a.height, **SIDE_VIEW))
         what = "holding PP%d: learning" % gs.pp if gs.holding else "walking"
         ImageDraw.Draw(img).text((8, 6), f"{a.slope:+g} deg, never told   step {gs.step_count}  phase {gs.phase}"
                                          f"   {what}   t {obs.t:6.1f} s", fill=(255, 255, 255))

@@ -30,7 +30,7 @@ from sd2_bringup.scenarios import episodes, scenario_args
 
 def line(k: int, sim, obs, gs) -> str:
     gt = sim.ground_truth()
-    _, along, clear = sim._sphere_bottoms(sim.data)
+    along, clear = sim.contact_along(), sim.contact_clearance()
     where = "" if gs is None else (f"s{gs.step_count} ph{gs.phase} i{gs.setpoint_index:3d}"
                                    f"{' H' if gs.holding else '  '}")
     f = gt.contact_forces

@@ -123,14 +123,14 @@ def prior_correction(correction: ArrayLike, src_pp: int, dst_pp: int,
     c = _vector(correction, (N_JOINTS,), "correction")
     out = np.zeros(N_JOINTS)
     out[0], out[4] = c[0], c[4]
+    down = {foot: foot_down_until(swing_leg, foot, src_pp, dst_pp) for foot in ANKLE_PITCH}
     for foot, j in ANKLE_PITCH.items():
-        if foot_down_until(swing_leg, foot, src_pp, dst_pp):
+        if down[foot]:
             out[j] = c[j]
     a, b = stance_ankle(swing_leg, src_pp), stance_ankle(swing_leg, dst_pp)
     if a is not None and b is not None and a != b:
         out[b] = c[a]
     if parallel_swing_sole:
-        down = {f: foot_down_until(swing_leg, f, src_pp, dst_pp) for f in ANKLE_PITCH}
         for foot, other in (("left", "right"), ("right", "left")):
             if not down[foot] and down[other]:
                 out[ANKLE_PITCH[foot]] = out[ANKLE_PITCH[other]]

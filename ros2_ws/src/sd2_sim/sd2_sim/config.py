@@ -10,6 +10,7 @@ from sd2_common.params import ParamSpec, dataclass_specs, resolve, round_seed
 
 from .robot_params import RobotParams
 from .terrain import KINDS, MAX_SLOPE_DEG, Terrain
+from .visual import SIDE_VIEW, VIDEO_SIZE
 
 SIM_SPECS: dict[str, ParamSpec] = {
     **dataclass_specs(RobotParams, ranges={
@@ -30,12 +31,12 @@ SIM_SPECS: dict[str, ParamSpec] = {
     "marker_every": (10, "publish /robot_markers every N ticks (0: never)", (0, 100000)),
     "video_path": ("", "write a rendered GIF of the run here at shutdown (empty: no rendering)", None),
     "video_every": (25, "ticks between video frames", (1, 100000)),
-    "video_width": (640, "px, video frame width", (16, 1280)),
-    "video_height": (360, "px, video frame height", (16, 960)),
-    "video_azimuth": (90.0, "deg, camera azimuth (90: from the robot's right side, the slope in profile)",
-                      (-360.0, 360.0)),
-    "video_elevation": (-8.0, "deg, camera elevation (negative: from above)", (-90.0, 90.0)),
-    "video_distance": (1.7, "m, camera distance from the robot's COG", (0.2, 20.0)),
+    "video_width": (VIDEO_SIZE[0], "px, video frame width", (16, 1280)),
+    "video_height": (VIDEO_SIZE[1], "px, video frame height", (16, 960)),
+    "video_azimuth": (SIDE_VIEW["azimuth"], "deg, camera azimuth (90: from the robot's right side, the slope "
+                      "in profile)", (-360.0, 360.0)),
+    "video_elevation": (SIDE_VIEW["elevation"], "deg, camera elevation (negative: from above)", (-90.0, 90.0)),
+    "video_distance": (SIDE_VIEW["distance"], "m, camera distance from the robot's COG", (0.2, 20.0)),
     "command_timeout": (0.5, "paced mode: s of wall time without commands before commanding zero", (0.001, 60.0)),
 }
 

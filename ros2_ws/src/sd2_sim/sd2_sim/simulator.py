@@ -391,6 +391,10 @@ class Simulator:
         """Return (along, y) ground coordinates of the contact spheres' bottoms now, (6, 2), CONTACT_NAMES order."""
         return self._sphere_bottoms(self.data)[1]
 
+    def contact_clearance(self) -> np.ndarray:
+        """Return each contact sphere's bottom's height above the ground now, m, (6,), CONTACT_NAMES order."""
+        return self._sphere_bottoms(self.data)[2]
+
     def ground_truth(self) -> GroundTruth:
         d = self.data
         com = d.subtree_com[self._torso].copy()

@@ -60,6 +60,12 @@ def write_gif(frames: Sequence[np.ndarray], path: str, fps: float = 10.0) -> Non
     os.replace(tmp, path)
 
 
+# The default video: from the robot's right side, the slope in profile, the feet big enough to see
+# them land (the sim node's video_* parameter defaults, sd2_sim.config).
+VIDEO_SIZE = (640, 360)
+SIDE_VIEW = {"azimuth": 90.0, "elevation": -8.0, "distance": 1.7}
+
+
 class FrameRecorder:
     """Rendered frames of a run, one every `every` ticks, written as a GIF by close().
 
@@ -68,8 +74,9 @@ class FrameRecorder:
     empty path records nothing and costs nothing.
     """
 
-    def __init__(self, path: str, every: int, control_period: float, width: int = 640, height: int = 360,
-                 azimuth: float = 90.0, elevation: float = -8.0, distance: float = 1.7) -> None:
+    def __init__(self, path: str, every: int, control_period: float, width: int = VIDEO_SIZE[0],
+                 height: int = VIDEO_SIZE[1], azimuth: float = SIDE_VIEW["azimuth"],
+                 elevation: float = SIDE_VIEW["elevation"], distance: float = SIDE_VIEW["distance"]) -> None:
         if every < 1:
             raise ValueError(f"video_every must be >= 1, got {every}")
         self.path, self.every, self.period = path, int(every), float(control_period)
