@@ -87,7 +87,7 @@ def test_sensor_unit_trains_the_held_pp_with_the_right_neurons_then_releases():
     results = [su.on_tick(left_foot(DF_BAL[1] + 0.3), pos(1, N - 1, holding=True)) for _ in range(3)]
     assert [r.request for r in results] == [REQUEST_NONE, REQUEST_NONE, REQUEST_RELEASE]
     assert results[-1].round_over and results[-1].round_converged and results[-1].request_pp == 1
-    assert su.rounds == [{"round": 1, "pp": 1, "training_steps": 7, "converged": True}]
+    assert su.rounds == [{"round": 1, "pp": 1, "training_steps": 7, "converged": True, "recalled": False}]
     assert au.round == 2                                               # the next PP trains a new round
     # released: the walk goes on, single-support PP2 trains with the swing (right) ankle off
     assert su.on_tick(left_foot(0.0), pos(2, 0)).decision is None
@@ -118,7 +118,7 @@ def test_a_round_that_does_not_converge_is_released_after_max_training_steps():
         su.on_tick(left_foot(DF_BAL[1] + 30.0), pos(1, i))
     res = [su.on_tick(left_foot(DF_BAL[1] + 30.0), pos(1, N - 1, holding=True)) for _ in range(7)]
     assert res[-1].request == REQUEST_RELEASE and not res[-1].round_converged
-    assert su.rounds[0] == {"round": 1, "pp": 1, "training_steps": 5, "converged": False}
+    assert su.rounds[0] == {"round": 1, "pp": 1, "training_steps": 5, "converged": False, "recalled": False}
 
 
 def test_a_refused_hold_sends_the_sensor_unit_back_to_walking():
@@ -289,7 +289,7 @@ def test_monitor_climb_keys():
 
 
 # ------------------------------------------------------- the cores together
-def toy_climb(prior: bool, steps: int = 4, need: float = 0.05, seed: int = 5):
+def toy_climb(prior: bool, steps: int = 4, need: float = 0.05, seed: int = 5, memory=None, **kw):
     """Run gait memory + sensor unit + adaptive unit on a toy plant.
 
     Its gauges read df = df_bal(pp) + G (need - c), c the hip-pair plus
@@ -300,7 +300,9 @@ def toy_climb(prior: bool, steps: int = 4, need: float = 0.05, seed: int = 5):
     mem = GaitMemory(level, config=GaitMemoryConfig(untrained_prior=prior))
     seq = GaitSequencer(mem)
     au = AdaptiveUnit(AUParams(dq_deg=0.05), seed=seed)
-    su = SensorUnit(au, cfg(su_converge_window=3), REF, DF_BAL, SWING)
+    su = SensorUnit(au, cfg(su_converge_window=3, **kw), REF, DF_BAL, SWING)
+    if memory is not None:
+        su.load_memory(memory)
     G = 2000.0          # N/rad: X/L off by 0.5 at the start
     gs_prev, trained_in_step = None, []
     q = np.zeros(8)
@@ -317,8 +319,7 @@ def toy_climb(prior: bool, steps: int = 4, need: float = 0.05, seed: int = 5):
         if res is None:
             q, gs_prev = seq.tick()
         else:
-            q, gs_prev = seq.tick(res.correction_pp, res.decision.delta if res.decision is not None else None,
-                                  "static", res.request, res.request_pp)
+            q, gs_prev = seq.tick(res.correction_pp, res.correction_delta, "static", res.request, res.request_pp)
     return su, mem, trained_in_step
 
 
@@ -332,6 +333,40 @@ def test_toy_climb_learns_once_and_walks_on_with_the_learned_pps():
     assert len(last) == 8 and not any(c.off for c in last)
     assert all(abs(c.x_over_l - c.reference) < 0.08 for c in last)
     assert mem.correction(5)[0] == pytest.approx(mem.correction(1)[0])
+
+
+def test_a_re_climb_recalls_the_learned_pp_and_trains_only_to_confirm_it():
+    first, mem1, _ = toy_climb(prior=True)
+    assert [m["pp"] for m in first.learned] == [1]
+    lean = first.learned[0]["delta"][0]
+    assert lean == pytest.approx(mem1.correction(1)[0]) and lean > 0.04      # the lean the toy slope needs
+    # the same slope again, the first climb's learned gait recalled at the held PP
+    again, mem2, _ = toy_climb(prior=True, memory=first.learned)
+    assert [(r["pp"], r["recalled"], r["converged"]) for r in again.rounds] == [(1, True, True)]
+    assert again.rounds[0]["training_steps"] <= 3 + 2 < first.rounds[0]["training_steps"] / 10
+    assert mem2.correction(1)[0] == pytest.approx(lean, abs=3 * math.radians(0.05))
+    assert not any(c.off for c in again.checks if c.step == 3)
+    assert again.memory == [] and again.learned[0]["pp"] == 1
+    # without su_recall the memory is ignored: the first climb's rounds again
+    plain, _, _ = toy_climb(prior=True, memory=first.learned, su_recall=False)
+    assert [r["training_steps"] for r in plain.rounds] == [r["training_steps"] for r in first.rounds]
+
+
+def test_recall_memory_rejects_malformed_entries():
+    su = SensorUnit(Recorder(), cfg(), REF, DF_BAL, SWING)
+    for bad in ({"pp": 8, "delta": [0.0] * 8}, {"pp": 1, "delta": [0.0] * 7}, {"pp": 1, "delta": [math.nan] * 8}):
+        with pytest.raises(ValueError, match="climb_learned"):
+            su.load_memory([bad])
+
+
+def test_driver_save_carries_the_climb_learned_gait_to_neurons_in(tmp_path):
+    from sd2_learning.config import au_from_params
+    _, d = au_from_params({"mode": "climb"})
+    d.sensor_unit.learned = [{"pp": 3, "delta": [0.1, 0, 0, 0, 0.1, 0, 0, 0]}]
+    d.save(str(tmp_path / "n.json"))
+    _, d2 = au_from_params({"mode": "climb", "neurons_in": str(tmp_path / "n.json")})
+    assert d2.sensor_unit.memory == d.sensor_unit.learned
+    np.testing.assert_array_equal(d2.au.state_dict()["w"], d.au.state_dict()["w"])
 
 
 def test_toy_climb_without_the_prior_trains_every_pp():

@@ -145,7 +145,7 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     # What the nodes do when they stop: the adaptive unit writes its neurons,
     # the gait memory stores a learned gait under its slope.
     if driver.config.mode != "off" and au_p["neurons_out"]:
-        driver.au.save(au_p["neurons_out"])
+        driver.save(au_p["neurons_out"])
     store_learned_gait(walker, gm_p["slope_deg"], gm_p["learned_gaits_file"])
     video.close()
     summary = monitor.summary()

@@ -129,7 +129,7 @@ class AdaptiveUnitNode(Node):
         """
         if self.p["neurons_out"]:
             path = self.p["neurons_out"] + (FAILED_SUFFIX if failed else "")
-            self.driver.au.save(path)
+            self.driver.save(path)
             self.get_logger().info(f"neuron values written to {path}")
         self.saved = True
 

@@ -22,10 +22,12 @@ AU_SPECS: dict[str, ParamSpec] = {
         "pp": (0, 7), "settle_setpoints": (0, 100000), "max_training_steps": (1, 10**7),
         "train_every": (1, 1000), "df_window": (1, 1000), "su_tolerance_xl": (1e-4, 10.0),
         "su_xl_window": (1, 10000), "su_converge_window": (1, 10000),
-        "converge_window": (1, 10000), "su_max_training_steps": (1, 10**7)}),
+        "converge_window": (1, 10000), "su_max_training_steps": (1, 10**7),
+        "su_recall_dq_deg": (1e-4, 10.0)}),
     "seed": (0, "run seed; the selection noise of round r uses round_seed(seed, r)", (0, 2**31 - 1)),
     "round": (1, "training round number (neurons carried between rounds by file)", (1, 100000)),
-    "neurons_in": ("", "JSON of neuron values to start from (empty: all zero, paper STEP 1)", None),
+    "neurons_in": ("", "JSON of neuron values to start from (empty: all zero, paper STEP 1); "
+                   "a climb's also carries its learned gait (climb_learned, recalled with su_recall)", None),
     "neurons_out": ("", "JSON the neuron values are written to at the end of the round", None),
     "gait_file": ("", "gait YAML with df_bal per PP (empty: sd2_control's gait_level.yaml)", None),
     "lockstep": (True, "answer every foot-force stamp with a correction", None),
@@ -53,5 +55,8 @@ def au_from_params(values: Mapping[str, Any] | None) -> tuple[dict, LearningDriv
         if gait.x_over_l_level is None:
             raise ValueError("adaptive_unit: climb needs the level gait's reference X/L per PP "
                              "(x_over_l_level in the gait file: scripts/record_level_reference.py)")
-        driver.attach_sensor_unit(SensorUnit(au, cfg, gait.x_over_l_level, df_bal, gait.swing_leg))
+        su = SensorUnit(au, cfg, gait.x_over_l_level, df_bal, gait.swing_leg)
+        if p["neurons_in"]:
+            su.load_memory(AdaptiveUnit._read(p["neurons_in"]).get("climb_learned", []))
+        driver.attach_sensor_unit(su)
     return p, driver

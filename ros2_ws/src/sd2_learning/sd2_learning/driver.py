@@ -14,12 +14,14 @@ make the same decisions.
 
 from __future__ import annotations
 
+import json
 from collections import deque
 from dataclasses import dataclass
 from typing import Optional, Sequence
 
 import numpy as np
 
+from sd2_common.fileio import atomic_write_text
 from sd2_control.cog import force_difference
 from sd2_control.sequencer import REQUEST_HOLD, REQUEST_NONE, REQUEST_RELEASE  # noqa: F401 (re-exported)
 
@@ -158,6 +160,10 @@ class DriverConfig:
     su_converge_rule: str = "window"
     su_converge_window: int = 10    # training steps in the window rule
     su_max_training_steps: int = 3000  # a round that has not converged by then releases the PP anyway
+    # climb: a held PP first takes the joint change the same PP's round learned in the climb the
+    # neurons_in file came from (its climb_learned list, in round order), then trains the rest
+    su_recall: bool = True
+    su_recall_dq_deg: float = 0.1   # deg per setpoint per joint at which a recalled change is applied
     # climb, touch-down reflex at the landing PPs (PP3, PP7; docs/climb.md "The transition"):
     su_touchdown_reflex: bool = True    # hold the landing PP until the landing foot's toe and heel both carry load
     su_touchdown_min_load_n: float = 5.0  # N on each of toe and heel that counts as "carries load"
@@ -190,6 +196,8 @@ class DriverConfig:
         if not (self.su_touchdown_min_load_n > 0.0 and self.su_touchdown_dq_deg > 0.0
                 and self.su_touchdown_max_deg > 0.0 and int(self.su_touchdown_settle) >= 1):
             raise ValueError("su_touchdown_min_load_n, _dq_deg, _max_deg must be > 0 and _settle >= 1")
+        if not self.su_recall_dq_deg > 0.0:
+            raise ValueError(f"su_recall_dq_deg must be > 0, got {self.su_recall_dq_deg}")
         if not (self.su_landing_load_n > 0.0 and self.su_landing_dq_deg > 0.0 and self.su_landing_max_deg > 0.0
                 and 0.0 <= self.su_landing_from < 1.0):
             raise ValueError("su_landing_load_n, _dq_deg, _max_deg must be > 0 and su_landing_from in [0, 1)")
@@ -253,6 +261,18 @@ class LearningDriver:
         self.first_within_eps_step: Optional[int] = None  # static: where the paper's rule would have ended the round
         self.converge_rule = ConvergenceRule(config.converge_rule, config.converge_window, au.params.eps_n)
         self.sensor_unit = None         # climb: set by attach_sensor_unit (sd2_learning.config)
+
+    def save(self, path: str) -> None:
+        """Write the neurons (AdaptiveUnit.state_dict) and, in a climb, the learned gait, atomically.
+
+        ``climb_learned``: the sensor unit's rounds in order ({pp, delta: rad x 8}),
+        then what was recalled from and not used; read back by
+        ``sd2_learning.config.au_from_params`` from neurons_in (a re-climb).
+        """
+        d = self.au.state_dict()
+        if self.sensor_unit is not None:
+            d["climb_learned"] = self.sensor_unit.learned + self.sensor_unit.memory
+        atomic_write_text(path, json.dumps(d, indent=1))
 
     def attach_sensor_unit(self, su) -> None:
         """Climb mode: every tick goes to the sensor unit (sd2_learning.sensor_unit)."""

@@ -102,6 +102,14 @@ class SensorUnit:
         self._land_turn = 0.0
         self._reflex_n = 0
         self.landings: list[dict] = []    # landing phases the landing-ankle rule turned the ankle in
+        # The climb's learned gait: per round, the PP and the joint change (rad, 8) its training made
+        # (recalled part included); `memory` is a previous climb's list, recalled at the same PP's
+        # holds in the same order (su_recall).
+        self.learned: list[dict] = []
+        self.memory: list[dict] = []
+        self._round_delta = np.zeros(8)
+        self._recalled = False
+        self._recall_left = np.zeros(8)
 
     # ------------------------------------------------------------------ tick
     def on_tick(self, gauges: Sequence[float], g: GaitPosition) -> TickResult:
@@ -109,10 +117,7 @@ class SensorUnit:
             return self._walk(gauges, g)
         if self.state == HOLD_ASKED:
             if g.holding and g.pp == self.pp:
-                self.state, self._held = TRAIN, 0
-                self._dfs.clear()
-                self._rule.reset()
-                self.round_steps = 0
+                self._start_round()
                 return self._train(gauges, g)
             self.rejected_requests += 1      # the memory walked on: check again next time
             self.state = WALK
@@ -257,10 +262,7 @@ class SensorUnit:
                                            float(self.reference[self.pp]), off))
                 self._xl = []
                 if off:
-                    self.state, self._held = TRAIN, 0
-                    self._dfs.clear()
-                    self._rule.reset()
-                    self.round_steps = 0
+                    self._start_round()
                     return TickResult(None)
             self.state = RELEASE_ASKED
             return TickResult(None, request=REQUEST_RELEASE, request_pp=self.pp)
@@ -272,11 +274,52 @@ class SensorUnit:
         delta[ANKLE_PITCH[self._foot]] = step
         return TickResult(None, self.pp, "static", delta=delta)
 
+    def _start_round(self) -> None:
+        """Enter TRAIN at the held PP; with a remembered change for it, recall that first.
+
+        The recalled change goes into the held PP at su_recall_dq_deg per
+        setpoint and joint (all at once it jerks the torso: measured, +3 deg
+        seed 0 fell), then the round settles and trains as any other, so a
+        recall that fits converges within the window rule's su_converge_window
+        steps, and one that does not is trained on from there.
+        """
+        self.state, self._held = TRAIN, 0
+        self._dfs.clear()
+        self._rule.reset()
+        self.round_steps = 0
+        self._round_delta = np.zeros(8)
+        self._recalled = False
+        self._recall_left = np.zeros(8)
+        if not self.config.su_recall:
+            return
+        for i, m in enumerate(self.memory):
+            if m["pp"] == self.pp:
+                self._recall_left = np.asarray(self.memory.pop(i)["delta"], dtype=float)
+                self._round_delta = self._recall_left.copy()
+                self._recalled = True
+                return
+
+    def load_memory(self, learned) -> None:
+        """Take a previous climb's learned list ({pp, delta} per round) to recall from."""
+        mem = []
+        for m in learned:
+            pp, delta = int(m["pp"]), np.asarray(m["delta"], dtype=float)
+            if not 0 <= pp <= 7 or delta.shape != (8,) or not np.all(np.isfinite(delta)):
+                raise ValueError(f"climb_learned entry needs pp 0..7 and 8 finite joint changes, got {m!r}")
+            mem.append({"pp": pp, "delta": delta.tolist()})
+        self.memory = mem
+
     def _converged(self, dec) -> bool:
         return self._rule.update(dec.df_error, dec.converged)
 
     def _train(self, gauges: Sequence[float], g: GaitPosition) -> TickResult:
         c = self.config
+        if self._recall_left.any():
+            lim = math.radians(c.su_recall_dq_deg)
+            step = np.clip(self._recall_left, -lim, lim)
+            self._recall_left = self._recall_left - step
+            self._recall_left[np.abs(self._recall_left) < 1e-12] = 0.0
+            return TickResult(None, self.pp, "static", delta=step)
         self._held += 1
         if self._held <= c.settle_setpoints:
             return TickResult(None)
@@ -289,12 +332,15 @@ class SensorUnit:
         off = disabled_neurons(self.swing_leg, pp, c.disable_swing_ankle, c.double_support_hips_only)
         dec = self.au.step(df_used, float(self.df_bal[pp]), pp, off)
         self.round_steps += 1
+        if dec.joint:
+            self._round_delta = self._round_delta + np.asarray(dec.delta, dtype=float)
         converged = self._converged(dec)
         cpp = pp if dec.joint else -1
         if not (converged or self.round_steps >= c.su_max_training_steps):
             return TickResult(dec, cpp, "static")
         self.rounds.append({"round": dec.round, "pp": pp, "training_steps": self.round_steps,
-                            "converged": converged})
+                            "converged": converged, "recalled": self._recalled})
+        self.learned.append({"pp": pp, "delta": self._round_delta.tolist()})
         self.au.new_round()
         self.state = RELEASE_ASKED
         return TickResult(dec, cpp, "static", request=REQUEST_RELEASE, request_pp=pp,
