@@ -213,10 +213,12 @@ class RobotParams:
                 raise ValueError(f"RobotParams.{name} must be > 0, got {getattr(self, name)}")
         for name in ("pot_noise_std", "gauge_noise_std", "gauge_resolution",
                      "joint_damping", "joint_frictionloss", "third_point_medial", "third_point_raise",
-                     "third_point_back",
                      "contact_load_threshold"):
             if getattr(self, name) < 0:
                 raise ValueError(f"RobotParams.{name} must be >= 0, got {getattr(self, name)}")
+        if not -0.5 <= self.third_point_back <= 0.5:
+            raise ValueError("RobotParams.third_point_back must be in [-0.5, 0.5] (toe .. heel), "
+                             f"got {self.third_point_back}")
         if self.friction_cone not in ("elliptic", "pyramidal"):
             raise ValueError(f"friction_cone must be 'elliptic' or 'pyramidal', got {self.friction_cone!r}")
         if self.actuator_mode not in ACTUATOR_MODES:

@@ -235,3 +235,15 @@ def test_sensor_pair_reads_as_the_two_sensors_do_bit_for_bit(pot_std, gauge_res)
         a = pair.measure(q, f, r1)
         b = (pots.measure(q, r2), gauges.measure(np.array(f), r2))
         assert a[0].tobytes() == b[0].tobytes() and a[1].tobytes() == b[1].tobytes(), k
+
+
+def test_third_point_back_spans_heel_to_toe_and_the_lever_rule_follows_it():
+    from sd2_sim.robot_params import RobotParams
+    for bad in (-0.51, 0.6):
+        with pytest.raises(ValueError, match="third_point_back"):
+            RobotParams(third_point_back=bad)
+    # at the toe's place (-0.5) the third point's load goes to the toe gauge alone, at the heel's (0.5) to the heel's
+    for back, share_toe in ((-0.5, 1.0), (0.25, 0.25), (0.5, 0.0)):
+        s = Simulator(RobotParams(third_point_back=back).noise_free(), seed=0)
+        s._forces_l = [0.0, 0.0, 40.0, 0.0, 0.0, 0.0]
+        assert s._gauge_loads() == pytest.approx([40.0 * share_toe, 40.0 * (1 - share_toe), 0.0, 0.0])
