@@ -62,6 +62,34 @@ def test_batch_climb_down_3_deg_learns_at_the_first_pp_off_and_walks_on(tmp_path
     assert (tmp_path / "neurons_climb.json").exists()
 
 
+@pytest.mark.slow
+def test_a_re_climb_recalls_the_learned_gait_and_trains_a_tenth(tmp_path):
+    """+3 deg, seed 0, 5 steps (the feet reach the slope in steps 2-3): PP7 and PP3 are trained.
+
+    Started from the first climb's neurons_climb.json (neurons and climb_learned)
+    the same climb recalls both changes at the same holds and only confirms them.
+    """
+    first_dir, again_dir = tmp_path / "first", tmp_path / "again"
+    first_dir.mkdir(), again_dir.mkdir()
+    a = scenario_args("climb", slope=3.0, steps=5, seed=0)
+    first = run_scenario(list(episodes(a, first_dir)))[-1].summary
+    assert not first["fell"] and [r["pp"] for r in first["rounds"]] == [7, 3]
+    saved = json.loads((first_dir / "neurons_climb.json").read_text())
+    assert [m["pp"] for m in saved["climb_learned"]] == [7, 3]
+    b = scenario_args("climb", slope=3.0, steps=5, seed=0, neurons_in=str(first_dir / "neurons_climb.json"))
+    res = run_scenario(list(episodes(b, again_dir)))[-1]
+    again = res.summary
+    assert not again["fell"] and again["steps_completed"] >= 5
+    assert [r["pp"] for r in again["rounds"]] == [7, 3] and all(r["converged"] for r in again["rounds"])
+    n1, n2 = (sum(r["training_steps"] for r in s["rounds"]) for s in (first, again))
+    assert n1 > 500 and n2 < 0.15 * n1, (n1, n2)
+    assert [r["recalled"] for r in res.driver.sensor_unit.rounds] == [True, True]
+    # the recalled hip changes are the learned ones, give or take the confirming steps
+    for m in saved["climb_learned"]:
+        got = res.memory.correction(m["pp"])[0]
+        assert abs(got - m["delta"][0]) < np.radians(0.015) * 80, (m["pp"], got, m["delta"][0])
+
+
 def bag(run_dir, topics):
     mcap = next((Path(run_dir) / "bag").glob("*.mcap"))
     out = {t: [] for t in topics}
