@@ -403,6 +403,11 @@ class AdaptiveUnit:
         self.load_state_dict(self._read(path))
 
     @staticmethod
+    def read_state(path: str | os.PathLike[str]) -> dict[str, Any]:
+        """Return a state file's dict (checked to be an adaptive-unit state), extra keys included."""
+        return AdaptiveUnit._read(path)
+
+    @staticmethod
     def _read(path: str | os.PathLike[str]) -> dict[str, Any]:
         with open(path, encoding="utf-8") as f:
             try:

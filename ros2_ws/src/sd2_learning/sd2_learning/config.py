@@ -57,6 +57,6 @@ def au_from_params(values: Mapping[str, Any] | None) -> tuple[dict, LearningDriv
                              "(x_over_l_level in the gait file: scripts/record_level_reference.py)")
         su = SensorUnit(au, cfg, gait.x_over_l_level, df_bal, gait.swing_leg)
         if p["neurons_in"]:
-            su.load_memory(AdaptiveUnit._read(p["neurons_in"]).get("climb_learned", []))
+            su.load_memory(AdaptiveUnit.read_state(p["neurons_in"]).get("climb_learned", []))
         driver.attach_sensor_unit(su)
     return p, driver
