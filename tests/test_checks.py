@@ -80,6 +80,13 @@ def test_stamps():
     assert reason(checks.check_stamp, 0, 100 * s) == "stale_stamp"
     checks.check_stamp(0, 100 * s, max_age_s=None)             # lockstep: a stamp is an identity
     checks.check_stamp(1100 * s, 0)                            # no clock yet: nothing to compare
+    # lockstep, /clock late under load (3.5 s seen): the tick after the last one answered is good,
+    # a stamp far ahead of both still is not
+    last, tick = 114_560_000_000, 28_000_000
+    assert reason(checks.check_stamp, last + tick, 111 * s, None) == "future_stamp"
+    checks.check_stamp(last + tick, 111 * s, None, last_ns=last)
+    assert reason(checks.check_stamp, last + 1000 * s, 111 * s, None, last_ns=last) == "future_stamp"
+    checks.check_stamp(100 * s + s // 2, 100 * s, last_ns=-1)   # nothing answered yet: the clock decides
 
 
 def test_counter_adds_up():

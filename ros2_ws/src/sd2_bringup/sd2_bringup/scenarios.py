@@ -28,6 +28,14 @@ class Episode:
     learning: bool = False
     pp: int = -1
 
+    def __post_init__(self) -> None:
+        # The gait memory ends a walk of stop_steps itself, on the tick that completes the last
+        # step: in lockstep the graph then stops on the batch runner's tick, not some ticks later
+        # when the launcher's stop reaches the nodes (22 seen under load). In the parameter file
+        # of both backends.
+        if self.stop_steps:
+            self.params.setdefault("gait_memory", {})["stop_after_steps"] = int(self.stop_steps)
+
 
 def scenario_args(scenario: str, **kw) -> argparse.Namespace:
     """Return the options of run_stack.py with their defaults, for callers in Python."""

@@ -78,8 +78,16 @@ STAMP_MAX_AGE_S = 0.5
 
 
 def check_stamp(ns: int, now_ns: Optional[int], max_age_s: Optional[float] = STAMP_MAX_AGE_S,
-                ahead_s: float = STAMP_AHEAD_S) -> None:
-    """`now_ns` None (or 0: a sim clock not started yet): nothing to compare."""
+                ahead_s: float = STAMP_AHEAD_S, last_ns: Optional[int] = None) -> None:
+    """`now_ns` None (or 0: a sim clock not started yet): nothing to compare.
+
+    `last_ns`: in lockstep, the last tick this node answered. The next tick is
+    one period after it however late /clock is: under load a node's /clock
+    was seen 3.5 s (125 ticks) behind the joint states, and a 1 s bound on
+    the clock alone refused a good tick and stalled the walk.
+    """
+    if last_ns is not None and now_ns is not None and last_ns > now_ns:
+        now_ns = last_ns
     if not now_ns:
         return
     if ns > now_ns + int(ahead_s * 1e9):

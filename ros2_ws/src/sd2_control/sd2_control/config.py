@@ -56,6 +56,8 @@ GAIT_SPECS: dict[str, ParamSpec] = {
     "setpoint_period": (0.028, "s between setpoints", (0.0005, 1.0)),
     "wait_for_corrections": (False, "lockstep: wait for the adaptive unit's correction of each tick", None),
     "lockstep": (True, "emit the setpoint for each joint-state stamp", None),
+    "stop_after_steps": (0, "emit no setpoint after the one that completes this many steps (0: walk on); "
+                         "in lockstep the graph then stops on that tick, as the batch runner does", (0, 100000)),
 }
 
 

@@ -49,6 +49,7 @@ class GaitMemoryNode(Node):
         self.pending: list[tuple] = []    # paced mode: checked corrections: applied at the next tick
         self.done_ns = -1
         self.last_out: tuple | None = None    # (ns, gait state, setpoint): the answer to done_ns
+        self.steps_done = 0                   # complete steps of the last setpoint emitted
         self.resent = 0
         self.applied = 0
         self.rejected = 0                     # corrections the gait memory refused (limits)
@@ -68,7 +69,8 @@ class GaitMemoryNode(Node):
         ns = stamp_ns(msg.header.stamp)
         try:
             checks.joint_positions(msg.name, msg.position, topics.JOINT_STATES)
-            checks.check_stamp(ns, self.rejections.now_ns(), None if self.lockstep else checks.STAMP_MAX_AGE_S)
+            checks.check_stamp(ns, self.rejections.now_ns(), None if self.lockstep else checks.STAMP_MAX_AGE_S,
+                               last_ns=self.done_ns if self.lockstep else None)
         except checks.Rejected as e:
             return self.rejections.reject(topics.JOINT_STATES, e)
         if ns <= self.done_ns:
@@ -79,6 +81,8 @@ class GaitMemoryNode(Node):
                 self.pub_gs.publish(self.last_out[1])
                 self.pub_sp.publish(self.last_out[2])
             return
+        if self.stopped():
+            return
         if not self.lockstep:
             self.emit(ns, self.pending)
             self.pending = []
@@ -86,11 +90,22 @@ class GaitMemoryNode(Node):
         self.ticks.add(ns)
         self.try_emit()
 
+    def stopped(self) -> bool:
+        """Whether the walk is over (stop_after_steps): the graph's end of an episode.
+
+        In lockstep no setpoint means no command and no next tick, so the
+        graph stops on the tick the batch runner stops on, not some ticks later
+        when the launcher's stop arrives (22 ticks seen under load).
+        """
+        n = self.p["stop_after_steps"]
+        return n > 0 and self.steps_done >= n
+
     def on_correction(self, msg: PPCorrection) -> None:
         ns = stamp_ns(msg.header.stamp)
         try:
             c = correction_delta(msg)
-            checks.check_stamp(ns, self.rejections.now_ns(), None if self.lockstep else checks.STAMP_MAX_AGE_S)
+            checks.check_stamp(ns, self.rejections.now_ns(), None if self.lockstep else checks.STAMP_MAX_AGE_S,
+                               last_ns=self.done_ns if self.lockstep else None)
         except checks.Rejected as e:
             return self.rejections.reject(topics.PP_CORRECTIONS, e)
         if not self.lockstep:
@@ -101,7 +116,7 @@ class GaitMemoryNode(Node):
 
     def try_emit(self) -> None:
         for ns in sorted(self.ticks):
-            if self.wait and ns not in self.corrections:
+            if (self.wait and ns not in self.corrections) or self.stopped():
                 return
             c = self.corrections.pop(ns, None)
             self.ticks.discard(ns)
@@ -118,6 +133,7 @@ class GaitMemoryNode(Node):
             if np.any(d != 0.0) or request != PPCorrection.REQUEST_NONE:
                 self._count(self.walker.rejected == before)
         q, gs = self.walker.tick()
+        self.steps_done = gs.step_count
         self.done_ns = max(self.done_ns, ns)
         sp = setpoint_msg(ns, q)
         m = gait_state_msg(ns, gs, self.p["setpoint_period"])

@@ -65,7 +65,8 @@ class AdaptiveUnitNode(Node):
 
     def _stamp_ok(self, topic: str, ns: int) -> bool:
         try:
-            checks.check_stamp(ns, self.rejections.now_ns(), None if self.lockstep else checks.STAMP_MAX_AGE_S)
+            checks.check_stamp(ns, self.rejections.now_ns(), None if self.lockstep else checks.STAMP_MAX_AGE_S,
+                               last_ns=self.done_ns if self.lockstep else None)
             return True
         except checks.Rejected as e:
             self.rejections.reject(topic, e)
