@@ -57,9 +57,9 @@ def test_level_walk_summary_and_bag(level_run):
     assert s["scenario"] == "level-walk" and s["seed"] == 3 and s["mode"] == "lockstep"
     assert not s["fell"] and s["steps_completed"] == 1
     assert len(s["cog_x_over_l_by_pp"]) == 8 and all(x is not None for x in s["cog_x_over_l_by_pp"])
-    # The stop lags the last setpoint by the ticks the sim runs before the launcher's
-    # stop reaches it: a few under load (4 seen on a loaded CI machine), never a step.
-    assert abs(s["sim_time_s"] - 2000 * 0.028) < 12 * 0.028
+    # The gait memory ends the walk on the tick that completes the step (stop_after_steps):
+    # no ticks run while the launcher's stop travels (up to 22 did under load before).
+    assert s["sim_time_s"] == pytest.approx(2000 * 0.028, abs=1e-9)
     # metadata.yaml beside the .mcap, counts equal to what an independent reader finds
     meta = yaml.safe_load((level_run / "bag" / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
     assert meta["version"] == 9 and meta["storage_identifier"] == "mcap"
@@ -191,7 +191,7 @@ def test_composed_graph_walks_the_same_walk(level_run, tmp_path, executor):
     for k in SAME_IN_BOTH:
         assert g[k] == c[k], (k, g[k], c[k])
     assert c["episodes"][0]["exit_codes"] == {"stack_container": 0}
-    assert abs(g["ticks"] - c["ticks"]) <= 12
+    assert g["ticks"] == c["ticks"] == 2001
 
 
 def test_static_learning_graph_matches_batch(tmp_path):
