@@ -380,3 +380,75 @@ def test_gait_memory_takes_a_static_change_of_the_pp_the_phase_heads_for():
     for _ in range(g.setpoints_per_phase):                 # phase 4 starts from PP3's change (the prior)
         q, gs = mem.advance()
     assert gs.phase == 4 and mem.correction(4)[6] == pytest.approx(0.01)
+
+
+def _walk_with_su(su, walker, gauges_of, ticks):
+    """Lockstep as the batch runner: the SU sees the gait state of t - period, its correction acts before
+    setpoint t. Returns the (setpoint, gait state) of every tick."""
+    out = []
+    q, gs = walker.tick()
+    out.append((q, gs))
+    for _ in range(ticks - 1):
+        res = su.on_tick(gauges_of(gs), GaitPosition.of(gs))
+        q, gs = walker.tick(res.correction_pp, res.correction_delta, res.correction_mode, res.request,
+                            res.request_pp)
+        out.append((q, gs))
+    return out
+
+
+def _level_walker_and_su(**kw):
+    from sd2_control.config import load_gait
+    from sd2_control.gait import GaitLibrary, GaitWalker, WalkerConfig
+    gait = load_gait("")
+    c = cfg(su_tolerance_xl=10.0, su_landing_follow=False, **kw)   # no holds, no ankle turns: the rolls alone
+    su = SensorUnit(Recorder(), c, REF, DF_BAL, gait.swing_leg, pps=gait.pps)
+    return gait, GaitWalker(GaitLibrary(gait), WalkerConfig()), su
+
+
+@pytest.mark.parametrize("stop", [False, True])
+def test_landing_stop_freezes_the_rolls_where_the_landing_foot_touches(stop):
+    gait, walker, su = _level_walker_and_su(su_landing_stop=stop)
+    n = gait.setpoints_per_phase
+    touch = 150                                    # the right toe touches at setpoint 150 of phase 3
+
+    def gauges(gs):
+        down = gs.step_count == 0 and gs.phase == 3 and gs.setpoint_index >= touch
+        left = 0.0 if gs.phase in (6, 7) else 50.0     # the left foot swings in phases 6-7 and lands at PP7
+        return [left, left, 10.0 if down else 0.0, 0.0]
+
+    run = _walk_with_su(su, walker, gauges, 8 * n + 3 * n)     # step 0 and phase 1-3 of step 1
+    rolls = [1, 3, 5, 7]
+    ph3 = [q[rolls] for q, gs in run if gs.step_count == 0 and gs.phase == 3]
+    pp3 = gait.pps[3, rolls]
+    if not stop:
+        assert np.allclose(ph3[-1], pp3) and su.stops == []
+    else:
+        # the gauges of t go with the gait state of t - period: frozen at the setpoint of the touch
+        frozen = ph3[touch]
+        assert not np.allclose(ph3[touch - 1], frozen)
+        # the right hip roll stops 8.5 deg short of PP3 (-34.07 deg at PP2, -12.86 at PP3: 3/5 of the way)
+        assert np.degrees(frozen[2] - pp3[2]) == pytest.approx(-(34.07 - 12.86) * (1 - (touch + 1) / n), abs=0.01)
+        for q in ph3[touch:]:
+            assert np.allclose(q, frozen, atol=1e-12)            # and stays there for the rest of the phase
+        assert su.stops == [{"step": 0, "pp": 3, "foot": "right", "index": touch,
+                             "left_deg": pytest.approx(np.degrees(np.max(np.abs(pp3 - frozen))))}]
+    # step 1: no touch before the PP, PP3 untrained (the prior restarts it from the level rolls): level again
+    ph3_next = [q[rolls] for q, gs in run if gs.step_count == 1 and gs.phase == 3]
+    assert len(ph3_next) == n and np.allclose(ph3_next[-1], pp3, atol=1e-12)
+
+
+def test_landing_stop_needs_the_level_pps():
+    with pytest.raises(ValueError, match="su_landing_stop"):
+        SensorUnit(Recorder(), cfg(su_landing_stop=True), REF, DF_BAL, SWING)
+
+
+def test_parallel_swing_sole_only_where_the_stance_ankle_turned_by_more_than_the_minimum():
+    small = np.array([0.1, 0.0, math.radians(0.5), 0.0, 0.1, 0.0, 0.0, 0.0])   # a level landing's turn
+    big = np.array([0.1, 0.0, math.radians(5.0), 0.0, 0.1, 0.0, 0.0, 0.0])     # a foot on a slope
+    m = math.radians(2.0)
+    # PP2 -> PP3: the left foot stays down, the right swings in between
+    assert prior_correction(small, 2, 3, parallel_swing_sole=True)[6] == pytest.approx(math.radians(0.5))
+    assert prior_correction(small, 2, 3, parallel_swing_sole=True, parallel_min=m)[6] == 0.0
+    assert prior_correction(big, 2, 3, parallel_swing_sole=True, parallel_min=m)[6] == pytest.approx(
+        math.radians(5.0))
+    assert prior_correction(big, 2, 3, parallel_swing_sole=False, parallel_min=m)[6] == 0.0

@@ -50,6 +50,9 @@ GAIT_SPECS: dict[str, ParamSpec] = {
     "parallel_swing_sole": (False, "climb's prior: a foot that swings takes the ankle-pitch change of the foot that "
                             "stays down, so its sole stays parallel to the stance sole (gait.prior_correction; off: "
                             "measured worse over 10 seeds, docs/climb.md)", None),
+    "parallel_swing_min_deg": (0.0, "with parallel_swing_sole: only where the stance ankle's change is at least "
+                               "this, deg (a foot turned by a slope, not a level landing's small turns)",
+                               (0.0, 45.0)),
     "pd_store": ("pp", "pseudo-dynamic: 'pp' (paper: the phase's offset into PP k) or 'hold_blend' "
                  "(the hip pair's part into a correction held over the first half of phase k, blended into "
                  "the next over the second; gait.GaitWalker.advance)", None),
@@ -117,5 +120,6 @@ def gait_from_params(values: Mapping[str, Any] | None) -> tuple[dict, GaitWalker
         library.store_learned_from(GaitLibrary.load(lf))
     gait = None if math.isnan(p["slope_deg"]) else library.nearest(p["slope_deg"])
     config = WalkerConfig(p["hold_pp"], p["hold_after_steps"], p["hold_from_start"], p["untrained_prior"],
-                          p["pd_store"], p["parallel_swing_sole"])
+                          p["pd_store"], p["parallel_swing_sole"],
+                          parallel_swing_min_deg=p["parallel_swing_min_deg"])
     return p, GaitWalker(library, config, gait)

@@ -97,7 +97,7 @@ def foot_down_until(swing_leg: Sequence[str], foot: str, src_pp: int, dst_pp: in
 
 def prior_correction(correction: ArrayLike, src_pp: int, dst_pp: int,
                      swing_leg: Sequence[str] = DEFAULT_SWING_LEG,
-                     parallel_swing_sole: bool = False) -> np.ndarray:
+                     parallel_swing_sole: bool = False, parallel_min: float = 0.0) -> np.ndarray:
     """Return the correction an untrained PP ``dst_pp`` starts from.
 
     Given the one learned at ``src_pp`` (rad, (8,)):
@@ -117,6 +117,10 @@ def prior_correction(correction: ArrayLike, src_pp: int, dst_pp: int,
       the toe of a swing foot over a rising slope hangs lower by L tan(slope):
       +7 deg, step 3, the toe dragged on the slope in phase 6 and the robot
       fell, docs/climb.md);
+      With ``parallel_min`` (rad) > 0 only where that change is at least
+      parallel_min in size: a stance foot turned by the slope it stands on,
+      not by a level landing's small turns (docs/climb.md "The swing sole on
+      a slope only");
     - nothing else (without parallel_swing_sole a foot that swung in between
       starts from its level angle).
     """
@@ -132,7 +136,7 @@ def prior_correction(correction: ArrayLike, src_pp: int, dst_pp: int,
         out[b] = c[a]
     if parallel_swing_sole:
         for foot, other in (("left", "right"), ("right", "left")):
-            if not down[foot] and down[other]:
+            if not down[foot] and down[other] and abs(out[ANKLE_PITCH[other]]) >= parallel_min:
                 out[ANKLE_PITCH[foot]] = out[ANKLE_PITCH[other]]
     return out
 
@@ -321,6 +325,8 @@ class WalkerConfig:
     pd_store: str = "pp"
     parallel_swing_sole: bool = False  # climb's prior: the swing ankle takes the stance ankle's change (measured
     #                                    worse over 10 seeds: docs/climb.md "The swing sole")
+    parallel_swing_min_deg: float = 0.0  # with parallel_swing_sole: only where the stance ankle's change is at
+    #                                      least this (deg): a foot on a slope, not a level landing's small turns
 
     def __post_init__(self) -> None:
         if self.pd_store not in PD_STORES:
@@ -688,7 +694,8 @@ class GaitWalker:
             return
         src = self._last_trained
         self._current.pps[pp] = self._base[pp] + prior_correction(
-            self.correction(src), src, pp, self._current.swing_leg, self.config.parallel_swing_sole)
+            self.correction(src), src, pp, self._current.swing_leg, self.config.parallel_swing_sole,
+            math.radians(self.config.parallel_swing_min_deg))
 
     def apply_correction(self, pp: int, delta: ArrayLike, mode: str = "static") -> bool:
         """Add an adaptive-unit joint change ``delta`` (8,) rad to PP ``pp``.

@@ -53,5 +53,6 @@ def au_from_params(values: Mapping[str, Any] | None) -> tuple[dict, LearningDriv
         if gait.x_over_l_level is None:
             raise ValueError("adaptive_unit: climb needs the level gait's reference X/L per PP "
                              "(x_over_l_level in the gait file: scripts/record_level_reference.py)")
-        driver.attach_sensor_unit(SensorUnit(au, cfg, gait.x_over_l_level, df_bal, gait.swing_leg))
+        driver.attach_sensor_unit(SensorUnit(au, cfg, gait.x_over_l_level, df_bal, gait.swing_leg,
+                                                 pps=gait.pps))
     return p, driver

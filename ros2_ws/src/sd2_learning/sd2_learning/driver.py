@@ -171,6 +171,10 @@ class DriverConfig:
     su_landing_max_deg: float = 25.0    # deg, the most the rule turns the ankle in one landing phase
     su_landing_from: float = 0.5        # part of the landing phase after which the rule acts
     su_landing_weight_phase: bool = True  # also in the phase after the landing (the landed foot takes the weight)
+    # climb, landing stop (docs/climb.md "The landing stop"): from su_landing_from of a landing phase on, the
+    # first setpoint at which a gauge of the landing foot carries su_landing_load_n freezes the four roll
+    # joints (the swing foot's descent, by hip roll) at that setpoint for the rest of the phase
+    su_landing_stop: bool = False
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:

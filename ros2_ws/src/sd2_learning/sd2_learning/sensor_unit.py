@@ -47,6 +47,7 @@ WALK, HOLD_ASKED, TRAIN, RELEASE_ASKED = "walk", "hold_asked", "train", "release
 REFLEX_ASKED, REFLEX = "reflex_asked", "reflex"
 GAUGES = {"left": (0, 1), "right": (2, 3)}       # (toe, heel) in [lt, lh, rt, rh]
 ANKLE_PITCH = {"left": 2, "right": 6}
+ROLLS = [1, 3, 5, 7]                              # hip roll, ankle roll of each leg (sd2_control.gait.ROLL_JOINTS)
 
 
 def landing_foot(swing_leg: Sequence[str], pp: int) -> Optional[str]:
@@ -75,7 +76,8 @@ class SensorUnit:
     """Decides where the adaptive unit trains during a climb."""
 
     def __init__(self, au: AdaptiveUnit, config: DriverConfig, reference_xl: Sequence[float],
-                 df_bal: Sequence[float], swing_leg: Sequence[str]) -> None:
+                 df_bal: Sequence[float], swing_leg: Sequence[str],
+                 pps: Optional[np.ndarray] = None) -> None:
         self.au = au
         self.config = config
         self.reference = np.asarray(reference_xl, dtype=float).reshape(8)
@@ -84,6 +86,15 @@ class SensorUnit:
             raise ValueError("the sensor unit needs 8 finite reference X/L and df_bal values "
                              "(recorded on level ground with the level gait)")
         self.swing_leg = tuple(swing_leg)
+        # the level gait's PPs (rad, (8, 8)): the landing stop needs the roll joints' travel in a phase
+        self.pps = None if pps is None else np.asarray(pps, dtype=float).reshape(8, 8)
+        if config.su_landing_stop and self.pps is None:
+            raise ValueError("su_landing_stop needs the level gait's PPs (pps=)")
+        self._roll_corr = np.zeros((8, 8))   # roll changes the landing stop put into each PP (nobody else
+        #                                      changes rolls; the prior drops them at untrained PPs)
+        self._released: set[int] = set()     # PPs held and released: the gait memory keeps their changes
+        self._stop: Optional[np.ndarray] = None  # roll setpoint the landing foot stopped at, this phase
+        self.stops: list[dict] = []          # landings the stop acted on (step, pp, foot, index)
         self.state = WALK
         self.pp = -1                      # PP held / being trained
         self._xl: list[float] = []
@@ -147,16 +158,17 @@ class SensorUnit:
             return TickResult(None)
         c = self.config
         n = g.setpoints_per_phase
+        stop = self._landing_stop(gauges, g) if c.su_landing_stop else None
         if g.setpoint_index < n - c.su_xl_window:
             self._xl.clear()
             self._gauges.clear()
-            return self._landing(gauges, g)
+            return self._landing(gauges, g, stop)
         xl = cog_x_over_l_pp(gauges, g.phase)
         if math.isfinite(xl):
             self._xl.append(xl)
         self._gauges.append(np.asarray(gauges, dtype=float))
         if g.setpoint_index != n - 1:
-            return TickResult(None)
+            return TickResult(None) if stop is None else TickResult(None, g.phase % 8, "static", delta=stop)
         pp = g.phase % 8
         samples, self._xl = self._xl, []
         window, self._gauges = np.mean(self._gauges, axis=0), []
@@ -181,7 +193,50 @@ class SensorUnit:
         self.state, self.pp = HOLD_ASKED, pp
         return TickResult(None, request=REQUEST_HOLD, request_pp=pp)
 
-    def _landing(self, gauges: Sequence[float], g: GaitPosition) -> TickResult:
+    def _landing_stop(self, gauges: Sequence[float], g: GaitPosition) -> Optional[np.ndarray]:
+        """Landing stop: the roll-joint change (8,) for the next setpoint, or None.
+
+        In a landing phase (3, 7) the swing foot comes down by its hip roll
+        (and the ankle roll that keeps the sole level). On a surface higher than
+        the level one it was designed for, the foot touches before the PP and
+        the leg goes on pressing it down: the press rolls the robot over the
+        stance foot's toe-heel line (+15 deg, docs/climb.md). From
+        su_landing_from of the phase on, the first setpoint at which the
+        landing foot's toe or heel carries su_landing_load_n freezes the four
+        roll joints at that setpoint: each later setpoint of the phase, which
+        the gait memory interpolates from the phase's start s to the PP T
+        (s + (k+1)/n (T - s)), gets the T that puts it on the frozen value c,
+        T = s + n/(k+1) (c - s), so the PP itself ends at c. On level ground
+        the foot touches in the last setpoints, where the rest of the travel
+        is a fraction of a millimetre.
+        """
+        pp = g.phase % 8
+        n, i = g.setpoints_per_phase, g.setpoint_index
+        foot = landing_foot(self.swing_leg, pp)
+        if i == 0:
+            self._stop = None
+            if foot is not None and pp not in self._released:
+                self._roll_corr[pp] = 0.0     # the prior restarted this untrained PP from the level rolls
+        if foot is None or i >= n - 1:
+            return None
+        s = self.pps[(pp - 1) % 8, ROLLS] + self._roll_corr[(pp - 1) % 8, ROLLS]
+        t = self.pps[pp, ROLLS] + self._roll_corr[pp, ROLLS]
+        if self._stop is None:
+            toe, heel = (float(gauges[j]) for j in GAUGES[foot])
+            if i < self.config.su_landing_from * n or max(toe, heel) < self.config.su_landing_load_n:
+                return None
+            self._stop = s + (i + 1) / n * (t - s)   # setpoint i, the one emitted when the foot touched
+            self.stops.append({"step": g.step_count, "pp": pp, "foot": foot, "index": i,
+                               "left_deg": float(np.degrees(np.max(np.abs(t - self._stop))))})
+        k = i + 1                                    # the setpoint emitted next
+        need = s + n / (k + 1) * (self._stop - s)
+        delta = np.zeros(8)
+        delta[ROLLS] = need - t
+        self._roll_corr[pp, ROLLS] += delta[ROLLS]
+        return delta if np.any(delta != 0.0) else None
+
+    def _landing(self, gauges: Sequence[float], g: GaitPosition,
+                 stop: Optional[np.ndarray] = None) -> TickResult:
         """Landing-ankle rule while the landing foot comes down (phases 3 and 7).
 
         From su_landing_from of the phase on, when one end of the landing foot
@@ -197,6 +252,7 @@ class SensorUnit:
         """
         c = self.config
         pp = g.phase % 8
+        out = TickResult(None) if stop is None else TickResult(None, pp, "static", delta=stop)
         foot = landing_foot(self.swing_leg, pp)
         if foot is None and c.su_landing_weight_phase:
             foot = landing_foot(self.swing_leg, (pp - 1) % 8)   # the next phase: the foot takes the weight
@@ -206,21 +262,21 @@ class SensorUnit:
         start = c.su_landing_from * n if landing_foot(self.swing_leg, pp) else 0
         if (not c.su_landing_follow or foot is None or g.setpoint_index < start
                 or g.setpoint_index >= n - 2):
-            return TickResult(None)
+            return out
         toe, heel = (float(gauges[i]) for i in GAUGES[foot])
         f = c.su_landing_load_n
         if (toe >= f) == (heel >= f):
-            return TickResult(None)            # both ends down, or neither: nothing to follow
+            return out                         # both ends down, or neither: nothing to follow
         dq = math.radians(c.su_landing_dq_deg)
         if abs(self._land_turn) + dq > math.radians(c.su_landing_max_deg):
-            return TickResult(None)
+            return out
         step = -dq if toe >= f else dq         # toe down only: toe up; heel down only: toe down
         self._land_turn += step
         if not self.landings or self.landings[-1]["step"] != g.step_count or self.landings[-1]["pp"] != pp:
             self.landings.append({"step": g.step_count, "pp": pp, "foot": foot, "turn_deg": 0.0})
         self.landings[-1]["turn_deg"] = math.degrees(self._land_turn)
-        delta = np.zeros(8)
-        delta[ANKLE_PITCH[foot]] = step
+        delta = np.zeros(8) if stop is None else stop.copy()
+        delta[ANKLE_PITCH[foot]] += step
         return TickResult(None, pp, "static", delta=delta)
 
     def _reflex(self, gauges: Sequence[float]) -> TickResult:
@@ -263,6 +319,7 @@ class SensorUnit:
                     self.round_steps = 0
                     return TickResult(None)
             self.state = RELEASE_ASKED
+            self._released.add(self.pp)
             return TickResult(None, request=REQUEST_RELEASE, request_pp=self.pp)
         if loaded:
             return TickResult(None)
@@ -297,5 +354,6 @@ class SensorUnit:
                             "converged": converged})
         self.au.new_round()
         self.state = RELEASE_ASKED
+        self._released.add(pp)
         return TickResult(dec, cpp, "static", request=REQUEST_RELEASE, request_pp=pp,
                           round_over=True, round_converged=converged)
