@@ -81,6 +81,7 @@ def main(argv=None) -> int:
     if su is not None:
         print("landings", su.landings)
         print("reflexes", su.reflexes)
+        print("stops", su.stops)
     ratio = s.get("support_margin_ratio_by_pp")
     print("margin ratio", None if ratio is None else np.round(ratio, 2).tolist())
     return 0

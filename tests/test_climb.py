@@ -409,7 +409,7 @@ def _level_walker_and_su(**kw):
 def test_landing_stop_freezes_the_rolls_where_the_landing_foot_touches(stop):
     gait, walker, su = _level_walker_and_su(su_landing_stop=stop)
     n = gait.setpoints_per_phase
-    touch = 150                                    # the right toe touches at setpoint 150 of phase 3
+    touch = 150                  # the right toe touches at setpoint 150 of phase 3 (before 0.9 n = 225)
 
     def gauges(gs):
         down = gs.step_count == 0 and gs.phase == 3 and gs.setpoint_index >= touch
@@ -435,6 +435,20 @@ def test_landing_stop_freezes_the_rolls_where_the_landing_foot_touches(stop):
     # step 1: no touch before the PP, PP3 untrained (the prior restarts it from the level rolls): level again
     ph3_next = [q[rolls] for q, gs in run if gs.step_count == 1 and gs.phase == 3]
     assert len(ph3_next) == n and np.allclose(ph3_next[-1], pp3, atol=1e-12)
+
+
+def test_landing_stop_leaves_a_late_touch_alone():
+    gait, walker, su = _level_walker_and_su(su_landing_stop=True, su_landing_stop_until=0.9)
+    n = gait.setpoints_per_phase
+
+    def gauges(gs):
+        down = gs.phase == 3 and gs.setpoint_index >= 230          # after 0.9 n: a level landing's touch
+        left = 0.0 if gs.phase in (6, 7) else 50.0
+        return [left, left, 10.0 if down else 0.0, 0.0]
+
+    run = _walk_with_su(su, walker, gauges, 4 * n)
+    ph3 = [q[[1, 3, 5, 7]] for q, gs in run if gs.phase == 3]
+    assert su.stops == [] and np.allclose(ph3[-1], gait.pps[3, [1, 3, 5, 7]], atol=1e-12)
 
 
 def test_landing_stop_needs_the_level_pps():

@@ -175,6 +175,8 @@ class DriverConfig:
     # first setpoint at which a gauge of the landing foot carries su_landing_load_n freezes the four roll
     # joints (the swing foot's descent, by hip roll) at that setpoint for the rest of the phase
     su_landing_stop: bool = False
+    su_landing_stop_until: float = 0.9  # only a touch before this part of the phase (a level landing touches in its
+    #                                     last setpoints, within 4 mm of the sole's designed height)
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -195,8 +197,9 @@ class DriverConfig:
                 and self.su_touchdown_max_deg > 0.0 and int(self.su_touchdown_settle) >= 1):
             raise ValueError("su_touchdown_min_load_n, _dq_deg, _max_deg must be > 0 and _settle >= 1")
         if not (self.su_landing_load_n > 0.0 and self.su_landing_dq_deg > 0.0 and self.su_landing_max_deg > 0.0
-                and 0.0 <= self.su_landing_from < 1.0):
-            raise ValueError("su_landing_load_n, _dq_deg, _max_deg must be > 0 and su_landing_from in [0, 1)")
+                and 0.0 <= self.su_landing_from < 1.0 and 0.0 < self.su_landing_stop_until <= 1.0):
+            raise ValueError("su_landing_load_n, _dq_deg, _max_deg must be > 0, su_landing_from in [0, 1) and "
+                             "su_landing_stop_until in (0, 1]")
         if self.pd_support_from not in SUPPORT_FROM:
             raise ValueError(f"pd_support_from must be one of {SUPPORT_FROM}, got {self.pd_support_from!r}")
         if self.pd_reward not in PD_REWARDS:

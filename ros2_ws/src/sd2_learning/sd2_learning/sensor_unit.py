@@ -202,13 +202,16 @@ class SensorUnit:
         the leg goes on pressing it down: the press rolls the robot over the
         stance foot's toe-heel line (+15 deg, docs/climb.md). From
         su_landing_from of the phase on, the first setpoint at which the
-        landing foot's toe or heel carries su_landing_load_n freezes the four
-        roll joints at that setpoint: each later setpoint of the phase, which
+        landing foot's toe or heel carries su_landing_load_n, before
+        su_landing_stop_until of the phase, freezes the four roll joints at
+        that setpoint: each later setpoint of the phase, which
         the gait memory interpolates from the phase's start s to the PP T
         (s + (k+1)/n (T - s)), gets the T that puts it on the frozen value c,
-        T = s + n/(k+1) (c - s), so the PP itself ends at c. On level ground
-        the foot touches in the last setpoints, where the rest of the travel
-        is a fraction of a millimetre.
+        T = s + n/(k+1) (c - s), so the PP itself ends at c. A level landing
+        touches in the last setpoints (seed 8: setpoints 239 and 245 of 250)
+        and is left alone: stopping it there changed that seed's level walk
+        (+20 deg, seed 8 fell on level ground in step 1, without the stop
+        in step 2).
         """
         pp = g.phase % 8
         n, i = g.setpoints_per_phase, g.setpoint_index
@@ -223,7 +226,8 @@ class SensorUnit:
         t = self.pps[pp, ROLLS] + self._roll_corr[pp, ROLLS]
         if self._stop is None:
             toe, heel = (float(gauges[j]) for j in GAUGES[foot])
-            if i < self.config.su_landing_from * n or max(toe, heel) < self.config.su_landing_load_n:
+            if (i < self.config.su_landing_from * n or i >= self.config.su_landing_stop_until * n
+                    or max(toe, heel) < self.config.su_landing_load_n):
                 return None
             self._stop = s + (i + 1) / n * (t - s)   # setpoint i, the one emitted when the foot touched
             self.stops.append({"step": g.step_count, "pp": pp, "foot": foot, "index": i,
