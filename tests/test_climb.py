@@ -39,7 +39,7 @@ def xl_of(df):
 def cfg(**kw):
     d = dict(mode="climb", settle_setpoints=2, train_every=1, df_window=1, su_tolerance_xl=0.08,
              su_xl_window=3, su_converge_window=3, su_max_training_steps=500,
-             su_touchdown_reflex=False)
+             su_touchdown_reflex=False, su_landing_stop=False)
     d.update(kw)
     return DriverConfig(**d)
 
@@ -426,7 +426,7 @@ def test_landing_stop_freezes_the_rolls_where_the_landing_foot_touches(stop):
         # the gauges of t go with the gait state of t - period: frozen at the setpoint of the touch
         frozen = ph3[touch]
         assert not np.allclose(ph3[touch - 1], frozen)
-        # the right hip roll stops 8.5 deg short of PP3 (-34.07 deg at PP2, -12.86 at PP3: 3/5 of the way)
+        # the right hip roll stops 8.4 deg short of PP3 (-34.07 deg at PP2, -12.86 at PP3: 3/5 of the way)
         assert np.degrees(frozen[2] - pp3[2]) == pytest.approx(-(34.07 - 12.86) * (1 - (touch + 1) / n), abs=0.01)
         for q in ph3[touch:]:
             assert np.allclose(q, frozen, atol=1e-12)            # and stays there for the rest of the phase

@@ -173,8 +173,9 @@ class DriverConfig:
     su_landing_weight_phase: bool = True  # also in the phase after the landing (the landed foot takes the weight)
     # climb, landing stop (docs/climb.md "The landing stop"): from su_landing_from of a landing phase on, the
     # first setpoint at which a gauge of the landing foot carries su_landing_load_n freezes the four roll
-    # joints (the swing foot's descent, by hip roll) at that setpoint for the rest of the phase
-    su_landing_stop: bool = False
+    # joints (the swing foot's descent, by hip roll) at that setpoint for the rest of the phase. On by default
+    # since session 4 (10 seeds: +3 8/10 as before, +5 6/10 (was 3), +15/+20 pass step 2 in 10/10; docs/climb.md)
+    su_landing_stop: bool = True
     su_landing_stop_until: float = 0.9  # only a touch before this part of the phase (a level landing touches in its
     #                                     last setpoints, within 4 mm of the sole's designed height)
 
