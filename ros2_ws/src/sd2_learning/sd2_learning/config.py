@@ -55,7 +55,7 @@ def au_from_params(values: Mapping[str, Any] | None) -> tuple[dict, LearningDriv
         if gait.x_over_l_level is None:
             raise ValueError("adaptive_unit: climb needs the level gait's reference X/L per PP "
                              "(x_over_l_level in the gait file: scripts/record_level_reference.py)")
-        su = SensorUnit(au, cfg, gait.x_over_l_level, df_bal, gait.swing_leg)
+        su = SensorUnit(au, cfg, gait.x_over_l_level, df_bal, gait.swing_leg, pps=gait.pps)
         if p["neurons_in"]:
             su.load_memory(AdaptiveUnit.read_state(p["neurons_in"]).get("climb_learned", []))
         driver.attach_sensor_unit(su)

@@ -177,6 +177,13 @@ class DriverConfig:
     su_landing_max_deg: float = 25.0    # deg, the most the rule turns the ankle in one landing phase
     su_landing_from: float = 0.5        # part of the landing phase after which the rule acts
     su_landing_weight_phase: bool = True  # also in the phase after the landing (the landed foot takes the weight)
+    # climb, landing stop (docs/climb.md "The landing stop"): from su_landing_from of a landing phase on, the
+    # first setpoint at which a gauge of the landing foot carries su_landing_load_n freezes the four roll
+    # joints (the swing foot's descent, by hip roll) at that setpoint for the rest of the phase. On by default
+    # since session 4 (10 seeds: +3 8/10 as before, +5 6/10 (was 3), +15/+20 pass step 2 in 10/10; docs/climb.md)
+    su_landing_stop: bool = True
+    su_landing_stop_until: float = 0.9  # only a touch before this part of the phase (a level landing touches in its
+    #                                     last setpoints, within 4 mm of the sole's designed height)
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -199,8 +206,9 @@ class DriverConfig:
         if not self.su_recall_dq_deg > 0.0:
             raise ValueError(f"su_recall_dq_deg must be > 0, got {self.su_recall_dq_deg}")
         if not (self.su_landing_load_n > 0.0 and self.su_landing_dq_deg > 0.0 and self.su_landing_max_deg > 0.0
-                and 0.0 <= self.su_landing_from < 1.0):
-            raise ValueError("su_landing_load_n, _dq_deg, _max_deg must be > 0 and su_landing_from in [0, 1)")
+                and 0.0 <= self.su_landing_from < 1.0 and 0.0 < self.su_landing_stop_until <= 1.0):
+            raise ValueError("su_landing_load_n, _dq_deg, _max_deg must be > 0, su_landing_from in [0, 1) and "
+                             "su_landing_stop_until in (0, 1]")
         if self.pd_support_from not in SUPPORT_FROM:
             raise ValueError(f"pd_support_from must be one of {SUPPORT_FROM}, got {self.pd_support_from!r}")
         if self.pd_reward not in PD_REWARDS:
