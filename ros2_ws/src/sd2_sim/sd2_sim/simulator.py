@@ -148,6 +148,19 @@ def _compiled_model(xml: str) -> mujoco.MjModel:
     return copy.copy(base)
 
 
+def _integrator(m: mujoco.MjModel):
+    """Return the function mj_step integrates with after its forward pass (engine_forward.c), or None.
+
+    None where mj_step does more than checks, forward, checkAcc and this one call
+    (RK4, the forward/inverse comparison).
+    """
+    if m.opt.enableflags & mujoco.mjtEnableBit.mjENBL_FWDINV:
+        return None
+    i = mujoco.mjtIntegrator
+    return {i.mjINT_EULER: mujoco.mj_Euler, i.mjINT_IMPLICIT: mujoco.mj_implicit,
+            i.mjINT_IMPLICITFAST: mujoco.mj_implicit}.get(m.opt.integrator)
+
+
 class Simulator:
     """SD-2 in MuJoCo. Commands are volts (default) or N m (torque mode)."""
 
@@ -180,8 +193,20 @@ class Simulator:
         self._forces = np.zeros(6)
         self._forces_l = [0.0] * 6                     # the same, as Python floats
         self._f6 = np.zeros(6)                         # mj_contactForce's output
+        self._pairs: dict[tuple[int, int], tuple] = {}  # _update_contacts: geom pair -> _pair_action
+        self._elliptic = m.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
         self._substeps_of, self._substeps = None, 0    # step(): params.substeps, for this params
         self._normals: dict[float, np.ndarray] = {}    # _torso_tilt: slope angle -> surface normal
+        # step(): the state (time, qpos, qvel) the last full mj_forward was computed at, and
+        # mj_step's integrator for this model (None: step() always calls mj_step alone)
+        self._forwarded: tuple | None = None
+        self._integrate = _integrator(m)
+        # Views of self.data's fixed-size arrays, made once (each MjData attribute access builds a
+        # new array object; these buffers stay where they are for the life of the MjData).
+        d = self.data
+        self._qpos, self._qvel, self._ctrl, self._actuator_force = d.qpos, d.qvel, d.ctrl, d.actuator_force
+        self._torso_z = d.xmat[self._torso].reshape(3, 3)[:, 2]     # the torso's z axis in the world
+        self._torso_com = d.subtree_com[self._torso]
         self.terrain = Terrain.level()
         self.reset(Terrain.level())
 
@@ -223,6 +248,7 @@ class Simulator:
             m.geom_rgba[gid] = rgba if enabled else (0, 0, 0, 0)
         self.terrain = terrain
         mujoco.mj_forward(m, self.data)
+        self._forwarded = None
 
     # ---- placement
     def _place(self, d: mujoco.MjData, q: np.ndarray, terrain: Terrain, x: float, stance: str) -> str:
@@ -289,6 +315,7 @@ class Simulator:
         self._place(self.data, q, terrain, float(x), stance)
         self.data.ctrl[:] = 0.0
         mujoco.mj_forward(self.model, self.data)
+        self._forwarded = None
         self._fell, self._fall_reason = False, ""
         return self._observe()
 
@@ -303,31 +330,64 @@ class Simulator:
         Out-of-range commands are clipped to the actuator range by MuJoCo.
         """
         cmd = self._check_vec(command, "command")
-        self.data.ctrl[self._act] = cmd
+        self._ctrl[self._act] = cmd
         p = self.params
         if p is not self._substeps_of:      # RobotParams is frozen: its substeps once per params
             self._substeps_of, self._substeps = p, p.substeps
-        mujoco.mj_step(self.model, self.data, nstep=self._substeps)
+        m, d = self.model, self.data
+        n = self._substeps
+        if self._integrate is not None and self._forwarded == (d.time, self._qpos.tobytes(), self._qvel.tobytes()):
+            # The first substep as mj_step runs it (checks, forward, integrator), without
+            # recomputing what the full mj_forward below left in d for this very state:
+            # only the command changed since, and the position and velocity stages do not
+            # read it (mj_forwardSkip from mjSTAGE_VEL: actuation, acceleration, constraint
+            # solve and the sensors are computed anew). The same values, about half a
+            # forward less per tick.
+            mujoco.mj_checkPos(m, d)
+            mujoco.mj_checkVel(m, d)
+            mujoco.mj_forwardSkip(m, d, mujoco.mjtStage.mjSTAGE_VEL, 0)
+            mujoco.mj_checkAcc(m, d)
+            self._integrate(m, d)
+            n -= 1
+        if n > 0:
+            mujoco.mj_step(m, d, nstep=n)
         # mj_step leaves derived quantities (contacts, forces, poses) one substep
         # behind qpos; recompute them so the observation is consistent.
-        mujoco.mj_forward(self.model, self.data)
+        mujoco.mj_forward(m, d)
+        self._forwarded = (d.time, self._qpos.tobytes(), self._qvel.tobytes())
         return self._observe()
 
     def _update_contacts(self) -> None:
         """Update the true normal force per contact sphere and the non-foot ground-contact check."""
         m, d = self.model, self.data
         forces = [0.0] * 6    # Python floats: the same float64 sums, in the same order, as an array's
-        f6 = self._f6
         bad = ""
         con = d.contact       # one view of the contact arrays, not one per access
-        slot, ground = self._slot, self._ground
-        for i, (g1, g2) in enumerate(con.geom.tolist()):     # (ncon, 2): geom1, geom2 of each contact
-            mujoco.mj_contactForce(m, d, i, f6)
-            for g, other in ((g1, g2), (g2, g1)):
-                if g in slot:
-                    forces[slot[g]] += float(f6[0])
-                elif other in ground and g not in ground and not bad:
-                    bad = f"ground contact with {mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or g}"
+        pairs = self._pairs
+        if self._elliptic:
+            # mj_contactForce with elliptic cones copies the contact's efc_force rows (zeros for an
+            # excluded contact, efc_address -1): its normal force is efc_force[efc_address].
+            efc = d.efc_force
+            for gg, a in zip(con.geom.tolist(), con.efc_address.tolist()):
+                act = pairs.get((gg[0], gg[1]))
+                if act is None:
+                    act = self._pair_action(gg[0], gg[1])
+                slots, name = act
+                if slots:
+                    f = float(efc[a]) if a >= 0 else 0.0
+                    for j in slots:
+                        forces[j] += f
+                if name and not bad:
+                    bad = name
+        else:
+            f6 = self._f6
+            for i, (g1, g2) in enumerate(con.geom.tolist()):     # (ncon, 2): geom1, geom2 of each contact
+                mujoco.mj_contactForce(m, d, i, f6)
+                slots, name = pairs.get((g1, g2)) or self._pair_action(g1, g2)
+                for j in slots:
+                    forces[j] += float(f6[0])
+                if name and not bad:
+                    bad = name
         self._forces_l = forces
         self._forces = np.array(forces)
         if not self._fell:
@@ -338,10 +398,25 @@ class Simulator:
                 self._fell = True
                 self._fall_reason = f"torso tilt {math.degrees(tilt):.1f} deg from the ground normal"
 
+    def _pair_action(self, g1: int, g2: int) -> tuple[tuple[int, ...], str]:
+        """Return what a contact of geoms (g1, g2) adds to the tick's contacts (cached per pair).
+
+        The contact-sphere slots its normal force goes to, in the order g1, g2; the fall reason of
+        a non-foot geom touching the ground ('' if none, else the first in that order).
+        """
+        slots, name = [], ""
+        for g, other in ((g1, g2), (g2, g1)):
+            if g in self._slot:
+                slots.append(self._slot[g])
+            elif other in self._ground and g not in self._ground and not name:
+                name = f"ground contact with {mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_GEOM, g) or g}"
+        act = self._pairs[(g1, g2)] = (tuple(slots), name)
+        return act
+
     def _torso_tilt(self) -> float:
-        z_axis = self.data.xmat[self._torso].reshape(3, 3)[:, 2]
+        z_axis = self._torso_z
         # terrain.normal_at_x(x), one array per slope angle (the same values, made once)
-        th = self.terrain.slope_at_x(float(self.data.subtree_com[self._torso][0]))
+        th = self.terrain.slope_at_x(float(self._torso_com[0]))
         normal = self._normals.get(th)
         if normal is None:
             normal = self._normals[th] = Terrain._normal(th)
@@ -350,11 +425,11 @@ class Simulator:
     def _observe(self) -> Observation:
         self._update_contacts()
         d = self.data
-        q, gauges = self._sensors.measure(d.qpos[self._qadr], self._gauge_loads(), self._rng)
+        q, gauges = self._sensors.measure(self._qpos[self._qadr], self._gauge_loads(), self._rng)
         # index arrays: copies already. Filled in without the frozen dataclass's __init__ (its
         # object.__setattr__ per field cost 3 of this tick's few microseconds); the same fields.
         o = object.__new__(Observation)
-        o.__dict__.update(t=float(d.time), q=q, qd=d.qvel[self._dadr], effort=d.actuator_force[self._act],
+        o.__dict__.update(t=float(d.time), q=q, qd=self._qvel[self._dadr], effort=self._actuator_force[self._act],
                           gauges=gauges, fell=self._fell, fall_reason=self._fall_reason)
         return o
 
