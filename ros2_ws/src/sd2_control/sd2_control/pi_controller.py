@@ -126,7 +126,7 @@ class PIController:
         self.settle_periods = int(settle_periods)
         self._has_deadband = bool((self.deadband > 0.0).any())
         self._setpoints: deque[np.ndarray] = deque(maxlen=self.settle_periods + 1)   # the last setpoints
-        self._i_term = np.zeros(n)
+        self._i_term = [0.0] * n     # Python floats (compute() runs on them; i_term gives an array)
         # The per-joint constants as Python floats for compute().
         self._p_l, self._inv_tt_l = self.p.tolist(), self._inv_tt.tolist()
         self._cmin_l, self._cmax_l = self.i_clamp_min.tolist(), self.i_clamp_max.tolist()
@@ -136,11 +136,11 @@ class PIController:
     @property
     def i_term(self) -> np.ndarray:
         """Integral contribution to the command (copy), command units."""
-        return self._i_term.copy()
+        return np.array(self._i_term, dtype=float)
 
     def reset(self) -> None:
         """Clear the integral, the last command and the setpoint history."""
-        self._i_term[:] = 0.0
+        self._i_term = [0.0] * self.n_joints
         self._setpoints.clear()
 
     def compute(self, setpoint: ArrayLike, measured: ArrayLike, dt: float) -> np.ndarray:
@@ -162,9 +162,9 @@ class PIController:
             # State untouched: a bad sample must not poison the integral.
             raise ValueError(f"non-finite error: setpoint={rl} measured={yl}")
         if self._has_deadband:
-            self._setpoints.append(r.copy())
+            self._setpoints.append(rl)       # the setpoints as lists of Python floats
             # holding (the setpoint moved by less than the deadband over settle_periods calls): d = deadband
-            old = self._setpoints[0].tolist() if len(self._setpoints) > self.settle_periods else None
+            old = self._setpoints[0] if len(self._setpoints) > self.settle_periods else None
             for j, ek in enumerate(e):
                 db = self._deadband_l[j]
                 d = db if old is not None and abs(rl[j] - old[j]) < db else 0.0
@@ -174,9 +174,9 @@ class PIController:
         lo, hi = self.u_min, self.u_max
         back, cond = self.antiwindup_strategy == "back_calculation", \
             self.antiwindup_strategy == "conditional_integration"
-        u = [0.0] * len(e)
-        i_new = [0.0] * len(e)
-        for j, (ek, pk, ik, itk) in enumerate(zip(e, self._p_l, self._i_dt_l(dt), self._i_term.tolist())):
+        u: list[float] = []
+        i_new: list[float] = []
+        for ek, itk, (pk, ik, inv_tt, cmin, cmax) in zip(e, self._i_term, self._joint_consts(dt)):
             v = pk * ek + itk
             # np.maximum / np.minimum give their second operand when both are equal (the sign
             # of a zero), Python's max / min their first: written out so.
@@ -184,19 +184,21 @@ class PIController:
             uk = uk if uk < hi else hi
             integ = itk + ik * ek             # ik = dt * i (the array law's dt * self.i)
             if back:
-                integ = integ + dt * (uk - v) * self._inv_tt_l[j]
+                integ = integ + dt * (uk - v) * inv_tt
             elif cond and uk != v and ek * v > 0.0:
                 integ = itk
-            cmin, cmax = self._cmin_l[j], self._cmax_l[j]
             integ = integ if integ > cmin else cmin
-            u[j], i_new[j] = uk, (integ if integ < cmax else cmax)
-        self._i_term = np.array(i_new)
+            u.append(uk)
+            i_new.append(integ if integ < cmax else cmax)
+        self._i_term = i_new
         return np.array(u)
 
-    def _i_dt_l(self, dt: float) -> list[float]:
-        """Return dt * i per joint as Python floats (cached for the last dt)."""
+    def _joint_consts(self, dt: float) -> list[tuple[float, float, float, float, float]]:
+        """Return (p, dt * i, 1/T_t, i_clamp_min, i_clamp_max) per joint as Python floats (cached for the last dt)."""
         if dt != self._dt_cached:
-            self._dt_cached, self._i_dt_cached = dt, (dt * self.i).tolist()
+            self._dt_cached = dt
+            self._i_dt_cached = list(zip(self._p_l, (dt * self.i).tolist(), self._inv_tt_l,
+                                         self._cmin_l, self._cmax_l))
         return self._i_dt_cached
 
     def _compute_arrays(self, setpoint: ArrayLike, measured: ArrayLike, dt: float) -> np.ndarray:
@@ -207,19 +209,21 @@ class PIController:
         if not np.isfinite(e).all():
             raise ValueError(f"non-finite error: setpoint={r.tolist()} measured={y.tolist()}")
         if self._has_deadband:
-            self._setpoints.append(r.copy())
-            holding = (len(self._setpoints) > self.settle_periods) & (np.abs(r - self._setpoints[0]) < self.deadband)
+            self._setpoints.append(r.tolist())
+            holding = (len(self._setpoints) > self.settle_periods) & \
+                (np.abs(r - np.array(self._setpoints[0])) < self.deadband)
             d = np.where(holding, self.deadband, 0.0)
             e = np.sign(e) * np.maximum(np.abs(e) - d, 0.0)
-        v = self.p * e + self._i_term
+        i_term = np.array(self._i_term, dtype=float)
+        v = self.p * e + i_term
         u = np.minimum(np.maximum(v, self.u_min), self.u_max)   # np.clip, without its Python wrapper
-        integ = self._i_term + dt * self.i * e
+        integ = i_term + dt * self.i * e
         if self.antiwindup_strategy == "back_calculation":
             integ = integ + dt * (u - v) * self._inv_tt
         elif self.antiwindup_strategy == "conditional_integration":
             frozen = (u != v) & (e * v > 0.0)
-            integ = np.where(frozen, self._i_term, integ)
-        self._i_term = np.minimum(np.maximum(integ, self.i_clamp_min), self.i_clamp_max)
+            integ = np.where(frozen, i_term, integ)
+        self._i_term = np.minimum(np.maximum(integ, self.i_clamp_min), self.i_clamp_max).tolist()
         return u.copy()
 
 

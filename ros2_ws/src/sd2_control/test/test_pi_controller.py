@@ -264,4 +264,4 @@ def test_per_joint_float_law_is_bit_identical_to_the_array_law(strategy, deadban
         dt = 0.028 if k % 500 else 0.014
         a, b = fast.compute(r, y, dt), ref._compute_arrays(r, y, dt)
         assert a.tobytes() == b.tobytes(), k
-        assert fast._i_term.tobytes() == ref._i_term.tobytes(), k
+        assert fast.i_term.tobytes() == ref.i_term.tobytes(), k
