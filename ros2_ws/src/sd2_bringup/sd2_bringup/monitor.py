@@ -69,8 +69,10 @@ class RunMonitor:
         self._xl_by_pp: list[list[float]] = [[] for _ in range(8)]
         self._df_by_pp: list[list[float]] = [[] for _ in range(8)]
         self._xl_by_step: dict[int, list[list[float]]] = {}   # step -> PP -> samples
-        self._df_trace = np.zeros((8, setpoints_per_phase))
-        self._df_trace_n = np.zeros((8, setpoints_per_phase))
+        # df summed and counted per (phase, setpoint): lists of Python floats (the same float64 sums
+        # as the arrays df_trace() makes of them; a list element costs less per tick than an array's)
+        self._df_trace = [[0.0] * setpoints_per_phase for _ in range(8)]
+        self._df_trace_n = [[0.0] * setpoints_per_phase for _ in range(8)]
         self.ticks = 0
         self.sim_time = 0.0
         self.fell = False
@@ -142,8 +144,8 @@ class RunMonitor:
             return
         phase, i = int(gs_prev.phase), int(gs_prev.setpoint_index)
         df = force_difference(gauges)
-        self._df_trace[phase - 1, i] += df
-        self._df_trace_n[phase - 1, i] += 1
+        self._df_trace[phase - 1][i] += df
+        self._df_trace_n[phase - 1][i] += 1.0
         if i >= self.n - PP_WINDOW:
             pp = phase % 8
             xl = cog_x_over_l_pp(gauges, phase)
@@ -268,9 +270,10 @@ class RunMonitor:
 
     def df_trace(self) -> Optional[np.ndarray]:
         """Mean df at every (phase, setpoint) of the walk, or None if a setpoint was never seen."""
-        if np.any(self._df_trace_n == 0):
+        n = np.array(self._df_trace_n)
+        if np.any(n == 0):
             return None
-        return self._df_trace / self._df_trace_n
+        return np.array(self._df_trace) / n
 
     def summary(self) -> dict[str, Any]:
         return {

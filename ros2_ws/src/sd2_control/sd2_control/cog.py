@@ -134,5 +134,10 @@ def x_over_l_array(forces: np.ndarray, phases: np.ndarray,
 
 def force_difference(forces: ForceLike) -> float:
     """Return df = (F_lh + F_rh) - (F_lt + F_rt), eq. (4): heels minus toes over both feet, N."""
-    lt, lh, rt, rh = _check_forces(forces).tolist()   # Python floats: the same IEEE sums, faster
+    if type(forces) is np.ndarray and forces.dtype == np.float64 and forces.shape == (4,):
+        lt, lh, rt, rh = v = forces.tolist()     # a sensor reading: no copy needed to check it
+        if not all(map(math.isfinite, v)):
+            _check_forces(forces)                # raises, with its message
+    else:
+        lt, lh, rt, rh = _check_forces(forces).tolist()   # Python floats: the same IEEE sums, faster
     return (lh + rh) - (lt + rt)

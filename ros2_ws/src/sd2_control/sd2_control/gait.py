@@ -727,11 +727,14 @@ class GaitWalker:
         return True
 
     def _state(self, pp: int, phase: int, index: int, holding: bool) -> GaitStateData:
-        return GaitStateData(
-            pp=pp, phase=phase, setpoint_index=index, setpoints_per_phase=self._n,
-            step_count=self._step_count, gait_id=self._current.name, learned=self._current.learned,
-            gait_slope_deg=self._current.slope_deg, holding=holding,
-        )
+        # Filled in without the frozen dataclass's __init__ (its object.__setattr__ per field):
+        # the same fields, once per tick.
+        s = object.__new__(GaitStateData)
+        g = self._current
+        s.__dict__.update(pp=pp, phase=phase, setpoint_index=index, setpoints_per_phase=self._n,
+                          step_count=self._step_count, gait_id=g.name, learned=g.learned,
+                          gait_slope_deg=g.slope_deg, holding=holding)
+        return s
 
     def advance(self) -> tuple[np.ndarray, GaitStateData]:
         """Emit the next setpoint (8,) rad and its state, then move on.

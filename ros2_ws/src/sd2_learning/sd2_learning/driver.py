@@ -227,6 +227,9 @@ class TickResult:
             None if self.decision is None else self.decision.delta)
 
 
+NOTHING = TickResult(None)       # the result of a tick without a decision (frozen: one for all)
+
+
 class LearningDriver:
     """Feeds the adaptive unit once per setpoint according to the experiment."""
 
@@ -261,7 +264,7 @@ class LearningDriver:
     def on_tick(self, gauges: Sequence[float], gs_prev) -> TickResult:
         """One setpoint: foot forces at t, gait state emitted at t - period (None before the first setpoint)."""
         if self.config.mode == "off" or self.done or gs_prev is None:
-            return TickResult(None)
+            return NOTHING
         g = GaitPosition.of(gs_prev)
         if self.config.mode == "climb":
             if self.sensor_unit is None:
@@ -279,14 +282,14 @@ class LearningDriver:
         pp = self.config.pp
         if not (g.holding and g.pp == pp):
             self._held_ticks = 0
-            return TickResult(None)
+            return NOTHING
         self._held_ticks += 1
         c = self.config
         if self._held_ticks <= c.settle_setpoints:
-            return TickResult(None)
+            return NOTHING
         self._dfs.append(df)
         if (self._held_ticks - c.settle_setpoints) % c.train_every:
-            return TickResult(None)
+            return NOTHING
         df_used = float(np.mean(self._dfs[-c.df_window:]))
         self._dfs.clear()
         disabled = disabled_neurons(self.swing_leg, pp, c.disable_swing_ankle)
@@ -303,7 +306,7 @@ class LearningDriver:
 
     def _pseudo_dynamic(self, df: float, g: GaitPosition) -> TickResult:
         if g.holding:
-            return TickResult(None)
+            return NOTHING
         c = self.config
         phase, index = g.next()
         pp = phase % 8
@@ -315,9 +318,9 @@ class LearningDriver:
             return self._pd_round(df, ref, pp, index, g.setpoints_per_phase // 2)
         self._dfs.append((df, ref))
         if index >= g.setpoints_per_phase // 2:     # learning in the first half only
-            return TickResult(None)
+            return NOTHING
         if index % c.train_every:
-            return TickResult(None)
+            return NOTHING
         window = self._dfs[-c.df_window:]
         self._dfs.clear()
         df_used = float(np.mean([w[0] for w in window]))
@@ -339,7 +342,7 @@ class LearningDriver:
         elif index < h:
             self._dfs.append((df, ref))
         if index != h - 1 or not self._dfs:
-            return TickResult(None)
+            return NOTHING
         df_used = float(np.mean([w[0] for w in self._dfs]))
         df_bal = float(np.mean([w[1] for w in self._dfs]))
         self._dfs.clear()

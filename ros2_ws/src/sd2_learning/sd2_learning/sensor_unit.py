@@ -40,8 +40,8 @@ import numpy as np
 from sd2_control.cog import cog_x_over_l_pp, force_difference, pp_to_phase
 
 from .adaptive_unit import AdaptiveUnit
-from .driver import (REQUEST_HOLD, REQUEST_RELEASE, ConvergenceRule, DriverConfig, GaitPosition, TickResult,
-                     disabled_neurons)
+from .driver import (NOTHING, REQUEST_HOLD, REQUEST_RELEASE, ConvergenceRule, DriverConfig, GaitPosition,
+                     TickResult, disabled_neurons)
 
 WALK, HOLD_ASKED, TRAIN, RELEASE_ASKED = "walk", "hold_asked", "train", "release_asked"
 REFLEX_ASKED, REFLEX = "reflex_asked", "reflex"
@@ -138,13 +138,13 @@ class SensorUnit:
             return self._train(gauges, g)
         # RELEASE_ASKED
         if g.holding:
-            return TickResult(None)
+            return NOTHING
         self.state = WALK
         return self._walk(gauges, g)
 
     def _walk(self, gauges: Sequence[float], g: GaitPosition) -> TickResult:
         if g.holding:
-            return TickResult(None)
+            return NOTHING
         c = self.config
         n = g.setpoints_per_phase
         if g.setpoint_index < n - c.su_xl_window:
@@ -156,7 +156,7 @@ class SensorUnit:
             self._xl.append(xl)
         self._gauges.append(np.asarray(gauges, dtype=float))
         if g.setpoint_index != n - 1:
-            return TickResult(None)
+            return NOTHING
         pp = g.phase % 8
         samples, self._xl = self._xl, []
         window, self._gauges = np.mean(self._gauges, axis=0), []
@@ -171,13 +171,13 @@ class SensorUnit:
                                       "heel_n": float(heel), "turn_deg": 0.0, "loaded": False})
                 return TickResult(None, request=REQUEST_HOLD, request_pp=pp)
         if not samples:
-            return TickResult(None)        # airborne over the whole window: nothing to judge
+            return NOTHING                  # airborne over the whole window: nothing to judge
         mean = float(np.mean(samples))
         off = abs(mean - self.reference[pp]) > c.su_tolerance_xl
         self.checks.append(PPCheck(g.step_count, pp, mean,
                                    float(self.reference[pp]), off))
         if not off:
-            return TickResult(None)
+            return NOTHING
         self.state, self.pp = HOLD_ASKED, pp
         return TickResult(None, request=REQUEST_HOLD, request_pp=pp)
 
@@ -206,14 +206,14 @@ class SensorUnit:
         start = c.su_landing_from * n if landing_foot(self.swing_leg, pp) else 0
         if (not c.su_landing_follow or foot is None or g.setpoint_index < start
                 or g.setpoint_index >= n - 2):
-            return TickResult(None)
+            return NOTHING
         toe, heel = (float(gauges[i]) for i in GAUGES[foot])
         f = c.su_landing_load_n
         if (toe >= f) == (heel >= f):
             return TickResult(None)            # both ends down, or neither: nothing to follow
         dq = math.radians(c.su_landing_dq_deg)
         if abs(self._land_turn) + dq > math.radians(c.su_landing_max_deg):
-            return TickResult(None)
+            return NOTHING
         step = -dq if toe >= f else dq         # toe down only: toe up; heel down only: toe down
         self._land_turn += step
         if not self.landings or self.landings[-1]["step"] != g.step_count or self.landings[-1]["pp"] != pp:
@@ -261,11 +261,11 @@ class SensorUnit:
                     self._dfs.clear()
                     self._rule.reset()
                     self.round_steps = 0
-                    return TickResult(None)
+                    return NOTHING
             self.state = RELEASE_ASKED
             return TickResult(None, request=REQUEST_RELEASE, request_pp=self.pp)
         if loaded:
-            return TickResult(None)
+            return NOTHING
         step = -dq if heel < toe else dq       # heel off: toe up (heel down); toe off: toe down
         self._turn += step
         delta = np.zeros(8)
@@ -279,10 +279,10 @@ class SensorUnit:
         c = self.config
         self._held += 1
         if self._held <= c.settle_setpoints:
-            return TickResult(None)
+            return NOTHING
         self._dfs.append(force_difference(gauges))
         if (self._held - c.settle_setpoints) % c.train_every:
-            return TickResult(None)
+            return NOTHING
         df_used = float(np.mean(self._dfs[-c.df_window:]))
         self._dfs.clear()
         pp = self.pp
