@@ -107,7 +107,13 @@ def _convex_hull(points: np.ndarray) -> np.ndarray:
 
 def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
     ab = b - a
-    t = 0.0 if not ab.any() else float(np.clip(np.dot(p - a, ab) / np.dot(ab, ab), 0.0, 1.0))
+    if not ab.any():
+        t = 0.0
+    else:
+        # np.clip(v, 0, 1) without its Python wrapper: max(v, 0) then min(., 1), NaN kept
+        v = float(np.dot(p - a, ab) / np.dot(ab, ab))
+        t = v if v != v else (v if v > 0.0 else 0.0)
+        t = t if t != t or t < 1.0 else 1.0
     return float(np.linalg.norm(p - (a + t * ab)))
 
 
@@ -457,7 +463,7 @@ class Simulator:
     def _sphere_bottoms(self, d: mujoco.MjData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         c = d.geom_xpos[self._sphere]
         h = np.array([self.terrain.height_above(ci) for ci in c])
-        normals = np.array([self.terrain.frame_at_x(float(ci[0]))[2] for ci in c])
+        normals = np.array([self.terrain._frame(float(ci[0]))[2] for ci in c])   # noqa: SLF001 - read only
         bottoms = c - self.params.contact_radius * normals
         along = np.array([self.terrain.project_normal(b) for b in bottoms])
         return bottoms, along, h - self.params.contact_radius

@@ -64,17 +64,29 @@ class Terrain:
         """Slope (rad) of the piece under world x."""
         return self.theta if self._on_slope_piece(x) else 0.0
 
+    def _frame(self, x: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+        """frame_at_x(x), made once per piece (the same values): the arrays are shared, read them only."""
+        frames = self.__dict__.get("_frames")
+        if frames is None:
+            frames = {}
+            object.__setattr__(self, "_frames", frames)     # a cache, not a field (frozen dataclass)
+        on_slope = self._on_slope_piece(x)
+        f = frames.get(on_slope)
+        if f is None:
+            th = self.theta if on_slope else 0.0
+            x0 = self._x0() if on_slope else 0.0
+            f = frames[on_slope] = (np.array([x0, 0.0, 0.0]), np.array([math.cos(th), 0.0, math.sin(th)]),
+                                    self._normal(th), x0)
+        return f
+
     def frame_at_x(self, x: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
         """(origin, along unit vector, normal, along of origin) of the piece under world x."""
-        th = self.slope_at_x(x)
-        x0 = self._x0() if self._on_slope_piece(x) else 0.0
-        origin = np.array([x0, 0.0, 0.0])
-        along = np.array([math.cos(th), 0.0, math.sin(th)])
-        return origin, along, self._normal(th), x0
+        origin, along, normal, x0 = self._frame(x)
+        return origin.copy(), along.copy(), normal.copy(), x0
 
     def normal_at_x(self, x: float) -> np.ndarray:
         """Return the unit surface normal of the piece under world x (frame_at_x()[2])."""
-        return self._normal(self.slope_at_x(x))
+        return self._frame(x)[2].copy()
 
     @staticmethod
     def _normal(th: float) -> np.ndarray:
@@ -91,7 +103,7 @@ class Terrain:
 
     def surface_point(self, s: float, y: float = 0.0) -> np.ndarray:
         x = self.x_of_along(s)
-        origin, along, _, s0 = self.frame_at_x(x)
+        origin, along, _, s0 = self._frame(x)
         return origin + (s - s0) * along + np.array([0.0, y, 0.0])
 
     def normal_at_along(self, s: float) -> np.ndarray:
@@ -99,18 +111,18 @@ class Terrain:
 
     def height_above(self, p: np.ndarray) -> float:
         """Signed distance of point p from the plane of the piece under it."""
-        origin, _, normal, _ = self.frame_at_x(float(p[0]))
+        origin, _, normal, _ = self._frame(float(p[0]))
         return float(np.dot(np.asarray(p) - origin, normal))
 
     def project_vertical(self, p: np.ndarray) -> tuple[float, float]:
         """(along, y) of the point where the vertical through p meets the ground."""
-        origin, along, _, s0 = self.frame_at_x(float(p[0]))
+        origin, along, _, s0 = self._frame(float(p[0]))
         th = self.slope_at_x(float(p[0]))
         return s0 + (float(p[0]) - origin[0]) / math.cos(th), float(p[1])
 
     def project_normal(self, p: np.ndarray) -> tuple[float, float]:
         """(along, y) of the foot of the perpendicular from p to the ground."""
-        origin, along, _, s0 = self.frame_at_x(float(p[0]))
+        origin, along, _, s0 = self._frame(float(p[0]))
         return s0 + float(np.dot(np.asarray(p) - origin, along)), float(p[1])
 
     def geoms(self, half_length: float = 100.0, half_thickness: float = 0.5) -> dict[str, tuple]:

@@ -30,22 +30,25 @@ def robot_shapes(model: mujoco.MjModel, data: mujoco.MjData) -> list[Shape]:
     """Every visible geom of the robot's bodies (not the ground)."""
     out = []
     q = np.zeros(4)
+    # one view of each array (every model/data attribute access builds a new array object)
+    body, rgba, types, sizes = model.geom_bodyid, model.geom_rgba, model.geom_type, model.geom_size
+    xmat, xpos = data.geom_xmat, data.geom_xpos
     for g in range(model.ngeom):
-        if model.geom_bodyid[g] == 0 or model.geom_rgba[g][3] == 0:
+        if body[g] == 0 or rgba[g][3] == 0:
             continue
-        kind = SHAPES.get(int(model.geom_type[g]))
+        kind = SHAPES.get(int(types[g]))
         if kind is None:
             continue
-        s = model.geom_size[g]
+        s = sizes[g]
         if kind == "box":
             size = 2 * s
         elif kind == "sphere":
             size = np.full(3, 2 * s[0])
         else:   # cylinder/capsule: radius, half-length along z
             size = np.array([2 * s[0], 2 * s[0], 2 * s[1] + (2 * s[0] if kind == "capsule" else 0)])
-        mujoco.mju_mat2Quat(q, data.geom_xmat[g])
-        out.append(Shape(g, kind, size.copy(), data.geom_xpos[g].copy(),
-                         np.array([q[1], q[2], q[3], q[0]]), model.geom_rgba[g].copy()))
+        mujoco.mju_mat2Quat(q, xmat[g])
+        out.append(Shape(g, kind, size.copy(), xpos[g].copy(),
+                         np.array([q[1], q[2], q[3], q[0]]), rgba[g].copy()))
     return out
 
 
