@@ -90,6 +90,9 @@ def check_stamp(ns: int, now_ns: Optional[int], max_age_s: Optional[float] = STA
                                       f"older than the clock ({now_ns * 1e-9:.3f} s)")
 
 
+_JOINT_LIST = list(JOINT_NAMES)
+
+
 def joint_vector(names: Sequence[str], values: Sequence[float], what: str,
                  limit: Optional[Sequence[float] | float] = None, unnamed_ok: bool = False) -> np.ndarray:
     """Return the 8 values of a named-joint message in the conventions order."""
@@ -97,26 +100,41 @@ def joint_vector(names: Sequence[str], values: Sequence[float], what: str,
     v = np.asarray(list(values), dtype=float)
     if v.shape != (N_JOINTS,):
         raise Rejected("wrong_length", f"{what}: {v.size} values, want {N_JOINTS}")
-    if names or not unnamed_ok:
+    if (names or not unnamed_ok) and names != _JOINT_LIST:     # in the conventions order already: as it is
         if len(names) != N_JOINTS or set(names) != set(JOINT_NAMES):
             raise Rejected("unknown_names", f"{what}: joint names {names} are not the robot's 8 joints")
         order = {n: i for i, n in enumerate(names)}
         v = v[[order[n] for n in JOINT_NAMES]]
-    if not np.all(np.isfinite(v)):
-        raise Rejected("non_finite", f"{what}: non-finite value in {v.tolist()}")
+    # The checks on Python floats (the same IEEE tests as np.isfinite, np.abs(v) > lim), several times a tick.
+    vl = v.tolist()
+    if not all(map(math.isfinite, vl)):
+        raise Rejected("non_finite", f"{what}: non-finite value in {vl}")
     if limit is not None:
-        lim = np.broadcast_to(np.asarray(limit, dtype=float), (N_JOINTS,))
-        bad = np.abs(v) > lim
-        if bad.any():
-            j = int(np.argmax(bad))
-            raise Rejected("out_of_band", f"{what}: {JOINT_NAMES[j]} = {v[j]:.4g}, "
-                                          f"outside +-{lim[j]:.4g}")
+        lim = _limits(limit)
+        for j, (x, m) in enumerate(zip(vl, lim)):
+            if abs(x) > m:
+                raise Rejected("out_of_band", f"{what}: {JOINT_NAMES[j]} = {v[j]:.4g}, "
+                                              f"outside +-{m:.4g}")
     return v
+
+
+def _limits(limit) -> list[float]:
+    """Return a joint limit (one value or one per joint) as N_JOINTS Python floats."""
+    return np.broadcast_to(np.asarray(limit, dtype=float), (N_JOINTS,)).tolist()
+
+
+_POSITION_LIMITS: dict = {}     # (bands, measured) -> the limits joint_positions checks against
 
 
 def joint_positions(names, values, what: str, bands: Bands = DEFAULT_BANDS, measured: bool = True) -> np.ndarray:
     """Check a joint state (measured: may pass a limit by the margin) or a setpoint."""
-    lim = np.asarray(bands.joint_limit_rad) + (bands.joint_margin_rad if measured else 0.0)
+    key = (bands, measured)
+    lim = _POSITION_LIMITS.get(key)
+    if lim is None:
+        if len(_POSITION_LIMITS) > 64:
+            _POSITION_LIMITS.clear()
+        lim = _POSITION_LIMITS[key] = \
+            (np.asarray(bands.joint_limit_rad) + (bands.joint_margin_rad if measured else 0.0)).tolist()
     return joint_vector(names, values, what, lim)
 
 
