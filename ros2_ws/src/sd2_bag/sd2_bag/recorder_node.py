@@ -12,6 +12,7 @@ process are taken and written, then the bag is finished; exit code 0.
 from __future__ import annotations
 
 import importlib
+import os
 import re
 import signal
 import sys
@@ -184,6 +185,21 @@ class RecorderNode(Node):
 
 
 def main(args: Optional[List[str]] = None) -> int:
+    """Record until SIGINT/SIGTERM; with $SD2_RECORDER_PROFILE=PATH under cProfile, stats written to PATH."""
+    path = os.environ.get("SD2_RECORDER_PROFILE")
+    if not path:
+        return _main(args)
+    import cProfile
+    import time
+    # $SD2_PROFILE_CLOCK=thread: the main thread's CPU time (not the wall clock, which counts waiting)
+    prof = cProfile.Profile(time.thread_time) if os.environ.get("SD2_PROFILE_CLOCK") == "thread" else cProfile.Profile()
+    try:
+        return prof.runcall(_main, args)
+    finally:
+        prof.dump_stats(path)
+
+
+def _main(args: Optional[List[str]] = None) -> int:
     local_discovery()
     # Own signal handling: on SIGINT/SIGTERM we stop spinning but keep the
     # context alive, so messages already in the process can still be taken.

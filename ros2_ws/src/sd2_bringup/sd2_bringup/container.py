@@ -15,6 +15,7 @@ each closing its own files, as their own main() would.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from typing import Callable, Optional
 
@@ -73,7 +74,9 @@ def main(args: Optional[list[str]] = None) -> int:
     if not a.profile:
         return run()
     import cProfile
-    prof = cProfile.Profile()
+    import time
+    # $SD2_PROFILE_CLOCK=thread: the main thread's CPU time (not the wall clock, which counts waiting)
+    prof = cProfile.Profile(time.thread_time) if os.environ.get("SD2_PROFILE_CLOCK") == "thread" else cProfile.Profile()
     try:
         return prof.runcall(run)
     finally:
