@@ -131,6 +131,7 @@ class PIController:
         self._p_l, self._inv_tt_l = self.p.tolist(), self._inv_tt.tolist()
         self._cmin_l, self._cmax_l = self.i_clamp_min.tolist(), self.i_clamp_max.tolist()
         self._deadband_l = self.deadband.tolist()
+        self._zeros = [0.0] * n
         self._dt_cached, self._i_dt_cached = math.nan, []
 
     @property
@@ -164,13 +165,13 @@ class PIController:
         if self._has_deadband:
             self._setpoints.append(rl)       # the setpoints as lists of Python floats
             # holding (the setpoint moved by less than the deadband over settle_periods calls): d = deadband
-            old = self._setpoints[0] if len(self._setpoints) > self.settle_periods else None
-            for j, ek in enumerate(e):
-                db = self._deadband_l[j]
-                d = db if old is not None and abs(rl[j] - old[j]) < db else 0.0
-                m = abs(ek) - d
-                m = m if m > 0.0 else 0.0     # np.maximum(m, 0.0)
-                e[j] = (1.0 if ek > 0.0 else -1.0 if ek < 0.0 else 0.0) * m     # np.sign(e) * m
+            if len(self._setpoints) > self.settle_periods:
+                old = self._setpoints[0]
+                ds = [db if abs(a - b) < db else 0.0 for a, b, db in zip(rl, old, self._deadband_l)]
+            else:
+                ds = self._zeros
+            e = [(1.0 if ek > 0.0 else -1.0 if ek < 0.0 else 0.0)      # np.sign(e) * np.maximum(|e| - d, 0)
+                 * (m if (m := abs(ek) - d) > 0.0 else 0.0) for ek, d in zip(e, ds)]
         lo, hi = self.u_min, self.u_max
         back, cond = self.antiwindup_strategy == "back_calculation", \
             self.antiwindup_strategy == "conditional_integration"

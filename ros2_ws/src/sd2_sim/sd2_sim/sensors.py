@@ -74,11 +74,22 @@ class SensorPair:
         q = np.asarray(q, float)
         if q.shape != (self._n,) or len(forces) != 4:
             raise ValueError(f"expected {self._n} joint angles and 4 gauge forces, got {q.shape} and {len(forces)}")
+        n = self._n
+        # In place, the same float64 operations in the same order: noise = 0.0 + std * z (x * y and
+        # 0.0 + y as y * x and y + 0.0: IEEE addition and multiplication commute, signed zeros too),
+        # then (truth + noise) / resolution, rounded (rint), times resolution.
+        noise = rng.standard_normal(n + 4)
+        noise *= self._std
+        noise += 0.0
+        x = np.empty(n + 4)
+        x[:n] = q
         # f + bias per gauge (Python floats: the same float64 sums as the array's f + self.bias)
-        truth = np.concatenate((q, [f + b for f, b in zip(forces, self._bias)]))
-        noise = 0.0 + self._std * rng.standard_normal(self._n + 4)
-        x = _quantise_each(truth + noise, self._res)
-        return x[:self._n], x[self._n:]
+        x[n:] = [f + b for f, b in zip(forces, self._bias)]
+        x += noise
+        x /= self._res
+        np.rint(x, out=x)
+        x *= self._res
+        return x[:n], x[n:]
 
 
 def _quantise_each(x: np.ndarray, resolution: np.ndarray) -> np.ndarray:
