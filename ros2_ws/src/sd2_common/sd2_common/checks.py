@@ -129,12 +129,16 @@ _POSITION_LIMITS: dict = {}     # (bands, measured) -> the limits joint_position
 def joint_positions(names, values, what: str, bands: Bands = DEFAULT_BANDS, measured: bool = True) -> np.ndarray:
     """Check a joint state (measured: may pass a limit by the margin) or a setpoint."""
     key = (bands, measured)
-    lim = _POSITION_LIMITS.get(key)
+    try:
+        lim = _POSITION_LIMITS.get(key)
+    except TypeError:          # Bands given a list (unhashable): no cache
+        key, lim = None, None
     if lim is None:
-        if len(_POSITION_LIMITS) > 64:
-            _POSITION_LIMITS.clear()
-        lim = _POSITION_LIMITS[key] = \
-            (np.asarray(bands.joint_limit_rad) + (bands.joint_margin_rad if measured else 0.0)).tolist()
+        lim = (np.asarray(bands.joint_limit_rad) + (bands.joint_margin_rad if measured else 0.0)).tolist()
+        if key is not None:
+            if len(_POSITION_LIMITS) > 64:
+                _POSITION_LIMITS.clear()
+            _POSITION_LIMITS[key] = lim
     return joint_vector(names, values, what, lim)
 
 
