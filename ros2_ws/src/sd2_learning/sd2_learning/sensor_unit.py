@@ -40,8 +40,8 @@ import numpy as np
 from sd2_control.cog import cog_x_over_l_pp, force_difference, pp_to_phase
 
 from .adaptive_unit import AdaptiveUnit
-from .driver import (REQUEST_HOLD, REQUEST_RELEASE, ConvergenceRule, DriverConfig, GaitPosition, TickResult,
-                     disabled_neurons)
+from .driver import (NOTHING, REQUEST_HOLD, REQUEST_RELEASE, ConvergenceRule, DriverConfig, GaitPosition,
+                     TickResult, disabled_neurons)
 
 WALK, HOLD_ASKED, TRAIN, RELEASE_ASKED = "walk", "hold_asked", "train", "release_asked"
 REFLEX_ASKED, REFLEX = "reflex_asked", "reflex"
@@ -154,13 +154,13 @@ class SensorUnit:
             return self._train(gauges, g)
         # RELEASE_ASKED
         if g.holding:
-            return TickResult(None)
+            return NOTHING
         self.state = WALK
         return self._walk(gauges, g)
 
     def _walk(self, gauges: Sequence[float], g: GaitPosition) -> TickResult:
         if g.holding:
-            return TickResult(None)
+            return NOTHING
         c = self.config
         n = g.setpoints_per_phase
         stop = self._landing_stop(gauges, g) if c.su_landing_stop else None
@@ -173,7 +173,7 @@ class SensorUnit:
             self._xl.append(xl)
         self._gauges.append(np.asarray(gauges, dtype=float))
         if g.setpoint_index != n - 1:
-            return TickResult(None) if stop is None else TickResult(None, g.phase % 8, "static", delta=stop)
+            return NOTHING if stop is None else TickResult(None, g.phase % 8, "static", delta=stop)
         pp = g.phase % 8
         samples, self._xl = self._xl, []
         window, self._gauges = np.mean(self._gauges, axis=0), []
@@ -188,13 +188,13 @@ class SensorUnit:
                                       "heel_n": float(heel), "turn_deg": 0.0, "loaded": False})
                 return TickResult(None, request=REQUEST_HOLD, request_pp=pp)
         if not samples:
-            return TickResult(None)        # airborne over the whole window: nothing to judge
+            return NOTHING                  # airborne over the whole window: nothing to judge
         mean = float(np.mean(samples))
         off = abs(mean - self.reference[pp]) > c.su_tolerance_xl
         self.checks.append(PPCheck(g.step_count, pp, mean,
                                    float(self.reference[pp]), off))
         if not off:
-            return TickResult(None)
+            return NOTHING
         self.state, self.pp = HOLD_ASKED, pp
         return TickResult(None, request=REQUEST_HOLD, request_pp=pp)
 
@@ -261,7 +261,7 @@ class SensorUnit:
         """
         c = self.config
         pp = g.phase % 8
-        out = TickResult(None) if stop is None else TickResult(None, pp, "static", delta=stop)
+        out = NOTHING if stop is None else TickResult(None, pp, "static", delta=stop)
         foot = landing_foot(self.swing_leg, pp)
         if foot is None and c.su_landing_weight_phase:
             foot = landing_foot(self.swing_leg, (pp - 1) % 8)   # the next phase: the foot takes the weight
@@ -323,12 +323,12 @@ class SensorUnit:
                 self._xl = []
                 if off:
                     self._start_round()
-                    return TickResult(None)
+                    return NOTHING
             self.state = RELEASE_ASKED
             self._released.add(self.pp)
             return TickResult(None, request=REQUEST_RELEASE, request_pp=self.pp)
         if loaded:
-            return TickResult(None)
+            return NOTHING
         step = -dq if heel < toe else dq       # heel off: toe up (heel down); toe off: toe down
         self._turn += step
         delta = np.zeros(8)
@@ -383,10 +383,10 @@ class SensorUnit:
             return TickResult(None, self.pp, "static", delta=step)
         self._held += 1
         if self._held <= c.settle_setpoints:
-            return TickResult(None)
+            return NOTHING
         self._dfs.append(force_difference(gauges))
         if (self._held - c.settle_setpoints) % c.train_every:
-            return TickResult(None)
+            return NOTHING
         df_used = float(np.mean(self._dfs[-c.df_window:]))
         self._dfs.clear()
         pp = self.pp
