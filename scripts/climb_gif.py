@@ -31,7 +31,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--slope", type=float, default=5.0)
-    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--seed", type=int, default=6)
     ap.add_argument("--steps", type=int, default=8, help="the climb's --steps")
     ap.add_argument("--from-step", type=int, default=1)
     ap.add_argument("--to-step", type=int, default=5)
