@@ -418,8 +418,11 @@ def test_gait_memory_takes_a_static_change_of_the_pp_the_phase_heads_for():
 
 
 def _walk_with_su(su, walker, gauges_of, ticks):
-    """Lockstep as the batch runner: the SU sees the gait state of t - period, its correction acts before
-    setpoint t. Returns the (setpoint, gait state) of every tick."""
+    """Return the (setpoint, gait state) of every tick of a lockstep walk.
+
+    As the batch runner: the SU sees the gait state of t - period, its
+    correction acts before setpoint t.
+    """
     out = []
     q, gs = walker.tick()
     out.append((q, gs))
