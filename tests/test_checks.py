@@ -87,6 +87,11 @@ def test_stamps():
     checks.check_stamp(last + tick, 111 * s, None, last_ns=last)
     assert reason(checks.check_stamp, last + 1000 * s, 111 * s, None, last_ns=last) == "future_stamp"
     checks.check_stamp(100 * s + s // 2, 100 * s, last_ns=-1)   # nothing answered yet: the clock decides
+    # the nodes' form: lockstep takes the last tick answered and no age limit, paced neither
+    checks.check_node_stamp(last + tick, 111 * s, True, last)
+    checks.check_node_stamp(0, 100 * s, True, -1)
+    assert reason(checks.check_node_stamp, last + tick, 111 * s, False, last) == "future_stamp"
+    assert reason(checks.check_node_stamp, 0, 100 * s, False, -1) == "stale_stamp"
 
 
 def test_counter_adds_up():

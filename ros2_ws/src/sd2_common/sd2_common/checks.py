@@ -101,6 +101,16 @@ def check_stamp(ns: int, now_ns: Optional[int], max_age_s: Optional[float] = STA
 _JOINT_LIST = list(JOINT_NAMES)
 
 
+def check_node_stamp(ns: int, now_ns: Optional[int], lockstep: bool, done_ns: int) -> None:
+    """Check a message stamp as a lockstep or paced node does (its clock's now, its last tick answered).
+
+    Lockstep: no age limit (a re-send is legitimate) and "ahead" judged from the
+    later of the clock and the last tick answered; paced: STAMP_MAX_AGE_S
+    against the clock.
+    """
+    check_stamp(ns, now_ns, None if lockstep else STAMP_MAX_AGE_S, last_ns=done_ns if lockstep else None)
+
+
 def joint_vector(names: Sequence[str], values: Sequence[float], what: str,
                  limit: Optional[Sequence[float] | float] = None, unnamed_ok: bool = False) -> np.ndarray:
     """Return the 8 values of a named-joint message in the conventions order."""

@@ -70,8 +70,7 @@ class PIControllerNode(Node):
         ns = stamp_ns(msg.header.stamp)
         try:
             q = checks.joint_positions(msg.name, msg.position, topic, measured=measured)
-            checks.check_stamp(ns, self.rejections.now_ns(), None if self.lockstep else checks.STAMP_MAX_AGE_S,
-                               last_ns=self.done_ns if self.lockstep else None)
+            checks.check_node_stamp(ns, self.rejections.now_ns(), self.lockstep, self.done_ns)
         except checks.Rejected as e:
             self.rejections.reject(topic, e)
             return None

@@ -393,22 +393,18 @@ class AdaptiveUnit:
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> "AdaptiveUnit":
         """Create a unit with the file's params, seed, round and neuron values."""
-        d = cls._read(path)
+        d = cls.read_state(path)
         unit = cls(AUParams.from_dict(d["params"]), seed=d["seed"])
         unit.load_state_dict(d)
         return unit
 
     def load_neurons(self, path: str | os.PathLike[str]) -> None:
         """Load the file's neuron values into this unit (same n_pp required)."""
-        self.load_state_dict(self._read(path))
+        self.load_state_dict(self.read_state(path))
 
     @staticmethod
     def read_state(path: str | os.PathLike[str]) -> dict[str, Any]:
         """Return a state file's dict (checked to be an adaptive-unit state), extra keys included."""
-        return AdaptiveUnit._read(path)
-
-    @staticmethod
-    def _read(path: str | os.PathLike[str]) -> dict[str, Any]:
         with open(path, encoding="utf-8") as f:
             try:
                 d = json.load(f)

@@ -65,8 +65,7 @@ class AdaptiveUnitNode(Node):
 
     def _stamp_ok(self, topic: str, ns: int) -> bool:
         try:
-            checks.check_stamp(ns, self.rejections.now_ns(), None if self.lockstep else checks.STAMP_MAX_AGE_S,
-                               last_ns=self.done_ns if self.lockstep else None)
+            checks.check_node_stamp(ns, self.rejections.now_ns(), self.lockstep, self.done_ns)
             return True
         except checks.Rejected as e:
             self.rejections.reject(topic, e)

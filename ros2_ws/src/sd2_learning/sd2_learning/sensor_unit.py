@@ -38,6 +38,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from sd2_control.cog import cog_x_over_l_pp, force_difference, pp_to_phase
+from sd2_control.gait import ANKLE_PITCH, ROLL_JOINTS
 
 from .adaptive_unit import AdaptiveUnit
 from .driver import (NOTHING, REQUEST_HOLD, REQUEST_RELEASE, ConvergenceRule, DriverConfig, GaitPosition,
@@ -46,8 +47,7 @@ from .driver import (NOTHING, REQUEST_HOLD, REQUEST_RELEASE, ConvergenceRule, Dr
 WALK, HOLD_ASKED, TRAIN, RELEASE_ASKED = "walk", "hold_asked", "train", "release_asked"
 REFLEX_ASKED, REFLEX = "reflex_asked", "reflex"
 GAUGES = {"left": (0, 1), "right": (2, 3)}       # (toe, heel) in [lt, lh, rt, rh]
-ANKLE_PITCH = {"left": 2, "right": 6}
-ROLLS = [1, 3, 5, 7]                              # hip roll, ankle roll of each leg (sd2_control.gait.ROLL_JOINTS)
+ROLLS = list(ROLL_JOINTS)                         # hip roll, ankle roll of each leg (a list: fancy indexing)
 
 
 def landing_foot(swing_leg: Sequence[str], pp: int) -> Optional[str]:
@@ -378,8 +378,7 @@ class SensorUnit:
         if self._recall_left.any():
             lim = math.radians(c.su_recall_dq_deg)
             step = np.clip(self._recall_left, -lim, lim)
-            self._recall_left = self._recall_left - step
-            self._recall_left[np.abs(self._recall_left) < 1e-12] = 0.0
+            self._recall_left = self._recall_left - step   # exactly 0 once a joint's rest fits in one step
             return TickResult(None, self.pp, "static", delta=step)
         self._held += 1
         if self._held <= c.settle_setpoints:
