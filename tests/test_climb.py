@@ -464,8 +464,11 @@ def test_landing_stop_freezes_the_rolls_where_the_landing_foot_touches(stop):
         # the gauges of t go with the gait state of t - period: frozen at the setpoint of the touch
         frozen = ph3[touch]
         assert not np.allclose(ph3[touch - 1], frozen)
-        # the right hip roll stops 8.4 deg short of PP3 (-34.07 deg at PP2, -12.86 at PP3: 3/5 of the way)
-        assert np.degrees(frozen[2] - pp3[2]) == pytest.approx(-(34.07 - 12.86) * (1 - (touch + 1) / n), abs=0.01)
+        # the right hip roll stops short of PP3 by the part of the PP2 -> PP3 way not yet gone (2/5 of it)
+        pp2 = gait.pps[2, rolls]
+        assert abs(np.degrees(pp2[2] - pp3[2])) > 15.0
+        assert np.degrees(frozen[2] - pp3[2]) == pytest.approx(np.degrees(pp2[2] - pp3[2]) * (1 - (touch + 1) / n),
+                                                               abs=0.01)
         for q in ph3[touch:]:
             assert np.allclose(q, frozen, atol=1e-12)            # and stays there for the rest of the phase
         assert su.stops == [{"step": 0, "pp": 3, "foot": "right", "index": touch,

@@ -124,7 +124,7 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], q0: np.ndarray, free: Se
 class GaitTargets:
     """Design targets, eq. (1) frame (right heel at 0 in phases 8, 1, 2, 3)."""
 
-    x_over_l: tuple[float, float, float, float] = (0.75, 1.0033, 1.0666, 1.0479)
+    x_over_l: tuple[float, float, float, float] = (0.75, 0.995, 1.098, 1.108)
     """True-COG IK targets. The design values (X_OVER_L_DESIGN: PP0 centre of the
     two-foot area 0.75; PP1 over the left foot centre 1.0; PP2 the paper's best
     stability for phase 2, 1.1; PP3 the COG still over the left foot, 1.1) are
@@ -133,7 +133,7 @@ class GaitTargets:
     so the gauges read the COG ahead of where it is, and at PP3 eq. (1) puts
     the landed right foot's load a foot length behind it. These targets were
     found by `gait_design --calibrate 1` (one pass: target += design - reading)."""
-    medial_offset: tuple[float, float, float] = (0.015, 0.010, 0.025)
+    medial_offset: tuple[float, float, float] = (0.025, 0.025, 0.030)
     """m, COG this far medial of the left toe-heel line at PP1, PP2, PP3. Was
     8 mm at all three: in the double-support PPs 1 and 3 the right foot then
     carried almost nothing and the raised third point nothing, so the robot

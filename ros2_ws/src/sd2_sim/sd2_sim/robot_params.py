@@ -39,7 +39,7 @@ class RobotParams:
     third_point_medial: float = 0.07
     """Lateral offset of the unsensed third point toward the other foot.
     Wide, because the single-support triangle narrows to nothing at the heel."""
-    third_point_back: float = 0.25
+    third_point_back: float = 0.0
     """Third point this fraction of L behind the foot centre. The support
     triangle toe-heel-third is widest at the third point; uphill the COG
     projection moves toward the heel (X/L 0.64 at PP2 on 7 deg), where a
