@@ -23,7 +23,7 @@ AU_SPECS: dict[str, ParamSpec] = {
         "train_every": (1, 1000), "df_window": (1, 1000), "su_tolerance_xl": (1e-4, 10.0),
         "su_xl_window": (1, 10000), "su_converge_window": (1, 10000),
         "converge_window": (1, 10000), "su_max_training_steps": (1, 10**7),
-        "su_recall_dq_deg": (1e-4, 10.0)}),
+        "su_recall_dq_deg": (1e-4, 10.0), "static_approach_tolerance_xl": (1e-4, 10.0)}),
     "seed": (0, "run seed; the selection noise of round r uses round_seed(seed, r)", (0, 2**31 - 1)),
     "round": (1, "training round number (neurons carried between rounds by file)", (1, 100000)),
     "neurons_in": ("", "JSON of neuron values to start from (empty: all zero, paper STEP 1); "
@@ -59,4 +59,10 @@ def au_from_params(values: Mapping[str, Any] | None) -> tuple[dict, LearningDriv
         if p["neurons_in"]:
             su.load_memory(AdaptiveUnit.read_state(p["neurons_in"]).get("climb_learned", []))
         driver.attach_sensor_unit(su)
+    elif cfg.mode == "static" and cfg.static_approach and cfg.pp > 1:
+        if gait.x_over_l_level is None:
+            raise ValueError("adaptive_unit: static_approach needs the level gait's reference X/L per PP "
+                             "(x_over_l_level in the gait file), or static_approach false")
+        driver.attach_sensor_unit(SensorUnit(au, cfg, gait.x_over_l_level, df_bal, gait.swing_leg,
+                                             pps=gait.pps, approach_until_pp=cfg.pp))
     return p, driver

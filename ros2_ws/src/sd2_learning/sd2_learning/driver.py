@@ -140,6 +140,12 @@ class DriverConfig:
     train_every: int = 4            # setpoints per training step
     df_window: int = 2              # setpoints of df averaged for each training step
     disable_swing_ankle: bool = True  # static: exclude the swing leg's ankle neuron (always in pseudo-dynamic)
+    # static, the approach (docs/climb.md "The approach"): on the way from home to the held PP the sensor
+    # unit of the climb judges each PP it reaches and trains one whose X/L is off the level reference by
+    # more than static_approach_tolerance_xl (the level gait would fall before the held PP: +7 deg PP1 with
+    # the centre third point, +9 deg with any), then walks on to the held PP with it (the walker's prior)
+    static_approach: bool = True
+    static_approach_tolerance_xl: float = 0.35
     # static: when a round is over (ConvergenceRule). 'window': |mean df error of the last converge_window
     # training steps| < eps, robust to df's noise; 'paper': the first reading within eps (STEP 2 literally)
     converge_rule: str = "window"
@@ -196,8 +202,10 @@ class DriverConfig:
             raise ValueError(f"df_bal_source must be 'pp' or 'trace', got {self.df_bal_source!r}")
         if int(self.train_every) < 1 or not 1 <= int(self.df_window) <= int(self.train_every):
             raise ValueError("train_every must be >= 1 and df_window within 1..train_every")
-        if not (self.su_tolerance_xl > 0.0 and self.su_tolerance_xl == self.su_tolerance_xl):
-            raise ValueError(f"su_tolerance_xl must be > 0, got {self.su_tolerance_xl}")
+        for name in ("su_tolerance_xl", "static_approach_tolerance_xl"):
+            v = getattr(self, name)
+            if not (v > 0.0 and v == v):
+                raise ValueError(f"{name} must be > 0, got {v}")
         if int(self.su_xl_window) < 1 or int(self.su_converge_window) < 1 or int(self.su_max_training_steps) < 1:
             raise ValueError("su_xl_window, su_converge_window and su_max_training_steps must be >= 1")
         if not (self.su_touchdown_min_load_n > 0.0 and self.su_touchdown_dq_deg > 0.0
@@ -281,12 +289,15 @@ class LearningDriver:
         ``sd2_learning.config.au_from_params`` from neurons_in (a re-climb).
         """
         d = self.au.state_dict()
-        if self.sensor_unit is not None:
+        if self.sensor_unit is not None and self.config.mode == "climb":
             d["climb_learned"] = self.sensor_unit.learned + self.sensor_unit.memory
         atomic_write_text(path, json.dumps(d, indent=1))
 
     def attach_sensor_unit(self, su) -> None:
-        """Climb mode: every tick goes to the sensor unit (sd2_learning.sensor_unit)."""
+        """Climb mode: every tick goes to the sensor unit (sd2_learning.sensor_unit).
+
+        Static mode: the ticks before the held PP do (the approach).
+        """
         self.sensor_unit = su
 
     def on_tick(self, gauges: Sequence[float], gs_prev) -> TickResult:
@@ -301,9 +312,11 @@ class LearningDriver:
             if res.decision is not None:
                 self.steps += 1
             return res
-        df = force_difference(gauges)
         if self.config.mode == "static":
-            return self._static(df, g)
+            if self.sensor_unit is not None and not (g.holding and g.pp == self.config.pp):
+                return self.sensor_unit.on_tick(gauges, g)     # the approach to the held PP
+            return self._static(force_difference(gauges), g)
+        df = force_difference(gauges)
         return self._pseudo_dynamic(df, g)
 
     def _static(self, df: float, g: GaitPosition) -> TickResult:

@@ -77,9 +77,12 @@ class SensorUnit:
 
     def __init__(self, au: AdaptiveUnit, config: DriverConfig, reference_xl: Sequence[float],
                  df_bal: Sequence[float], swing_leg: Sequence[str],
-                 pps: Optional[np.ndarray] = None) -> None:
+                 pps: Optional[np.ndarray] = None, approach_until_pp: Optional[int] = None) -> None:
         self.au = au
         self.config = config
+        # static learning's approach (docs/climb.md "The approach"): only the PPs of step 0 before this
+        # one are judged, against static_approach_tolerance_xl, and no landing rule acts
+        self.approach_until_pp = None if approach_until_pp is None else int(approach_until_pp)
         self.reference = np.asarray(reference_xl, dtype=float).reshape(8)
         self.df_bal = np.asarray(df_bal, dtype=float).reshape(8)
         if not (np.all(np.isfinite(self.reference)) and np.all(np.isfinite(self.df_bal))):
@@ -163,11 +166,14 @@ class SensorUnit:
             return NOTHING
         c = self.config
         n = g.setpoints_per_phase
-        stop = self._landing_stop(gauges, g) if c.su_landing_stop else None
+        approach = self.approach_until_pp is not None
+        if approach and (g.step_count > 0 or g.phase % 8 >= self.approach_until_pp or g.phase == 8):
+            return NOTHING                  # past the approach: the static round's PP is the driver's
+        stop = self._landing_stop(gauges, g) if c.su_landing_stop and not approach else None
         if g.setpoint_index < n - c.su_xl_window:
             self._xl.clear()
             self._gauges.clear()
-            return self._landing(gauges, g, stop)
+            return NOTHING if approach else self._landing(gauges, g, stop)
         xl = cog_x_over_l_pp(gauges, g.phase)
         if math.isfinite(xl):
             self._xl.append(xl)
@@ -178,7 +184,7 @@ class SensorUnit:
         samples, self._xl = self._xl, []
         window, self._gauges = np.mean(self._gauges, axis=0), []
         foot = landing_foot(self.swing_leg, pp)
-        if c.su_touchdown_reflex and foot is not None:
+        if c.su_touchdown_reflex and foot is not None and not approach:
             toe, heel = window[list(GAUGES[foot])]
             if min(toe, heel) < c.su_touchdown_min_load_n <= max(toe, heel):
                 # the landing foot stands on one end only (on level ground at PP3 it carries ~0 at both: no reflex)
@@ -190,7 +196,7 @@ class SensorUnit:
         if not samples:
             return NOTHING                  # airborne over the whole window: nothing to judge
         mean = float(np.mean(samples))
-        off = abs(mean - self.reference[pp]) > c.su_tolerance_xl
+        off = abs(mean - self.reference[pp]) > (c.static_approach_tolerance_xl if approach else c.su_tolerance_xl)
         self.checks.append(PPCheck(g.step_count, pp, mean,
                                    float(self.reference[pp]), off))
         if not off:
