@@ -67,7 +67,9 @@ def static_round(tmp: Path, slope: float, seed: int, tag: str, neurons_in: str |
     res = run_scenario(eps)
     empty = {"training_steps": 0, "converged": False, "cog_x_over_l_start": None,
              "cog_x_over_l_end": None, "joint_changes_rad": [0.0] * 8, "joint_changes_deg": [0.0] * 8}
-    rounds_ = [(r.summary["rounds"][0] if r.summary["rounds"] else dict(empty)) | {"fell": r.summary["fell"]}
+    # the round at the held PP (the approach may have trained a PP before it first: docs/climb.md)
+    rounds_ = [next((x for x in r.summary["rounds"] if x["pp"] == pp), dict(empty))
+               | {"fell": r.summary["fell"], "approach_rounds": [x for x in r.summary["rounds"] if x["pp"] != pp]}
                for r in res]
     return rounds_, [r.monitor for r in res], str(out / f"neurons_round{len(res)}.json"), res
 

@@ -507,3 +507,35 @@ def test_parallel_swing_sole_only_where_the_stance_ankle_turned_by_more_than_the
     assert prior_correction(big, 2, 3, parallel_swing_sole=True, parallel_min=m)[6] == pytest.approx(
         math.radians(5.0))
     assert prior_correction(big, 2, 3, parallel_swing_sole=False, parallel_min=m)[6] == 0.0
+
+
+def test_static_approach_judges_only_the_pps_before_the_held_one_in_step_0():
+    """Static learning's approach: PP1 far off -> hold and train it; PP2 (the driver's) and step 1 never."""
+    from sd2_learning.driver import LearningDriver
+    c = cfg(mode="static", pp=2, static_approach_tolerance_xl=0.3)
+    au = Recorder(dq_deg=0.1)
+    su = SensorUnit(au, c, REF, DF_BAL, SWING, approach_until_pp=2)
+    drv = LearningDriver(au, c, DF_BAL, SWING)
+    drv.attach_sensor_unit(su)
+    # phase 1 -> PP1 off by 0.25 (inside the approach tolerance 0.3, beyond the climb's 0.08): walk on
+    for i in range(N):
+        assert drv.on_tick(left_foot(DF_BAL[1] + 50.0), pos(1, i)).request == REQUEST_NONE
+    assert su.checks[-1].pp == 1 and not su.checks[-1].off
+    # PP1 off by 0.4: hold it
+    res = [drv.on_tick(left_foot(DF_BAL[1] + 80.0), pos(1, i)) for i in range(N)]
+    assert res[-1].request == REQUEST_HOLD and res[-1].request_pp == 1
+    # held at PP1: the sensor unit trains it (PP1 is double support: the hip pair only), not the driver
+    out = [drv.on_tick(left_foot(DF_BAL[1] + 80.0), pos(1, N - 1, holding=True)) for _ in range(6)]
+    assert any(r.decision is not None for r in out) and au.calls[0][0] == 1 and drv.steps == 0
+    su.state = "walk"
+    # PP2 and PP3 far off: the approach ends before the held PP, and step 1 is never judged
+    n_checks = len(su.checks)
+    for ph, step in ((2, 0), (3, 0), (1, 1)):
+        for i in range(N):
+            assert drv.on_tick(left_foot(DF_BAL[ph % 8] + 80.0), pos(ph, i, step=step)).request == REQUEST_NONE
+    assert len(su.checks) == n_checks
+    # held at PP2: the driver's static round
+    before = len(au.calls)
+    for _ in range(c.settle_setpoints + 2):
+        drv.on_tick(left_foot(DF_BAL[2] + 10.0), pos(2, N - 1, holding=True))
+    assert len(au.calls) > before and au.calls[-1][0] == 2 and drv.steps >= 1

@@ -174,6 +174,8 @@ class RunMonitor:
             self.start_round(int(decision.round), int(decision.pp), t)
         self._trained_steps.add(self._step_now)
         r = self.rounds[-1]
+        if r.training_steps == 0 and r.pp >= 0:
+            r.pp = int(decision.pp)     # a static round opened at the held PP: its approach trains another first
         self.decisions.append((int(decision.joint), int(decision.direction), float(decision.df)))
         xl = cog_x_over_l_pp(gauges, phase)
         if r.cog_x_over_l_start is None:
