@@ -128,23 +128,22 @@ class GaitTargets:
     """True-COG IK targets. The design values (X_OVER_L_DESIGN: PP0 centre of the
     two-foot area 0.75; PP1 over the left foot centre 1.0; PP2 the paper's best
     stability for phase 2, 1.1; PP3 the COG still over the left foot, 1.1) are
-    what the gauges should read with eqs. (1)-(3); the unsensed third point,
-    a quarter foot behind the centre, carries part of the single-support load,
-    so the gauges read the COG ahead of where it is, and at PP3 eq. (1) puts
-    the landed right foot's load a foot length behind it. These targets were
-    found by `gait_design --calibrate 1` (one pass: target += design - reading)."""
+    what the gauges should read with eqs. (1)-(3); the third point's load
+    reaches the gauges by the lever rule, and at PP3 eq. (1) puts the landed
+    right foot's load a foot length behind it, so the gauges read the COG a
+    little off where it is. These targets were found by `gait_design
+    --calibrate 1` (one pass: target += design - reading) for the mid-length
+    third point (session 5; before: (0.75, 1.0033, 1.0666, 1.0479))."""
     medial_offset: tuple[float, float, float] = (0.025, 0.025, 0.030)
-    """m, COG this far medial of the left toe-heel line at PP1, PP2, PP3. Was
-    8 mm at all three: in the double-support PPs 1 and 3 the right foot then
-    carried almost nothing and the raised third point nothing, so the robot
-    balanced on the left toe-heel line; holding the slope-corrected PP3 on
-    +5 deg it rolled outward and fell in 3 of 3 seeds (PP1 on +10: 2 of 3).
-    PP3: 25 mm. PP1: 15 mm, not 25: phase 2 lifts the swing foot from its
-    first setpoint, and on 7 deg (COG near the heel, where the toe-heel-third
-    triangle is narrow) 25 mm left the COG outside the triangle when the right
-    foot unloaded (fell in phase 2 at 11.3 s, PP2 hold on 7 deg). PP2 (single
-    support on the toe-heel-third triangle): 10 mm (was 8). Measured holds in
-    docs/slope-feasibility.md."""
+    """m, COG this far medial of the left toe-heel line at PP1, PP2, PP3.
+    Session 5, with the third point at mid-length (RobotParams.third_point_back
+    0): 25/25/30 mm. Before, with the third point a quarter back: 15/10/25 mm;
+    there downhill (the COG toe-ward, where that triangle is narrow) the robot
+    rolled over the stance foot's toe-heel line in every climb. The level
+    walk's smallest support margin at PP1/PP2 went from 15/10.6 mm to
+    25/24 mm (docs/figures/level_reference.yaml). History: 8 mm at all three
+    fell holding the corrected PP3 on +5 deg (balanced on one toe-heel line);
+    25 mm at PP1 with the quarter-back point fell in phase 2 on 7 deg."""
     swing_clearance: float = 0.04
     """m, lowest swing-foot sphere above the ground at PP2."""
     swing_heel_x_over_l: float = 0.5
@@ -330,16 +329,16 @@ X_OVER_L_DESIGN = (0.75, 1.0, 1.1, 1.1, 1.25, 1.5, 1.6, 1.6)
 NOTES = """Designed by sd2_bringup/gait_design.py: numerical IK (damped Gauss-Newton,
 finite differences) on the MuJoCo model's kinematics with the left foot flat.
 PP0: double support, left foot 0.5 L ahead of the right, rolls 0, torso
-upright (X/L 0.75 by symmetry). PP1: COG 15 mm medial of the left toe-heel
+upright (X/L 0.75 by symmetry). PP1: COG 25 mm medial of the left toe-heel
 line (the right foot carries real load), right foot still flat in place; the
 closed chain keeps the hips midway between the feet, so X/L 1.0 comes from
 bending the torso forward (10 deg). PP2: single support on the left foot, COG
-10 mm medial, gauges read X/L 1.1, torso upright, right foot flat, 4 cm up,
+25 mm medial, gauges read X/L 1.1, torso upright, right foot flat, 4 cm up,
 beside the left foot (right heel at x = 0.5 L). PP3: right foot flat at L-2L,
-COG 25 mm medial over the left foot (gauges 1.1, torso 8 deg back).
+COG 30 mm medial over the left foot (gauges 1.1, torso 6 deg back).
 IK targets of the true COG (GaitTargets.x_over_l) are calibrated so that the
-gauges read the design X/L (the unsensed third point and, at PP3, the landed
-right foot carry load eq. (1) misplaces). PP4-7: mirror images
+gauges read the design X/L (the third point's load by the lever rule and, at
+PP3, the landed right foot carry load eq. (1) misplaces). PP4-7: mirror images
 (Gait.from_half). df_bal_n and df_bal_trace_n: mean df per PP (last 5
 setpoints of the phase) and per setpoint over a 10-step level walk in the
 batch runner, default sensor noise, seed 0, default PI gains."""
@@ -382,9 +381,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     targets = GaitTargets(medial_offset=tuple(a.medial), swing_clearance=a.clearance)
     gait = design_gait(targets=targets)
     for _ in range(a.calibrate):
-        # The unsensed third point (behind the foot centre) carries part of the
-        # load in single support, so eqs. (1)-(3) read the COG a little ahead of
-        # where it is. The design values are what the gauges should read (the
+        # The third point carries part of the load in single support and, at
+        # PP3, eq. (1) misplaces the landed foot's load, so eqs. (1)-(3) read the
+        # COG a little off where it is. The design values are what the gauges should read (the
         # paper's measured X/L); shift the true-COG targets by the reading error.
         write_gait(gait, a.out)
         got = measure_level_pp(str(a.out))

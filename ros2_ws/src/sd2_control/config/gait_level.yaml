@@ -45,7 +45,7 @@ notes: 'Designed by sd2_bringup/gait_design.py: numerical IK (damped Gauss-Newto
 
   PP0: double support, left foot 0.5 L ahead of the right, rolls 0, torso
 
-  upright (X/L 0.75 by symmetry). PP1: COG 15 mm medial of the left toe-heel
+  upright (X/L 0.75 by symmetry). PP1: COG 25 mm medial of the left toe-heel
 
   line (the right foot carries real load), right foot still flat in place; the
 
@@ -53,17 +53,17 @@ notes: 'Designed by sd2_bringup/gait_design.py: numerical IK (damped Gauss-Newto
 
   bending the torso forward (10 deg). PP2: single support on the left foot, COG
 
-  10 mm medial, gauges read X/L 1.1, torso upright, right foot flat, 4 cm up,
+  25 mm medial, gauges read X/L 1.1, torso upright, right foot flat, 4 cm up,
 
   beside the left foot (right heel at x = 0.5 L). PP3: right foot flat at L-2L,
 
-  COG 25 mm medial over the left foot (gauges 1.1, torso 8 deg back).
+  COG 30 mm medial over the left foot (gauges 1.1, torso 6 deg back).
 
   IK targets of the true COG (GaitTargets.x_over_l) are calibrated so that the
 
-  gauges read the design X/L (the unsensed third point and, at PP3, the landed
+  gauges read the design X/L (the third point''s load by the lever rule and, at
 
-  right foot carry load eq. (1) misplaces). PP4-7: mirror images
+  PP3, the landed right foot carry load eq. (1) misplaces). PP4-7: mirror images
 
   (Gait.from_half). df_bal_n and df_bal_trace_n: mean df per PP (last 5
 
