@@ -171,7 +171,8 @@ def _e1_seed(job):
     c5, mc5, _, _ = static_round(tmp, 5.0, s, f"c5_{s}", neurons_in=n37)
     f5, mf5, _, _ = static_round(tmp, 5.0, s, f"f5_{s}")
     for rs, ms in ((r3, m3), (r7, m7), (r37, m37), (c5, mc5), (f5, mf5)):
-        rs[0]["trace_stats"] = _trace_stats(ms[0].training_trace)
+        # the held PP's round only (an approach round at PP1 comes first on 7 deg: docs/climb.md)
+        rs[0]["trace_stats"] = _trace_stats([x for x in ms[0].training_trace if x["round"] == rs[0].get("round")])
     return r3, r7, r37, c5, f5, ({"s3": m3[0], "s7": m7[0], "c5": mc5[0]} if keep else None)
 
 
@@ -274,6 +275,14 @@ def e1_e2_e3(rep: Report, tmp: Path):
         return ", ".join(f"{NEURON_NAME[j]} {n}/{len(res[k])}" for j, n in sorted(c.items()))
 
     def paper_steps(k): return [r["trace_stats"]["first_within_eps"] for r in res[k]]
+
+    def approach(k):
+        a = [r["approach_rounds"] for r in res[k] if r.get("approach_rounds")]
+        if not a:
+            return "no approach round"
+        return (f"first an approach round at PP1 in {len(a)}/{len(res[k])} (the level gait alone falls before PP2), "
+                f"{med_range([x[0]['training_steps'] for x in a])} steps, converged {sum(x[0]['converged'] for x in a)}"
+                f"/{len(a)}")
     n = len(rep.seeds)
     rule = _rule_text()
     xs = med_range([r["cog_x_over_l_start"] for r in res["s3"]])
@@ -287,8 +296,8 @@ def e1_e2_e3(rep: Report, tmp: Path):
                      f"winner: {wins('s3')}",
                      f"{n} seeds"))
     rep.rows.append(("E2", "static, PP2, 7 deg, first round", "converges (count not given)",
-                     f"{med_range(steps('s7'))} steps, converged {conv('s7')}/{n}, fell {nfell('s7')}/{n}; paper's "
-                     f"rule {med_range(paper_steps('s7'))}; X/L after "
+                     f"{med_range(steps('s7'))} steps, converged {conv('s7')}/{n}, fell {nfell('s7')}/{n}; "
+                     f"{approach('s7')}; paper's rule {med_range(paper_steps('s7'))}; X/L after "
                      f"{med_range([r.get('cog_x_over_l_after') for r in res['s7']])}; "
                      f"winner: {wins('s7')}", f"{n} seeds"))
     rep.rows.append(("E3", "5 deg with neurons from 3 + 7 deg", "550 steps (1.54 s), only joint 1 moves",
