@@ -156,7 +156,8 @@ def e0(rep: Report, tmp: Path):
         traces[slope], pp2[slope] = tr, v
     plots.plot_curves([(traces[0.0], "k-.", "level"), (traces[5.0], "C0-", "+5 deg")], rep.fig("e0_fig5.png"),
                       "E0 (paper Fig. 5): COG projection, level gait on level ground and on +5 deg")
-    m = ", ".join(f"{s:+.0f} deg: {v:.3f}{' (fell)' if f else ''}" for s, (v, f) in pp2.items())
+    m = ", ".join(f"{s:+.0f} deg: " + ("fell before PP2" if v is None else f"{v:.3f}{' (fell)' if f else ''}")
+                  for s, (v, f) in pp2.items())
     rep.rows.append(("E0", "level gait on slopes, X/L at PP2", "level 1.1, 3 deg 0.85, 5 deg near the edge",
                      m, "seed 0, one step each"))
     rep.sections.append("## E0: the level gait on slopes (Fig. 5)\n\n![E0](figures/e0_fig5.png)\n\n"
