@@ -79,6 +79,8 @@ def test_uphill_shifts_pp2_heelward_in_order(pp2_by_slope):
 
 @pytest.mark.slow
 def test_pp2_holds_on_5_degrees(pp2_by_slope):
+    # seed 0; the level gait alone falls before PP2 in 4 of 10 seeds on 5 deg, where static
+    # learning trains PP1 first (the approach, docs/climb.md)
     s = pp2_by_slope[5.0]
     assert not s["fell"], s["fall_reason"]
     assert s["sim_time_s"] >= (HOLD_TICKS - 1) * 0.028 - 1e-9     # ran to the end: 5 s of hold
