@@ -47,7 +47,7 @@ class RobotParams:
     which kept the triangle wide where uphill moves the COG (heel-ward) and
     narrow where downhill moves it (toe-ward): every downhill climb fell
     (0/50). At the centre, with the gait's COG 25-30 mm medial of the
-    toe-heel line, -3 deg climbs in @M3@ seeds (docs/climb.md, session 5).
+    toe-heel line, -3 deg climbs in 8 of 10 seeds (docs/climb.md, session 5).
     The price: the level gait alone falls back on 7 deg before PP2 (the COG
     20 mm ahead of the heel, where the centred triangle gives it no base);
     static learning trains PP1 on the way there (DriverConfig.static_approach).
