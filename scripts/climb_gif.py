@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Render one climb as a GIF for the README: level ground, the edge, the slope, from the side.
 
-    python scripts/climb_gif.py                                  # +5 deg, seed 9 -> docs/figures/climb.gif
+    python scripts/climb_gif.py                                  # +5 deg, seed 1 -> docs/figures/climb.gif
     python scripts/climb_gif.py --slope 3 --seed 0 --from-step 1 --to-step 5 --out /tmp/c.gif
 
 The climb runs through the batch runner (the same episode as `run_stack.py
@@ -31,7 +31,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--slope", type=float, default=5.0)
-    ap.add_argument("--seed", type=int, default=9)
+    ap.add_argument("--seed", type=int, default=6)
     ap.add_argument("--steps", type=int, default=8, help="the climb's --steps")
     ap.add_argument("--from-step", type=int, default=1)
     ap.add_argument("--to-step", type=int, default=5)

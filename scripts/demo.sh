@@ -15,7 +15,7 @@ cd "$ROOT"
 # shellcheck disable=SC1091
 source scripts/env.sh
 OUT="runs/$(date +%Y%m%d-%H%M%S)-demo"
-python scripts/run_stack.py climb --slope 5 --seed 9 --steps 4 --compose events --out "$OUT" "$@"
+python scripts/run_stack.py climb --slope 5 --seed 6 --steps 4 --compose events --out "$OUT" "$@"
 python scripts/analyze_bag.py "$OUT"
 python - "$OUT/summary.json" <<'PY'
 import json, sys

@@ -27,6 +27,7 @@ import numpy as np
 import yaml
 
 from sd2_bringup.batch import run_episode
+from sd2_bringup.gait_design import FOOT_VARIANTS
 from sd2_control.config import load_gait
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -39,9 +40,9 @@ def _rel(path: str) -> str:
     return str(p.relative_to(ROOT)) if p.is_relative_to(ROOT) else str(p)
 
 
-def level_walk(gait_file: str, seed: int, steps: int) -> tuple[np.ndarray, np.ndarray]:
+def level_walk(gait_file: str, seed: int, steps: int, sim: dict | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Walk the level gait; return X/L and support margin (m) per step and PP, each (steps, 8)."""
-    params = {"sim_node": {"seed": seed, "terrain": "level", "slope_deg": 0.0},
+    params = {"sim_node": {"seed": seed, "terrain": "level", "slope_deg": 0.0, **(sim or {})},
               "gait_memory": {"gait_file": gait_file},
               "adaptive_unit": {"mode": "off", "gait_file": gait_file}}
     r = run_episode(params, max_ticks=steps * 2000 + 10, stop_steps=steps)
@@ -65,15 +66,22 @@ def write_keys(path: Path, values: dict[str, list[float]]) -> None:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--gait-file", default=str(GAIT_FILE))
+    ap.add_argument("--foot", choices=sorted(FOOT_VARIANTS), default="quarter-back",
+                    help="foot variant (sd2_bringup.gait_design.FOOT_VARIANTS): its robot and default gait file")
+    ap.add_argument("--gait-file", default=None, help="default: the foot variant's gait file")
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     ap.add_argument("--steps", type=int, default=10)
     ap.add_argument("--check", action="store_true", help="measure and print, write nothing")
-    ap.add_argument("--numbers", type=Path, default=ROOT / "docs/figures/level_reference.yaml")
+    ap.add_argument("--numbers", type=Path, default=None,
+                    help="default docs/figures/level_reference[_FOOT].yaml")
     a = ap.parse_args(argv)
+    sim, _, _, gait_file = FOOT_VARIANTS[a.foot]
+    a.gait_file = a.gait_file or str(gait_file)
+    a.numbers = a.numbers or ROOT / ("docs/figures/level_reference.yaml" if a.foot == "quarter-back"
+                                     else f"docs/figures/level_reference_{a.foot}.yaml")
     xls, margins = [], []
     for seed in a.seeds:
-        xl, m = level_walk(a.gait_file, seed, a.steps)
+        xl, m = level_walk(a.gait_file, seed, a.steps, sim)
         xls.append(xl[1:])
         margins.append(m[1:])
     xl = np.concatenate(xls)         # (seeds * (steps - 1), 8)

@@ -280,10 +280,10 @@ def e1_e2_e3(rep: Report, tmp: Path):
     def approach(k):
         a = [r["approach_rounds"] for r in res[k] if r.get("approach_rounds")]
         if not a:
-            return "no approach round"
+            return ""           # the default robot: no approach round (docs/climb.md "The approach")
         return (f"first an approach round at PP1 in {len(a)}/{len(res[k])} (the level gait alone falls before PP2), "
                 f"{med_range([x[0]['training_steps'] for x in a])} steps, converged {sum(x[0]['converged'] for x in a)}"
-                f"/{len(a)}")
+                f"/{len(a)}; ")
     n = len(rep.seeds)
     rule = _rule_text()
     xs = med_range([r["cog_x_over_l_start"] for r in res["s3"]])
@@ -298,7 +298,7 @@ def e1_e2_e3(rep: Report, tmp: Path):
                      f"{n} seeds"))
     rep.rows.append(("E2", "static, PP2, 7 deg, first round", "converges (count not given)",
                      f"{med_range(steps('s7'))} steps, converged {conv('s7')}/{n}, fell {nfell('s7')}/{n}; "
-                     f"{approach('s7')}; paper's rule {med_range(paper_steps('s7'))}; X/L after "
+                     f"{approach('s7')}paper's rule {med_range(paper_steps('s7'))}; X/L after "
                      f"{med_range([r.get('cog_x_over_l_after') for r in res['s7']])}; "
                      f"winner: {wins('s7')}", f"{n} seeds"))
     rep.rows.append(("E3", "5 deg with neurons from 3 + 7 deg", "550 steps (1.54 s), only joint 1 moves",

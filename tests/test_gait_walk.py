@@ -1,9 +1,7 @@
 """The designed level gait walked by the batch runner (default sensor noise).
 
 The numbers are those of docs/gait.md: the level walk stays on the design,
-slopes shift X/L at PP2 heel-ward in order, and PP2 holds on 5 deg; on 7 deg
-the level gait falls back before PP2 and static learning trains PP1 on the
-way (the approach).
+slopes shift X/L at PP2 heel-ward in order, and PP2 holds on 7 deg.
 """
 from __future__ import annotations
 
@@ -12,7 +10,6 @@ import pytest
 
 from sd2_bringup import gait_design as dg
 from sd2_bringup.batch import run_episode
-from sd2_bringup.scenarios import episodes, scenario_args
 from sd2_control.config import load_gait
 from sd2_control.gait import Gait
 
@@ -28,7 +25,7 @@ def gait() -> Gait:
 @pytest.fixture(scope="module")
 def pp2_by_slope() -> dict:
     out = {}
-    for slope in (3.0, 5.0):
+    for slope in (3.0, 5.0, 7.0):
         s = run_episode(dg.episode_params(GAIT, slope, hold_pp=2), max_ticks=HOLD_TICKS).summary
         out[slope] = s
     return out
@@ -64,9 +61,8 @@ def test_level_walk_two_steps_on_the_design(gait):
     # third point and its place, docs/climb.md), 0.03 or less at the other PPs.
     assert np.all(np.abs(xl - gait.x_over_l_design) < 0.06), xl
     assert abs(xl[2] - 1.10) < 0.03
-    # df at the PPs repeats the stored level record (same seed, first 2 of its 10 steps); the landing
-    # PPs 3 and 7 differ most (5.5 N at PP7: the first landing comes from rest).
-    assert np.all(np.abs(np.array(s["df_by_pp"]) - gait.df_bal) < 6.0)
+    # df at the PPs repeats the stored level record (same seed, first 2 of its 10 steps).
+    assert np.all(np.abs(np.array(s["df_by_pp"]) - gait.df_bal) < 5.0)
 
 
 @pytest.mark.slow
@@ -78,24 +74,9 @@ def test_uphill_shifts_pp2_heelward_in_order(pp2_by_slope):
 
 
 @pytest.mark.slow
-def test_pp2_holds_on_5_degrees(pp2_by_slope):
-    # seed 0; the level gait alone falls before PP2 in 4 of 10 seeds on 5 deg, where static
-    # learning trains PP1 first (the approach, docs/climb.md)
-    s = pp2_by_slope[5.0]
+def test_pp2_holds_on_7_degrees(pp2_by_slope):
+    s = pp2_by_slope[7.0]
     assert not s["fell"], s["fall_reason"]
     assert s["sim_time_s"] >= (HOLD_TICKS - 1) * 0.028 - 1e-9     # ran to the end: 5 s of hold
-    assert 0.70 < s["cog_x_over_l_by_pp"][2] < 0.90
-
-
-@pytest.mark.slow
-def test_on_7_degrees_static_learning_trains_pp1_on_the_way_to_pp2(tmp_path):
-    """The level gait alone falls back in phase 2; the approach trains PP1 first, then PP2 converges."""
-    alone = run_episode(dg.episode_params(GAIT, 7.0, hold_pp=2), max_ticks=HOLD_TICKS).summary
-    assert alone["fell"] and alone["cog_x_over_l_by_pp"][2] is None      # never reached PP2
-    (ep,) = list(episodes(scenario_args("static", slope=7.0, pp=2, rounds=1, seed=11), tmp_path))
-    s = run_episode(ep.params, max_ticks=int(ep.max_sim_time / 0.028) + 2, stop_steps=ep.stop_steps).summary
-    assert not s["fell"], s["fall_reason"]
-    (r1, r2) = s["rounds"]
-    assert r1["pp"] == 1 and r1["converged"] and r1["cog_x_over_l_start"] < 0.75      # 0.35 off the level 1.0
-    assert abs(r1["cog_x_over_l_end"] - 1.0) < 0.05
-    assert r2["pp"] == 2 and r2["converged"] and abs(r2["cog_x_over_l_end"] - 1.1) < 0.05
+    x7 = s["cog_x_over_l_by_pp"][2]
+    assert 0.55 < x7 < pp2_by_slope[5.0]["cog_x_over_l_by_pp"][2] - 0.08

@@ -124,26 +124,27 @@ def solve(residual: Callable[[np.ndarray], np.ndarray], q0: np.ndarray, free: Se
 class GaitTargets:
     """Design targets, eq. (1) frame (right heel at 0 in phases 8, 1, 2, 3)."""
 
-    x_over_l: tuple[float, float, float, float] = (0.75, 0.995, 1.098, 1.108)
+    x_over_l: tuple[float, float, float, float] = (0.75, 1.0033, 1.0666, 1.0479)
     """True-COG IK targets. The design values (X_OVER_L_DESIGN: PP0 centre of the
     two-foot area 0.75; PP1 over the left foot centre 1.0; PP2 the paper's best
     stability for phase 2, 1.1; PP3 the COG still over the left foot, 1.1) are
-    what the gauges should read with eqs. (1)-(3); the third point's load
-    reaches the gauges by the lever rule, and at PP3 eq. (1) puts the landed
-    right foot's load a foot length behind it, so the gauges read the COG a
-    little off where it is. These targets were found by `gait_design
-    --calibrate 1` (one pass: target += design - reading) for the mid-length
-    third point (session 5; before: (0.75, 1.0033, 1.0666, 1.0479))."""
-    medial_offset: tuple[float, float, float] = (0.025, 0.025, 0.030)
-    """m, COG this far medial of the left toe-heel line at PP1, PP2, PP3.
-    Session 5, with the third point at mid-length (RobotParams.third_point_back
-    0): 25/25/30 mm. Before, with the third point a quarter back: 15/10/25 mm;
-    there downhill (the COG toe-ward, where that triangle is narrow) the robot
-    rolled over the stance foot's toe-heel line in every climb. The level
-    walk's smallest support margin at PP1/PP2 went from 15/10.6 mm to
-    25/24 mm (docs/figures/level_reference.yaml). History: 8 mm at all three
-    fell holding the corrected PP3 on +5 deg (balanced on one toe-heel line);
-    25 mm at PP1 with the quarter-back point fell in phase 2 on 7 deg."""
+    what the gauges should read with eqs. (1)-(3); the unsensed third point,
+    a quarter foot behind the centre, carries part of the single-support load,
+    so the gauges read the COG ahead of where it is, and at PP3 eq. (1) puts
+    the landed right foot's load a foot length behind it. These targets were
+    found by `gait_design --calibrate 1` (one pass: target += design - reading)."""
+    medial_offset: tuple[float, float, float] = (0.015, 0.010, 0.025)
+    """m, COG this far medial of the left toe-heel line at PP1, PP2, PP3. Was
+    8 mm at all three: in the double-support PPs 1 and 3 the right foot then
+    carried almost nothing and the raised third point nothing, so the robot
+    balanced on the left toe-heel line; holding the slope-corrected PP3 on
+    +5 deg it rolled outward and fell in 3 of 3 seeds (PP1 on +10: 2 of 3).
+    PP3: 25 mm. PP1: 15 mm, not 25: phase 2 lifts the swing foot from its
+    first setpoint, and on 7 deg (COG near the heel, where the toe-heel-third
+    triangle is narrow) 25 mm left the COG outside the triangle when the right
+    foot unloaded (fell in phase 2 at 11.3 s, PP2 hold on 7 deg). PP2 (single
+    support on the toe-heel-third triangle): 10 mm (was 8). Measured holds in
+    docs/slope-feasibility.md."""
     swing_clearance: float = 0.04
     """m, lowest swing-foot sphere above the ground at PP2."""
     swing_heel_x_over_l: float = 0.5
@@ -329,30 +330,57 @@ X_OVER_L_DESIGN = (0.75, 1.0, 1.1, 1.1, 1.25, 1.5, 1.6, 1.6)
 NOTES = """Designed by sd2_bringup/gait_design.py: numerical IK (damped Gauss-Newton,
 finite differences) on the MuJoCo model's kinematics with the left foot flat.
 PP0: double support, left foot 0.5 L ahead of the right, rolls 0, torso
-upright (X/L 0.75 by symmetry). PP1: COG 25 mm medial of the left toe-heel
+upright (X/L 0.75 by symmetry). PP1: COG 15 mm medial of the left toe-heel
 line (the right foot carries real load), right foot still flat in place; the
 closed chain keeps the hips midway between the feet, so X/L 1.0 comes from
 bending the torso forward (10 deg). PP2: single support on the left foot, COG
-25 mm medial, gauges read X/L 1.1, torso upright, right foot flat, 4 cm up,
+10 mm medial, gauges read X/L 1.1, torso upright, right foot flat, 4 cm up,
 beside the left foot (right heel at x = 0.5 L). PP3: right foot flat at L-2L,
-COG 30 mm medial over the left foot (gauges 1.1, torso 6 deg back).
+COG 25 mm medial over the left foot (gauges 1.1, torso 8 deg back).
 IK targets of the true COG (GaitTargets.x_over_l) are calibrated so that the
-gauges read the design X/L (the third point's load by the lever rule and, at
-PP3, the landed right foot carry load eq. (1) misplaces). PP4-7: mirror images
+gauges read the design X/L (the unsensed third point and, at PP3, the landed
+right foot carry load eq. (1) misplaces). PP4-7: mirror images
 (Gait.from_half). df_bal_n and df_bal_trace_n: mean df per PP (last 5
 setpoints of the phase) and per setpoint over a 10-step level walk in the
 batch runner, default sensor noise, seed 0, default PI gains."""
 
 
-def design_gait(params: Optional[RobotParams] = None, targets: GaitTargets = GaitTargets()) -> Gait:
+NOTES_MIDLENGTH = NOTES.replace("PP1: COG 15 mm", "PP1: COG 25 mm").replace(
+    "COG\n10 mm medial", "COG\n25 mm medial").replace(
+    "COG 25 mm medial over the left foot (gauges 1.1, torso 8 deg back)",
+    "COG 30 mm medial over the left foot (gauges 1.1, torso 6 deg back)").replace(
+    "the unsensed third point and", "the third point, at mid-length, and") + (
+    "\nFoot variant 'midlength' (RobotParams.third_point_back 0): run it with the\n"
+    "sim_node parameter third_point_back 0.0 (ros2_ws/src/sd2_sim/config/foot_midlength.yaml).")
+
+FOOT_VARIANTS = {
+    # the default robot: the third point a quarter foot behind the centre
+    "quarter-back": ({}, GaitTargets(), NOTES, GAIT_FILE),
+    # docs/climb.md "The mid-length foot": the third point at mid-length, the COG 25/25/30 mm medial,
+    # the IK targets calibrated for it (gait_design --foot midlength --calibrate 1, session 5)
+    "midlength": ({"third_point_back": 0.0},
+                  GaitTargets(x_over_l=(0.75, 0.995, 1.098, 1.108), medial_offset=(0.025, 0.025, 0.030)),
+                  NOTES_MIDLENGTH, GAIT_FILE.with_name("gait_level_midlength.yaml")),
+}
+"""foot -> (sim_node overrides, design targets, notes, gait file)."""
+
+
+def design_gait(params: Optional[RobotParams] = None, targets: GaitTargets = GaitTargets(),
+                notes: str = NOTES) -> Gait:
     kin = DesignKinematics(params)
     return Gait.from_half("level", design_first_half(kin, targets), slope_deg=0.0,
-                          x_over_l_design=np.array(X_OVER_L_DESIGN), notes=NOTES)
+                          x_over_l_design=np.array(X_OVER_L_DESIGN), notes=notes)
 
 
-def measure_level_pp(gait_file: str, steps: int = 2) -> list:
+def foot_gait(foot: str) -> Gait:
+    """Design the level gait of a foot variant (FOOT_VARIANTS) with its default targets."""
+    sim, targets, notes, _ = FOOT_VARIANTS[foot]
+    return design_gait(RobotParams(**sim), targets, notes)
+
+
+def measure_level_pp(gait_file: str, steps: int = 2, sim: Optional[dict] = None) -> list:
     """Gauge X/L at each PP over a short level walk."""
-    r = run_episode(episode_params(gait_file), max_ticks=steps * 2000 + 10, stop_steps=steps)
+    r = run_episode(episode_params(gait_file, sim=sim), max_ticks=steps * 2000 + 10, stop_steps=steps)
     return r.summary["cog_x_over_l_by_pp"]
 
 
@@ -367,26 +395,36 @@ def write_gait(gait: Gait, path: Path) -> None:
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", type=Path, default=GAIT_FILE)
+    ap.add_argument("--foot", choices=sorted(FOOT_VARIANTS), default="quarter-back",
+                    help="foot variant: the third point a quarter foot back (default) or at mid-length "
+                         "(docs/climb.md); sets the robot, the design targets and the default --out")
+    ap.add_argument("--out", type=Path, default=None)
     ap.add_argument("--no-measure", action="store_true", help="IK only, no batch-runner walk")
-    ap.add_argument("--numbers", type=Path, default=ROOT / "docs/figures/gait_measured.yaml",
+    ap.add_argument("--numbers", type=Path, default=None,
                     help="where to write the measured numbers")
-    ap.add_argument("--medial", type=float, nargs=3, default=list(GaitTargets.medial_offset),
+    ap.add_argument("--medial", type=float, nargs=3, default=None,
                     help="m, COG medial of the stance toe-heel line at PP1, PP2, PP3")
     ap.add_argument("--clearance", type=float, default=GaitTargets.swing_clearance,
                     help="m, swing foot above its landing spot at PP2")
     ap.add_argument("--calibrate", type=int, default=0,
                     help="passes that shift the IK targets of PP1-PP3 so the gauges read the design X/L")
     a = ap.parse_args(argv)
-    targets = GaitTargets(medial_offset=tuple(a.medial), swing_clearance=a.clearance)
-    gait = design_gait(targets=targets)
+    sim, targets, notes, out = FOOT_VARIANTS[a.foot]
+    a.out = a.out or out
+    a.numbers = a.numbers or ROOT / ("docs/figures/gait_measured.yaml" if a.foot == "quarter-back"
+                                     else f"docs/figures/gait_measured_{a.foot}.yaml")
+    robot = RobotParams(**sim)
+    targets = GaitTargets(x_over_l=targets.x_over_l,
+                          medial_offset=targets.medial_offset if a.medial is None else tuple(a.medial),
+                          swing_clearance=a.clearance)
+    gait = design_gait(robot, targets, notes)
     for _ in range(a.calibrate):
-        # The third point carries part of the load in single support and, at
-        # PP3, eq. (1) misplaces the landed foot's load, so eqs. (1)-(3) read the
-        # COG a little off where it is. The design values are what the gauges should read (the
+        # The unsensed third point (behind the foot centre) carries part of the
+        # load in single support, so eqs. (1)-(3) read the COG a little ahead of
+        # where it is. The design values are what the gauges should read (the
         # paper's measured X/L); shift the true-COG targets by the reading error.
         write_gait(gait, a.out)
-        got = measure_level_pp(str(a.out))
+        got = measure_level_pp(str(a.out), sim=sim)
         xt = list(targets.x_over_l)
         for k in (1, 2, 3):
             xt[k] = round(xt[k] + X_OVER_L_DESIGN[k] - got[k], 4)   # 4 decimals: GaitTargets defaults
@@ -395,8 +433,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                               swing_heel_x_over_l=targets.swing_heel_x_over_l)
         print(f"calibration: gauges read {np.round(got[:4], 3).tolist()}, true-COG targets now "
               f"{np.round(xt, 3).tolist()}")
-        gait = design_gait(targets=targets)
-    kin = DesignKinematics()
+        gait = design_gait(robot, targets, notes)
+    kin = DesignKinematics(robot)
     for k, q in enumerate(gait.pps[:4]):
         dsc = describe(kin, q)
         print(f"PP{k}: deg {np.round(np.degrees(q), 2).tolist()} X/L {dsc['x_over_l']:.3f} "
@@ -404,7 +442,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     write_gait(gait, a.out)
     if a.no_measure:
         return 0
-    res = measure(str(a.out))
+    res = measure(str(a.out), sim=sim)
     mon = res.pop("_level_result").monitor
     gait.df_bal = np.array(mon.summary()["df_by_pp"], float)
     gait.df_bal_trace = mon.df_trace()

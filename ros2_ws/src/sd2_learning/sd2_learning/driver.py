@@ -142,10 +142,11 @@ class DriverConfig:
     disable_swing_ankle: bool = True  # static: exclude the swing leg's ankle neuron (always in pseudo-dynamic)
     # static, the approach (docs/climb.md "The approach"): on the way from home to the held PP the sensor
     # unit of the climb judges each PP it reaches and trains one whose X/L is off the level reference by
-    # more than static_approach_tolerance_xl (the level gait falls before the held PP: on +7 deg, and on +5
-    # deg in 4 of 10 seeds, with the mid-length third point), then walks on to the held PP with it (the
-    # walker's prior). 0.25: on 3 deg PP1 reads 0.16 off (never held), on 5 deg 0.29 (docs/climb.md)
-    static_approach: bool = True
+    # more than static_approach_tolerance_xl, then walks on to the held PP with it (the walker's prior).
+    # Off by default: the default foot's level gait reaches PP2 on 3-7 deg (the paper's protocol). On in
+    # the mid-length foot's parameter file (sd2_sim/config/foot_midlength.yaml), whose level gait alone
+    # falls before PP2 on 7 deg, and on 5 deg in 4 of 10 seeds. 0.25: on 3 deg PP1 reads 0.16 off, on 5 deg 0.29
+    static_approach: bool = False
     static_approach_tolerance_xl: float = 0.25
     # static: when a round is over (ConvergenceRule). 'window': |mean df error of the last converge_window
     # training steps| < eps, robust to df's noise; 'paper': the first reading within eps (STEP 2 literally)

@@ -39,24 +39,24 @@ class RobotParams:
     third_point_medial: float = 0.07
     """Lateral offset of the unsensed third point toward the other foot.
     Wide, because the single-support triangle narrows to nothing at the heel."""
-    third_point_back: float = 0.0
-    """Third point this fraction of L behind the foot centre: 0, mid-length,
-    as the paper's foot, which has no structural difference between toe and
-    heel. The support triangle toe-heel-third is widest at the third point
-    and narrows to nothing at toe and heel. It was 0.25 (a quarter back),
-    which kept the triangle wide where uphill moves the COG (heel-ward) and
-    narrow where downhill moves it (toe-ward): every downhill climb fell
-    (0/50). At the centre, with the gait's COG 25-30 mm medial of the
-    toe-heel line, -3 deg climbs in 8 of 10 seeds (docs/climb.md, session 5).
-    The price: the level gait alone falls back on 7 deg before PP2 (the COG
-    20 mm ahead of the heel, where the centred triangle gives it no base);
-    static learning trains PP1 on the way there (DriverConfig.static_approach).
-    f_heel - f_toe stays monotonic in the COG position (double support: the
-    raised third point carries nothing, see third_point_raise)."""
+    third_point_back: float = 0.25
+    """Third point this fraction of L behind the foot centre. The support
+    triangle toe-heel-third is widest at the third point; uphill the COG
+    projection moves toward the heel (X/L 0.64 at PP2 on 7 deg), where a
+    mid-length third point leaves a 2 cm wide triangle and single support on
+    7 deg fell in some seeds; a quarter back keeps >= 3.7 cm there (and 2 cm at
+    X/L 1.3, -3 deg downhill). f_heel - f_toe stays monotonic in the COG
+    position; the unsensed third point takes ~10 % of the load in single
+    support (double support: none, see third_point_raise). 0 (mid-length, as
+    the paper's toe-heel symmetric foot) is the model variant of
+    sd2_sim/config/foot_midlength.yaml (docs/climb.md "The mid-length foot"):
+    with its own gait it climbs downhill (-3 deg 8/10 seeds, -5 deg 6/10;
+    this default 0/10), but its level gait alone falls back on 7 deg before
+    PP2 and pseudo-dynamic learning on 5 deg (E6) falls in 9 of 10 seeds."""
     third_point_sensed: bool = True
     """The gauges see the third point's load: the toe and heel gauges carry the
     foot plate, so a load on the third point reaches them by the lever rule
-    (at mid-length: half to the toe gauge, half to the heel gauge),
+    (a quarter L from the heel: 1/4 to the toe gauge, 3/4 to the heel gauge),
     and eqs. (1)-(3) read the centre of pressure of the whole foot. Was False
     (the third point outside the gauges' load path): then a foot that stands
     on its third point reads as unloaded, which is what happens on the crease

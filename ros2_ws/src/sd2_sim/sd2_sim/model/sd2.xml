@@ -74,7 +74,7 @@
                     pos="0 -0.0325 -0.025"/>
               <geom name="left_toe" class="contact" pos="0.1 0 -0.046" rgba="0.9 0.2 0.2 1"/>
               <geom name="left_heel" class="contact" pos="-0.1 0 -0.046" rgba="0.2 0.2 0.9 1"/>
-              <geom name="left_third" class="contact" pos="-0 -0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
+              <geom name="left_third" class="contact" pos="-0.05 -0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
             </body>
           </body>
         </body>
@@ -106,7 +106,7 @@
                     pos="0 0.0325 -0.025"/>
               <geom name="right_toe" class="contact" pos="0.1 0 -0.046" rgba="0.9 0.2 0.2 1"/>
               <geom name="right_heel" class="contact" pos="-0.1 0 -0.046" rgba="0.2 0.2 0.9 1"/>
-              <geom name="right_third" class="contact" pos="-0 0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
+              <geom name="right_third" class="contact" pos="-0.05 0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
             </body>
           </body>
         </body>
