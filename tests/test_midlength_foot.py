@@ -28,7 +28,7 @@ def _run(tmp_path, scenario, **kw):
     return run_episode(ep.params, max_ticks=int(ep.max_sim_time / 0.028) + 2, stop_steps=ep.stop_steps)
 
 
-def test_the_overlay_loads_the_designed_midlength_gait(monkeypatch):
+def test_the_overlay_loads_the_designed_midlength_gait():
     over = yaml.safe_load(OVERLAY.read_text())
     assert over["sim_node"]["ros__parameters"]["third_point_back"] == 0.0
     for node in ("gait_memory", "adaptive_unit"):
@@ -39,8 +39,8 @@ def test_the_overlay_loads_the_designed_midlength_gait(monkeypatch):
     np.testing.assert_allclose(dg.foot_gait("midlength").pps, gait.pps, atol=1e-9)
     assert gait.x_over_l_level is not None and gait.support_margin_level_m is not None
     # wider single-support margins than the default foot's level gait (PP1, PP2)
-    default = load_gait("")
-    assert np.all(np.asarray(gait.support_margin_level_m)[[1, 2]] > 1.5 * np.asarray(default.support_margin_level_m)[[1, 2]])
+    mid, default = (np.asarray(g.support_margin_level_m)[[1, 2]] for g in (gait, load_gait("")))
+    assert np.all(mid > 1.5 * default), (mid, default)
 
 
 @pytest.mark.slow
