@@ -172,6 +172,7 @@ class StackMonitor(Node):
         self.au_last: Optional[AdaptiveUnitState] = None
         self.au_pending: list[AdaptiveUnitState] = []
         self.au_done = False
+        self.au_done_pp = -1     # static: only the round at this PP ends the episode
         self.df = math.nan
         self.create_subscription(GaitState, topics.GAIT_STATE, self.on_gait, MONITOR_QOS)
         self.create_subscription(FootForces, topics.FOOT_FORCES, self.on_forces, MONITOR_QOS)
@@ -229,7 +230,9 @@ class StackMonitor(Node):
             self.monitor.on_training_step(ns * 1e-9, g, phase, m, converged=m.converged,
                                           round_over=not m.active)
             self.au_last = m
-            if not m.active:
+            if not m.active and (self.au_done_pp < 0 or int(m.pp) == self.au_done_pp):
+                # the round at the episode's PP is over (a static approach's round at an earlier PP is not
+                # the end: the batch runner stops on the driver's done, after the held PP's round)
                 self.au_done = True
 
 
@@ -391,6 +394,7 @@ class Stack:
         if ep.learning:   # the round starts at the episode's first tick (as in the batch runner)
             self.monitor.start_round(ep.round_number, ep.pp, float(ep.params["sim_node"].get("time_offset", 0.0)))
         self.node.au_done = False
+        self.node.au_done_pp = ep.pp if ep.stop_on_au_done else -1
         self.node.pairer.reset()      # a new sim: its first tick has no gait state before it
         fut = self.node.start_client.call_async(Trigger.Request())
         t_start = time.monotonic()
