@@ -67,7 +67,9 @@ def static_round(tmp: Path, slope: float, seed: int, tag: str, neurons_in: str |
     res = run_scenario(eps)
     empty = {"training_steps": 0, "converged": False, "cog_x_over_l_start": None,
              "cog_x_over_l_end": None, "joint_changes_rad": [0.0] * 8, "joint_changes_deg": [0.0] * 8}
-    rounds_ = [(r.summary["rounds"][0] if r.summary["rounds"] else dict(empty)) | {"fell": r.summary["fell"]}
+    # the round at the held PP (the approach may have trained a PP before it first: docs/climb.md)
+    rounds_ = [next((x for x in r.summary["rounds"] if x["pp"] == pp), dict(empty))
+               | {"fell": r.summary["fell"], "approach_rounds": [x for x in r.summary["rounds"] if x["pp"] != pp]}
                for r in res]
     return rounds_, [r.monitor for r in res], str(out / f"neurons_round{len(res)}.json"), res
 
@@ -154,7 +156,8 @@ def e0(rep: Report, tmp: Path):
         traces[slope], pp2[slope] = tr, v
     plots.plot_curves([(traces[0.0], "k-.", "level"), (traces[5.0], "C0-", "+5 deg")], rep.fig("e0_fig5.png"),
                       "E0 (paper Fig. 5): COG projection, level gait on level ground and on +5 deg")
-    m = ", ".join(f"{s:+.0f} deg: {v:.3f}{' (fell)' if f else ''}" for s, (v, f) in pp2.items())
+    m = ", ".join(f"{s:+.0f} deg: " + ("fell before PP2" if v is None else f"{v:.3f}{' (fell)' if f else ''}")
+                  for s, (v, f) in pp2.items())
     rep.rows.append(("E0", "level gait on slopes, X/L at PP2", "level 1.1, 3 deg 0.85, 5 deg near the edge",
                      m, "seed 0, one step each"))
     rep.sections.append("## E0: the level gait on slopes (Fig. 5)\n\n![E0](figures/e0_fig5.png)\n\n"
@@ -169,7 +172,8 @@ def _e1_seed(job):
     c5, mc5, _, _ = static_round(tmp, 5.0, s, f"c5_{s}", neurons_in=n37)
     f5, mf5, _, _ = static_round(tmp, 5.0, s, f"f5_{s}")
     for rs, ms in ((r3, m3), (r7, m7), (r37, m37), (c5, mc5), (f5, mf5)):
-        rs[0]["trace_stats"] = _trace_stats(ms[0].training_trace)
+        # the held PP's round only (an approach round at PP1 comes first on 7 deg: docs/climb.md)
+        rs[0]["trace_stats"] = _trace_stats([x for x in ms[0].training_trace if x["round"] == rs[0].get("round")])
     return r3, r7, r37, c5, f5, ({"s3": m3[0], "s7": m7[0], "c5": mc5[0]} if keep else None)
 
 
@@ -272,6 +276,14 @@ def e1_e2_e3(rep: Report, tmp: Path):
         return ", ".join(f"{NEURON_NAME[j]} {n}/{len(res[k])}" for j, n in sorted(c.items()))
 
     def paper_steps(k): return [r["trace_stats"]["first_within_eps"] for r in res[k]]
+
+    def approach(k):
+        a = [r["approach_rounds"] for r in res[k] if r.get("approach_rounds")]
+        if not a:
+            return ""           # the default robot: no approach round (docs/climb.md "The approach")
+        return (f"first an approach round at PP1 in {len(a)}/{len(res[k])} (the level gait alone falls before PP2), "
+                f"{med_range([x[0]['training_steps'] for x in a])} steps, converged {sum(x[0]['converged'] for x in a)}"
+                f"/{len(a)}; ")
     n = len(rep.seeds)
     rule = _rule_text()
     xs = med_range([r["cog_x_over_l_start"] for r in res["s3"]])
@@ -285,8 +297,8 @@ def e1_e2_e3(rep: Report, tmp: Path):
                      f"winner: {wins('s3')}",
                      f"{n} seeds"))
     rep.rows.append(("E2", "static, PP2, 7 deg, first round", "converges (count not given)",
-                     f"{med_range(steps('s7'))} steps, converged {conv('s7')}/{n}, fell {nfell('s7')}/{n}; paper's "
-                     f"rule {med_range(paper_steps('s7'))}; X/L after "
+                     f"{med_range(steps('s7'))} steps, converged {conv('s7')}/{n}, fell {nfell('s7')}/{n}; "
+                     f"{approach('s7')}paper's rule {med_range(paper_steps('s7'))}; X/L after "
                      f"{med_range([r.get('cog_x_over_l_after') for r in res['s7']])}; "
                      f"winner: {wins('s7')}", f"{n} seeds"))
     rep.rows.append(("E3", "5 deg with neurons from 3 + 7 deg", "550 steps (1.54 s), only joint 1 moves",

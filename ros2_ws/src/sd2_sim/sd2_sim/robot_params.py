@@ -47,7 +47,12 @@ class RobotParams:
     7 deg fell in some seeds; a quarter back keeps >= 3.7 cm there (and 2 cm at
     X/L 1.3, -3 deg downhill). f_heel - f_toe stays monotonic in the COG
     position; the unsensed third point takes ~10 % of the load in single
-    support (double support: none, see third_point_raise)."""
+    support (double support: none, see third_point_raise). 0 (mid-length, as
+    the paper's toe-heel symmetric foot) is the model variant of
+    sd2_sim/config/foot_midlength.yaml (docs/climb.md "The mid-length foot"):
+    with its own gait it climbs downhill (-3 deg 8/10 seeds, -5 deg 6/10;
+    this default 0/10), but its level gait alone falls back on 7 deg before
+    PP2 and pseudo-dynamic learning on 5 deg (E6) falls in 9 of 10 seeds."""
     third_point_sensed: bool = True
     """The gauges see the third point's load: the toe and heel gauges carry the
     foot plate, so a load on the third point reaches them by the lever rule
