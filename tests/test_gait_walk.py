@@ -80,3 +80,24 @@ def test_pp2_holds_on_7_degrees(pp2_by_slope):
     assert s["sim_time_s"] >= (HOLD_TICKS - 1) * 0.028 - 1e-9     # ran to the end: 5 s of hold
     x7 = s["cog_x_over_l_by_pp"][2]
     assert 0.55 < x7 < pp2_by_slope[5.0]["cog_x_over_l_by_pp"][2] - 0.08
+
+
+@pytest.mark.slow
+def test_on_minus_6_degrees_static_learning_with_the_approach_trains_pp1_then_pp2(tmp_path):
+    """The level gait alone falls before PP2 on -6 deg; with static_approach on, PP1 is trained first."""
+    from sd2_bringup.scenarios import episodes, scenario_args
+
+    def run(approach):
+        out = tmp_path / str(approach)
+        out.mkdir()
+        (ep,) = list(episodes(scenario_args("static", slope=-6.0, pp=2, rounds=1, seed=11), out))
+        ep.params["adaptive_unit"]["static_approach"] = approach
+        return run_episode(ep.params, max_ticks=int(ep.max_sim_time / 0.028) + 2, stop_steps=ep.stop_steps).summary
+
+    alone = run(False)
+    assert alone["fell"] and alone["cog_x_over_l_by_pp"][2] is None
+    s = run(True)
+    assert not s["fell"], s["fall_reason"]
+    r1, r2 = s["rounds"]
+    assert r1["pp"] == 1 and r1["converged"] and r1["cog_x_over_l_start"] > 1.25     # 0.33 off the level 1.008
+    assert r2["pp"] == 2 and r2["converged"] and abs(r2["cog_x_over_l_end"] - 1.07) < 0.05
