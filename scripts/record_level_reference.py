@@ -27,12 +27,11 @@ import numpy as np
 import yaml
 
 from sd2_bringup.batch import run_episode
-from sd2_bringup.gait_design import FOOT_VARIANTS
+from sd2_bringup.gait_design import FOOT_VARIANTS, foot_file
 from sd2_control.config import load_gait
 
 ROOT = Path(__file__).resolve().parents[1]
 KEYS = ("x_over_l_level", "support_margin_level_m")
-GAIT_FILE = ROOT / "ros2_ws/src/sd2_control/config/gait_level.yaml"
 
 
 def _rel(path: str) -> str:
@@ -77,8 +76,7 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     sim, _, _, gait_file = FOOT_VARIANTS[a.foot]
     a.gait_file = a.gait_file or str(gait_file)
-    a.numbers = a.numbers or ROOT / ("docs/figures/level_reference.yaml" if a.foot == "quarter-back"
-                                     else f"docs/figures/level_reference_{a.foot}.yaml")
+    a.numbers = a.numbers or foot_file(ROOT / "docs/figures/level_reference.yaml", a.foot)
     xls, margins = [], []
     for seed in a.seeds:
         xl, m = level_walk(a.gait_file, seed, a.steps, sim)

@@ -353,6 +353,12 @@ NOTES_MIDLENGTH = NOTES.replace("PP1: COG 15 mm", "PP1: COG 25 mm").replace(
     "\nFoot variant 'midlength' (RobotParams.third_point_back 0): run it with the\n"
     "sim_node parameter third_point_back 0.0 (ros2_ws/src/sd2_sim/config/foot_midlength.yaml).")
 
+
+def foot_file(path: Path, foot: str) -> Path:
+    """Return a foot variant's copy of a default file: path itself, or path_<foot> beside it."""
+    return path if foot == "quarter-back" else path.with_name(f"{path.stem}_{foot}{path.suffix}")
+
+
 FOOT_VARIANTS = {
     # the default robot: the third point a quarter foot behind the centre
     "quarter-back": ({}, GaitTargets(), NOTES, GAIT_FILE),
@@ -360,7 +366,7 @@ FOOT_VARIANTS = {
     # the IK targets calibrated for it (gait_design --foot midlength --calibrate 1, session 5)
     "midlength": ({"third_point_back": 0.0},
                   GaitTargets(x_over_l=(0.75, 0.995, 1.098, 1.108), medial_offset=(0.025, 0.025, 0.030)),
-                  NOTES_MIDLENGTH, GAIT_FILE.with_name("gait_level_midlength.yaml")),
+                  NOTES_MIDLENGTH, foot_file(GAIT_FILE, "midlength")),
 }
 """foot -> (sim_node overrides, design targets, notes, gait file)."""
 
@@ -411,8 +417,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     a = ap.parse_args(argv)
     sim, targets, notes, out = FOOT_VARIANTS[a.foot]
     a.out = a.out or out
-    a.numbers = a.numbers or ROOT / ("docs/figures/gait_measured.yaml" if a.foot == "quarter-back"
-                                     else f"docs/figures/gait_measured_{a.foot}.yaml")
+    a.numbers = a.numbers or foot_file(ROOT / "docs/figures/gait_measured.yaml", a.foot)
     robot = RobotParams(**sim)
     targets = GaitTargets(x_over_l=targets.x_over_l,
                           medial_offset=targets.medial_offset if a.medial is None else tuple(a.medial),

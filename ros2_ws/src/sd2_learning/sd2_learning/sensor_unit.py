@@ -32,7 +32,7 @@ position. Units: forces N, X/L in foot lengths.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Optional, Sequence
 
 import numpy as np
@@ -79,10 +79,13 @@ class SensorUnit:
                  df_bal: Sequence[float], swing_leg: Sequence[str],
                  pps: Optional[np.ndarray] = None, approach_until_pp: Optional[int] = None) -> None:
         self.au = au
-        self.config = config
-        # static learning's approach (docs/climb.md "The approach"): only the PPs of step 0 before this
-        # one are judged, against static_approach_tolerance_xl, and no landing rule acts
+        # static learning's approach (docs/climb.md "The approach"): the climb's unit with its own
+        # tolerance and no landing rule, judging only the PPs of step 0 before approach_until_pp
         self.approach_until_pp = None if approach_until_pp is None else int(approach_until_pp)
+        if self.approach_until_pp is not None:
+            config = replace(config, su_tolerance_xl=config.static_approach_tolerance_xl, su_landing_stop=False,
+                             su_landing_follow=False, su_touchdown_reflex=False)
+        self.config = config
         self.reference = np.asarray(reference_xl, dtype=float).reshape(8)
         self.df_bal = np.asarray(df_bal, dtype=float).reshape(8)
         if not (np.all(np.isfinite(self.reference)) and np.all(np.isfinite(self.df_bal))):
@@ -166,14 +169,13 @@ class SensorUnit:
             return NOTHING
         c = self.config
         n = g.setpoints_per_phase
-        approach = self.approach_until_pp is not None
-        if approach and (g.step_count > 0 or g.phase % 8 >= self.approach_until_pp or g.phase == 8):
-            return NOTHING                  # past the approach: the static round's PP is the driver's
-        stop = self._landing_stop(gauges, g) if c.su_landing_stop and not approach else None
+        if self.approach_until_pp is not None and (g.step_count > 0 or g.phase >= self.approach_until_pp):
+            return NOTHING                  # past the approach (phase k ends at PP k): the held PP is the driver's
+        stop = self._landing_stop(gauges, g) if c.su_landing_stop else None
         if g.setpoint_index < n - c.su_xl_window:
             self._xl.clear()
             self._gauges.clear()
-            return NOTHING if approach else self._landing(gauges, g, stop)
+            return self._landing(gauges, g, stop)
         xl = cog_x_over_l_pp(gauges, g.phase)
         if math.isfinite(xl):
             self._xl.append(xl)
@@ -184,7 +186,7 @@ class SensorUnit:
         samples, self._xl = self._xl, []
         window, self._gauges = np.mean(self._gauges, axis=0), []
         foot = landing_foot(self.swing_leg, pp)
-        if c.su_touchdown_reflex and foot is not None and not approach:
+        if c.su_touchdown_reflex and foot is not None:
             toe, heel = window[list(GAUGES[foot])]
             if min(toe, heel) < c.su_touchdown_min_load_n <= max(toe, heel):
                 # the landing foot stands on one end only (on level ground at PP3 it carries ~0 at both: no reflex)
@@ -196,7 +198,7 @@ class SensorUnit:
         if not samples:
             return NOTHING                  # airborne over the whole window: nothing to judge
         mean = float(np.mean(samples))
-        off = abs(mean - self.reference[pp]) > (c.static_approach_tolerance_xl if approach else c.su_tolerance_xl)
+        off = abs(mean - self.reference[pp]) > c.su_tolerance_xl
         self.checks.append(PPCheck(g.step_count, pp, mean,
                                    float(self.reference[pp]), off))
         if not off:
