@@ -8,8 +8,12 @@ Figures (keys of --json):
   raw_physics_steps_per_s      mj_step(nstep=28) of the robot standing on 3 deg, per CPU second
   batch_ticks_per_s            sd2_bringup.batch.run_episode of a level walk (sensors, PI, gait, monitor),
                                28 ms ticks per CPU second, after one warm-up episode (caches, imports)
-  batch_to_raw_physics_ratio   batch_ticks_per_s * 28 / raw_physics_steps_per_s: the share of the
-                               batch runner's time that is physics
+  batch_to_raw_physics_ratio   batch_ticks_per_s * 28 / raw_physics_steps_per_s (the issue's figure;
+                               the standing robot's physics is a few % cheaper than the walk's)
+  raw_walk_physics_steps_per_s mj_step(nstep=28) replaying the batch walk's own commands from its
+                               first state: the physics the batch runner runs, alone
+  batch_to_walk_physics_ratio  batch_ticks_per_s * 28 / raw_walk_physics_steps_per_s: the share of
+                               the batch runner's time that is physics
   graph_lockstep_rtf_running   run_stack.py level-walk (lockstep, no bag): sim time / wall time of the
                                running graph, first tick to stop (summary.json episodes[0])
   graph_lockstep_rtf_recording the same with the MCAP recorder on
@@ -28,6 +32,7 @@ wall clock (several processes). All figures come from the same run.
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import os
 import platform
@@ -64,6 +69,32 @@ def raw_physics(ticks: int) -> float:
     return ticks * p.substeps / (time.process_time() - t0)
 
 
+def walk_commands(steps: int) -> tuple:
+    """Return the batch walk's first MjData and the command of every tick (for walk_physics)."""
+    from sd2_bringup.batch import run_episode
+    seen: dict = {}
+
+    def observer(k, sim, obs, gs) -> None:
+        if k == 0:
+            seen["model"], seen["data"], seen["act"] = sim.model, copy.copy(sim.data), sim._act
+        else:           # the ctrl written at tick k - 1, held over its 28 substeps
+            seen.setdefault("ctrl", []).append(sim.data.ctrl[sim._act].copy())
+    run_episode(WALK, max_ticks=steps * STEP_TICKS + 10, stop_steps=steps, observer=observer)
+    return seen["model"], seen["data"], seen["act"], seen["ctrl"]
+
+
+def walk_physics(walk: tuple) -> float:
+    """mj_step steps per CPU second replaying the walk's commands (mj_step alone, no observation)."""
+    m, d0, act, ctrls = walk
+    d = copy.copy(d0)
+    n = RobotParams().substeps
+    t0 = time.process_time()
+    for c in ctrls:
+        d.ctrl[act] = c
+        mujoco.mj_step(m, d, nstep=n)
+    return len(ctrls) * n / (time.process_time() - t0)
+
+
 def batch_ticks(steps: int) -> float:
     """run_episode ticks per CPU second: a level walk of `steps` steps."""
     from sd2_bringup.batch import run_episode
@@ -78,15 +109,20 @@ def batch_ticks(steps: int) -> float:
 def physics_vs_batch(repeats: int, steps: int) -> dict:
     from sd2_bringup.batch import run_episode
     run_episode(WALK, max_ticks=5)            # warm-up: imports, gait file parsed once per process
-    raws, batches = [], []
+    walk = walk_commands(steps)
+    raws, walks, batches = [], [], []
     for _ in range(repeats):
         raws.append(raw_physics(steps * STEP_TICKS // 2))
+        walks.append(walk_physics(walk))
         batches.append(batch_ticks(steps))
     raws.append(raw_physics(steps * STEP_TICKS // 2))
-    raw, batch = float(np.median(raws)), float(np.median(batches))
+    walks.append(walk_physics(walk))
+    raw, batch, wph = float(np.median(raws)), float(np.median(batches)), float(np.median(walks))
+    n = RobotParams().substeps
     return {"raw_physics_steps_per_s": raw, "batch_ticks_per_s": batch,
-            "batch_to_raw_physics_ratio": batch * RobotParams().substeps / raw,
-            "raw_physics_samples": raws, "batch_samples": batches}
+            "batch_to_raw_physics_ratio": batch * n / raw,
+            "raw_walk_physics_steps_per_s": wph, "batch_to_walk_physics_ratio": batch * n / wph,
+            "raw_physics_samples": raws, "raw_walk_physics_samples": walks, "batch_samples": batches}
 
 
 def graph_walk(steps: int, record: bool, workdir: Path, extra: tuple = ()) -> dict:
@@ -137,6 +173,8 @@ def section(r: dict, quick: bool) -> str:
     rows = [
         ("raw physics: mj_step, 28 substeps per call", f"{r['raw_physics_steps_per_s']:,.0f} steps/CPU-s",
          f"{r['raw_physics_steps_per_s'] * 1e-3:.1f}"),
+        ("raw physics of the batch walk: its commands replayed, mj_step alone",
+         f"{r['raw_walk_physics_steps_per_s']:,.0f} steps/CPU-s", f"{r['raw_walk_physics_steps_per_s'] * 1e-3:.1f}"),
         ("batch runner: run_episode, level walk", f"{r['batch_ticks_per_s']:,.0f} ticks/CPU-s",
          f"{r['batch_ticks_per_s'] * 0.028:.1f}"),
         ("graph, lockstep, running, no bag", "", f"{r['graph_lockstep_rtf_running']:.2f}"),
@@ -159,7 +197,9 @@ def section(r: dict, quick: bool) -> str:
         *[f"| {a} | {b} | {c} |" for a, b, c in rows], "",
         f"- batch runner / raw physics: **{r['batch_to_raw_physics_ratio']:.3f}** "
         f"(samples: raw {', '.join(f'{x:,.0f}' for x in r['raw_physics_samples'])}; "
-        f"batch {', '.join(f'{x:,.0f}' for x in r['batch_samples'])})",
+        f"batch {', '.join(f'{x:,.0f}' for x in r['batch_samples'])}); against the walk's own physics "
+        f"**{r['batch_to_walk_physics_ratio']:.3f}** (samples: "
+        f"{', '.join(f'{x:,.0f}' for x in r['raw_walk_physics_samples'])})",
         f"- graph start-up (node processes started to the first tick, recording): "
         f"**{r['graph_startup_s']:.2f} s** (a process per node), **{r['composed_startup_s']:.2f} s** (composed); "
         f"stop {r['graph_stop_s']:.2f} s",
@@ -202,7 +242,9 @@ def main(argv=None) -> int:
     r: dict = {"quick": a.quick, "load_before": load()}
     r.update(physics_vs_batch(repeats=3 if a.quick else 7, steps=1))
     print(f"raw physics {r['raw_physics_steps_per_s']:,.0f} steps/CPU-s, batch {r['batch_ticks_per_s']:,.0f} "
-          f"ticks/CPU-s: ratio {r['batch_to_raw_physics_ratio']:.3f}", flush=True)
+          f"ticks/CPU-s: ratio {r['batch_to_raw_physics_ratio']:.3f}; the walk's own physics "
+          f"{r['raw_walk_physics_steps_per_s']:,.0f} steps/CPU-s: ratio {r['batch_to_walk_physics_ratio']:.3f}",
+          flush=True)
     with tempfile.TemporaryDirectory(prefix="sd2_bench_") as td:
         tmp = Path(td)
         runs = 1 if a.quick else 3

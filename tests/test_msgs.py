@@ -93,3 +93,26 @@ def test_services_roundtrip(srv):
     res = roundtrip(srv.Response(success=True, message="ok"))
     assert res.success and res.message == "ok"
     assert SetTerrain.Request.COURSE == 2
+
+
+def test_robot_markers_reused_message_is_a_fresh_one_with_the_new_poses():
+    import numpy as np
+    from sd2_sim import RobotParams, Simulator, Terrain
+    from sd2_sim.messages import RobotMarkers, markers_msg
+    from sd2_sim.visual import robot_shapes
+    sim = Simulator(RobotParams(), seed=0)
+    sim.reset(Terrain.course(5.0, 0.3))
+    rm = RobotMarkers(sim.model)
+    first = roundtrip(rm.msg(0, sim.data))
+    for k in range(1, 30):
+        sim.step(np.full(8, 3.0 * math.sin(k / 5)))
+    ns = 29 * 28_000_000
+    again = rm.msg(ns, sim.data)
+    assert roundtrip(again) == roundtrip(markers_msg(ns, sim.model, sim.data))
+    shapes = robot_shapes(sim.model, sim.data)
+    assert len(again.markers) == len(shapes) == len(first.markers) > 10
+    for m, sh in zip(again.markers, shapes):
+        assert (m.pose.position.x, m.pose.position.y, m.pose.position.z) == tuple(sh.pos.tolist())
+        assert (m.header.stamp.sec, m.header.stamp.nanosec) == (0, ns)
+    moved = [a.pose != b.pose for a, b in zip(first.markers, again.markers)]
+    assert sum(moved) > 10        # the robot moved: the reused message carries the new poses

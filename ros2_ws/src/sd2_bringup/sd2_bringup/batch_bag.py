@@ -49,6 +49,7 @@ class BatchBag:
         for name, type_name in TOPIC_TYPES.items():
             self.writer.add_topic(name, type_name, qos)
         self.ground_truth, self.marker_every, self.setpoint_period, self.au_mode = True, 10, 0.028, "off"
+        self._markers = None    # sim_msgs.RobotMarkers of the episode's model (the sim node keeps one too)
 
     def begin_episode(self, sim_params: dict, gait_params: dict, au_mode: str) -> None:
         """Take an episode's resolved node parameters (what its nodes would publish with)."""
@@ -69,7 +70,9 @@ class BatchBag:
         if self.ground_truth:
             self._put("/" + topics.GROUND_TRUTH, s.ground_truth_msg(ns, sim.ground_truth()), ns)
         if self.marker_every and tick % self.marker_every == 0:
-            self._put("/" + topics.ROBOT_MARKERS, s.markers_msg(ns, sim.model, sim.data), ns)
+            if self._markers is None or self._markers.model is not sim.model:
+                self._markers = s.RobotMarkers(sim.model)
+            self._put("/" + topics.ROBOT_MARKERS, self._markers.msg(ns, sim.data), ns)
 
     def adaptive_unit(self, ns: int, res) -> None:
         """Write what adaptive_unit publishes for the forces of time ns (lockstep: a correction every tick)."""

@@ -1,7 +1,6 @@
 """pi_controller and gait_memory parameters -> cores. No ROS here."""
 from __future__ import annotations
 
-import copy
 import math
 import os
 from typing import Any, Mapping
@@ -76,25 +75,25 @@ def default_gait_file() -> str:
         raise FileNotFoundError("no gait_level.yaml found (set gait_file)") from None
 
 
-_PARSED: dict[tuple, dict] = {}   # (path, mtime, size) -> parsed document
+_LOADED: dict[tuple, Gait] = {}   # (path, mtime, size) -> the gait parsed from it
 
 
 def load_gait(path: str = "") -> Gait:
     """Load a gait file as a new Gait.
 
-    The parsed document is kept per process (keyed by path, mtime and
-    size): a sweep's episodes load the same level gait many times, and its
-    df_bal trace takes longer to parse than a walk's first hundred ticks
-    take to run.
+    The parsed gait is kept per process (keyed by path, mtime and size) and
+    each call returns a copy: a sweep's episodes load the same level gait
+    many times, and its df_bal trace takes longer to parse than a walk's
+    first hundred ticks take to run.
     """
     path = os.path.realpath(path or default_gait_file())
     st = os.stat(path)
     key = (path, st.st_mtime_ns, st.st_size)
-    if key not in _PARSED:
+    if key not in _LOADED:
         with open(path) as f:
-            _PARSED[key] = load_yaml(f)
-    d = copy.deepcopy(_PARSED[key])
-    return Gait.from_dict(d.get("gait", d))
+            d = load_yaml(f)
+        _LOADED[key] = Gait.from_dict(d.get("gait", d))
+    return _LOADED[key].copy()
 
 
 def pi_from_params(values: Mapping[str, Any] | None) -> tuple[dict, PIController, InputWatchdog]:

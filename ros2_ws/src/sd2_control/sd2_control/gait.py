@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Iterable, Optional, Sequence, Union
 
@@ -219,7 +219,9 @@ class Gait:
         return interpolate(self.pps[phase - 1], self.pps[phase % 8], index, self.setpoints_per_phase)
 
     def copy(self) -> "Gait":
-        return Gait.from_dict(self.to_dict())
+        # replace() runs __post_init__, whose checks copy every array: the same values as the
+        # to_dict/from_dict round trip, without its 2000-value trace through lists (8 ms a copy).
+        return replace(self)
 
     def equals(self, other: "Gait") -> bool:
         """Exact equality, NaN == NaN."""

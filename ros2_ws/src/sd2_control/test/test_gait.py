@@ -395,3 +395,14 @@ def test_the_former_gait_memory_and_sequencer_names_walk_as_the_walker():
         np.testing.assert_array_equal(q1, q2)
         assert s1 == s2
     assert old.counts == new.counts and old.rejected == new.rejected and new.holding == 2
+
+
+def test_copy_is_equal_and_independent():
+    g = level_gait(df_bal=np.arange(8.0), df_bal_trace=np.full((8, N), np.nan), notes="n")
+    c = g.copy()
+    assert c.equals(g) and c is not g
+    c.pps[0, 0] += 1.0
+    c.df_bal[1] = np.nan
+    c.df_bal_trace[2, 3] = 4.0
+    assert g.pps[0, 0] == made_up_pps()[0, 0] and g.df_bal[1] == 1.0 and math.isnan(g.df_bal_trace[2, 3])
+    assert Gait.from_dict(g.to_dict()).equals(g.copy())

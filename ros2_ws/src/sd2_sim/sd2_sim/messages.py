@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 
-from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
+from geometry_msgs.msg import Point, Vector3
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import ColorRGBA
@@ -72,19 +72,40 @@ def ground_truth_msg(ns: int, g) -> GroundTruth:
     return m
 
 
+class RobotMarkers:
+    """The links as shapes in the world frame (Foxglove / RViz 3D view), for one model.
+
+    The Marker messages are built once (type, size, colour, ids: they do not change) and
+    only their stamp and pose are written for each call: building 20 Markers from scratch
+    cost 1.4 ms, every 10th tick of the sim node. msg() returns the same MarkerArray every
+    time (publish it, or serialise it, before the next call); markers_msg() makes a new one.
+    """
+
+    def __init__(self, model) -> None:
+        self._arr: MarkerArray | None = None
+        self.model = model
+
+    def msg(self, ns: int, data) -> MarkerArray:
+        shapes = robot_shapes(self.model, data)
+        if self._arr is None or len(self._arr.markers) != len(shapes):
+            self._arr = MarkerArray()
+            for sh in shapes:
+                m = Marker()
+                m.header.frame_id = "world"
+                m.ns, m.id, m.type, m.action = "sd2", sh.id, _MARKER[sh.kind], Marker.ADD
+                m.scale = Vector3(x=float(sh.size[0]), y=float(sh.size[1]), z=float(sh.size[2]))
+                m.color = ColorRGBA(r=float(sh.rgba[0]), g=float(sh.rgba[1]), b=float(sh.rgba[2]),
+                                    a=float(sh.rgba[3]))
+                self._arr.markers.append(m)
+        stamp = to_stamp(ns)
+        for m, sh in zip(self._arr.markers, shapes):
+            m.header.stamp = stamp
+            p, q = m.pose.position, m.pose.orientation
+            p.x, p.y, p.z = sh.pos.tolist()
+            q.x, q.y, q.z, q.w = sh.quat.tolist()
+        return self._arr
+
+
 def markers_msg(ns: int, model, data) -> MarkerArray:
-    """Return the links as shapes in the world frame (Foxglove / RViz 3D view)."""
-    stamp = to_stamp(ns)
-    arr = MarkerArray()
-    for sh in robot_shapes(model, data):
-        m = Marker()
-        m.header.stamp = stamp
-        m.header.frame_id = "world"
-        m.ns, m.id, m.type, m.action = "sd2", sh.id, _MARKER[sh.kind], Marker.ADD
-        m.pose = Pose(position=Point(x=float(sh.pos[0]), y=float(sh.pos[1]), z=float(sh.pos[2])),
-                      orientation=Quaternion(x=float(sh.quat[0]), y=float(sh.quat[1]),
-                                             z=float(sh.quat[2]), w=float(sh.quat[3])))
-        m.scale = Vector3(x=float(sh.size[0]), y=float(sh.size[1]), z=float(sh.size[2]))
-        m.color = ColorRGBA(r=float(sh.rgba[0]), g=float(sh.rgba[1]), b=float(sh.rgba[2]), a=float(sh.rgba[3]))
-        arr.markers.append(m)
-    return arr
+    """Return the links as shapes in the world frame, a new message (RobotMarkers.msg)."""
+    return RobotMarkers(model).msg(ns, data)

@@ -27,7 +27,7 @@ from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_n
 from .config import SIM_SPECS, sim_setup
 from .simulator import Simulator
 from .terrain import Terrain
-from .messages import clock_msg, foot_forces_msg, ground_truth_msg, joint_state_msg, markers_msg
+from .messages import RobotMarkers, clock_msg, foot_forces_msg, ground_truth_msg, joint_state_msg
 from .visual import FrameRecorder
 
 _KINDS = {SetTerrain.Request.LEVEL: "level", SetTerrain.Request.SLOPE: "slope",
@@ -52,6 +52,7 @@ class SimNode(Node):
         p = declare_specs(self, SIM_SPECS)
         self.setup = sim_setup(p)
         self.sim = Simulator(self.setup.robot, seed=self.setup.seed)
+        self.markers = RobotMarkers(self.sim.model)    # the MarkerArray, built once, re-posed
         self.obs = self.sim.reset(self.setup.terrain, self.setup.q0, self.setup.x0, seed=self.setup.seed)
         self.lockstep = p["lockstep"]
         self.period_ns = int(round(self.setup.robot.control_period * 1e9))
@@ -108,7 +109,7 @@ class SimNode(Node):
         if self.gt_enabled:
             self.pub_gt.publish(ground_truth_msg(ns, self.sim.ground_truth()))
         if self.marker_every and self.tick % self.marker_every == 0:
-            self.pub_markers.publish(markers_msg(ns, self.sim.model, self.sim.data))
+            self.pub_markers.publish(self.markers.msg(ns, self.sim.data))
         self.video.on_tick(self.tick, self.sim)
         if o.fell and not self._fall_logged:
             self._fall_logged = True

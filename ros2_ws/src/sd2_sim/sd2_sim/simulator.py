@@ -85,7 +85,7 @@ SLOPE_TINT = np.array([1.0, 0.78, 0.5, 1.0])   # rgba of the slope's ground box 
 
 def _convex_hull(points: np.ndarray) -> np.ndarray:
     """Counter-clockwise 2D hull (monotone chain); collinear points dropped."""
-    pts = sorted(set(map(tuple, np.round(points, 12))))
+    pts = sorted(set(map(tuple, np.round(points, 12).tolist())))   # Python floats: the same values
     if len(pts) <= 2:
         return np.array(pts, float).reshape(-1, 2)
 
@@ -105,30 +105,40 @@ def _convex_hull(points: np.ndarray) -> np.ndarray:
     return np.array(lower[:-1] + upper[:-1], float)
 
 
-def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
-    ab = b - a
-    if not ab.any():
+def _segment_distance(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
+    """Distance of point p from segment ab, 2D, in Python floats.
+
+    The operations of norm(p - (a + clip(dot(p - a, ab) / dot(ab, ab), 0, 1) * ab)) in numpy's order
+    (its dot and norm of 2-vectors sum left to right), the same float64 results without a dozen
+    numpy calls: ground_truth() runs every tick in the sim node.
+    """
+    abx, aby = bx - ax, by - ay
+    if abx == 0.0 and aby == 0.0:     # not ab.any() (NaN counts as non-zero there too)
         t = 0.0
     else:
-        # np.clip(v, 0, 1) without its Python wrapper: max(v, 0) then min(., 1), NaN kept
-        v = float(np.dot(p - a, ab) / np.dot(ab, ab))
+        # clip(v, 0, 1) as max(v, 0) then min(., 1), NaN kept
+        v = ((px - ax) * abx + (py - ay) * aby) / (abx * abx + aby * aby)
         t = v if v != v else (v if v > 0.0 else 0.0)
         t = t if t != t or t < 1.0 else 1.0
-    return float(np.linalg.norm(p - (a + t * ab)))
+    dx, dy = px - (ax + t * abx), py - (ay + t * aby)
+    return math.sqrt(dx * dx + dy * dy)
 
 
 def support_margin(hull: np.ndarray, p: np.ndarray) -> float:
     """Signed distance of 2D point p inside the CCW hull (negative outside)."""
-    n = len(hull)
+    h = np.asarray(hull, float).reshape(-1, 2).tolist()
+    px, py = float(p[0]), float(p[1])
+    n = len(h)
     if n == 0:
         return -math.inf
     if n == 1:
-        return -float(np.linalg.norm(p - hull[0]))
+        dx, dy = px - h[0][0], py - h[0][1]
+        return -math.sqrt(dx * dx + dy * dy)
     if n == 2:
-        return -_segment_distance(p, hull[0], hull[1])
-    dists = [_segment_distance(p, hull[i], hull[(i + 1) % n]) for i in range(n)]
-    inside = all((hull[(i + 1) % n][0] - hull[i][0]) * (p[1] - hull[i][1])
-                 - (hull[(i + 1) % n][1] - hull[i][1]) * (p[0] - hull[i][0]) >= 0 for i in range(n))
+        return -_segment_distance(px, py, *h[0], *h[1])
+    edges = [(h[i], h[(i + 1) % n]) for i in range(n)]
+    dists = [_segment_distance(px, py, a[0], a[1], b[0], b[1]) for a, b in edges]
+    inside = all((b[0] - a[0]) * (py - a[1]) - (b[1] - a[1]) * (px - a[0]) >= 0 for a, b in edges)
     return min(dists) if inside else -min(dists)
 
 
@@ -457,16 +467,33 @@ class Simulator:
     # ---- ground truth
     def _polygon(self, along: np.ndarray, cog2: np.ndarray, use: np.ndarray) -> tuple[np.ndarray, float]:
         hull = _convex_hull(along[use]) if use.any() else np.zeros((0, 2))
-        world = np.array([self.terrain.surface_point(a, y) for a, y in hull]).reshape(-1, 3)
-        return world, support_margin(hull, cog2)
+        t = self.terrain
+        world = []
+        for s, y in hull.tolist():      # terrain.surface_point(s, y), in Python floats
+            ox, oy, oz, ax, ay, az, _, _, _, s0 = t.frame_floats(t.x_of_along(s))
+            k = s - s0
+            world.append((ox + k * ax + 0.0, oy + k * ay + y, oz + k * az + 0.0))
+        return np.array(world, float).reshape(-1, 3), support_margin(hull, cog2)
 
     def _sphere_bottoms(self, d: mujoco.MjData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        c = d.geom_xpos[self._sphere]
-        h = np.array([self.terrain.height_above(ci) for ci in c])
-        normals = np.array([self.terrain._frame(float(ci[0]))[2] for ci in c])   # noqa: SLF001 - read only
-        bottoms = c - self.params.contact_radius * normals
-        along = np.array([self.terrain.project_normal(b) for b in bottoms])
-        return bottoms, along, h - self.params.contact_radius
+        """(bottoms (6, 3) world, along (6, 2), clearance (6,)) of the contact spheres.
+
+        Each sphere's centre c: its height above the plane of the piece under it
+        (terrain.height_above), the bottom c - r n on that piece's normal, and the bottom's
+        (along, y) on the piece under the bottom (terrain.project_normal): the same float64
+        operations as those array methods, in Python floats (a few numpy calls per sphere less).
+        """
+        t, r = self.terrain, self.params.contact_radius
+        bottoms, along, clear = [], [], []
+        for cx, cy, cz in d.geom_xpos[self._sphere].tolist():
+            ox, oy, oz, _, _, _, nx, ny, nz, _ = t.frame_floats(cx)
+            h = (cx - ox) * nx + (cy - oy) * ny + (cz - oz) * nz
+            bx, by, bz = cx - r * nx, cy - r * ny, cz - r * nz
+            ox, oy, oz, ax, ay, az, _, _, _, s0 = t.frame_floats(bx)
+            bottoms.append((bx, by, bz))
+            along.append((s0 + ((bx - ox) * ax + (by - oy) * ay + (bz - oz) * az), by))
+            clear.append(h - r)
+        return np.array(bottoms), np.array(along), np.array(clear)
 
     def contact_along(self) -> np.ndarray:
         """Return (along, y) ground coordinates of the contact spheres' bottoms now, (6, 2), CONTACT_NAMES order."""

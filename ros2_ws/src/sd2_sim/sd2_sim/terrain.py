@@ -79,6 +79,19 @@ class Terrain:
                                     self._normal(th), x0)
         return f
 
+    def frame_floats(self, x: float) -> tuple[float, ...]:
+        """_frame(x) as Python floats (ox, oy, oz, ax, ay, az, nx, ny, nz, s0), made once per piece."""
+        ff = self.__dict__.get("_frames_f")
+        if ff is None:
+            ff = {}
+            object.__setattr__(self, "_frames_f", ff)     # a cache, as _frames
+        on_slope = self._on_slope_piece(x)
+        f = ff.get(on_slope)
+        if f is None:
+            origin, along, normal, s0 = self._frame(x)
+            f = ff[on_slope] = (*origin.tolist(), *along.tolist(), *normal.tolist(), float(s0))
+        return f
+
     def frame_at_x(self, x: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
         """(origin, along unit vector, normal, along of origin) of the piece under world x."""
         origin, along, normal, x0 = self._frame(x)

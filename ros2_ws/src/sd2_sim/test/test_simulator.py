@@ -247,3 +247,53 @@ def test_third_point_back_spans_heel_to_toe_and_the_lever_rule_follows_it():
         s = Simulator(RobotParams(third_point_back=back).noise_free(), seed=0)
         s._forces_l = [0.0, 0.0, 40.0, 0.0, 0.0, 0.0]
         assert s._gauge_loads() == pytest.approx([40.0 * share_toe, 40.0 * (1 - share_toe), 0.0, 0.0])
+
+
+def _numpy_segment_distance(p, a, b):
+    """Return the numpy form of what sd2_sim.simulator._segment_distance computes in Python floats."""
+    ab = b - a
+    t = 0.0 if not ab.any() else float(np.clip(np.dot(p - a, ab) / np.dot(ab, ab), 0.0, 1.0))
+    return float(np.linalg.norm(p - (a + t * ab)))
+
+
+def test_support_margin_in_floats_is_the_numpy_formula_bit_for_bit():
+    from sd2_sim.simulator import _convex_hull, support_margin
+    rng = np.random.default_rng(3)
+    for k in range(3000):
+        pts = rng.uniform(-0.15, 0.15, (int(rng.integers(1, 7)), 2))
+        hull = _convex_hull(pts)
+        p = rng.uniform(-0.2, 0.2, 2)
+        n = len(hull)
+        if n == 1:
+            want = -float(np.linalg.norm(p - hull[0]))
+        elif n == 2:
+            want = -_numpy_segment_distance(p, hull[0], hull[1])
+        else:
+            d = [_numpy_segment_distance(p, hull[i], hull[(i + 1) % n]) for i in range(n)]
+            e = [(hull[(i + 1) % n], hull[i]) for i in range(n)]
+            inside = all((b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]) >= 0 for b, a in e)
+            want = min(d) if inside else -min(d)
+        assert support_margin(hull, p) == want, k
+    square = np.array([[0.0, 0.0], [0.1, 0.0], [0.1, 0.1], [0.0, 0.1]])
+    assert support_margin(square, np.array([0.05, 0.02])) == pytest.approx(0.02)
+    assert support_margin(square, np.array([0.15, 0.05])) == pytest.approx(-0.05)
+
+
+@pytest.mark.parametrize("ground", [Terrain.level(), Terrain.slope(-7.0), Terrain.course(12.0, 0.3),
+                                    Terrain.course(-10.0, 0.3)])
+def test_contact_geometry_in_floats_is_the_terrain_methods_bit_for_bit(ground):
+    # Simulator._sphere_bottoms works in Python floats for speed (ground truth every tick); it must
+    # give exactly Terrain.height_above / normal / project_normal of each sphere, also across an edge.
+    s = Simulator(RobotParams().noise_free())
+    s.reset(ground)
+    rng = np.random.default_rng(5)
+    r = s.params.contact_radius
+    for _ in range(40):
+        s.data.geom_xpos[s._sphere] = rng.uniform([0.1, -0.2, -0.05], [0.5, 0.2, 0.1], (6, 3))
+        bottoms, along, clear = s._sphere_bottoms(s.data)
+        for i, c in enumerate(s.data.geom_xpos[s._sphere]):
+            normal = ground.normal_at_x(float(c[0]))
+            b = c - r * normal
+            assert bottoms[i].tobytes() == b.tobytes()
+            assert clear[i] == ground.height_above(c) - r
+            assert tuple(along[i]) == ground.project_normal(b)
