@@ -367,6 +367,9 @@ FOOT_VARIANTS = {
     "midlength": ({"third_point_back": 0.0},
                   GaitTargets(x_over_l=(0.75, 0.995, 1.098, 1.108), medial_offset=(0.025, 0.025, 0.030)),
                   NOTES_MIDLENGTH, foot_file(GAIT_FILE, "midlength")),
+    # docs/climb.md "The third point on the heel gauge": the default robot and gait, the third point's
+    # load read by the heel gauge alone (third_point_toe_share 0); df_bal and the level reference re-measured
+    "heelgauge": ({"third_point_toe_share": 0.0}, GaitTargets(), NOTES, foot_file(GAIT_FILE, "heelgauge")),
 }
 """foot -> (sim_node overrides, design targets, notes, gait file)."""
 

@@ -66,6 +66,15 @@ class RobotParams:
     into a fall (docs/climb.md, "The transition"). On level ground the third
     point carries ~10 % in single support, so the level gait's PP2 now reads
     X/L 1.065 (the true COG, 1.067) instead of 1.12."""
+    third_point_toe_share: float = -1.0
+    """With third_point_sensed: the share of the third point's load that the toe
+    gauge reads (the rest: the heel gauge). Negative (default): the lever rule,
+    0.5 - third_point_back (a quarter back: 1/4 to the toe). 0: the third point
+    sits on the heel gauge's load path (mounted on the heel's bar), so a foot
+    standing on heel and third point with its toe hanging (across a convex
+    edge) reads an unloaded toe, which the sensor unit's touch-down reflex
+    answers by turning the toe down (docs/climb.md, "The third point on the
+    heel gauge")."""
     third_point_raise: float = 0.0001
     """The third sphere sits 0.1 mm above the toe-heel sole plane. Under load
     the stiff contacts sink 0.025 mm at 30 N, 0.07 mm at 87 N, so while the toe-heel lines carry the
@@ -221,6 +230,9 @@ class RobotParams:
                      "contact_load_threshold"):
             if getattr(self, name) < 0:
                 raise ValueError(f"RobotParams.{name} must be >= 0, got {getattr(self, name)}")
+        if not -1.0 <= self.third_point_toe_share <= 1.0:
+            raise ValueError("RobotParams.third_point_toe_share must be in [0, 1], or negative down to -1 "
+                             f"(the lever rule), got {self.third_point_toe_share}")
         if not -0.5 <= self.third_point_back <= 0.5:
             raise ValueError("RobotParams.third_point_back must be in [-0.5, 0.5] (toe .. heel), "
                              f"got {self.third_point_back}")

@@ -459,7 +459,9 @@ class Simulator:
         # f[[1, 3]] += (1 - a) * forces[[2, 5]] one by one (the same float64 results).
         lt, lh, lthird, rt, rh, rthird = self._forces_l
         if self.params.third_point_sensed:
-            a = 0.5 - self.params.third_point_back       # the third point's place from the heel, in L
+            a = self.params.third_point_toe_share
+            if a < 0:
+                a = 0.5 - self.params.third_point_back   # the lever rule: the third point's place from the heel, in L
             b = 1.0 - a
             return [lt + a * lthird, lh + b * lthird, rt + a * rthird, rh + b * rthird]
         return [lt, lh, rt, rh]

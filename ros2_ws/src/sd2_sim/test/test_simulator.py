@@ -247,6 +247,15 @@ def test_third_point_back_spans_heel_to_toe_and_the_lever_rule_follows_it():
         s = Simulator(RobotParams(third_point_back=back).noise_free(), seed=0)
         s._forces_l = [0.0, 0.0, 40.0, 0.0, 0.0, 0.0]
         assert s._gauge_loads() == pytest.approx([40.0 * share_toe, 40.0 * (1 - share_toe), 0.0, 0.0])
+    # third_point_toe_share overrides the lever rule (0: the heel gauge reads all of it)
+    for share in (0.0, 0.6):
+        s = Simulator(RobotParams(third_point_toe_share=share).noise_free(), seed=0)
+        s._forces_l = [10.0, 20.0, 40.0, 0.0, 0.0, 30.0]
+        assert s._gauge_loads() == pytest.approx([10.0 + 40.0 * share, 20.0 + 40.0 * (1 - share),
+                                                  30.0 * share, 30.0 * (1 - share)])
+    for bad in (1.01, -1.5):
+        with pytest.raises(ValueError, match="third_point_toe_share"):
+            RobotParams(third_point_toe_share=bad)
 
 
 def _numpy_segment_distance(p, a, b):
