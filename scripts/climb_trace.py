@@ -102,8 +102,10 @@ class Recorder:
 
     def __init__(self) -> None:
         self.rows: dict[str, list] = {key: [] for key in self.KEYS}
+        self.foot: dict[str, float] = {}    # the foot's layout, for the three-point estimate of effort_study.py
 
     def add(self, k: int, sim, obs, gs) -> None:
+        self.foot = {name: float(getattr(sim.params, name)) for name in ("third_point_back", "third_point_medial")}
         gt = sim.ground_truth()
         along = sim.contact_along()
         cop, cogm = lateral(along, gt.contact_forces, np.array([gt.cog_x_slope, gt.cog_y]))
@@ -114,7 +116,7 @@ class Recorder:
             self.rows[key].append(v)
 
     def save(self, path: str, **meta) -> None:
-        np.savez_compressed(path, **{key: np.asarray(v) for key, v in self.rows.items()}, **meta)
+        np.savez_compressed(path, **{key: np.asarray(v) for key, v in self.rows.items()}, **self.foot, **meta)
 
 
 def main(argv=None) -> int:
