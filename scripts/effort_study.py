@@ -213,7 +213,10 @@ def print_case(d: dict, ref: dict, band: tuple[np.ndarray, np.ndarray], fitted: 
                            v["eroll"][foot] - r["eroll"][0][foot]))
         if phase in (2, 3, 6, 7):
             foot = STANCE[phase]
-            cops.append((three_points(d, idx, a, b)["cop"][foot], v["cop"][foot], step, phase))
+            e = three_points(d, idx, a, b)
+            f = d["forces"][idx].mean(0)
+            cops.append((e["cop"][foot], v["cop"][foot], step, phase, min(e["toe"][foot], e["heel"][foot]),
+                         min(f[3 * foot], f[3 * foot + 1])))
     zs.sort(reverse=True)
     print(f"PP windows with a loaded foot: {len(zs)}; |z| > 4: {sum(z[0] > 4 for z in zs)}; outside the level "
           f"range: {sum(z[6] for z in zs)}; largest: " + "; ".join(
@@ -225,6 +228,9 @@ def print_case(d: dict, ref: dict, band: tuple[np.ndarray, np.ndarray], fitted: 
         print(f"single-support PP windows {len(c)}: lateral COP from effort and gauges {c[i, 0]:.1f} .. {c[j, 0]:.1f} "
               f"mm (true {c[i, 1]:.1f} .. {c[j, 1]:.1f}); estimate - truth {np.nanmean(err):+.1f} +- "
               f"{np.nanstd(err):.1f} mm")
+        k = int(np.nanargmin(c[:, 4]))
+        print(f"  the least loaded end (toe or heel) from effort and gauges: {c[k, 4]:.1f} N (true {c[k, 5]:.1f} N, "
+              f"s{int(c[k, 2])} PP{int(c[k, 3])}); the truth's least: {np.nanmin(c[:, 5]):.1f} N")
     shift = []
     for step, phase, idx in phase_ends(d):
         if phase in WEIGHT_SHIFT:
@@ -258,6 +264,9 @@ def print_case(d: dict, ref: dict, band: tuple[np.ndarray, np.ndarray], fitted: 
     for foot in (0, 1):
         o = out[:, foot]
         runs = run_starts(o, band_runs_max(band))
+        recent = np.flatnonzero(o & (t >= tf - last))
+        print(f"foot {'LR'[foot]}: {len(recent)} ticks out of the band in the last {last} s"
+              + (f", the first {tf - t[recent[0]]:.2f} s before the fall" if len(recent) else ""))
         if o[-2]:
             i = len(o) - 2
             while i > 0 and o[i - 1]:
