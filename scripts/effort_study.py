@@ -184,12 +184,19 @@ def print_reference(ref: dict) -> None:
 
 
 def print_case(d: dict, ref: dict, band: tuple[np.ndarray, np.ndarray], fitted: tuple[float, float],
-               last: float, from_step: int) -> None:
+               last: float, from_step: int, brief: bool = False) -> None:
     a, b = fitted
     fell = bool(d["fell"])
-    print(f"\n=== {d['path']}: slope {float(d['slope'])} seed {int(d['seed'])}; fell {fell} {d['fall_reason']}")
-    print("step ph | roll eff L R (z vs level)      | pitch eff L R | lat COP L R mm | est COP L R mm "
-          "| COG L R mm   | load L R    | third L R   | est third L R | toe L R     | est toe L R | margin | roll")
+    where = ""
+    if fell:
+        where = f" in step {int(d['step'][-1])} phase {int(d['phase'][-1])}{' (holding)' if d['holding'][-1] else ''}"
+    print(f"\n=== {d['path']}: slope {float(d['slope'])} seed {int(d['seed'])}; fell {fell}{where} {d['fall_reason']}")
+    if brief:
+        from_step = 1 << 30               # no phase-end table
+    else:
+        print("step ph | roll eff L R (z vs level)      | pitch eff L R | lat COP L R mm | est COP L R mm "
+              "| COG L R mm   | load L R    | third L R   | est third L R | toe L R     | est toe L R | margin "
+              "| roll")
     for step, phase, idx in phase_ends(d):
         if step < from_step:
             continue
@@ -249,9 +256,11 @@ def print_case(d: dict, ref: dict, band: tuple[np.ndarray, np.ndarray], fitted: 
         return
     mean, std = band
     t, tf = d["t"], d["t"][-1]
-    print(f"last {last} s before the fall (t = {tf:.2f} s), every 10th tick: each foot's medial roll effort "
-          f"(mean of {WINDOW} ticks) against the level band (mean +- {K_SIGMA} std at the same phase and setpoint)")
-    for i in np.flatnonzero(t >= tf - last)[::10]:
+    if not brief:
+        print(f"last {last} s before the fall (t = {tf:.2f} s), every 10th tick: each foot's medial roll effort "
+              f"(mean of {WINDOW} ticks) against the level band (mean +- {K_SIGMA} std at the same phase and "
+              "setpoint)")
+    for i in np.flatnonzero(t >= tf - last)[::10] if not brief else []:
         p, j = int(d["phase"][i]), int(d["index"][i])
         cells = []
         for foot in (0, 1):
@@ -355,6 +364,7 @@ def main(argv=None) -> int:
     ap.add_argument("--case", nargs="*", default=[], help="climb_trace.py --record files to judge")
     ap.add_argument("--last", type=float, default=10.0, help="s before a fall to print")
     ap.add_argument("--from-step", type=int, default=0, help="phase ends of the cases from this step on")
+    ap.add_argument("--brief", action="store_true", help="the cases' summaries only (no tables, no time series)")
     a = ap.parse_args(argv)
     warnings.simplefilter("ignore", RuntimeWarning)   # nan means of feet in the air
     levels = [load(p) for p in a.level]
@@ -367,7 +377,7 @@ def main(argv=None) -> int:
     print(f"\nfalse alarms of the band (mean +- {K_SIGMA} std of the {WINDOW}-tick mean, floor {SIGMA_FLOOR} N m):")
     LEVEL_RUN_MAX[id(band)] = false_alarms(levels) if len(levels) > 1 else 0
     for p in a.case:
-        print_case(load(p), ref, band, (fa, fb), a.last, a.from_step)
+        print_case(load(p), ref, band, (fa, fb), a.last, a.from_step, a.brief)
     return 0
 
 
