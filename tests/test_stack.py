@@ -123,12 +123,16 @@ def assert_same_summary(graph: dict, batch: dict) -> None:
     assert [(e["label"], e["stop_reason"]) for e in graph["episodes"]] == \
         [(e["label"], e["stop_reason"]) for e in batch["episodes"]]
     assert len(graph["rounds"]) == len(batch["rounds"])
-    times = ("sim_time_start_s", "sim_time_end_s")   # may lag a tick per round: when the launcher saw the end
+    times = ("sim_time_start_s", "sim_time_end_s")
+    # The graph's stop lags by the ticks run before the launcher's stop arrives (4 seen under load,
+    # 3 in one loaded CI run): the next episode's sim starts after the last tick seen, so a round
+    # starts later in the graph by the lag of the episodes before it, and lasts exactly as long.
     for i, (rg, rb) in enumerate(zip(graph["rounds"], batch["rounds"])):
         assert {k: v for k, v in rg.items() if k not in times} == {k: v for k, v in rb.items() if k not in times}
-        for k in times:
-            assert abs(rg[k] - rb[k]) <= 0.028 * (i + 1) + 1e-9, (k, rg[k], rb[k])
-    # the graph's stop lags by the ticks run before the launcher's stop arrives (4 seen under load)
+        dur_g, dur_b = (r["sim_time_end_s"] - r["sim_time_start_s"] for r in (rg, rb))
+        assert abs(dur_g - dur_b) < 1e-6, (i, dur_g, dur_b)
+        lag = rg["sim_time_start_s"] - rb["sim_time_start_s"]
+        assert -1e-9 <= lag <= 0.028 * 12 * i + 1e-9, (i, rg["sim_time_start_s"], rb["sim_time_start_s"])
     assert abs(graph["ticks"] - batch["ticks"]) <= 12 * max(1, len(graph["episodes"]))
 
 
