@@ -539,3 +539,59 @@ def test_static_approach_judges_only_the_pps_before_the_held_one_in_step_0():
     for _ in range(c.settle_setpoints + 2):
         drv.on_tick(left_foot(DF_BAL[2] + 10.0), pos(2, N - 1, holding=True))
     assert len(au.calls) > before and au.calls[-1][0] == 2 and drv.steps >= 1
+
+
+def effort_for(cop_mm, foot, load=F, a=0.804, b=0.344):
+    """Return the 8 joint efforts with the stance foot's ankle roll reading lateral COP cop_mm (medial > 0)."""
+    e = np.zeros(8)
+    e[3 if foot == "left" else 7] = (a * load * cop_mm / 1000.0 + b) * (1.0 if foot == "left" else -1.0)
+    return e
+
+
+def test_lateral_reflex_turns_the_stance_roll_medially_out_of_the_band_and_is_silent_inside():
+    c = cfg(su_lateral_reflex=True, su_lateral_lo_mm=5.0, su_lateral_hi_mm=30.0, su_lateral_window=2,
+            su_lateral_dq_deg=0.1, su_lateral_max_deg=0.5)
+    su = SensorUnit(Recorder(), c, REF, DF_BAL, SWING)
+    g = left_foot(DF_BAL[2])               # the left foot carries F, the right (swing) foot nothing
+    # inside the band (12 mm): silent
+    assert all(su.on_tick(g, pos(2, i), effort_for(12.0, "left")).correction_pp == -1 for i in range(N))
+    # the left stance foot's COP at 1 mm (towards its toe-heel line): the left ankle roll turns negative
+    # (the body leans medially, PP1's weight shift onto the left foot is ankle roll +15 deg), up to the cap
+    out = [su.on_tick(g, pos(2, i, step=1), effort_for(1.0, "left")) for i in range(N)]
+    moved = [o for o in out if o.correction_pp == 2]
+    assert all(np.count_nonzero(o.delta) == 1 and o.delta[3] != 0.0 for o in moved)
+    assert su.lateral[-1]["turn_deg"] == pytest.approx(-0.5) and su.lateral[-1]["setpoints"] == 5
+    # the setpoint the gait memory interpolates (start + (k+1)/n (PP - start)) moved by -0.1 deg per setpoint
+    total = sum(o.delta[3] for o in moved)
+    assert total * (N - 1) / N == pytest.approx(math.radians(-0.5))    # setpoint N-2, the last one it moves
+    # phase 3, the same stance foot, back in the band: the phase-2 change is carried into PP3, nothing more
+    first = su.on_tick(g, pos(3, 0, step=1), effort_for(12.0, "left"))
+    assert first.correction_pp == 3 and first.delta[3] == pytest.approx(total)
+    assert all(su.on_tick(g, pos(3, i, step=1), effort_for(12.0, "left")).correction_pp == -1 for i in range(1, N))
+    # the right stance foot (phase 6), its COP medial beyond the band: the right ankle roll turns negative too
+    # (mirrored: a lateral lean over the right foot is a negative right roll)
+    r = [su.on_tick([0.0, 0.0, F / 2, F / 2], pos(6, i, step=1), effort_for(40.0, "right")) for i in range(N)]
+    assert all(o.delta[7] != 0.0 and np.count_nonzero(o.delta) == 1 for o in r if o.correction_pp == 6)
+    assert su.lateral[-1]["foot"] == "right" and su.lateral[-1]["turn_deg"] == pytest.approx(-0.5)
+    # and laterally out of the band on the right foot (COP 0 mm): the right ankle roll turns positive
+    r = [su.on_tick([0.0, 0.0, F / 2, F / 2], pos(6, i, step=2), effort_for(0.0, "right")) for i in range(N)]
+    assert su.lateral[-1]["step"] == 2 and su.lateral[-1]["turn_deg"] == pytest.approx(0.5)
+
+
+def test_lateral_reflex_hip_option_and_silence_with_the_swing_foot_down_or_the_reflex_off():
+    c = dict(su_lateral_lo_mm=5.0, su_lateral_hi_mm=30.0, su_lateral_window=2, su_lateral_dq_deg=0.1)
+    su = SensorUnit(Recorder(), cfg(su_lateral_reflex=True, su_lateral_joint="hip", **c), REF, DF_BAL, SWING)
+    g = left_foot(DF_BAL[2])
+    out = [su.on_tick(g, pos(2, i), effort_for(1.0, "left")) for i in range(N)]
+    assert all(o.delta[1] != 0.0 and np.count_nonzero(o.delta) == 1 for o in out if o.correction_pp == 2)
+    assert su.lateral[-1]["turn_deg"] < 0.0 and any(o.correction_pp == 2 for o in out)
+    # the swing (right) foot carries 5 N: both feet down, the effort is no COP sensor -> silent
+    down = [g[0], g[1], 2.5, 2.5]
+    assert all(su.on_tick(down, pos(2, i, step=1), effort_for(1.0, "left")).correction_pp == -1 for i in range(N))
+    # the reflex off (the default): silent, and no efforts needed
+    off = SensorUnit(Recorder(), cfg(**c), REF, DF_BAL, SWING)
+    assert all(off.on_tick(g, pos(2, i), effort_for(1.0, "left")).correction_pp == -1 for i in range(N))
+    with pytest.raises(ValueError):
+        DriverConfig(mode="climb", su_lateral_joint="knee")
+    with pytest.raises(ValueError):
+        DriverConfig(mode="climb", su_lateral_lo_mm=10.0, su_lateral_hi_mm=5.0)

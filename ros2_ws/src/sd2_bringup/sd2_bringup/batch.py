@@ -112,7 +112,7 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
             # launcher stops the graph the same way.
             stop_reason = "converged" if driver.converged else "max_training_steps"
             break
-        res = driver.on_tick(obs.gauges, gs_prev)
+        res = driver.on_tick(obs.gauges, gs_prev, obs.effort)
         dec = res.decision
         if bag is not None:
             bag.adaptive_unit(ns, res)
@@ -148,6 +148,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
         driver.save(au_p["neurons_out"])
     store_learned_gait(walker, gm_p["slope_deg"], gm_p["learned_gaits_file"])
     video.close()
+    if driver.sensor_unit is not None and driver.config.su_lateral_reflex:
+        monitor.extra["lateral_reflex"] = driver.sensor_unit.lateral_summary()   # batch only (docs/climb.md)
     summary = monitor.summary()
     summary["slope_deg"] = setup.terrain.slope_deg
     trace = {k: np.asarray(v) for k, v in rec.items()} if record else {}

@@ -83,6 +83,7 @@ class RunMonitor:
         self.training_trace: list[dict] = []   # per training step: the numbers the paper's Figs. 8-12 plot
         self.min_support_margin = math.inf
         self._step_now = 0
+        self.extra: dict[str, Any] = {}   # more summary keys from the batch runner (the lateral reflex's record)
         self._trained_steps: set[int] = set()     # steps in which a training step was made
         self._round_closed = False
         self._pp_tick: dict[float, tuple[int, int]] = {}   # t of a PP-window tick -> (step, pp)
@@ -294,4 +295,5 @@ class RunMonitor:
             "support_margin_by_step_m": [v for _, v in sorted(self.support_margin_by_step().items())],
             "support_margin_ratio_by_pp": self.support_margin_ratio_by_pp(),
             "steps_without_training_at_end": self.steps_without_training_at_end(),
+            **self.extra,
         }

@@ -33,6 +33,10 @@ class AdaptiveUnitNode(Node):
     def __init__(self) -> None:
         super().__init__("adaptive_unit")
         self.p, self.driver = au_from_params(declare_specs(self, AU_SPECS, live=LIVE))
+        if self.driver.config.su_lateral_reflex:
+            # the reflex reads the joint efforts, which only the batch runner passes today (docs/climb.md)
+            raise ValueError("adaptive_unit: su_lateral_reflex runs in the batch backend only (no /joint_states "
+                             "effort input in the node yet)")
         on_live_parameters(self, AU_SPECS, self.p, self.set_learning_constants)
         self.lockstep = self.p["lockstep"]
         self.pairer = TickPairer()

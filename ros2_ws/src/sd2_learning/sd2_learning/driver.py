@@ -15,6 +15,7 @@ make the same decisions.
 from __future__ import annotations
 
 import json
+import math
 from collections import deque
 from dataclasses import dataclass
 from typing import Optional, Sequence
@@ -32,6 +33,7 @@ CONVERGE_RULES = ("window", "paper")
 SWING_ANKLE_NEURON = {"left": 2, "right": 3}
 SUPPORT_FROM = ("pp", "window")
 PD_REWARDS = ("step", "round")
+LATERAL_JOINTS = ("ankle", "hip")
 
 
 def single_support_pp(swing_leg: Sequence[str], pp: int) -> bool:
@@ -192,6 +194,24 @@ class DriverConfig:
     su_landing_stop: bool = True
     su_landing_stop_until: float = 0.9  # only a touch before this part of the phase (a level landing touches in its
     #                                     last setpoints, within 4 mm of the sole's designed height)
+    # climb, lateral reflex (docs/climb.md "The lateral reflex", session 7; off by default, batch backend only):
+    # in single support (a leg swings and its gauges read < su_lateral_swing_max_n) the stance foot's lateral
+    # centre of pressure (mm from its toe-heel line, medial > 0) is estimated from its ankle-roll effort and its
+    # gauges' load, COP = (medial effort - b) / (a load) (scripts/effort_study.py's fit); while the mean of the
+    # last su_lateral_window estimates lies outside [su_lateral_lo_mm, su_lateral_hi_mm] the stance ankle roll
+    # (or hip roll) setpoint moves by su_lateral_dq_deg per setpoint towards putting it back, as a static
+    # correction of the PP the phase heads for (as the landing rule), at most su_lateral_max_deg per phase
+    su_lateral_reflex: bool = False
+    su_lateral_joint: str = "ankle"     # 'ankle': the stance ankle roll; 'hip': the stance hip roll
+    su_lateral_lo_mm: float = 6.0       # the level band of the single-support lateral COP (default robot)
+    su_lateral_hi_mm: float = 14.0
+    su_lateral_dq_deg: float = 0.02     # deg per setpoint while the COP is out of the band
+    su_lateral_max_deg: float = 2.0     # deg, the most the reflex turns the joint in one phase
+    su_lateral_window: int = 5          # setpoints of COP estimates averaged
+    su_lateral_a: float = 0.804         # effort = a x load x COP + b (N m, N, m), default robot's fit
+    su_lateral_b: float = 0.344
+    su_lateral_min_load_n: float = 10.0  # N on the stance foot's two gauges, else no estimate
+    su_lateral_swing_max_n: float = 4.0  # N on the swing foot's two gauges above which it is down (closed chain)
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -219,6 +239,14 @@ class DriverConfig:
                 and 0.0 <= self.su_landing_from < 1.0 and 0.0 < self.su_landing_stop_until <= 1.0):
             raise ValueError("su_landing_load_n, _dq_deg, _max_deg must be > 0, su_landing_from in [0, 1) and "
                              "su_landing_stop_until in (0, 1]")
+        if self.su_lateral_joint not in LATERAL_JOINTS:
+            raise ValueError(f"su_lateral_joint must be one of {LATERAL_JOINTS}, got {self.su_lateral_joint!r}")
+        if not (self.su_lateral_lo_mm < self.su_lateral_hi_mm and self.su_lateral_dq_deg > 0.0
+                and self.su_lateral_max_deg > 0.0 and int(self.su_lateral_window) >= 1 and self.su_lateral_a > 0.0
+                and math.isfinite(self.su_lateral_b) and self.su_lateral_min_load_n > 0.0
+                and self.su_lateral_swing_max_n > 0.0):
+            raise ValueError("su_lateral_lo_mm must be < su_lateral_hi_mm; su_lateral_dq_deg, _max_deg, _a, "
+                             "_min_load_n, _swing_max_n > 0; su_lateral_window >= 1; su_lateral_b finite")
         if self.pd_support_from not in SUPPORT_FROM:
             raise ValueError(f"pd_support_from must be one of {SUPPORT_FROM}, got {self.pd_support_from!r}")
         if self.pd_reward not in PD_REWARDS:
@@ -302,15 +330,19 @@ class LearningDriver:
         """
         self.sensor_unit = su
 
-    def on_tick(self, gauges: Sequence[float], gs_prev) -> TickResult:
-        """One setpoint: foot forces at t, gait state emitted at t - period (None before the first setpoint)."""
+    def on_tick(self, gauges: Sequence[float], gs_prev, effort: Optional[Sequence[float]] = None) -> TickResult:
+        """One setpoint: foot forces at t, gait state emitted at t - period (None before the first setpoint).
+
+        effort: the joint efforts at t (N m, JOINT_NAMES order; /joint_states effort), read only by the
+        climb's lateral reflex (su_lateral_reflex).
+        """
         if self.config.mode == "off" or self.done or gs_prev is None:
             return NOTHING
         g = GaitPosition.of(gs_prev)
         if self.config.mode == "climb":
             if self.sensor_unit is None:
                 raise ValueError("climb mode needs a sensor unit (attach_sensor_unit)")
-            res = self.sensor_unit.on_tick(gauges, g)
+            res = self.sensor_unit.on_tick(gauges, g, effort)
             if res.decision is not None:
                 self.steps += 1
             return res

@@ -48,6 +48,25 @@ WALK, HOLD_ASKED, TRAIN, RELEASE_ASKED = "walk", "hold_asked", "train", "release
 REFLEX_ASKED, REFLEX = "reflex_asked", "reflex"
 GAUGES = {"left": (0, 1), "right": (2, 3)}       # (toe, heel) in [lt, lh, rt, rh]
 ROLLS = list(ROLL_JOINTS)                         # hip roll, ankle roll of each leg (a list: fancy indexing)
+OTHER = {"left": "right", "right": "left"}
+LATERAL = {"ankle": {"left": 3, "right": 7}, "hip": {"left": 1, "right": 5}}  # the lateral reflex's joint
+MEDIAL_SIGN = {"left": 1.0, "right": -1.0}
+"""Sign that turns a foot's ankle-roll effort into 'a medial load is positive' (scripts/effort_study.py),
+and a roll setpoint change (ankle or hip of that leg) into 'the body leans laterally over that foot'
+(PP1's weight shift onto the left foot: hip roll -15 deg, ankle roll +15 deg; mirrored for the right)."""
+
+
+def lateral_cop_mm(effort_roll: float, toe: float, heel: float, foot: str, a: float, b: float,
+                   min_load_n: float) -> float:
+    """Return a stance foot's lateral centre of pressure, mm from its toe-heel line (medial > 0), or NaN.
+
+    From its ankle-roll effort (N m) and its gauges (N): COP = (medial effort - b) / (a load),
+    the single-support fit of scripts/effort_study.py; NaN below min_load_n.
+    """
+    load = float(toe) + float(heel)
+    if not load >= min_load_n:
+        return math.nan
+    return 1000.0 * (MEDIAL_SIGN[foot] * float(effort_roll) - b) / (a * load)
 
 
 def landing_foot(swing_leg: Sequence[str], pp: int) -> Optional[str]:
@@ -84,7 +103,7 @@ class SensorUnit:
         self.approach_until_pp = None if approach_until_pp is None else int(approach_until_pp)
         if self.approach_until_pp is not None:
             config = replace(config, su_tolerance_xl=config.static_approach_tolerance_xl, su_landing_stop=False,
-                             su_landing_follow=False, su_touchdown_reflex=False)
+                             su_landing_follow=False, su_touchdown_reflex=False, su_lateral_reflex=False)
         self.config = config
         self.reference = np.asarray(reference_xl, dtype=float).reshape(8)
         self.df_bal = np.asarray(df_bal, dtype=float).reshape(8)
@@ -127,11 +146,23 @@ class SensorUnit:
         self._round_delta = np.zeros(8)
         self._recalled = False
         self._recall_left = np.zeros(8)
+        # the lateral reflex (su_lateral_reflex): the estimates, the reflex's change of the PP this phase
+        # heads for (rad, its joint of LATERAL; a carried offset included) and the offset the phase started from
+        self._lat_cops: list[float] = []
+        self._lat_c = 0.0
+        self._lat_start = 0.0
+        self._lat_phase = (-1, -1)          # (step, phase) the two above belong to
+        self.lateral: list[dict] = []       # phases the reflex turned in (step, phase, foot, turn_deg, first_cop_mm)
+        self.lateral_cops: list[tuple] = []  # every single-support estimate: (step, phase, index, foot, mm)
 
     # ------------------------------------------------------------------ tick
-    def on_tick(self, gauges: Sequence[float], g: GaitPosition) -> TickResult:
+    def on_tick(self, gauges: Sequence[float], g: GaitPosition,
+                effort: Optional[Sequence[float]] = None) -> TickResult:
         if self.state == WALK:
-            return self._walk(gauges, g)
+            res = self._walk(gauges, g)
+            if self.config.su_lateral_reflex and self.state == WALK:
+                res = self._lateral(gauges, effort, g, res)
+            return res
         if self.state == HOLD_ASKED:
             if g.holding and g.pp == self.pp:
                 self._start_round()
@@ -205,6 +236,119 @@ class SensorUnit:
             return NOTHING
         self.state, self.pp = HOLD_ASKED, pp
         return TickResult(None, request=REQUEST_HOLD, request_pp=pp)
+
+    def _lateral(self, gauges: Sequence[float], effort: Optional[Sequence[float]], g: GaitPosition,
+                 res: TickResult) -> TickResult:
+        """Lateral reflex (su_lateral_reflex) in single support: res with its roll change added.
+
+        In a phase in which one leg swings, while that foot's gauges read
+        less than su_lateral_swing_max_n (it has not touched down: with both
+        feet down the legs close a chain and the effort is no COP sensor), the
+        stance foot's lateral COP is estimated every setpoint
+        (`lateral_cop_mm`). While the mean of the last su_lateral_window
+        estimates is below su_lateral_lo_mm (towards the toe-heel line, over
+        which the robot rolls out) the stance joint (su_lateral_joint: ankle
+        or hip roll) moves the next setpoint by su_lateral_dq_deg so that the
+        body leans medially, above su_lateral_hi_mm laterally, at most
+        su_lateral_max_deg from where the phase started. As the landing stop,
+        the change goes into the PP the phase heads for, sized so that the
+        next setpoint (interpolated by the gait memory from the phase start
+        s to that PP) moves by dq; the change a phase ends with is carried
+        into the next phase with the same stance foot (phase 2 -> 3, 6 -> 7),
+        and the gait memory's prior drops it at the next step (an untrained
+        PP starts from the level rolls).
+        """
+        if g.holding or res.decision is not None or res.correction_pp not in (-1, g.phase % 8):
+            return res
+        c = self.config
+        n, i = g.setpoints_per_phase, g.setpoint_index
+        pp = g.phase % 8
+        swing = self.swing_leg[g.phase - 1]
+        if (g.step_count, g.phase) != self._lat_phase:
+            prev_step, prev_phase = self._lat_phase
+            carried = (prev_phase > 0 and swing != "none" and self.swing_leg[prev_phase - 1] == swing
+                       and prev_phase % 8 + 1 == g.phase and prev_step == g.step_count)
+            self._lat_start = self._lat_c if carried else 0.0
+            self._lat_c = 0.0
+            self._lat_phase = (g.step_count, g.phase)
+            self._lat_cops.clear()
+            if swing != "none" and pp not in self._released and c.su_landing_stop and landing_foot(
+                    self.swing_leg, pp) is None:
+                self._roll_corr[pp] = 0.0   # the prior restarted this untrained PP from the level rolls
+            if self._lat_start != 0.0 and i < n - 2:
+                stance = OTHER[swing]
+                return self._lateral_delta(res, pp, stance, self._lat_start)   # keep the carried offset
+        if swing == "none" or effort is None or i >= n - 2 or self._stop is not None:
+            return res                      # (after a landing stop the stop holds the four rolls)
+        stance = OTHER[swing]
+        sw_toe, sw_heel = (float(gauges[j]) for j in GAUGES[swing])
+        if sw_toe + sw_heel >= c.su_lateral_swing_max_n:
+            self._lat_cops.clear()
+            return self._lateral_step(res, g, stance, math.nan)
+        toe, heel = (float(gauges[j]) for j in GAUGES[stance])
+        cop = lateral_cop_mm(effort[LATERAL["ankle"][stance]], toe, heel, stance, c.su_lateral_a, c.su_lateral_b,
+                             c.su_lateral_min_load_n)
+        if not math.isfinite(cop):
+            self._lat_cops.clear()
+            return self._lateral_step(res, g, stance, math.nan)
+        self.lateral_cops.append((g.step_count, g.phase, i, stance, cop))
+        self._lat_cops = (self._lat_cops + [cop])[-int(c.su_lateral_window):]
+        mean = float(np.mean(self._lat_cops)) if len(self._lat_cops) == int(c.su_lateral_window) else math.nan
+        return self._lateral_step(res, g, stance, mean)
+
+    def _lateral_step(self, res: TickResult, g: GaitPosition, stance: str, mean: float) -> TickResult:
+        """Move the next setpoint's offset by dq if mean (mm) is out of the band, else hold it; res plus the change.
+
+        The offset of setpoint k (w = (k+1)/n) is (1 - w) start + w C, C the
+        reflex's change of the PP: to keep (or move) it, C changes every
+        setpoint, as in the landing stop (without that an early change would
+        grow to C by the PP).
+        """
+        c = self.config
+        n, i = g.setpoints_per_phase, g.setpoint_index
+        w, w1 = (i + 1) / n, (i + 2) / n
+        now = (1.0 - w) * self._lat_start + w * self._lat_c
+        want = now
+        if math.isfinite(mean) and not c.su_lateral_lo_mm <= mean <= c.su_lateral_hi_mm:
+            dq = math.radians(c.su_lateral_dq_deg)
+            medial = 1.0 if mean < c.su_lateral_lo_mm else -1.0   # the COG must go medial (COP lateral) or back
+            cap = math.radians(c.su_lateral_max_deg)
+            want = float(np.clip(now - MEDIAL_SIGN[stance] * medial * dq,  # a lean over the foot: +MEDIAL_SIGN
+                                 self._lat_start - cap, self._lat_start + cap))
+            if want != now:
+                last = self.lateral[-1] if self.lateral else None
+                if last is None or last["step"] != g.step_count or last["phase"] != g.phase:
+                    self.lateral.append({"step": g.step_count, "phase": g.phase, "foot": stance,
+                                         "first_cop_mm": mean, "turn_deg": 0.0, "setpoints": 0})
+                self.lateral[-1]["turn_deg"] = math.degrees(want - self._lat_start)
+                self.lateral[-1]["setpoints"] += 1
+        d = (want - (1.0 - w1) * self._lat_start) / w1 - self._lat_c
+        if abs(d) < 1e-12:
+            return res
+        return self._lateral_delta(res, g.phase % 8, stance, d)
+
+    def _lateral_delta(self, res: TickResult, pp: int, stance: str, d: float) -> TickResult:
+        """Add d (rad) on the stance leg's lateral-reflex joint to res's change of PP pp."""
+        self._lat_c += d
+        delta = np.zeros(8) if res.correction_pp < 0 or res.delta is None else np.array(res.delta, dtype=float)
+        j = LATERAL[self.config.su_lateral_joint][stance]
+        delta[j] += d
+        self._roll_corr[pp, j] += d          # the landing stop's account of the rolls in each PP
+        return replace(res, correction_pp=pp, correction_mode="static", delta=delta)
+
+    def lateral_summary(self) -> dict:
+        """Return what the lateral reflex did: phases it turned in, setpoints, largest turn; the estimates' range."""
+        cops = np.array([x[-1] for x in self.lateral_cops]) if self.lateral_cops else np.zeros(0)
+        phases = np.array([x[1] for x in self.lateral_cops], dtype=int)
+        by_phase = {str(p): np.percentile(cops[phases == p], [1, 5, 50, 95, 99]).tolist()
+                    for p in sorted(set(phases.tolist()))}
+        return {"cop_mm_percentiles_by_phase": by_phase, "phases": len(self.lateral),
+                "setpoints": int(sum(x["setpoints"] for x in self.lateral)),
+                "max_turn_deg": float(max((abs(x["turn_deg"]) for x in self.lateral), default=0.0)),
+                "estimates": int(cops.size),
+                "cop_mm_percentiles_1_5_50_95_99": (np.percentile(cops, [1, 5, 50, 95, 99]).tolist()
+                                                    if cops.size else []),
+                "turns": self.lateral}
 
     def _landing_stop(self, gauges: Sequence[float], g: GaitPosition) -> Optional[np.ndarray]:
         """Landing stop: the roll-joint change (8,) for the next setpoint, or None.
