@@ -203,11 +203,14 @@ class DriverConfig:
     # correction of the PP the phase heads for (as the landing rule), at most su_lateral_max_deg per phase
     su_lateral_reflex: bool = False
     su_lateral_joint: str = "ankle"     # 'ankle': the stance ankle roll; 'hip': the stance hip roll
-    su_lateral_lo_mm: float = 6.0       # the level band of the single-support lateral COP (default robot)
-    su_lateral_hi_mm: float = 14.0
+    # the band: the per-setpoint estimate on level ground (3 seeds x 6 steps): 5th percentile 4.4-4.9 mm, median
+    # 15.5-15.6, 95th 26.2-26.5; its 5-setpoint mean dips to -4..3 mm in nearly every such phase (docs/climb.md).
+    # These values walk 3 level steps in 3 of 3 seeds; faster sets (window 5, 0.1 deg; window 10, 0.05 deg) fell
+    su_lateral_lo_mm: float = 5.0
+    su_lateral_hi_mm: float = 35.0
     su_lateral_dq_deg: float = 0.02     # deg per setpoint while the COP is out of the band
     su_lateral_max_deg: float = 2.0     # deg, the most the reflex turns the joint in one phase
-    su_lateral_window: int = 5          # setpoints of COP estimates averaged
+    su_lateral_window: int = 20         # setpoints of COP estimates averaged (0.56 s)
     su_lateral_a: float = 0.804         # effort = a x load x COP + b (N m, N, m), default robot's fit
     su_lateral_b: float = 0.344
     su_lateral_min_load_n: float = 10.0  # N on the stance foot's two gauges, else no estimate
