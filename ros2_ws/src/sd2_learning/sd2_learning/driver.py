@@ -194,7 +194,7 @@ class DriverConfig:
     su_landing_stop: bool = True
     su_landing_stop_until: float = 0.9  # only a touch before this part of the phase (a level landing touches in its
     #                                     last setpoints, within 4 mm of the sole's designed height)
-    # climb, lateral reflex (docs/climb.md "The lateral reflex", session 7; off by default, batch backend only):
+    # climb, lateral reflex (docs/climb.md "The lateral reflex", session 6; off by default, batch backend only):
     # in single support (a leg swings and its gauges read < su_lateral_swing_max_n) the stance foot's lateral
     # centre of pressure (mm from its toe-heel line, medial > 0) is estimated from its ankle-roll effort and its
     # gauges' load, COP = (medial effort - b) / (a load) (scripts/effort_study.py's fit); while the mean of the
