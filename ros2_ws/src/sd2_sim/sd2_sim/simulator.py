@@ -469,32 +469,23 @@ class Simulator:
     # ---- ground truth
     def _polygon(self, along: np.ndarray, cog2: np.ndarray, use: np.ndarray) -> tuple[np.ndarray, float]:
         hull = _convex_hull(along[use]) if use.any() else np.zeros((0, 2))
-        t = self.terrain
-        world = []
-        for s, y in hull.tolist():      # terrain.surface_point(s, y), in Python floats
-            ox, oy, oz, ax, ay, az, _, _, _, s0 = t.frame_floats(t.x_of_along(s))
-            k = s - s0
-            world.append((ox + k * ax + 0.0, oy + k * ay + y, oz + k * az + 0.0))
+        world = [self.terrain.surface_point(s, y) for s, y in hull.tolist()]
         return np.array(world, float).reshape(-1, 3), support_margin(hull, cog2)
 
     def _sphere_bottoms(self, d: mujoco.MjData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(bottoms (6, 3) world, along (6, 2), clearance (6,)) of the contact spheres.
 
-        Each sphere's centre c: its height above the plane of the piece under it
-        (terrain.height_above), the bottom c - r n on that piece's normal, and the bottom's
-        (along, y) on the piece under the bottom (terrain.project_normal): the same float64
-        operations as those array methods, in Python floats (a few numpy calls per sphere less).
+        Each sphere's centre c: its height above the plane of the piece under it, the bottom
+        c - r n on that piece's normal, and the bottom's (along, y) on the piece under the bottom.
         """
         t, r = self.terrain, self.params.contact_radius
         bottoms, along, clear = [], [], []
-        for cx, cy, cz in d.geom_xpos[self._sphere].tolist():
-            ox, oy, oz, _, _, _, nx, ny, nz, _ = t.frame_floats(cx)
-            h = (cx - ox) * nx + (cy - oy) * ny + (cz - oz) * nz
-            bx, by, bz = cx - r * nx, cy - r * ny, cz - r * nz
-            ox, oy, oz, ax, ay, az, _, _, _, s0 = t.frame_floats(bx)
-            bottoms.append((bx, by, bz))
-            along.append((s0 + ((bx - ox) * ax + (by - oy) * ay + (bz - oz) * az), by))
-            clear.append(h - r)
+        for c in d.geom_xpos[self._sphere].tolist():
+            nx, ny, nz = t.frame_floats(c[0])[6:9]
+            b = (c[0] - r * nx, c[1] - r * ny, c[2] - r * nz)
+            bottoms.append(b)
+            along.append(t.project_normal(b))
+            clear.append(t.height_above(c) - r)
         return np.array(bottoms), np.array(along), np.array(clear)
 
     def contact_along(self) -> np.ndarray:

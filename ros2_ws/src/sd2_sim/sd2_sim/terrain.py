@@ -114,18 +114,23 @@ class Terrain:
             return s
         return x0 + (s - x0) * math.cos(self.theta)
 
+    # The three below run for every contact sphere at every tick (Simulator.ground_truth): in Python
+    # floats, the operations of their array forms in numpy's order (its dot of 3-vectors sums left to
+    # right), the same float64 values without a dozen numpy calls each.
     def surface_point(self, s: float, y: float = 0.0) -> np.ndarray:
-        x = self.x_of_along(s)
-        origin, along, _, s0 = self._frame(x)
-        return origin + (s - s0) * along + np.array([0.0, y, 0.0])
+        """World point of ground distance s, lateral y: origin + (s - s0) along + (0, y, 0)."""
+        ox, oy, oz, ax, ay, az, _, _, _, s0 = self.frame_floats(self.x_of_along(s))
+        k = s - s0
+        return np.array([ox + k * ax + 0.0, oy + k * ay + y, oz + k * az + 0.0])
 
     def normal_at_along(self, s: float) -> np.ndarray:
         return self.frame_at_x(self.x_of_along(s))[2]
 
-    def height_above(self, p: np.ndarray) -> float:
-        """Signed distance of point p from the plane of the piece under it."""
-        origin, _, normal, _ = self._frame(float(p[0]))
-        return float(np.dot(np.asarray(p) - origin, normal))
+    def height_above(self, p) -> float:
+        """Signed distance of point p (3 values) from the plane of the piece under it."""
+        px, py, pz = (float(v) for v in p)
+        ox, oy, oz, _, _, _, nx, ny, nz, _ = self.frame_floats(px)
+        return (px - ox) * nx + (py - oy) * ny + (pz - oz) * nz
 
     def project_vertical(self, p: np.ndarray) -> tuple[float, float]:
         """(along, y) of the point where the vertical through p meets the ground."""
@@ -133,10 +138,11 @@ class Terrain:
         th = self.slope_at_x(float(p[0]))
         return s0 + (float(p[0]) - origin[0]) / math.cos(th), float(p[1])
 
-    def project_normal(self, p: np.ndarray) -> tuple[float, float]:
-        """(along, y) of the foot of the perpendicular from p to the ground."""
-        origin, along, _, s0 = self._frame(float(p[0]))
-        return s0 + float(np.dot(np.asarray(p) - origin, along)), float(p[1])
+    def project_normal(self, p) -> tuple[float, float]:
+        """(along, y) of the foot of the perpendicular from p (3 values) to the ground."""
+        px, py, pz = (float(v) for v in p)
+        ox, oy, oz, ax, ay, az, _, _, _, s0 = self.frame_floats(px)
+        return s0 + ((px - ox) * ax + (py - oy) * ay + (pz - oz) * az), py
 
     def geoms(self, half_length: float = 100.0, half_thickness: float = 0.5) -> dict[str, tuple]:
         """Pose of the two ground boxes: name -> (pos, quat, enabled).

@@ -291,8 +291,9 @@ def test_support_margin_in_floats_is_the_numpy_formula_bit_for_bit():
 @pytest.mark.parametrize("ground", [Terrain.level(), Terrain.slope(-7.0), Terrain.course(12.0, 0.3),
                                     Terrain.course(-10.0, 0.3)])
 def test_contact_geometry_in_floats_is_the_terrain_methods_bit_for_bit(ground):
-    # Simulator._sphere_bottoms works in Python floats for speed (ground truth every tick); it must
-    # give exactly Terrain.height_above / normal / project_normal of each sphere, also across an edge.
+    # Terrain.height_above / project_normal / surface_point and Simulator._sphere_bottoms work in Python
+    # floats for speed (ground truth every tick); they must give exactly the numpy forms on the piece's
+    # frame, also across an edge.
     s = Simulator(RobotParams().noise_free())
     s.reset(ground)
     rng = np.random.default_rng(5)
@@ -301,8 +302,14 @@ def test_contact_geometry_in_floats_is_the_terrain_methods_bit_for_bit(ground):
         s.data.geom_xpos[s._sphere] = rng.uniform([0.1, -0.2, -0.05], [0.5, 0.2, 0.1], (6, 3))
         bottoms, along, clear = s._sphere_bottoms(s.data)
         for i, c in enumerate(s.data.geom_xpos[s._sphere]):
-            normal = ground.normal_at_x(float(c[0]))
+            origin, _, normal, _ = ground.frame_at_x(float(c[0]))
             b = c - r * normal
             assert bottoms[i].tobytes() == b.tobytes()
-            assert clear[i] == ground.height_above(c) - r
-            assert tuple(along[i]) == ground.project_normal(b)
+            assert clear[i] == float(np.dot(c - origin, normal)) - r == ground.height_above(c) - r
+            origin, along_v, _, s0 = ground.frame_at_x(float(b[0]))
+            assert tuple(along[i]) == (s0 + float(np.dot(b - origin, along_v)), float(b[1])) \
+                == ground.project_normal(b)
+            sp, y = float(along[i][0]), float(along[i][1])
+            origin, along_v, _, s0 = ground.frame_at_x(ground.x_of_along(sp))
+            assert ground.surface_point(sp, y).tobytes() == \
+                (origin + (sp - s0) * along_v + np.array([0.0, y, 0.0])).tobytes()
