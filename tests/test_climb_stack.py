@@ -39,14 +39,14 @@ def check_learned(s, steps):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(reason="on the redesigned model (legs 0.32 m) the climb restores X/L but not the ground-truth "
-                          "margins (-3 deg uniform: ratio 0.34 at PP5, docs/climb.md 'What is left')", strict=False)
 def test_batch_climb_down_3_deg_learns_at_the_first_pp_off_and_walks_on(tmp_path):
     """Uniform -3 deg from the start (course start behind the robot).
 
     PP1 reads 0.18 toeward, is trained on the hip pair alone, and the prior
     carries the lean to every later PP, which then pass the sensor unit's
-    check.
+    check. The ground-truth margins come back to 0.8 of level with the roll
+    reflex (session 7; without it the ratio stayed at 0.34 at PP5 and this
+    test was an expected failure: docs/climb.md "The roll reflex").
     """
     a = scenario_args("climb", slope=-3.0, steps=3, seed=1, course_start=-1.0)
     res = run_scenario(list(episodes(a, tmp_path)))[-1]

@@ -20,6 +20,7 @@ from typing import Any, Callable, Mapping, Optional
 
 import numpy as np
 
+from sd2_common.tilt import through_quaternion
 from sd2_control.config import gait_from_params, pi_from_params
 from sd2_control.gait import store_learned_gait
 from sd2_learning.config import au_from_params
@@ -71,6 +72,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     pi_p, pi, _ = pi_from_params(params.get("pi_controller"))
     au_p, driver = au_from_params(params.get("adaptive_unit"))
     dt = float(pi_p["control_period"])
+    # the roll reflex reads the inclinometer as the adaptive unit node decodes it from /imu
+    tilt_in = bool(setup.params["publish_imu"]) and driver.config.su_roll_reflex
     t0 = float(setup.params["time_offset"])
     # Time as the graph stamps it: integer ns, offset + k * period (no float drift).
     offset_ns = int(round(t0 * 1e9))
@@ -112,7 +115,7 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
             # launcher stops the graph the same way.
             stop_reason = "converged" if driver.converged else "max_training_steps"
             break
-        res = driver.on_tick(obs.gauges, gs_prev, obs.effort)
+        res = driver.on_tick(obs.gauges, gs_prev, obs.effort, through_quaternion(obs.tilt) if tilt_in else None)
         dec = res.decision
         if bag is not None:
             bag.adaptive_unit(ns, res)

@@ -22,6 +22,7 @@ TOPIC_TYPES = {
     topics.CLOCK: "rosgraph_msgs/msg/Clock",
     "/" + topics.JOINT_STATES: "sensor_msgs/msg/JointState",
     "/" + topics.FOOT_FORCES: "sd2_msgs/msg/FootForces",
+    "/" + topics.IMU: "sensor_msgs/msg/Imu",
     "/" + topics.GROUND_TRUTH: "sd2_msgs/msg/GroundTruth",
     "/" + topics.ROBOT_MARKERS: "visualization_msgs/msg/MarkerArray",
     "/" + topics.PP_CORRECTIONS: "sd2_msgs/msg/PPCorrection",
@@ -49,11 +50,13 @@ class BatchBag:
         for name, type_name in TOPIC_TYPES.items():
             self.writer.add_topic(name, type_name, qos)
         self.ground_truth, self.marker_every, self.setpoint_period, self.au_mode = True, 10, 0.028, "off"
+        self.imu, self.tilt_std = False, 0.0
         self._markers = None    # sim_msgs.RobotMarkers of the episode's model (the sim node keeps one too)
 
     def begin_episode(self, sim_params: dict, gait_params: dict, au_mode: str) -> None:
         """Take an episode's resolved node parameters (what its nodes would publish with)."""
         self.ground_truth = bool(sim_params["publish_ground_truth"])
+        self.imu, self.tilt_std = bool(sim_params["publish_imu"]), float(sim_params["tilt_noise_std"])
         self.marker_every = int(sim_params["marker_every"])
         self.setpoint_period = float(gait_params["setpoint_period"])
         self.au_mode = au_mode
@@ -66,6 +69,8 @@ class BatchBag:
         s = self._sim
         self._put(topics.CLOCK, s.clock_msg(ns), ns)
         self._put("/" + topics.JOINT_STATES, s.joint_state_msg(ns, obs), ns)
+        if self.imu:
+            self._put("/" + topics.IMU, s.imu_msg(ns, obs, self.tilt_std), ns)
         self._put("/" + topics.FOOT_FORCES, s.foot_forces_msg(ns, obs), ns)
         if self.ground_truth:
             self._put("/" + topics.GROUND_TRUTH, s.ground_truth_msg(ns, sim.ground_truth()), ns)

@@ -10,6 +10,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterator, Optional
 
+from sd2_learning.driver import DriverConfig
+
 from .stack_params import load_stack_params
 
 SCENARIOS = ("level-walk", "slope-walk", "static", "pseudo-dynamic", "course", "climb")
@@ -156,7 +158,10 @@ def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
         slope = a.slope if a.slope is not None else 5.0
         steps = a.steps or CLIMB_STEPS
         start = CLIMB_COURSE_START if a.course_start is None else a.course_start
-        p = layer(base, sim_node=terrain(slope, start),
+        # the roll reflex reads the torso inclinometer: the simulator publishes /imu for it
+        imu = {"publish_imu": True} if base.get("adaptive_unit", {}).get(
+            "su_roll_reflex", DriverConfig.su_roll_reflex) else {}
+        p = layer(base, sim_node={**terrain(slope, start), **imu},
                   # slope_deg 0: start with the gait for level ground (the default NaN,
                   # "unknown", also walks it, but reads as a non-zero value)
                   gait_memory={"wait_for_corrections": lock, "slope_deg": 0.0},

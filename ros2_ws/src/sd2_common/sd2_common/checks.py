@@ -187,6 +187,18 @@ def gauges(values: Sequence[float], bands: Bands = DEFAULT_BANDS) -> np.ndarray:
     return f
 
 
+def tilt_quaternion(x: float, y: float, z: float, w: float, tol: float = 1e-6) -> tuple[float, float]:
+    """Check an inclinometer's orientation (sensor_msgs/Imu): a finite unit quaternion -> (roll, pitch) rad."""
+    v = [float(x), float(y), float(z), float(w)]
+    if not all(map(math.isfinite, v)):
+        raise Rejected("non_finite", f"non-finite orientation {v}")
+    norm = math.sqrt(sum(c * c for c in v))
+    if abs(norm - 1.0) > tol:
+        raise Rejected("bad_field", f"orientation {v} is not a unit quaternion (norm {norm:.9f})")
+    from .tilt import tilt_of_quaternion
+    return tilt_of_quaternion(*v)
+
+
 def gait_position(pp: int, phase: int, setpoint_index: int, setpoints_per_phase: int,
                   setpoint_period: float) -> None:
     """Check the fields of a gait state that the adaptive unit and the monitor use."""

@@ -12,6 +12,7 @@ from __future__ import annotations
 CLOCK = "/clock"
 JOINT_STATES = "joint_states"
 FOOT_FORCES = "foot_forces"
+IMU = "imu"
 GROUND_TRUTH = "ground_truth"
 ROBOT_MARKERS = "robot_markers"
 JOINT_COMMANDS = "joint_commands"

@@ -1,6 +1,6 @@
 """adaptive_unit: the paper's adaptive unit as a node (a thin shell on AdaptiveUnit + LearningDriver).
 
-/foot_forces + /gait_state -> /pp_corrections and /adaptive_unit/state.
+/foot_forces + /gait_state (+ /imu for the climb's roll reflex) -> /pp_corrections and /adaptive_unit/state.
 The forces of time t are judged against the gait state emitted at t - period
 (the phase the robot is executing). In lockstep every force stamp is answered
 with a correction (all-zero delta when no joint changes), so the gait memory
@@ -13,6 +13,7 @@ import dataclasses
 
 import numpy as np
 from rclpy.node import Node
+from sensor_msgs.msg import Imu
 
 from sd2_common import topics
 from sd2_common import checks
@@ -33,6 +34,7 @@ class AdaptiveUnitNode(Node):
     def __init__(self) -> None:
         super().__init__("adaptive_unit")
         self.p, self.driver = au_from_params(declare_specs(self, AU_SPECS, live=LIVE))
+        c0 = self.driver.config
         if self.driver.config.su_lateral_reflex:
             # the reflex reads the joint efforts, which only the batch runner passes today (docs/climb.md)
             raise ValueError("adaptive_unit: su_lateral_reflex runs in the batch backend only (no /joint_states "
@@ -40,6 +42,11 @@ class AdaptiveUnitNode(Node):
         on_live_parameters(self, AU_SPECS, self.p, self.set_learning_constants)
         self.lockstep = self.p["lockstep"]
         self.pairer = TickPairer()
+        # the roll reflex reads the torso inclinometer: the forces of a stamp wait for its /imu reading
+        self.tilt_in = c0.su_roll_reflex and c0.mode == "climb"
+        self.tilts: dict[int, tuple[float, float]] = {}      # stamp -> (roll, pitch), not yet paired
+        self.waiting: dict[int, np.ndarray] = {}             # stamp -> forces that wait for their tilt
+        self.latest_tilt: tuple[float, float] | None = None  # paced mode: the last reading
         self.latest_state: GaitState | None = None
         self.done_ns = -1
         self.last_correction: PPCorrection | None = None   # the answer to done_ns, for a re-sent reading
@@ -50,6 +57,8 @@ class AdaptiveUnitNode(Node):
         self.pub_s = self.create_publisher(AdaptiveUnitState, topics.ADAPTIVE_UNIT_STATE, LOCKSTEP_QOS)
         self.create_subscription(FootForces, topics.FOOT_FORCES, self.on_forces, LOCKSTEP_QOS)
         self.create_subscription(GaitState, topics.GAIT_STATE, self.on_gait_state, LOCKSTEP_QOS)
+        if self.tilt_in:
+            self.create_subscription(Imu, topics.IMU, self.on_imu, LOCKSTEP_QOS)
         c = self.driver.config
         a = self.driver.au.params
         self.get_logger().info(
@@ -99,20 +108,52 @@ class AdaptiveUnitNode(Node):
             return
         if not self.lockstep:
             if ns > self.done_ns:
-                self.process(ns, f, self.latest_state)
+                self.process(ns, (f, self.latest_tilt), self.latest_state)
             return
-        if self.pairer.add_forces(ns, f):
+        if ns <= self.pairer.last_ns:
+            if ns == self.done_ns and self.last_correction is not None:
+                self.resent += 1      # a re-sent reading: answer it again, the same correction
+                self.pub_c.publish(self.last_correction)
+            return
+        if not self.tilt_in:
+            self.pair(ns, f, None)
+        elif ns in self.tilts:
+            self.pair(ns, f, self.tilts.pop(ns))
+        else:
+            self.waiting[ns] = f
+
+    def on_imu(self, msg: Imu) -> None:
+        ns = stamp_ns(msg.header.stamp)
+        q = msg.orientation
+        try:
+            tilt = checks.tilt_quaternion(q.x, q.y, q.z, q.w)
+        except checks.Rejected as e:
+            return self.rejections.reject(topics.IMU, e)
+        if not self._stamp_ok(topics.IMU, ns):
+            return
+        if not self.lockstep:
+            self.latest_tilt = tilt
+            return
+        if ns <= self.pairer.last_ns:
+            return                    # a re-sent reading of a tick already answered
+        if ns in self.waiting:
+            self.pair(ns, self.waiting.pop(ns), tilt)
+        else:
+            self.tilts[ns] = tilt
+            for k in [k for k in self.tilts if k < ns - self.pairer.keep_ns]:
+                del self.tilts[k]     # readings whose forces never came (lost at start-up)
+
+    def pair(self, ns: int, f: np.ndarray, tilt: tuple[float, float] | None) -> None:
+        if self.pairer.add_forces(ns, (f, tilt)):
             self.try_step()
-        elif ns == self.done_ns and self.last_correction is not None:
-            self.resent += 1      # a re-sent reading: answer it again, the same correction
-            self.pub_c.publish(self.last_correction)
 
     def try_step(self) -> None:
-        for ns, f, gs in self.pairer.ready():
-            self.process(ns, f, gs)
+        for ns, ft, gs in self.pairer.ready():
+            self.process(ns, ft, gs)
 
-    def process(self, ns: int, f: np.ndarray, gs: GaitState | None) -> None:
-        res = self.driver.on_tick(f, gs)
+    def process(self, ns: int, ft: tuple, gs: GaitState | None) -> None:
+        f, tilt = ft
+        res = self.driver.on_tick(f, gs, None, tilt)
         self.done_ns = max(self.done_ns, ns)
         if publishes_correction(res, self.lockstep):
             c = correction_msg(ns, res, self.driver.config.mode)

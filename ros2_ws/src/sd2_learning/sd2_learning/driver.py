@@ -215,6 +215,16 @@ class DriverConfig:
     su_lateral_b: float = 0.344
     su_lateral_min_load_n: float = 10.0  # N on the stance foot's two gauges, else no estimate
     su_lateral_swing_max_n: float = 4.0  # N on the swing foot's two gauges above which it is down (closed chain)
+    # climb, roll reflex (docs/climb.md "The roll reflex", session 7): the torso inclinometer's roll (/imu,
+    # Observation.tilt; level walking keeps it within about 0.3 deg of 0) beyond su_roll_deadband_deg moves the
+    # frontal-plane posture of the PP ahead (hip rolls +a, ankle rolls -a on both legs: the weight shift's own
+    # pattern, the COG sideways, opposite to the roll) by su_roll_gain x (roll - deadband) per setpoint, as a
+    # static correction of that PP (the landing rule's path), at most su_roll_max_deg per PP and step
+    su_roll_reflex: bool = True
+    su_roll_gain: float = 0.01          # rad of pattern change per setpoint per rad of roll beyond the deadband
+    su_roll_deadband_deg: float = 0.1
+    su_roll_max_deg: float = 3.0
+    su_roll_in_holds: bool = True       # also while a PP is held (trained, or the touch-down reflex)
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -250,6 +260,8 @@ class DriverConfig:
                 and self.su_lateral_swing_max_n > 0.0):
             raise ValueError("su_lateral_lo_mm must be < su_lateral_hi_mm; su_lateral_dq_deg, _max_deg, _a, "
                              "_min_load_n, _swing_max_n > 0; su_lateral_window >= 1; su_lateral_b finite")
+        if not (self.su_roll_gain > 0.0 and self.su_roll_deadband_deg >= 0.0 and self.su_roll_max_deg > 0.0):
+            raise ValueError("su_roll_gain and su_roll_max_deg must be > 0, su_roll_deadband_deg >= 0")
         if self.pd_support_from not in SUPPORT_FROM:
             raise ValueError(f"pd_support_from must be one of {SUPPORT_FROM}, got {self.pd_support_from!r}")
         if self.pd_reward not in PD_REWARDS:
@@ -333,11 +345,13 @@ class LearningDriver:
         """
         self.sensor_unit = su
 
-    def on_tick(self, gauges: Sequence[float], gs_prev, effort: Optional[Sequence[float]] = None) -> TickResult:
+    def on_tick(self, gauges: Sequence[float], gs_prev, effort: Optional[Sequence[float]] = None,
+                tilt: Optional[Sequence[float]] = None) -> TickResult:
         """One setpoint: foot forces at t, gait state emitted at t - period (None before the first setpoint).
 
         effort: the joint efforts at t (N m, JOINT_NAMES order; /joint_states effort), read only by the
-        climb's lateral reflex (su_lateral_reflex).
+        climb's lateral reflex (su_lateral_reflex). tilt: the torso's [roll, pitch] to gravity at t (rad,
+        /imu), read only by the climb's roll reflex (su_roll_reflex).
         """
         if self.config.mode == "off" or self.done or gs_prev is None:
             return NOTHING
@@ -345,7 +359,7 @@ class LearningDriver:
         if self.config.mode == "climb":
             if self.sensor_unit is None:
                 raise ValueError("climb mode needs a sensor unit (attach_sensor_unit)")
-            res = self.sensor_unit.on_tick(gauges, g, effort)
+            res = self.sensor_unit.on_tick(gauges, g, effort, tilt)
             if res.decision is not None:
                 self.steps += 1
             return res

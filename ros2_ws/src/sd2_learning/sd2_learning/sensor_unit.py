@@ -50,6 +50,11 @@ GAUGES = {"left": (0, 1), "right": (2, 3)}       # (toe, heel) in [lt, lh, rt, r
 ROLLS = list(ROLL_JOINTS)                         # hip roll, ankle roll of each leg (a list: fancy indexing)
 OTHER = {"left": "right", "right": "left"}
 LATERAL = {"ankle": {"left": 3, "right": 7}, "hip": {"left": 1, "right": 5}}  # the lateral reflex's joint
+ROLL_PATTERN = np.array([0.0, 1.0, 0.0, -1.0, 0.0, 1.0, 0.0, -1.0])
+"""The roll reflex's change per rad: hip rolls +1, ankle rolls -1 on both legs. The weight shift's own
+pattern (PP0 -> PP1: hip rolls -15 deg, ankle rolls +15 deg puts the COG over the left foot): the legs
+tilt together and carry the torso sideways, upright; +1 moves the COG to -y (right), the way a positive
+torso roll tips it, so the reflex applies it with the roll's opposite sign."""
 MEDIAL_SIGN = {"left": 1.0, "right": -1.0}
 """Sign that turns a foot's ankle-roll effort into 'a medial load is positive' (scripts/effort_study.py),
 and a roll setpoint change (ankle or hip of that leg) into 'the body leans laterally over that foot'
@@ -154,10 +159,21 @@ class SensorUnit:
         self._lat_phase = (-1, -1)          # (step, phase) the two above belong to
         self.lateral: list[dict] = []       # phases the reflex turned in (step, phase, foot, turn_deg, first_cop_mm)
         self.lateral_cops: list[tuple] = []  # every single-support estimate: (step, phase, index, foot, mm)
+        # the roll reflex (su_roll_reflex): its change of each PP per step (rad of ROLL_PATTERN), and counts
+        self._roll_acc: dict[tuple[int, int], float] = {}
+        self.roll_setpoints = 0             # setpoints at which the reflex moved a PP
+        self.roll_capped = 0                # ... and how many of them it wanted more than su_roll_max_deg
 
     # ------------------------------------------------------------------ tick
     def on_tick(self, gauges: Sequence[float], g: GaitPosition,
-                effort: Optional[Sequence[float]] = None) -> TickResult:
+                effort: Optional[Sequence[float]] = None, tilt: Optional[Sequence[float]] = None) -> TickResult:
+        res = self._on_tick(gauges, g, effort)
+        if self.config.su_roll_reflex and tilt is not None and self.approach_until_pp is None:
+            res = self._roll(float(tilt[0]), g, res)
+        return res
+
+    def _on_tick(self, gauges: Sequence[float], g: GaitPosition,
+                 effort: Optional[Sequence[float]] = None) -> TickResult:
         if self.state == WALK:
             res = self._walk(gauges, g)
             if self.config.su_lateral_reflex and self.state == WALK:
@@ -335,6 +351,54 @@ class SensorUnit:
         delta[j] += d
         self._roll_corr[pp, j] += d          # the landing stop's account of the rolls in each PP
         return replace(res, correction_pp=pp, correction_mode="static", delta=delta)
+
+    def _roll(self, roll: float, g: GaitPosition, res: TickResult) -> TickResult:
+        """Roll reflex (su_roll_reflex): res with the frontal-plane change of the PP ahead added.
+
+        The PP ahead is the one the next setpoint heads for: while walking
+        the phase's PP (not at the phase's last setpoint: the next one
+        starts the next phase, from this PP as it is), while holding the
+        held PP. Its change is -gain (roll - deadband) ROLL_PATTERN per
+        setpoint, summed per PP and step within +-su_roll_max_deg. As the
+        landing rule's turns it goes into the PP as a static correction (the
+        gait memory makes that PP the source of its prior) and into the
+        landing stop's account of the rolls.
+        """
+        c = self.config
+        if g.holding and not c.su_roll_in_holds:
+            return res
+        if not g.holding and g.setpoint_index >= g.setpoints_per_phase - 1:
+            return res
+        pp = g.pp if g.holding else g.phase % 8
+        if res.correction_pp >= 0 and res.correction_pp != pp:
+            return res
+        db = math.radians(c.su_roll_deadband_deg)
+        if not abs(roll) > db:
+            return res
+        key = (g.step_count, pp)
+        a = self._roll_acc.get(key, 0.0)
+        cap = math.radians(c.su_roll_max_deg)
+        want = -c.su_roll_gain * (roll - math.copysign(db, roll))
+        da = max(-cap - a, min(cap - a, want))
+        if da != want:
+            self.roll_capped += 1
+        if da == 0.0:
+            return res
+        self._roll_acc[key] = a + da
+        self.roll_setpoints += 1
+        own = res.correction_delta
+        delta = da * ROLL_PATTERN if own is None else np.asarray(own, dtype=float) + da * ROLL_PATTERN
+        self._roll_corr[pp] += da * ROLL_PATTERN
+        return replace(res, correction_pp=pp, correction_mode=res.correction_mode or "static", delta=delta)
+
+    def roll_summary(self) -> dict:
+        """Return what the roll reflex did: setpoints it moved a PP at, capped ones, the largest change per PP."""
+        most = {}
+        for (step, pp), a in self._roll_acc.items():
+            if abs(a) > abs(most.get(pp, 0.0)):
+                most[pp] = a
+        return {"setpoints": self.roll_setpoints, "capped": self.roll_capped,
+                "max_deg_by_pp": {str(pp): round(math.degrees(a), 4) for pp, a in sorted(most.items())}}
 
     def lateral_summary(self) -> dict:
         """Return what the lateral reflex did: phases it turned in, setpoints, largest turn; the estimates' range."""

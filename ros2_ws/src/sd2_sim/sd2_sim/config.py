@@ -28,6 +28,8 @@ SIM_SPECS: dict[str, ParamSpec] = {
     "real_time_factor": (1.0, "paced mode: sim seconds per wall second", (0.01, 100.0)),
     "time_offset": (0.0, "s added to sim time in every stamp (continues /clock across rounds)", (0.0, 1e7)),
     "publish_ground_truth": (True, "publish /ground_truth (simulation only)", None),
+    "publish_imu": (False, "publish the torso inclinometer on /imu (sensor_msgs/Imu: roll and pitch to gravity; "
+                    "the climb's roll reflex reads it)", None),
     "marker_every": (10, "publish /robot_markers every N ticks (0: never)", (0, 100000)),
     "video_path": ("", "write a rendered GIF of the run here at shutdown (empty: no rendering)", None),
     "video_every": (25, "ticks between video frames", (1, 100000)),

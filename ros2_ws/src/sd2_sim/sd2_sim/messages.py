@@ -10,12 +10,13 @@ import math
 
 from geometry_msgs.msg import Point, Vector3
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import JointState
+from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from sd2_common.robot import JOINT_NAMES
 from sd2_common.stamps import to_stamp
+from sd2_common.tilt import quaternion_of_tilt
 from sd2_msgs.msg import FootForces, GroundTruth
 
 from .visual import robot_shapes
@@ -46,6 +47,27 @@ def foot_forces_msg(ns: int, obs) -> FootForces:
     ff.header.frame_id = "sole"
     ff.left_toe, ff.left_heel, ff.right_toe, ff.right_heel = (float(x) for x in obs.gauges)
     return ff
+
+
+UNKNOWN_YAW_VARIANCE = 1e6
+"""rad^2: an inclinometer knows no heading (REP 145: a large variance for an axis without a reading)."""
+
+
+def imu_msg(ns: int, obs, noise_std: float) -> Imu:
+    """Return the torso inclinometer of an Observation (obs.tilt [roll, pitch], rad) as an Imu orientation.
+
+    No angular velocity or acceleration (covariance[0] = -1: not provided, REP 145).
+    """
+    m = Imu()
+    m.header.stamp = to_stamp(ns)
+    m.header.frame_id = "torso"
+    x, y, z, w = quaternion_of_tilt(float(obs.tilt[0]), float(obs.tilt[1]))
+    m.orientation.x, m.orientation.y, m.orientation.z, m.orientation.w = x, y, z, w
+    var = float(noise_std) ** 2
+    m.orientation_covariance = [var, 0.0, 0.0, 0.0, var, 0.0, 0.0, 0.0, UNKNOWN_YAW_VARIANCE]
+    m.angular_velocity_covariance[0] = -1.0
+    m.linear_acceleration_covariance[0] = -1.0
+    return m
 
 
 def ground_truth_msg(ns: int, g) -> GroundTruth:

@@ -177,6 +177,12 @@ class RobotParams:
     """N, the paper's force unit."""
     gauge_bias: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
     """N per gauge [l_toe, l_heel, r_toe, r_heel], added to every reading."""
+    tilt_noise_std: float = 0.00087
+    """rad (0.05 deg) per axis: an inclinometer on the torso reads its roll and
+    pitch to gravity (`Observation.tilt`, /imu). Not one of the paper's SD-2
+    sensors (force sensors and pots only): the climb's roll reflex reads it
+    (docs/climb.md "The roll reflex"). Its noise has its own generator, so the
+    pots' and gauges' readings are the same with or without it."""
 
     # ---- contact (soft-contact parameters of MuJoCo)
     friction: float = 1.0
@@ -225,7 +231,7 @@ class RobotParams:
         for name in positive:
             if getattr(self, name) <= 0:
                 raise ValueError(f"RobotParams.{name} must be > 0, got {getattr(self, name)}")
-        for name in ("pot_noise_std", "gauge_noise_std", "gauge_resolution",
+        for name in ("pot_noise_std", "gauge_noise_std", "gauge_resolution", "tilt_noise_std",
                      "joint_damping", "joint_frictionloss", "third_point_medial", "third_point_raise",
                      "contact_load_threshold"):
             if getattr(self, name) < 0:
@@ -296,7 +302,7 @@ class RobotParams:
     def noise_free(self) -> "RobotParams":
         """Return the same robot with ideal sensors (no noise, no bias, no quantisation)."""
         return replace(self, pot_noise_std=0.0, pot_bits=0, gauge_noise_std=0.0,
-                       gauge_resolution=0.0, gauge_bias=(0.0, 0.0, 0.0, 0.0))
+                       gauge_resolution=0.0, gauge_bias=(0.0, 0.0, 0.0, 0.0), tilt_noise_std=0.0)
 
 
 def _box_inertia(mass: float, sx: float, sy: float, sz: float) -> str:

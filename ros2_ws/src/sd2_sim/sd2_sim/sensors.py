@@ -1,10 +1,12 @@
-"""Sensor models: potentiometers on the joints, strain gauges under the feet.
+"""Sensor models: potentiometers on the joints, strain gauges under the feet, an inclinometer on the torso.
 
 Each reading = truth + bias + gaussian noise, then quantised to the
 resolution (resolution 0 = no quantisation). The caller owns the generator,
 so one seed fixes every reading.
 """
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -95,3 +97,34 @@ class SensorPair:
 def _quantise_each(x: np.ndarray, resolution: np.ndarray) -> np.ndarray:
     """_quantise with a resolution per value (all > 0)."""
     return (x / resolution).round() * resolution
+
+
+def tilt_of(rot) -> tuple[float, float]:
+    """Return (roll, pitch) rad of a body to gravity from its world rotation matrix (row-major 3x3 or 9 values).
+
+    roll about the body's x axis (positive: its y axis tips down, the COG goes
+    to -y), pitch about y; the torso's in /ground_truth and the inclinometer's.
+    """
+    r = np.asarray(rot, dtype=float).reshape(9)
+    return math.atan2(r[7], r[8]), math.asin(float(np.clip(-r[6], -1.0, 1.0)))
+
+
+class Inclinometer:
+    """Torso roll and pitch to gravity [roll, pitch], rad: truth + gaussian noise (no bias, no quantisation)."""
+
+    def __init__(self, noise_std: float) -> None:
+        if not noise_std >= 0:
+            raise ValueError(f"inclinometer noise_std must be >= 0, got {noise_std}")
+        self.noise_std = float(noise_std)
+
+    def measure(self, rot, rng: np.random.Generator) -> np.ndarray:
+        roll, pitch = tilt_of(rot)
+        out = np.array([roll, pitch])
+        if self.noise_std > 0:
+            out += self.noise_std * rng.standard_normal(2)
+        return out
+
+
+def substream(seed, key: int) -> np.random.Generator:
+    """Return a generator of its own for one sensor, from the run's seed (key: which sensor)."""
+    return np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed, spawn_key=(key,))))

@@ -1,6 +1,6 @@
 """sim_node: the SD-2 simulator as a ROS 2 node (a thin shell on Simulator).
 
-Publishes /clock, /joint_states, /foot_forces and /ground_truth; takes
+Publishes /clock, /joint_states, /foot_forces, /ground_truth and (publish_imu) /imu; takes
 /joint_commands. Lockstep (default): after ~/start it publishes the state of
 t_k and advances one control period only when the command stamped t_k has
 arrived: deterministic, as fast as the graph allows. Paced: a wall timer
@@ -13,7 +13,7 @@ import time
 import numpy as np
 from rosgraph_msgs.msg import Clock
 from rclpy.node import Node
-from sensor_msgs.msg import JointState
+from sensor_msgs.msg import Imu, JointState
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import MarkerArray
 
@@ -27,7 +27,7 @@ from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_n
 from .config import SIM_SPECS, sim_setup
 from .simulator import Simulator
 from .terrain import Terrain
-from .messages import RobotMarkers, clock_msg, foot_forces_msg, ground_truth_msg, joint_state_msg
+from .messages import RobotMarkers, clock_msg, foot_forces_msg, ground_truth_msg, imu_msg, joint_state_msg
 from .visual import FrameRecorder
 
 _KINDS = {SetTerrain.Request.LEVEL: "level", SetTerrain.Request.SLOPE: "slope",
@@ -60,6 +60,8 @@ class SimNode(Node):
         self.tick = 0
         self.mode = _MODES[self.setup.robot.actuator_mode]
         self.gt_enabled = p["publish_ground_truth"]
+        self.imu_enabled = p["publish_imu"]
+        self.tilt_std = self.setup.robot.tilt_noise_std
         self.command = np.zeros(8)
         self.last_command_wall = None
         self.command_timeout = p["command_timeout"]
@@ -75,6 +77,7 @@ class SimNode(Node):
         self.pub_js = self.create_publisher(JointState, topics.JOINT_STATES, LOCKSTEP_QOS)
         self.pub_ff = self.create_publisher(FootForces, topics.FOOT_FORCES, LOCKSTEP_QOS)
         self.pub_gt = self.create_publisher(GroundTruth, topics.GROUND_TRUTH, LOCKSTEP_QOS)
+        self.pub_imu = self.create_publisher(Imu, topics.IMU, LOCKSTEP_QOS) if self.imu_enabled else None
         self.marker_every = p["marker_every"]
         self.pub_markers = self.create_publisher(MarkerArray, topics.ROBOT_MARKERS, LOCKSTEP_QOS)
         self.video = FrameRecorder.from_params(p, self.setup.robot.control_period)
@@ -105,6 +108,8 @@ class SimNode(Node):
         o = self.obs
         self.pub_clock.publish(clock_msg(ns))
         self.pub_js.publish(joint_state_msg(ns, o))
+        if self.pub_imu is not None:     # before the forces: the adaptive unit pairs the two by stamp
+            self.pub_imu.publish(imu_msg(ns, o, self.tilt_std))
         self.pub_ff.publish(foot_forces_msg(ns, o))
         if self.gt_enabled:
             self.pub_gt.publish(ground_truth_msg(ns, self.sim.ground_truth()))

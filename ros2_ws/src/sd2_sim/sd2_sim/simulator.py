@@ -19,10 +19,12 @@ from sd2_common.arrays import checked_array  # noqa: E402
 from sd2_common.robot import JOINT_NAMES, N_JOINTS  # noqa: E402
 
 from .robot_params import CONTACT_NAMES, RobotParams, mjcf  # noqa: E402
-from .sensors import Potentiometers, SensorPair, StrainGauges  # noqa: E402
+from .sensors import Inclinometer, Potentiometers, SensorPair, StrainGauges, substream, tilt_of  # noqa: E402
 from .terrain import Terrain  # noqa: E402
 
 STANCES = ("auto", "left", "right")
+TILT_STREAM = 1
+"""The inclinometer's noise generator: substream(seed, TILT_STREAM), apart from the pots' and gauges'."""
 
 
 @dataclass(frozen=True)
@@ -36,6 +38,7 @@ class Observation:
     gauges: np.ndarray     # N (4): [left_toe, left_heel, right_toe, right_heel]
     fell: bool
     fall_reason: str
+    tilt: np.ndarray       # rad (2): the torso inclinometer's [roll, pitch] to gravity
 
 
 @dataclass(frozen=True)
@@ -204,6 +207,8 @@ class Simulator:
         self._gauges = StrainGauges(p.gauge_bias, p.gauge_noise_std, p.gauge_resolution)
         self._sensors = SensorPair(self._pots, self._gauges)
         self._rng = np.random.Generator(np.random.PCG64(seed))
+        self._tilt = Inclinometer(p.tilt_noise_std)
+        self._tilt_rng = substream(seed, TILT_STREAM)
         self._renderer: mujoco.Renderer | None = None
         self._fell, self._fall_reason = False, ""
         self._forces = np.zeros(6)
@@ -326,6 +331,7 @@ class Simulator:
             raise ValueError(f"stance must be one of {STANCES}, got {stance!r}")
         if seed is not None:
             self._rng = np.random.Generator(np.random.PCG64(seed))
+            self._tilt_rng = substream(seed, TILT_STREAM)
         mujoco.mj_resetData(self.model, self.data)
         self.set_terrain(terrain)
         self._place(self.data, q, terrain, float(x), stance)
@@ -446,7 +452,8 @@ class Simulator:
         # object.__setattr__ per field cost 3 of this tick's few microseconds); the same fields.
         o = object.__new__(Observation)
         o.__dict__.update(t=float(d.time), q=q, qd=self._qvel[self._dadr], effort=self._actuator_force[self._act],
-                          gauges=gauges, fell=self._fell, fall_reason=self._fall_reason)
+                          gauges=gauges, fell=self._fell, fall_reason=self._fall_reason,
+                          tilt=self._tilt.measure(d.xmat[self._torso], self._tilt_rng))
         return o
 
     def _gauge_loads(self) -> list[float]:
@@ -503,14 +510,13 @@ class Simulator:
         _, along, _ = self._sphere_bottoms(d)
         loaded = self._forces > self.params.contact_load_threshold
         poly, margin = self._polygon(along, np.array([cog_s, cog_y]), loaded)
-        rot = d.xmat[self._torso].reshape(3, 3)
+        roll, pitch = tilt_of(d.xmat[self._torso])
         return GroundTruth(
             t=float(d.time), slope_deg=math.degrees(self.terrain.slope_at_x(float(com[0]))),
             com=com, cog_x_slope=cog_s, cog_y=cog_y,
             left_heel_x_slope=float(along[1, 0]), right_heel_x_slope=float(along[4, 0]),
             foot_length=self.params.foot_length,
-            torso_roll=math.atan2(rot[2, 1], rot[2, 2]),
-            torso_pitch=math.asin(float(np.clip(-rot[2, 0], -1.0, 1.0))),
+            torso_roll=roll, torso_pitch=pitch,
             left_contact=bool(loaded[:3].any()), right_contact=bool(loaded[3:].any()),
             contact_forces=self._forces.copy(), support_polygon=poly, support_margin=margin,
             fell=self._fell, fall_reason=self._fall_reason)
