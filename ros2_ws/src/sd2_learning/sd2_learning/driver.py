@@ -225,6 +225,9 @@ class DriverConfig:
     su_roll_deadband_deg: float = 0.1
     su_roll_max_deg: float = 3.0
     su_roll_in_holds: bool = True       # also while a PP is held (trained, or the touch-down reflex)
+    # only against a roll that takes the COG out over the foot the weight is on (phases 1-3: the left foot's
+    # outer side, 5-7: the right's), never in the phases that centre the COG between the feet (4, 8)
+    su_roll_outward_only: bool = False
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:

@@ -375,6 +375,11 @@ class SensorUnit:
         db = math.radians(c.su_roll_deadband_deg)
         if not abs(roll) > db:
             return res
+        if c.su_roll_outward_only:
+            foot = self._weight_foot(pp)
+            # a positive roll takes the COG to -y: out over the right foot, in over the left
+            if foot is None or (roll > 0.0) != (foot == "right"):
+                return res
         key = (g.step_count, pp)
         a = self._roll_acc.get(key, 0.0)
         cap = math.radians(c.su_roll_max_deg)
@@ -390,6 +395,13 @@ class SensorUnit:
         delta = da * ROLL_PATTERN if own is None else np.asarray(own, dtype=float) + da * ROLL_PATTERN
         self._roll_corr[pp] += da * ROLL_PATTERN
         return replace(res, correction_pp=pp, correction_mode=res.correction_mode or "static", delta=delta)
+
+    def _weight_foot(self, pp: int) -> Optional[str]:
+        """Return the foot the weight is on in the phase heading for pp (None: the COG is centred, PP0/PP4)."""
+        for k in (pp, (pp - 1) % 8):
+            if self.swing_leg[k] != "none":
+                return OTHER[self.swing_leg[k]]
+        return None
 
     def roll_summary(self) -> dict:
         """Return what the roll reflex did: setpoints it moved a PP at, capped ones, the largest change per PP."""
