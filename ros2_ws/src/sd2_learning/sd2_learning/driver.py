@@ -222,7 +222,7 @@ class DriverConfig:
     # static correction of that PP (the landing rule's path), at most su_roll_max_deg per PP and step
     su_roll_reflex: bool = True
     su_roll_gain: float = 0.01          # rad of pattern change per setpoint per rad of roll beyond the deadband
-    su_roll_deadband_deg: float = 0.1
+    su_roll_deadband_deg: float = 0.3    # deg; 0.1 gave +3 deg 6/10, +5 4/10 (session 7)
     su_roll_max_deg: float = 3.0
     su_roll_in_holds: bool = True       # also while a PP is held (trained, or the touch-down reflex)
     # only against a roll that takes the COG out over the foot the weight is on (phases 1-3: the left foot's
