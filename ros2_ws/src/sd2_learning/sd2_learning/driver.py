@@ -216,13 +216,13 @@ class DriverConfig:
     su_lateral_min_load_n: float = 10.0  # N on the stance foot's two gauges, else no estimate
     su_lateral_swing_max_n: float = 4.0  # N on the swing foot's two gauges above which it is down (closed chain)
     # climb, roll reflex (docs/climb.md "The roll reflex", session 7): the torso inclinometer's roll (/imu,
-    # Observation.tilt; level walking keeps it within about 0.3 deg of 0) beyond su_roll_deadband_deg moves the
+    # Observation.tilt; a level walk keeps it within 0.31 deg of 0) beyond su_roll_deadband_deg moves the
     # frontal-plane posture of the PP ahead (hip rolls +a, ankle rolls -a on both legs: the weight shift's own
     # pattern, the COG sideways, opposite to the roll) by su_roll_gain x (roll - deadband) per setpoint, as a
     # static correction of that PP (the landing rule's path), at most su_roll_max_deg per PP and step
     su_roll_reflex: bool = True
     su_roll_gain: float = 0.01          # rad of pattern change per setpoint per rad of roll beyond the deadband
-    su_roll_deadband_deg: float = 0.3    # deg; 0.1 gave +3 deg 6/10, +5 4/10 (session 7)
+    su_roll_deadband_deg: float = 0.3   # deg: the level walk's largest roll (0.31; 99 % of it within 0.2)
     su_roll_max_deg: float = 3.0
     su_roll_in_holds: bool = True       # also while a PP is held (trained, or the touch-down reflex)
     # only against a roll that takes the COG out over the foot the weight is on (phases 1-3: the left foot's
