@@ -18,3 +18,6 @@ adaptive_unit:
     gait_file: ros2_ws/src/sd2_control/config/gait_level_midlength.yaml
     static_approach: true
     static_approach_tolerance_xl: 0.25   # foot lengths
+    # the variant as measured (session 5, before the roll reflex of session 7): with the reflex its
+    # uniform -3 deg climb ends with a margin ratio of 0.49 at PP0 (>= 0.8 without); not re-measured
+    su_roll_reflex: false
