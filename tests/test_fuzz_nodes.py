@@ -25,7 +25,7 @@ from ament_index_python.packages import get_package_prefix
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import JointState
+from sensor_msgs.msg import Imu, JointState
 from std_srvs.srv import Trigger
 
 from sd2_bringup.launcher import free_domain_id
@@ -285,6 +285,45 @@ def test_fuzz_adaptive_unit(tmp_path):
         a, b = h.got["/pp_corrections"][:2]
         assert a.header.stamp == b.header.stamp == m.header.stamp and list(a.delta) == list(b.delta)
         assert a.training_step == 0 and not any(a.delta)
+        assert h.rejections() == dict(sent)
+
+
+def test_fuzz_adaptive_unit_imu(tmp_path):
+    """Climb mode with the roll reflex: bad /imu readings are counted; forces wait for their stamp's tilt."""
+    with harness(tmp_path, "sd2_learning", "adaptive_unit", "use_sim_time:=true", "mode:=climb",
+                 subs=[(PPCorrection, "/pp_corrections")],
+                 pubs=[(FootForces, "/foot_forces"), (Imu, "/imu")]) as (h, (ff, imu)):
+        def message(k, rng):
+            stamp = NOW + (k + 1) * 28_000_000
+            q = [0.0, 0.0, 0.0, 1.0]
+            kind = rng.choice(["non_finite", "bad_field", "future_stamp"])
+            if kind == "non_finite":
+                q[int(rng.integers(4))] = float(rng.choice([math.nan, math.inf, -math.inf]))
+            elif kind == "bad_field":           # not a unit quaternion
+                v = rng.normal(size=4)
+                q = list(v / np.linalg.norm(v) * float(rng.choice([0.0, 0.5, 1.01, 3.0, 1e9])))
+            else:
+                stamp = NOW + 1000 * S
+            m = Imu()
+            m.orientation.x, m.orientation.y, m.orientation.z, m.orientation.w = (float(c) for c in q)
+            return imu, m, kind, stamp
+        sent = h.fuzz(15, message)
+        h.spin(1.0)
+        assert h.got["/pp_corrections"] == [], "a malformed reading was answered"
+        f = FootForces(left_toe=20.0, left_heel=20.0, right_toe=20.0, right_heel=20.0)
+        f.header.stamp = to_stamp(NOW)
+        ff.publish(f)
+        h.spin(1.0)
+        assert h.got["/pp_corrections"] == [], "answered before the tilt of its stamp came"
+        good = Imu()
+        good.header.stamp = to_stamp(NOW)
+        good.orientation.w = 1.0
+        imu.publish(good)
+        assert h.until(lambda: len(h.got["/pp_corrections"]) >= 1)
+        ff.publish(f)                                # re-sent: the same correction again
+        assert h.until(lambda: len(h.got["/pp_corrections"]) >= 2)
+        a, b = h.got["/pp_corrections"][:2]
+        assert a.header.stamp == b.header.stamp == f.header.stamp and list(a.delta) == list(b.delta)
         assert h.rejections() == dict(sent)
 
 
