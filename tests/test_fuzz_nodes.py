@@ -241,6 +241,24 @@ def test_fuzz_gait_memory(tmp_path):
         assert h.rejections() == dict(sent)
 
 
+def good_forces():
+    m = FootForces(left_toe=20.0, left_heel=20.0, right_toe=20.0, right_heel=20.0)
+    m.header.stamp = to_stamp(NOW)
+    return m
+
+
+def answered_twice(h, ff, m, before_answer):
+    """Publish forces m, call before_answer(), expect a correction; re-send m: the same correction again."""
+    ff.publish(m)
+    before_answer()
+    assert h.until(lambda: len(h.got["/pp_corrections"]) >= 1)
+    ff.publish(m)                                # re-sent: the same correction again
+    assert h.until(lambda: len(h.got["/pp_corrections"]) >= 2)
+    a, b = h.got["/pp_corrections"][:2]
+    assert a.header.stamp == b.header.stamp == m.header.stamp and list(a.delta) == list(b.delta)
+    return a
+
+
 def test_fuzz_adaptive_unit(tmp_path):
     with harness(tmp_path, "sd2_learning", "adaptive_unit", "use_sim_time:=true", "mode:=static",
                  subs=[(PPCorrection, "/pp_corrections")],
@@ -276,14 +294,7 @@ def test_fuzz_adaptive_unit(tmp_path):
         sent = h.fuzz(14, message)
         h.spin(1.0)
         assert h.got["/pp_corrections"] == [], "a malformed reading was answered"
-        m = FootForces(left_toe=20.0, left_heel=20.0, right_toe=20.0, right_heel=20.0)
-        m.header.stamp = to_stamp(NOW)
-        ff.publish(m)
-        assert h.until(lambda: len(h.got["/pp_corrections"]) >= 1)
-        ff.publish(m)                                # re-sent: the same correction again
-        assert h.until(lambda: len(h.got["/pp_corrections"]) >= 2)
-        a, b = h.got["/pp_corrections"][:2]
-        assert a.header.stamp == b.header.stamp == m.header.stamp and list(a.delta) == list(b.delta)
+        a = answered_twice(h, ff, good_forces(), lambda: None)
         assert a.training_step == 0 and not any(a.delta)
         assert h.rejections() == dict(sent)
 
@@ -310,20 +321,15 @@ def test_fuzz_adaptive_unit_imu(tmp_path):
         sent = h.fuzz(15, message)
         h.spin(1.0)
         assert h.got["/pp_corrections"] == [], "a malformed reading was answered"
-        f = FootForces(left_toe=20.0, left_heel=20.0, right_toe=20.0, right_heel=20.0)
-        f.header.stamp = to_stamp(NOW)
-        ff.publish(f)
-        h.spin(1.0)
-        assert h.got["/pp_corrections"] == [], "answered before the tilt of its stamp came"
         good = Imu()
         good.header.stamp = to_stamp(NOW)
         good.orientation.w = 1.0
-        imu.publish(good)
-        assert h.until(lambda: len(h.got["/pp_corrections"]) >= 1)
-        ff.publish(f)                                # re-sent: the same correction again
-        assert h.until(lambda: len(h.got["/pp_corrections"]) >= 2)
-        a, b = h.got["/pp_corrections"][:2]
-        assert a.header.stamp == b.header.stamp == f.header.stamp and list(a.delta) == list(b.delta)
+
+        def tilt_last():
+            h.spin(1.0)
+            assert h.got["/pp_corrections"] == [], "answered before the tilt of its stamp came"
+            imu.publish(good)
+        answered_twice(h, ff, good_forces(), tilt_last)
         assert h.rejections() == dict(sent)
 
 
