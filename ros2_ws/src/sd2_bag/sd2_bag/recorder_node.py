@@ -28,10 +28,9 @@ from rclpy.parameter import Parameter
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSProfile,
                        ReliabilityPolicy)
 from rclpy.signals import SignalHandlerOptions
-from rclpy.utilities import remove_ros_args
 from sd2_common.discovery import local_discovery
 from sd2_bag.mcap_bag import DEFAULT_CHUNK_SIZE, BagWriter, QosProfile, qos_profiles_yaml
-from sd2_common.ros_utils import ParentWatch, serve_matched
+from sd2_common.ros_utils import ParentWatch, executor_choice, serve_matched, spin_until_stopped
 
 
 def get_message_class(type_name: str):
@@ -218,10 +217,10 @@ def _main(args: Optional[List[str]] = None) -> int:
     # which takes a message with less Python per callback than the SingleThreadedExecutor (it does not
     # rebuild a wait set each time): running RTF of a recorded per-node walk 2.67-3.31 with single,
     # 2.88-3.76 with events, 4 alternating pairs (docs/benchmarks.md).
-    argv = remove_ros_args(list(sys.argv if args is None else args))[1:]
-    choice = argv[argv.index("--executor") + 1] if "--executor" in argv[:-1] else "single"
-    if choice not in ("single", "events"):
-        print(f"[error] --executor must be single or events, not {choice!r}", flush=True)
+    try:
+        choice = executor_choice(args)
+    except ValueError as e:
+        print(f"[error] {e}", flush=True)
         return 2
     if choice == "events":
         from rclpy.experimental import EventsExecutor
@@ -233,8 +232,7 @@ def _main(args: Optional[List[str]] = None) -> int:
         node = RecorderNode()
         serve_matched(node)      # the launcher's start-up handshake
         executor.add_node(node)
-        while not stop["requested"] and rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
+        spin_until_stopped(executor, stop)
         if parent.gone():
             node.get_logger().error(f"the launcher (pid {parent.ppid}) is gone; finishing the bag")
         # Drain: take what has arrived until 0.2 s pass without a new message (max 2 s).

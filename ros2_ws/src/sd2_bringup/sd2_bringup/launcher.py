@@ -23,6 +23,7 @@ from typing import Any, Optional
 
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
+from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
@@ -127,6 +128,9 @@ class ProcessGroup:
         return codes
 
 
+# Each node process runs on rclpy's EventsExecutor (`ros2 run` without the flag: the SingleThreadedExecutor,
+# as rclpy.spin): a per-node lockstep walk, recorded, ran at RTF 7.05 against 4.35 (docs/benchmarks.md).
+NODE_EXECUTOR = ("--executor", "events")
 TRACE_ENV = "SD2_STARTUP_TRACE"   # a file: one JSON line per episode, the start-up's events (seconds from launch)
 FORCES_KEPT_NS = 60 * 10**9     # sim time the monitor keeps the forces of each tick for the training steps
 # The monitor only watches, and may fall behind the lockstep graph under load: a reader history of
@@ -258,11 +262,15 @@ class Stack:
         # Ctrl-C must reach run_stack as KeyboardInterrupt (so it stops the nodes
         # and finishes the bag), not shut the context down mid-take: that makes
         # the executor raise a RuntimeError instead (seen: exit 1, not 130).
-        rclpy.init(args=["--ros-args", "-p", "use_sim_time:=true"],
-                   signal_handler_options=SignalHandlerOptions.NO)
+        # No use_sim_time: the monitor reads the messages' stamps, never its clock, and a /clock
+        # subscription here is one more delivery to another process per tick.
+        rclpy.init(args=[], signal_handler_options=SignalHandlerOptions.NO)
         self.monitor = RunMonitor()
         self.node = StackMonitor(self.monitor)
-        self.executor = SingleThreadedExecutor()
+        # The EventsExecutor: this monitor takes four messages a tick from the running graph; with the
+        # SingleThreadedExecutor that cost 16.8 s of CPU in a 30 s composed walk (5.3 s with this one), on
+        # a machine whose 2 cores the graph needs (docs/benchmarks.md, "Executors").
+        self.executor = EventsExecutor()
         self.executor.add_node(self.node)
         self.recorder: Optional[Proc] = None
         self.wall0 = time.monotonic()
@@ -367,7 +375,7 @@ class Stack:
         if self.compose == "off":
             for name in self.NODES:
                 extra = () if name == "sim_node" else ("-p", "use_sim_time:=true")
-                self.group.start(name, pfile, extra)
+                self.group.start(name, pfile, extra, pre=NODE_EXECUTOR)
         else:
             # One process: use_sim_time per node section (the sim is the clock's source).
             cfile = pfile.with_name(pfile.stem + "_composed.yaml")

@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 import os
 import signal
+import sys
 import threading
 import time
 from typing import Any, Callable, Mapping, Optional, Sequence
@@ -120,9 +121,41 @@ def check_no_unknown_overrides(node: Node, specs: Mapping[str, Any]) -> None:
         raise ValueError(f"{node.get_name()}: unknown parameter(s) {unknown}")
 
 
+EXECUTORS = ("single", "events")
+
+
+def executor_choice(args=None, default: str = "single") -> str:
+    """Return the `--executor single|events` of a node's command line (before --ros-args); ValueError if unknown.
+
+    single: rclpy's SingleThreadedExecutor (what rclpy.spin uses); events:
+    rclpy.experimental.EventsExecutor, which takes a message with much less
+    Python per callback (it does not rebuild a wait set for each one).
+    """
+    from rclpy.utilities import remove_ros_args
+    argv = remove_ros_args(list(sys.argv if args is None else args))[1:]
+    if "--executor" not in argv:
+        return default
+    i = argv.index("--executor")
+    choice = argv[i + 1] if i + 1 < len(argv) else ""
+    if choice not in EXECUTORS:
+        raise ValueError(f"--executor must be one of {', '.join(EXECUTORS)}, not {choice!r}")
+    return choice
+
+
 def spin_node(factory: Callable[[], Node], args=None) -> int:
-    """Run one node: the main() of every node (see spin_nodes)."""
-    return spin_nodes([factory], args)
+    """Run one node: the main() of every node (see spin_nodes), on the executor `--executor` names."""
+    try:
+        choice = executor_choice(args)
+    except ValueError as e:
+        print(f"[error] {e}", flush=True)
+        return 2
+    return spin_nodes([factory], args, events_executor=choice == "events")
+
+
+def spin_until_stopped(executor, stop: dict) -> None:
+    """spin_once until stop["requested"] is set (the signal handlers set it) or the context is shut down."""
+    while not stop["requested"] and rclpy.ok():
+        executor.spin_once(timeout_sec=0.1)
 
 
 def spin_nodes(factories: Sequence[Callable[[], Node]], args=None, events_executor: bool = False) -> int:
@@ -159,8 +192,7 @@ def spin_nodes(factories: Sequence[Callable[[], Node]], args=None, events_execut
             nodes.append(factory())
             serve_matched(nodes[-1])
             executor.add_node(nodes[-1])
-        while rclpy.ok() and not stop["requested"]:
-            executor.spin_once(timeout_sec=0.1)
+        spin_until_stopped(executor, stop)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except (ValueError, ParameterException, FileNotFoundError) as e:   # bad parameters

@@ -85,3 +85,14 @@ def test_localhost_profile_only_on_localhost_and_never_over_the_users(tmp_path, 
         assert localhost_profile({var: "/mine.xml"}) == {var: "/mine.xml", "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}
     (tmp_path / "DEFAULT_FASTRTPS_PROFILES.xml").write_text("<dds/>")
     assert PROFILE_VARS[0] not in localhost_profile({})
+
+
+def test_a_nodes_executor_is_named_before_ros_args_and_an_unknown_one_is_refused():
+    from sd2_common.ros_utils import executor_choice
+    assert executor_choice(["sim_node", "--ros-args", "-p", "x:=1"]) == "single"     # rclpy.spin's
+    assert executor_choice(["sim_node", "--executor", "events", "--ros-args", "-p", "x:=1"]) == "events"
+    # after --ros-args it is a ROS argument, not ours
+    assert executor_choice(["sim_node", "--ros-args", "-p", "executor:=events"]) == "single"
+    for bad in (["n", "--executor", "multi"], ["n", "--executor"]):
+        with pytest.raises(ValueError, match="single, events"):
+            executor_choice(bad)
