@@ -149,3 +149,39 @@ def test_a_node_refuses_a_parameter_it_does_not_declare(tmp_path):
     assert p.returncode == 2, p.stdout + p.stderr
     assert "pi_controller: unknown parameter(s) ['p_gain_typo']" in p.stdout + p.stderr
     assert "Traceback" not in p.stdout + p.stderr
+
+
+HUNG_TEARDOWN = """
+import ctypes, sys
+from rclpy.node import Node
+from sd2_common import ros_utils
+
+class Stuck(Node):
+    def __init__(self):
+        super().__init__("stuck_teardown")
+        print("spinning", flush=True)
+
+    def destroy_node(self):
+        # sleep(30) through ctypes.PyDLL keeps the GIL, as a C++ call that does not release it would
+        ctypes.PyDLL(None).sleep(30)
+
+sys.exit(ros_utils.spin_node(Stuck, ["stuck"]))
+"""
+
+
+def test_a_teardown_hung_with_the_gil_held_exits_with_its_stack_before_the_launchers_sigterm(tmp_path):
+    """The launcher SIGTERMs a node 10 s after SIGINT; the Python guard cannot run while the GIL is held."""
+    script = tmp_path / "stuck.py"
+    script.write_text(HUNG_TEARDOWN)
+    p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        assert p.stdout.readline().strip() == "spinning"
+        p.send_signal(signal.SIGINT)
+        t0 = time.monotonic()
+        out, _ = p.communicate(timeout=20)
+        took = time.monotonic() - t0
+    finally:
+        p.kill()
+    assert p.returncode == 1, out
+    assert 6.0 < took < 10.0, (took, out)         # TEARDOWN_TIMEOUT_S + 2 s, before the launcher's 10 s
+    assert "Timeout" in out and "destroy_node" in out, out    # faulthandler's dump names the stuck call

@@ -5,6 +5,7 @@ stamps, QoS, and main().
 """
 from __future__ import annotations
 
+import faulthandler
 import math
 import os
 import signal
@@ -212,11 +213,17 @@ def spin_nodes(factories: Sequence[Callable[[], Node]], args=None, events_execut
         guard = threading.Timer(TEARDOWN_TIMEOUT_S, _forced_exit, args=(rc,))
         guard.daemon = True
         guard.start()
+        # The guard is a Python thread: a teardown stuck in C++ with the GIL held starves it (seen in CI:
+        # gait_memory logged its close() and was SIGKILLed 13 s later, the guard's line never printed).
+        # faulthandler's watchdog is a C thread: it prints every thread's Python stack, so the next such
+        # hang says where it was, and exits (code 1) before the launcher's SIGTERM and SIGKILL.
+        faulthandler.dump_traceback_later(TEARDOWN_TIMEOUT_S + 2.0, exit=True)
         for node in nodes:
             executor.remove_node(node)
             node.destroy_node()
         executor.shutdown()
         rclpy.try_shutdown()
+        faulthandler.cancel_dump_traceback_later()
         guard.cancel()
     return rc
 
