@@ -32,6 +32,7 @@ from sd2_bringup.launcher import free_domain_id
 from sd2_common.checks import DEFAULT_BANDS
 from sd2_common.robot import JOINT_NAMES
 from sd2_common.ros_utils import LOCKSTEP_QOS, to_stamp
+from sd2_learning.adaptive_unit_node import NO_IMU_WARN_S
 from sd2_msgs.msg import FootForces, GaitState, JointCommand, PPCorrection
 
 pytestmark = pytest.mark.graph
@@ -331,6 +332,19 @@ def test_fuzz_adaptive_unit_imu(tmp_path):
             imu.publish(good)
         answered_twice(h, ff, good_forces(), tilt_last)
         assert h.rejections() == dict(sent)
+
+
+def test_adaptive_unit_says_why_forces_wait_when_no_imu_comes(tmp_path):
+    """Climb mode with the roll reflex on a graph whose simulator does not publish /imu (publish_imu false)."""
+    with harness(tmp_path, "sd2_learning", "adaptive_unit", "use_sim_time:=true", "mode:=climb",
+                 subs=[(PPCorrection, "/pp_corrections")], pubs=[(FootForces, "/foot_forces")]) as (h, (ff,)):
+        end = time.monotonic() + NO_IMU_WARN_S + 1.5
+        while time.monotonic() < end:       # the lockstep sim re-sends its state while nothing answers
+            ff.publish(good_forces())
+            h.spin(0.25)
+        assert h.got["/pp_corrections"] == [], "answered without the tilt of its stamp"
+        log = h.log.read_text()
+        assert log.count("no imu reading") == 1 and "publish_imu true" in log, log[-2000:]
 
 
 def test_fuzz_sim_node(tmp_path):

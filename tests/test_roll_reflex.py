@@ -138,3 +138,20 @@ def test_reflex_adds_to_a_change_of_the_same_pp_and_leaves_another_pp_alone():
     assert r.correction_delta[2] == 0.01 and r.correction_delta[1] < 0 < r.correction_delta[3]
     other = TickResult(None, correction_pp=2, correction_mode="static", delta=own)
     assert s._roll(math.radians(1.0), pos(3, 5), other) is other
+
+
+def test_one_rule_says_who_reads_the_inclinometer_and_the_batch_refuses_a_graph_that_would_wait(tmp_path):
+    from sd2_bringup.batch import run_episode
+    from sd2_bringup.scenarios import episodes, scenario_args
+    from sd2_learning.config import reads_tilt
+    assert reads_tilt({"mode": "climb"}) and not reads_tilt({"mode": "climb", "su_roll_reflex": False})
+    assert not reads_tilt({"mode": "static"}) and not reads_tilt({})
+    (ep,) = episodes(scenario_args("climb", slope=3.0, steps=1, seed=1), tmp_path)
+    assert ep.params["sim_node"]["publish_imu"] is True           # the climb scenario publishes it for the reflex
+    ep.params["sim_node"]["publish_imu"] = False
+    with pytest.raises(ValueError, match="publish_imu"):
+        run_episode(ep.params, 10)
+    (off,) = episodes(scenario_args("climb", slope=3.0, steps=1, seed=1), tmp_path / "off")
+    off.params["adaptive_unit"]["su_roll_reflex"] = False
+    off.params["sim_node"]["publish_imu"] = False
+    assert not reads_tilt(off.params["adaptive_unit"])

@@ -73,7 +73,10 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     au_p, driver = au_from_params(params.get("adaptive_unit"))
     dt = float(pi_p["control_period"])
     # the roll reflex reads the inclinometer as the adaptive unit node decodes it from /imu
-    tilt_in = bool(setup.params["publish_imu"]) and driver.config.su_roll_reflex
+    tilt_in = driver.config.reads_tilt
+    if tilt_in and not setup.params["publish_imu"]:
+        raise ValueError("adaptive_unit reads /imu (climb with su_roll_reflex) but sim_node's publish_imu is "
+                         "false: the graph would wait for it; set publish_imu true or su_roll_reflex false")
     t0 = float(setup.params["time_offset"])
     # Time as the graph stamps it: integer ns, offset + k * period (no float drift).
     offset_ns = int(round(t0 * 1e9))

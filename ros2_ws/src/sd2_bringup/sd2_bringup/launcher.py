@@ -36,7 +36,7 @@ from sd2_common.ros_utils import LAUNCHER_PID_ENV, matched_counts, stamp_ns
 from sd2_common.ticks import TickPairer
 from sd2_control.cog import force_difference
 from sd2_control.config import gait_from_params
-from sd2_learning.driver import DriverConfig
+from sd2_learning.config import reads_tilt
 from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, GroundTruth
 
 from .monitor import RunMonitor
@@ -391,8 +391,7 @@ class Stack:
                 topics.JOINT_SETPOINTS: 1, topics.GAIT_STATE: 2 if learning else 1}
         if learning:
             want[topics.PP_CORRECTIONS] = 1
-            if ep.params["sim_node"].get("publish_imu") and ep.params["adaptive_unit"].get(
-                    "su_roll_reflex", DriverConfig.su_roll_reflex):
+            if reads_tilt(ep.params["adaptive_unit"]):
                 want[topics.IMU] = 1       # the adaptive unit's roll reflex
         if self.record:
             want = {t: n + 1 for t, n in want.items()}

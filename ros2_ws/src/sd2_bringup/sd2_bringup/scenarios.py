@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterator, Optional
 
-from sd2_learning.driver import DriverConfig
+from sd2_learning.config import reads_tilt
 
 from .stack_params import load_stack_params
 
@@ -159,8 +159,7 @@ def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
         steps = a.steps or CLIMB_STEPS
         start = CLIMB_COURSE_START if a.course_start is None else a.course_start
         # the roll reflex reads the torso inclinometer: the simulator publishes /imu for it
-        imu = {"publish_imu": True} if base.get("adaptive_unit", {}).get(
-            "su_roll_reflex", DriverConfig.su_roll_reflex) else {}
+        imu = {"publish_imu": True} if reads_tilt({**base.get("adaptive_unit", {}), "mode": "climb"}) else {}
         p = layer(base, sim_node={**terrain(slope, start), **imu},
                   # slope_deg 0: start with the gait for level ground (the default NaN,
                   # "unknown", also walks it, but reads as a non-zero value)

@@ -10,6 +10,7 @@ static round and at shutdown.
 from __future__ import annotations
 
 import dataclasses
+import time
 
 import numpy as np
 from rclpy.node import Node
@@ -26,6 +27,8 @@ from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, PPCorrection
 from .config import AU_SPECS, au_from_params
 from .messages import correction_msg, publishes_correction, state_msg
 
+# wall seconds of foot forces with no /imu reading before the node says why nothing moves
+NO_IMU_WARN_S = 3.0
 LIVE = {k: "the learning constant from the next training step on"
         for k in ("c1", "c2", "dq_deg", "eps_units")}
 
@@ -43,7 +46,9 @@ class AdaptiveUnitNode(Node):
         self.lockstep = self.p["lockstep"]
         self.pairer = TickPairer()
         # the roll reflex reads the torso inclinometer: the forces of a stamp wait for its /imu reading
-        self.tilt_in = c0.su_roll_reflex and c0.mode == "climb"
+        self.tilt_in = c0.reads_tilt
+        self.first_forces_wall: float | None = None   # no /imu yet: when the first forces came (the warning)
+        self.imu_seen = self.imu_warned = False
         self.tilts: dict[int, tuple[float, float]] = {}      # stamp -> (roll, pitch), not yet paired
         self.waiting: dict[int, np.ndarray] = {}             # stamp -> forces that wait for their tilt
         self.latest_tilt: tuple[float, float] | None = None  # paced mode: the last reading
@@ -107,6 +112,8 @@ class AdaptiveUnitNode(Node):
         if not self._stamp_ok(topics.FOOT_FORCES, ns):
             return
         if not self.lockstep:
+            if self.tilt_in and not self.imu_seen:
+                self.warn_no_imu()
             if ns > self.done_ns:
                 self.process(ns, (f, self.latest_tilt), self.latest_state)
             return
@@ -115,6 +122,8 @@ class AdaptiveUnitNode(Node):
                 self.resent += 1      # a re-sent reading: answer it again, the same correction
                 self.pub_c.publish(self.last_correction)
             return
+        if self.tilt_in and not self.imu_seen:
+            self.warn_no_imu()
         if not self.tilt_in:
             self.pair(ns, f, None)
         elif ns in self.tilts:
@@ -122,7 +131,20 @@ class AdaptiveUnitNode(Node):
         else:
             self.waiting[ns] = f
 
+    def warn_no_imu(self) -> None:
+        """Say once why forces go unanswered (lockstep) or the reflex is silent (paced): no /imu."""
+        now = time.monotonic()
+        if self.first_forces_wall is None:
+            self.first_forces_wall = now
+        elif not self.imu_warned and now - self.first_forces_wall > NO_IMU_WARN_S:
+            self.imu_warned = True
+            self.get_logger().warn(
+                f"no {topics.IMU} reading in {NO_IMU_WARN_S:.0f} s of foot forces: the roll reflex "
+                "(su_roll_reflex, climb) reads the torso inclinometer; start sim_node with publish_imu true, "
+                "or set su_roll_reflex false" + (" (lockstep: the forces wait for it)" if self.lockstep else ""))
+
     def on_imu(self, msg: Imu) -> None:
+        self.imu_seen = True
         ns = stamp_ns(msg.header.stamp)
         q = msg.orientation
         try:

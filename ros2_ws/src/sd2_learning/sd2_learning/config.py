@@ -34,6 +34,12 @@ AU_SPECS: dict[str, ParamSpec] = {
 }
 
 
+def reads_tilt(values: Mapping[str, Any] | None) -> bool:
+    """Return DriverConfig.reads_tilt for adaptive_unit parameters (defaults filled in, ranges checked)."""
+    p = resolve(AU_SPECS, values, "adaptive_unit")
+    return DriverConfig(**{k: p[k] for k in DriverConfig.__dataclass_fields__}).reads_tilt
+
+
 def au_from_params(values: Mapping[str, Any] | None) -> tuple[dict, LearningDriver]:
     p = resolve(AU_SPECS, values, "adaptive_unit")
     if p["mode"] not in MODES:

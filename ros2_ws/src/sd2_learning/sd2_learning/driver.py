@@ -229,6 +229,15 @@ class DriverConfig:
     # outer side, 5-7: the right's), never in the phases that centre the COG between the feet (4, 8)
     su_roll_outward_only: bool = False
 
+    @property
+    def reads_tilt(self) -> bool:
+        """Return whether this unit reads the torso inclinometer (/imu): the climb's roll reflex.
+
+        The one rule for it: the node subscribes to /imu, the batch runner passes the tilt, the
+        launcher waits for the subscription and the climb scenario has the simulator publish it.
+        """
+        return self.su_roll_reflex and self.mode == "climb"
+
     def __post_init__(self) -> None:
         if self.mode not in MODES:
             raise ValueError(f"mode must be one of {MODES}, got {self.mode!r}")
