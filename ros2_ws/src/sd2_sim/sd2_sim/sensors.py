@@ -105,8 +105,12 @@ def tilt_of(rot) -> tuple[float, float]:
     roll about the body's x axis (positive: its y axis tips down, the COG goes
     to -y), pitch about y; the torso's in /ground_truth and the inclinometer's.
     """
-    r = np.asarray(rot, dtype=float).reshape(9)
-    return math.atan2(r[7], r[8]), math.asin(float(np.clip(-r[6], -1.0, 1.0)))
+    r = rot if len(rot) == 9 else np.asarray(rot, dtype=float).reshape(9)
+    # in Python floats: np.clip's and np.asarray's wrappers were 8 of its 9 us, every tick of every
+    # episode (the same values: the comparisons keep -0.0 and NaN as np.clip does)
+    s = -float(r[6])
+    s = -1.0 if s < -1.0 else (1.0 if s > 1.0 else s)
+    return math.atan2(float(r[7]), float(r[8])), math.asin(s)
 
 
 class Inclinometer:
@@ -119,10 +123,10 @@ class Inclinometer:
 
     def measure(self, rot, rng: np.random.Generator) -> np.ndarray:
         roll, pitch = tilt_of(rot)
-        out = np.array([roll, pitch])
         if self.noise_std > 0:
-            out += self.noise_std * rng.standard_normal(2)
-        return out
+            z = rng.standard_normal(2)      # one draw of two, as before: the same stream
+            roll, pitch = roll + self.noise_std * float(z[0]), pitch + self.noise_std * float(z[1])
+        return np.array([roll, pitch])
 
 
 def substream(seed, key: int) -> np.random.Generator:
