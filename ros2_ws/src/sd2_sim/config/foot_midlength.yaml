@@ -19,5 +19,6 @@ adaptive_unit:
     static_approach: true
     static_approach_tolerance_xl: 0.25   # foot lengths
     # the variant as measured (session 5, before the roll reflex of session 7): with the reflex its
-    # uniform -3 deg climb ends with a margin ratio of 0.49 at PP0 (>= 0.8 without); not re-measured
+    # uniform -3 deg climb ends with a margin ratio of 0.49 at PP0 (>= 0.8 without); with the reflex
+    # it climbs 34 of 70 cells on -10..+7 deg (29 without) with smaller margins (docs/climb.md)
     su_roll_reflex: false
