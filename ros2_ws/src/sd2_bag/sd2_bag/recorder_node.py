@@ -22,7 +22,7 @@ from typing import Dict, List, Optional
 import rclpy
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType
 from rclpy.exceptions import ParameterUninitializedException
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSProfile,
@@ -30,7 +30,7 @@ from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSPro
 from rclpy.signals import SignalHandlerOptions
 from sd2_common.discovery import local_discovery
 from sd2_bag.mcap_bag import DEFAULT_CHUNK_SIZE, BagWriter, QosProfile, qos_profiles_yaml
-from sd2_common.ros_utils import ParentWatch, executor_choice, serve_matched, spin_until_stopped
+from sd2_common.ros_utils import ParentWatch, executor_choice, make_executor, serve_matched, spin_until_stopped
 
 
 def get_message_class(type_name: str):
@@ -222,11 +222,7 @@ def _main(args: Optional[List[str]] = None) -> int:
     except ValueError as e:
         print(f"[error] {e}", flush=True)
         return 2
-    if choice == "events":
-        from rclpy.experimental import EventsExecutor
-        executor = EventsExecutor()
-    else:
-        executor = SingleThreadedExecutor()
+    executor = make_executor(choice)
     parent = ParentWatch().start()     # SIGTERM to this process when the launcher dies
     try:
         node = RecorderNode()

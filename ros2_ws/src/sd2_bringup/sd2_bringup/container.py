@@ -22,7 +22,7 @@ from typing import Callable, Optional
 from rclpy.node import Node
 from rclpy.utilities import remove_ros_args
 
-from sd2_common.ros_utils import spin_nodes
+from sd2_common.ros_utils import EXECUTORS, spin_nodes
 
 
 def _sim() -> Node:
@@ -53,7 +53,7 @@ def parse(argv: list[str]) -> argparse.Namespace:
     ap = argparse.ArgumentParser(prog="stack_container", description=__doc__.split("\n")[0])
     ap.add_argument("--nodes", default=",".join(FACTORIES),
                     help=f"comma-separated node names to run (default: all of {', '.join(FACTORIES)})")
-    ap.add_argument("--executor", choices=("single", "events"), default="single",
+    ap.add_argument("--executor", choices=EXECUTORS, default="single",
                     help="rclpy SingleThreadedExecutor (default) or rclpy.experimental.EventsExecutor")
     ap.add_argument("--profile", default=None, metavar="PATH",
                     help="run under cProfile and write the stats here at exit (python -m pstats PATH)")

@@ -143,6 +143,16 @@ def executor_choice(args=None, default: str = "single") -> str:
     return choice
 
 
+def make_executor(choice: str):
+    """Return a new executor of one of EXECUTORS (see executor_choice)."""
+    if choice == "events":
+        from rclpy.experimental import EventsExecutor
+        return EventsExecutor()
+    if choice == "single":
+        return SingleThreadedExecutor()
+    raise ValueError(f"executor must be one of {', '.join(EXECUTORS)}, not {choice!r}")
+
+
 def spin_node(factory: Callable[[], Node], args=None) -> int:
     """Run one node: the main() of every node (see spin_nodes), on the executor `--executor` names."""
     try:
@@ -181,11 +191,7 @@ def spin_nodes(factories: Sequence[Callable[[], Node]], args=None, events_execut
     signal.signal(signal.SIGINT, on_signal)
     signal.signal(signal.SIGTERM, on_signal)
     nodes: list[Node] = []
-    if events_executor:
-        from rclpy.experimental import EventsExecutor
-        executor = EventsExecutor()
-    else:
-        executor = SingleThreadedExecutor()
+    executor = make_executor("events" if events_executor else "single")
     rc = 0
     parent = ParentWatch().start()
     try:

@@ -111,9 +111,9 @@ class AdaptiveUnitNode(Node):
             return self.rejections.reject(topics.FOOT_FORCES, e)
         if not self._stamp_ok(topics.FOOT_FORCES, ns):
             return
+        if self.tilt_in and not self.imu_seen:
+            self.warn_no_imu()
         if not self.lockstep:
-            if self.tilt_in and not self.imu_seen:
-                self.warn_no_imu()
             if ns > self.done_ns:
                 self.process(ns, (f, self.latest_tilt), self.latest_state)
             return
@@ -122,8 +122,6 @@ class AdaptiveUnitNode(Node):
                 self.resent += 1      # a re-sent reading: answer it again, the same correction
                 self.pub_c.publish(self.last_correction)
             return
-        if self.tilt_in and not self.imu_seen:
-            self.warn_no_imu()
         if not self.tilt_in:
             self.pair(ns, f, None)
         elif ns in self.tilts:
