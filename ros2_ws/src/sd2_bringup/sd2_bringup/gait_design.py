@@ -81,7 +81,8 @@ class DesignKinematics:
         rf = d.xmat[self._body["left_foot"]].reshape(3, 3)
         r = self.params.contact_radius
         heel = d.geom_xpos[self._sph[1]] - r * rf[:, 2]      # left heel bottom
-        origin = heel - rf @ np.array([0.5 * self.L, 0.0, 0.0])
+        # the design frame's y = 0 is the left ankle's sagittal plane (the toe-heel line unless toe_heel_outward)
+        origin = heel - rf @ np.array([0.5 * self.L, self.params.toe_heel_outward, 0.0])
 
         def to_design(p: np.ndarray) -> np.ndarray:
             return rf.T @ (p - origin)
@@ -159,7 +160,7 @@ class GaitTargets:
 def design_first_half(kin: DesignKinematics, t: GaitTargets = GaitTargets()) -> np.ndarray:
     """PP0..PP3 (4, 8) rad by IK."""
     L = kin.L
-    half_w = 2 * kin.params.hip_half_width
+    half_w = 2 * kin.params.hip_half_width + kin.params.toe_heel_outward   # left ankle plane to right heel
 
     def right_foot_at(p: Pose, heel_x: float) -> np.ndarray:
         rr = p.right_foot_rot
