@@ -81,8 +81,8 @@ class DesignKinematics:
         rf = d.xmat[self._body["left_foot"]].reshape(3, 3)
         r = self.params.contact_radius
         heel = d.geom_xpos[self._sph[1]] - r * rf[:, 2]      # left heel bottom
-        # the design frame's y = 0 is the left ankle's sagittal plane (the toe-heel line unless toe_heel_outward)
-        origin = heel - rf @ np.array([0.5 * self.L, self.params.toe_heel_outward, 0.0])
+        # the design frame's y = 0 is the left ankle's sagittal plane (the toe-heel line unless *_outward)
+        origin = heel - rf @ np.array([0.5 * self.L, self.params.heel_outward, 0.0])
 
         def to_design(p: np.ndarray) -> np.ndarray:
             return rf.T @ (p - origin)
@@ -160,7 +160,7 @@ class GaitTargets:
 def design_first_half(kin: DesignKinematics, t: GaitTargets = GaitTargets()) -> np.ndarray:
     """PP0..PP3 (4, 8) rad by IK."""
     L = kin.L
-    half_w = 2 * kin.params.hip_half_width + kin.params.toe_heel_outward   # left ankle plane to right heel
+    half_w = 2 * kin.params.hip_half_width + kin.params.heel_outward   # left ankle plane to right heel
 
     def right_foot_at(p: Pose, heel_x: float) -> np.ndarray:
         rr = p.right_foot_rot
@@ -371,6 +371,10 @@ FOOT_VARIANTS = {
     # docs/climb.md "The third point on the heel gauge": the default robot and gait, the third point's
     # load read by the heel gauge alone (third_point_toe_share 0); df_bal and the level reference re-measured
     "heelgauge": ({"third_point_toe_share": 0.0}, GaitTargets(), NOTES, foot_file(GAIT_FILE, "heelgauge")),
+    # docs/climb.md "The wide foot": the default robot with its toe-heel lines 20 mm outward of the ankles;
+    # the same design targets (relative to the ankle plane), so the same joint angles, the COG 20 mm
+    # further inside each stance triangle; df_bal and the level reference measured on it
+    "wide": ({"toe_outward": 0.02, "heel_outward": 0.02}, GaitTargets(), NOTES, foot_file(GAIT_FILE, "wide")),
 }
 """foot -> (sim_node overrides, design targets, notes, gait file)."""
 

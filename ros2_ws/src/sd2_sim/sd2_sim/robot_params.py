@@ -75,14 +75,16 @@ class RobotParams:
     edge) reads an unloaded toe, which the sensor unit's touch-down reflex
     answers by turning the toe down (docs/climb.md, "The third point on the
     heel gauge")."""
-    toe_heel_outward: float = 0.0
-    """m, the toe and heel contact points this far outward (away from the other
-    foot) of the ankle's sagittal plane; the plate widens outward with them.
-    0: under the ankle (the default robot), so in single support the COG stands
-    8-13 mm medial of the toe-heel line, which is all the lateral margin there
-    is (docs/climb.md, "The convex edge, traced"). A variant (docs/climb.md,
-    "The wide foot") moves the line outward and keeps the gait: the same joint
-    angles put the COG that much further inside the triangle."""
+    toe_outward: float = 0.0
+    """m, the toe contact point this far outward (away from the other foot) of
+    the ankle's sagittal plane. 0 with heel_outward 0 (the default robot): the
+    toe-heel line under the ankle, so in single support the COG stands 8-13 mm
+    medial of it, which is all the lateral margin there is (docs/climb.md,
+    "The convex edge, traced"). The variants of docs/climb.md "The wide foot"
+    move the line outward and keep the gait: the same joint angles put the COG
+    further inside the triangle. The plate widens outward with the points."""
+    heel_outward: float = 0.0
+    """m, the heel contact point this far outward of the ankle's sagittal plane (see toe_outward)."""
     third_point_raise: float = 0.0001
     """The third sphere sits 0.1 mm above the toe-heel sole plane. Under load
     the stiff contacts sink 0.025 mm at 30 N, 0.07 mm at 87 N, so while the toe-heel lines carry the
@@ -240,7 +242,7 @@ class RobotParams:
             if getattr(self, name) <= 0:
                 raise ValueError(f"RobotParams.{name} must be > 0, got {getattr(self, name)}")
         for name in ("pot_noise_std", "gauge_noise_std", "gauge_resolution", "tilt_noise_std",
-                     "joint_damping", "joint_frictionloss", "third_point_medial", "third_point_raise", "toe_heel_outward",
+                     "joint_damping", "joint_frictionloss", "third_point_medial", "third_point_raise", "toe_outward", "heel_outward",
                      "contact_load_threshold"):
             if getattr(self, name) < 0:
                 raise ValueError(f"RobotParams.{name} must be >= 0, got {getattr(self, name)}")
@@ -330,8 +332,8 @@ def _leg_xml(p: RobotParams, side: str) -> str:
     cz = sole + r                                     # sphere centres
     plate_z = cz + p.foot_thickness / 2 + 0.001       # plate bottom 1 mm above sphere centres
     medial = -s * p.third_point_medial                # toward the other foot
-    out = s * p.toe_heel_outward                      # the toe-heel line, away from the other foot
-    plate_w = p.foot_width + p.toe_heel_outward
+    toe_y, heel_y = s * p.toe_outward, s * p.heel_outward    # away from the other foot
+    plate_w = p.foot_width + max(p.toe_outward, p.heel_outward)
     plate_y = -s * (p.third_point_medial - plate_w / 2 + 0.005)
     plate_len = p.foot_length + 2 * r
     return f"""
@@ -359,8 +361,8 @@ def _leg_xml(p: RobotParams, side: str) -> str:
               <geom name="{side}_sole_plate" class="plate" type="box"
                     size="{plate_len / 2:.6g} {plate_w / 2:.6g} {p.foot_thickness / 2:.6g}"
                     pos="0 {plate_y:.6g} {plate_z + p.foot_thickness / 2:.6g}"/>
-              <geom name="{side}_toe" class="contact" pos="{p.foot_length / 2:.6g} {out:.6g} {cz:.6g}" rgba="0.9 0.2 0.2 1"/>
-              <geom name="{side}_heel" class="contact" pos="{-p.foot_length / 2:.6g} {out:.6g} {cz:.6g}" rgba="0.2 0.2 0.9 1"/>
+              <geom name="{side}_toe" class="contact" pos="{p.foot_length / 2:.6g} {toe_y:.6g} {cz:.6g}" rgba="0.9 0.2 0.2 1"/>
+              <geom name="{side}_heel" class="contact" pos="{-p.foot_length / 2:.6g} {heel_y:.6g} {cz:.6g}" rgba="0.2 0.2 0.9 1"/>
               <geom name="{side}_third" class="contact" pos="{-p.third_point_back * p.foot_length:.6g} {medial:.6g} {cz + p.third_point_raise:.6g}" rgba="0.2 0.8 0.2 1"/>
             </body>
           </body>
