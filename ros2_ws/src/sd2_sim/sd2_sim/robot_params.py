@@ -242,8 +242,8 @@ class RobotParams:
             if getattr(self, name) <= 0:
                 raise ValueError(f"RobotParams.{name} must be > 0, got {getattr(self, name)}")
         for name in ("pot_noise_std", "gauge_noise_std", "gauge_resolution", "tilt_noise_std",
-                     "joint_damping", "joint_frictionloss", "third_point_medial", "third_point_raise", "toe_outward", "heel_outward",
-                     "contact_load_threshold"):
+                     "joint_damping", "joint_frictionloss", "third_point_medial", "third_point_raise",
+                     "toe_outward", "heel_outward", "contact_load_threshold"):
             if getattr(self, name) < 0:
                 raise ValueError(f"RobotParams.{name} must be >= 0, got {getattr(self, name)}")
         if not -1.0 <= self.third_point_toe_share <= 1.0:

@@ -258,6 +258,33 @@ def test_third_point_back_spans_heel_to_toe_and_the_lever_rule_follows_it():
             RobotParams(third_point_toe_share=bad)
 
 
+def test_toe_and_heel_outward_move_the_toe_heel_lines_apart_and_widen_the_stance_margin():
+    """The wide foot (docs/climb.md): toe and heel points outward of each ankle, the plate with them."""
+    import mujoco
+    for bad in ("toe_outward", "heel_outward"):
+        with pytest.raises(ValueError, match=bad):
+            RobotParams(**{bad: -0.001})
+    wide = RobotParams(toe_outward=0.02, heel_outward=0.03)
+    m = mujoco.MjModel.from_xml_string(mjcf(wide))
+    for side, s in (("left", 1.0), ("right", -1.0)):
+        pos = {n: m.geom_pos[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"{side}_{n}")] for n in
+               ("toe", "heel", "third", "sole_plate")}
+        assert pos["toe"][1] == pytest.approx(0.02 * s) and pos["heel"][1] == pytest.approx(0.03 * s)
+        assert pos["third"][1] == pytest.approx(-0.07 * s)              # the third point stays put
+        half_w = m.geom_size[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"{side}_sole_plate")][1]
+        outer = pos["sole_plate"][1] + s * half_w
+        assert s * outer >= 0.03 + wide.contact_radius            # the plate covers the outward points
+    # Standing on level ground in the home posture, feet side by side, COG centred: the support polygon
+    # is the two feet's. Its lateral edges, the toe-heel lines, are 85 mm from the COG (the hip half
+    # width) and move out by 20 mm; then the toe and heel lines, 100 mm (L/2) fore and aft, bound it.
+    margins = []
+    for p in (RobotParams(), RobotParams(toe_outward=0.02, heel_outward=0.02)):
+        s = Simulator(p.noise_free(), seed=0)
+        hold(s, np.zeros(8), 30)
+        margins.append(s.ground_truth().support_margin)
+    assert margins == pytest.approx([0.085, 0.100], abs=0.001)
+
+
 def _numpy_segment_distance(p, a, b):
     """Return the numpy form of what sd2_sim.simulator._segment_distance computes in Python floats."""
     ab = b - a
