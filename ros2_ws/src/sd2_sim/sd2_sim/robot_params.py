@@ -332,7 +332,7 @@ def _leg_xml(p: RobotParams, side: str) -> str:
     cz = sole + r                                     # sphere centres
     plate_z = cz + p.foot_thickness / 2 + 0.001       # plate bottom 1 mm above sphere centres
     medial = -s * p.third_point_medial                # toward the other foot
-    toe_y, heel_y = s * p.toe_outward, s * p.heel_outward    # away from the other foot
+    toe_y, heel_y = s * p.toe_outward + 0.0, s * p.heel_outward + 0.0    # away from the other foot (+ 0.0: no "-0")
     plate_w = p.foot_width + max(p.toe_outward, p.heel_outward)
     plate_y = -s * (p.third_point_medial - plate_w / 2 + 0.005)
     plate_len = p.foot_length + 2 * r

@@ -285,6 +285,12 @@ def test_toe_and_heel_outward_move_the_toe_heel_lines_apart_and_widen_the_stance
     assert margins == pytest.approx([0.085, 0.100], abs=0.001)
 
 
+# numpy's dot and norm of short vectors take SIMD paths that depend on the CPU (with AVX-512 they differ
+# from a Python float sum in the last bit), so the numpy forms are the references to this many metres;
+# what the code computes two ways in Python floats is compared bit for bit.
+NUMPY_ULPS_M = 1e-15
+
+
 def _numpy_segment_distance(p, a, b):
     """Return the numpy form of what sd2_sim.simulator._segment_distance computes in Python floats."""
     ab = b - a
@@ -292,7 +298,7 @@ def _numpy_segment_distance(p, a, b):
     return float(np.linalg.norm(p - (a + t * ab)))
 
 
-def test_support_margin_in_floats_is_the_numpy_formula_bit_for_bit():
+def test_support_margin_in_floats_is_the_numpy_formula():
     from sd2_sim.simulator import _convex_hull, support_margin
     rng = np.random.default_rng(3)
     for k in range(3000):
@@ -309,7 +315,7 @@ def test_support_margin_in_floats_is_the_numpy_formula_bit_for_bit():
             e = [(hull[(i + 1) % n], hull[i]) for i in range(n)]
             inside = all((b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]) >= 0 for b, a in e)
             want = min(d) if inside else -min(d)
-        assert support_margin(hull, p) == want, k
+        assert support_margin(hull, p) == pytest.approx(want, rel=0, abs=NUMPY_ULPS_M), k
     square = np.array([[0.0, 0.0], [0.1, 0.0], [0.1, 0.1], [0.0, 0.1]])
     assert support_margin(square, np.array([0.05, 0.02])) == pytest.approx(0.02)
     assert support_margin(square, np.array([0.15, 0.05])) == pytest.approx(-0.05)
@@ -317,7 +323,7 @@ def test_support_margin_in_floats_is_the_numpy_formula_bit_for_bit():
 
 @pytest.mark.parametrize("ground", [Terrain.level(), Terrain.slope(-7.0), Terrain.course(12.0, 0.3),
                                     Terrain.course(-10.0, 0.3)])
-def test_contact_geometry_in_floats_is_the_terrain_methods_bit_for_bit(ground):
+def test_contact_geometry_in_floats_is_the_terrain_methods(ground):
     # Terrain.height_above / project_normal / surface_point and Simulator._sphere_bottoms work in Python
     # floats for speed (ground truth every tick); they must give exactly the numpy forms on the piece's
     # frame, also across an edge.
@@ -331,12 +337,15 @@ def test_contact_geometry_in_floats_is_the_terrain_methods_bit_for_bit(ground):
         for i, c in enumerate(s.data.geom_xpos[s._sphere]):
             origin, _, normal, _ = ground.frame_at_x(float(c[0]))
             b = c - r * normal
-            assert bottoms[i].tobytes() == b.tobytes()
-            assert clear[i] == float(np.dot(c - origin, normal)) - r == ground.height_above(c) - r
+            np.testing.assert_allclose(bottoms[i], b, rtol=0, atol=NUMPY_ULPS_M)
+            assert clear[i] == ground.height_above(c) - r
+            assert clear[i] == pytest.approx(float(np.dot(c - origin, normal)) - r, rel=0, abs=NUMPY_ULPS_M)
             origin, along_v, _, s0 = ground.frame_at_x(float(b[0]))
-            assert tuple(along[i]) == (s0 + float(np.dot(b - origin, along_v)), float(b[1])) \
-                == ground.project_normal(b)
+            assert tuple(along[i]) == ground.project_normal(b)
+            assert tuple(along[i]) == pytest.approx((s0 + float(np.dot(b - origin, along_v)), float(b[1])),
+                                                    rel=0, abs=NUMPY_ULPS_M)
             sp, y = float(along[i][0]), float(along[i][1])
             origin, along_v, _, s0 = ground.frame_at_x(ground.x_of_along(sp))
-            assert ground.surface_point(sp, y).tobytes() == \
-                (origin + (sp - s0) * along_v + np.array([0.0, y, 0.0])).tobytes()
+            np.testing.assert_allclose(ground.surface_point(sp, y),
+                                       origin + (sp - s0) * along_v + np.array([0.0, y, 0.0]),
+                                       rtol=0, atol=NUMPY_ULPS_M)
