@@ -371,10 +371,10 @@ FOOT_VARIANTS = {
     # docs/climb.md "The third point on the heel gauge": the default robot and gait, the third point's
     # load read by the heel gauge alone (third_point_toe_share 0); df_bal and the level reference re-measured
     "heelgauge": ({"third_point_toe_share": 0.0}, GaitTargets(), NOTES, foot_file(GAIT_FILE, "heelgauge")),
-    # docs/climb.md "The wide foot": the default robot with its toe-heel lines 20 mm outward of the ankles;
-    # the same design targets (relative to the ankle plane), so the same joint angles, the COG 20 mm
+    # docs/climb.md "The wide foot": the default robot with its toe-heel lines 10 mm outward of the ankles;
+    # the same design targets (relative to the ankle plane), so the same joint angles, the COG 10 mm
     # further inside each stance triangle; df_bal and the level reference measured on it
-    "wide": ({"toe_outward": 0.02, "heel_outward": 0.02}, GaitTargets(), NOTES, foot_file(GAIT_FILE, "wide")),
+    "wide": ({"toe_outward": 0.01, "heel_outward": 0.01}, GaitTargets(), NOTES, foot_file(GAIT_FILE, "wide")),
 }
 """foot -> (sim_node overrides, design targets, notes, gait file)."""
 
