@@ -375,6 +375,8 @@ FOOT_VARIANTS = {
     # the same design targets (relative to the ankle plane), so the same joint angles, the COG 10 mm
     # further inside each stance triangle; df_bal and the level reference measured on it
     "wide": ({"toe_outward": 0.01, "heel_outward": 0.01}, GaitTargets(), NOTES, foot_file(GAIT_FILE, "wide")),
+    # the same at 20 mm: more climbs uphill, but its level gait alone falls on +7 deg before PP2
+    "wide20": ({"toe_outward": 0.02, "heel_outward": 0.02}, GaitTargets(), NOTES, foot_file(GAIT_FILE, "wide20")),
 }
 """foot -> (sim_node overrides, design targets, notes, gait file)."""
 
