@@ -36,8 +36,8 @@ def test_the_overlay_loads_the_default_pps_with_the_wide_foots_own_reference():
     foot20, _, _, path20 = dg.FOOT_VARIANTS["wide20"]
     assert over20["sim_node"]["ros__parameters"] == foot20 == {"toe_outward": 0.02, "heel_outward": 0.02}
     assert ROOT / over20["gait_memory"]["ros__parameters"]["gait_file"] == path20
-    np.testing.assert_allclose(load_gait(str(path20)).pps, load_gait("").pps, atol=1e-6)
     wide, default = load_gait(str(GAIT)), load_gait("")
+    np.testing.assert_allclose(load_gait(str(path20)).pps, default.pps, atol=1e-6)
     np.testing.assert_allclose(dg.foot_gait("wide").pps, wide.pps, atol=1e-9)
     np.testing.assert_allclose(wide.pps, default.pps, atol=1e-6)      # the design frame is the ankle plane
     # the single-support PPs (1, 2, 5, 6) stand 65-98 % further inside the stance triangle on level ground

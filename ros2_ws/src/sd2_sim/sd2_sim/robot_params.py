@@ -78,9 +78,9 @@ class RobotParams:
     toe_outward: float = 0.0
     """m, the toe contact point this far outward (away from the other foot) of
     the ankle's sagittal plane. 0 with heel_outward 0 (the default robot): the
-    toe-heel line under the ankle, so in single support the COG stands 8-13 mm
-    medial of it, which is all the lateral margin there is (docs/climb.md,
-    "The convex edge, traced"). The variants of docs/climb.md "The wide foot"
+    toe-heel line under the ankle, so in single support the COG stands 10.6-15.3
+    mm medial of it (PP2, PP1 of the level walk), all the lateral margin there
+    is (docs/climb.md, "The convex edge, traced"). The variants of docs/climb.md "The wide foot"
     move the line outward and keep the gait: the same joint angles put the COG
     further inside the triangle. The plate widens outward with the points."""
     heel_outward: float = 0.0

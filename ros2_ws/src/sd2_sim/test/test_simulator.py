@@ -325,8 +325,8 @@ def test_support_margin_in_floats_is_the_numpy_formula():
                                     Terrain.course(-10.0, 0.3)])
 def test_contact_geometry_in_floats_is_the_terrain_methods(ground):
     # Terrain.height_above / project_normal / surface_point and Simulator._sphere_bottoms work in Python
-    # floats for speed (ground truth every tick); they must give exactly the numpy forms on the piece's
-    # frame, also across an edge.
+    # floats for speed (ground truth every tick); they must give the numpy forms on the piece's frame
+    # (to NUMPY_ULPS_M) and agree with each other exactly, also across an edge.
     s = Simulator(RobotParams().noise_free())
     s.reset(ground)
     rng = np.random.default_rng(5)
