@@ -92,6 +92,18 @@ def test_stamps():
     checks.check_node_stamp(0, 100 * s, True, -1)
     assert reason(checks.check_node_stamp, last + tick, 111 * s, False, last) == "future_stamp"
     assert reason(checks.check_node_stamp, 0, 100 * s, False, -1) == "stale_stamp"
+    # the clock as a function: read only where the answer depends on it, the same answers
+    reads = []
+
+    def clock(now):
+        return lambda: reads.append(now) or now
+    checks.check_node_stamp(last + tick, clock(111 * s), True, last)
+    checks.check_node_stamp(last + s, clock(0), True, last)         # 1 s past the last tick: no clock needed
+    assert reads == []
+    assert reason(checks.check_node_stamp, last + 1000 * s, clock(111 * s), True, last) == "future_stamp"
+    checks.check_node_stamp(last + 2 * s, clock(last + 2 * s), True, last)   # the clock explains it
+    assert reason(checks.check_node_stamp, last + tick, clock(111 * s), False, last) == "future_stamp"
+    assert reads == [111 * s, last + 2 * s, 111 * s]
 
 
 def test_counter_adds_up():

@@ -101,13 +101,21 @@ def check_stamp(ns: int, now_ns: Optional[int], max_age_s: Optional[float] = STA
 _JOINT_LIST = list(JOINT_NAMES)
 
 
-def check_node_stamp(ns: int, now_ns: Optional[int], lockstep: bool, done_ns: int) -> None:
+def check_node_stamp(ns: int, now_ns, lockstep: bool, done_ns: int) -> None:
     """Check a message stamp as a lockstep or paced node does (its clock's now, its last tick answered).
 
     Lockstep: no age limit (a re-send is legitimate) and "ahead" judged from the
     later of the clock and the last tick answered; paced: STAMP_MAX_AGE_S
-    against the clock.
+    against the clock. `now_ns`: the clock's now (int or None), or a function
+    that returns it, called only where the answer depends on it: in lockstep a
+    stamp at most STAMP_AHEAD_S past the last tick answered passes whatever the
+    clock says (the later of the two is at least that tick), so the node's
+    clock is not read for every message of every tick.
     """
+    if lockstep and done_ns is not None and ns <= done_ns + int(STAMP_AHEAD_S * 1e9):
+        return
+    if callable(now_ns):
+        now_ns = now_ns()
     check_stamp(ns, now_ns, None if lockstep else STAMP_MAX_AGE_S, last_ns=done_ns if lockstep else None)
 
 
@@ -138,6 +146,10 @@ def joint_vector(names: Sequence[str], values: Sequence[float], what: str,
 
 def _limits(limit) -> list[float]:
     """Return a joint limit (one value or one per joint) as N_JOINTS Python floats."""
+    if type(limit) is list and len(limit) == N_JOINTS and all(type(x) is float for x in limit):
+        return limit        # joint_positions' cached limits: already that (np.broadcast_to cost 3 % of a tick)
+    if type(limit) is float:
+        return [limit] * N_JOINTS
     return np.broadcast_to(np.asarray(limit, dtype=float), (N_JOINTS,)).tolist()
 
 

@@ -169,6 +169,32 @@ def spin_until_stopped(executor, stop: dict) -> None:
         executor.spin_once(timeout_sec=0.1)
 
 
+def share_sim_clock(nodes: Sequence[Node]) -> int:
+    """Drive the clocks of a composition's use_sim_time nodes from one /clock subscription; return how many were dropped.
+
+    Each rclpy node's TimeSource subscribes to /clock on its own: in one process that is one
+    delivery, one Clock message built in Python and one callback per node per tick, for the
+    same time. The first node whose TimeSource is on sim time keeps its subscription; the
+    others' clocks are attached to that TimeSource and their own subscriptions destroyed. Their
+    clocks read the same /clock stamps (set by one callback instead of several), their
+    use_sim_time parameter stays as given, and setting it false still puts that node's clock
+    back on the system time (its own TimeSource keeps the clock and its parameter callback).
+    """
+    shared = None
+    dropped = 0
+    for node in nodes:
+        ts = getattr(node, "_time_source", None)      # rclpy.node.Node's TimeSource (no public accessor)
+        if ts is None or not ts.ros_time_is_active or ts._clock_sub is None:
+            continue
+        if shared is None:
+            shared = ts
+            continue
+        ts.detach_node()                  # destroys this node's /clock subscription
+        shared.attach_clock(node.get_clock())
+        dropped += 1
+    return dropped
+
+
 def spin_nodes(factories: Sequence[Callable[[], Node]], args=None, events_executor: bool = False) -> int:
     """Run nodes in this process on one executor until Ctrl-C (SIGINT) or SIGTERM.
 
@@ -199,6 +225,7 @@ def spin_nodes(factories: Sequence[Callable[[], Node]], args=None, events_execut
             nodes.append(factory())
             serve_matched(nodes[-1])
             executor.add_node(nodes[-1])
+        share_sim_clock(nodes)
         spin_until_stopped(executor, stop)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass

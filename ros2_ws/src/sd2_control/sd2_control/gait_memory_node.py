@@ -69,7 +69,7 @@ class GaitMemoryNode(Node):
         ns = stamp_ns(msg.header.stamp)
         try:
             checks.joint_positions(msg.name, msg.position, topics.JOINT_STATES)
-            checks.check_node_stamp(ns, self.rejections.now_ns(), self.lockstep, self.done_ns)
+            checks.check_node_stamp(ns, self.rejections.now_ns, self.lockstep, self.done_ns)
         except checks.Rejected as e:
             return self.rejections.reject(topics.JOINT_STATES, e)
         if ns <= self.done_ns:
@@ -103,7 +103,7 @@ class GaitMemoryNode(Node):
         ns = stamp_ns(msg.header.stamp)
         try:
             c = correction_delta(msg)
-            checks.check_node_stamp(ns, self.rejections.now_ns(), self.lockstep, self.done_ns)
+            checks.check_node_stamp(ns, self.rejections.now_ns, self.lockstep, self.done_ns)
         except checks.Rejected as e:
             return self.rejections.reject(topics.PP_CORRECTIONS, e)
         if not self.lockstep:

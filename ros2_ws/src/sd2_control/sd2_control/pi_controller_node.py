@@ -70,7 +70,7 @@ class PIControllerNode(Node):
         ns = stamp_ns(msg.header.stamp)
         try:
             q = checks.joint_positions(msg.name, msg.position, topic, measured=measured)
-            checks.check_node_stamp(ns, self.rejections.now_ns(), self.lockstep, self.done_ns)
+            checks.check_node_stamp(ns, self.rejections.now_ns, self.lockstep, self.done_ns)
         except checks.Rejected as e:
             self.rejections.reject(topic, e)
             return None

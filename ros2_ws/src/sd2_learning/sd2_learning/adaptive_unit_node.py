@@ -83,7 +83,7 @@ class AdaptiveUnitNode(Node):
 
     def _stamp_ok(self, topic: str, ns: int) -> bool:
         try:
-            checks.check_node_stamp(ns, self.rejections.now_ns(), self.lockstep, self.done_ns)
+            checks.check_node_stamp(ns, self.rejections.now_ns, self.lockstep, self.done_ns)
             return True
         except checks.Rejected as e:
             self.rejections.reject(topic, e)
