@@ -55,8 +55,8 @@ class SensorPair:
 
     One noise draw of 8 + 4 values from the generator is the same stream as the two
     draws (numpy's normal(0, s) is 0.0 + s * standard_normal, value by value), and the
-    sums, divisions and roundings are the same float64 operations, on one array of 12
-    instead of two (a dozen fewer numpy calls per tick). Where either sensor has no
+    sums, divisions and roundings are the same float64 operations, per value in Python
+    floats instead of on two arrays (two dozen fewer numpy calls per tick). Where either sensor has no
     noise or no quantisation the two measure() calls run as they are.
     """
 
@@ -68,6 +68,7 @@ class SensorPair:
         self._std = np.array([pots.noise_std] * n + [gauges.noise_std] * 4)
         self._res = np.array([pots.resolution] * n + [gauges.resolution] * 4)
         self._bias = gauges.bias.tolist()
+        self._std_l, self._res_l = self._std.tolist(), self._res.tolist()
 
     def measure(self, q: np.ndarray, forces: list, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
         """Return (pot readings, gauge readings) of true joint angles q (n,) and gauge loads `forces` (4 floats)."""
@@ -76,22 +77,25 @@ class SensorPair:
         q = np.asarray(q, float)
         if q.shape != (self._n,) or len(forces) != 4:
             raise ValueError(f"expected {self._n} joint angles and 4 gauge forces, got {q.shape} and {len(forces)}")
+        # Per value in Python floats, the same float64 operations in the same order as the
+        # arrays' (noise = 0.0 + std * z, truth + noise, / resolution, rint, * resolution; x * y
+        # and 0.0 + y as y * x and y + 0.0: IEEE addition and multiplication commute, signed
+        # zeros too): a dozen numpy calls on 12 values were 4 % of a batch tick.
+        z = rng.standard_normal(self._n + 4).tolist()
+        truth = q.tolist()
+        truth += [f + b for f, b in zip(forces, self._bias)]   # f + bias per gauge, as the array's
+        out = []
+        for x, zk, sd, r in zip(truth, z, self._std_l, self._res_l):
+            v = (x + (zk * sd + 0.0)) / r
+            try:
+                k = float(round(v))       # round half to even, as np.rint
+            except (OverflowError, ValueError):
+                k = v                     # inf or nan: np.rint passes it through
+            if k == 0.0:
+                k = math.copysign(0.0, v)     # np.rint keeps the sign of a zero result
+            out.append(k * r)
         n = self._n
-        # In place, the same float64 operations in the same order: noise = 0.0 + std * z (x * y and
-        # 0.0 + y as y * x and y + 0.0: IEEE addition and multiplication commute, signed zeros too),
-        # then (truth + noise) / resolution, rounded (rint), times resolution.
-        noise = rng.standard_normal(n + 4)
-        noise *= self._std
-        noise += 0.0
-        x = np.empty(n + 4)
-        x[:n] = q
-        # f + bias per gauge (Python floats: the same float64 sums as the array's f + self.bias)
-        x[n:] = [f + b for f, b in zip(forces, self._bias)]
-        x += noise
-        x /= self._res
-        np.rint(x, out=x)
-        x *= self._res
-        return x[:n], x[n:]
+        return np.array(out[:n]), np.array(out[n:])
 
 
 def _quantise_each(x: np.ndarray, resolution: np.ndarray) -> np.ndarray:

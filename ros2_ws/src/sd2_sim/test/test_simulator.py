@@ -221,11 +221,12 @@ def test_render_returns_image(sim):
     assert img.shape == (48, 64, 3) and img.dtype == np.uint8 and img.std() > 5
 
 
-@pytest.mark.parametrize("pot_std,gauge_res", [(0.0005, 0.05), (0.0, 0.05), (0.0005, 0.0)])
-def test_sensor_pair_reads_as_the_two_sensors_do_bit_for_bit(pot_std, gauge_res):
-    """Read with SensorPair (one draw, one array) as Potentiometers.measure then StrainGauges.measure do."""
+@pytest.mark.parametrize("pot_std,gauge_std,gauge_res", [(0.0005, 0.4, 0.05), (0.0, 0.4, 0.05), (0.0005, 0.4, 0.0),
+                                                           (1e-300, 1e-300, 0.05)])    # noise below the halves
+def test_sensor_pair_reads_as_the_two_sensors_do_bit_for_bit(pot_std, gauge_std, gauge_res):
+    """Read with SensorPair (one draw, per value in floats) as Potentiometers.measure then StrainGauges.measure do."""
     from sd2_sim.sensors import Potentiometers, SensorPair, StrainGauges
-    pots, gauges = Potentiometers(pot_std, 0.0012783), StrainGauges((0.3, -0.2, 0.1, 0.0), 0.4, gauge_res)
+    pots, gauges = Potentiometers(pot_std, 0.0012783), StrainGauges((0.3, -0.2, 0.1, 0.0), gauge_std, gauge_res)
     pair = SensorPair(pots, gauges)
     r1, r2 = np.random.Generator(np.random.PCG64(11)), np.random.Generator(np.random.PCG64(11))
     src = np.random.default_rng(2)
@@ -235,6 +236,16 @@ def test_sensor_pair_reads_as_the_two_sensors_do_bit_for_bit(pot_std, gauge_res)
         a = pair.measure(q, f, r1)
         b = (pots.measure(q, r2), gauges.measure(np.array(f), r2))
         assert a[0].tobytes() == b[0].tobytes() and a[1].tobytes() == b[1].tobytes(), k
+    # halves (round half to even), signed zeros, huge and non-finite truths: as the arrays round them
+    for k in range(400):
+        q = (src.integers(-4, 5, 8) + 0.5 * (k % 2)) * 0.0012783 * (1 - 2 * (k % 3 == 0))
+        f = (src.integers(-3, 4, 4) * 0.5 * max(gauge_res, 1.0)).tolist()
+        if k % 50 == 7:
+            q[k % 8] = [np.inf, -np.inf, np.nan, 1e300][k % 4]
+            f[k % 4] = [-0.0, np.nan, 1e300, -np.inf][k % 4]
+        a = pair.measure(q, f, r1)
+        b = (pots.measure(q, r2), gauges.measure(np.array(f), r2))
+        assert a[0].tobytes() == b[0].tobytes() and a[1].tobytes() == b[1].tobytes(), (k, a, b)
 
 
 def test_third_point_back_spans_heel_to_toe_and_the_lever_rule_follows_it():
