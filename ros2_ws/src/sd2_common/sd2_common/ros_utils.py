@@ -170,7 +170,7 @@ def spin_until_stopped(executor, stop: dict) -> None:
 
 
 def share_sim_clock(nodes: Sequence[Node]) -> int:
-    """Drive the clocks of a composition's use_sim_time nodes from one /clock subscription; return how many were dropped.
+    """Drive a composition's use_sim_time clocks from one /clock subscription; return how many were dropped.
 
     Each rclpy node's TimeSource subscribes to /clock on its own: in one process that is one
     delivery, one Clock message built in Python and one callback per node per tick, for the

@@ -221,8 +221,9 @@ def test_render_returns_image(sim):
     assert img.shape == (48, 64, 3) and img.dtype == np.uint8 and img.std() > 5
 
 
-@pytest.mark.parametrize("pot_std,gauge_std,gauge_res", [(0.0005, 0.4, 0.05), (0.0, 0.4, 0.05), (0.0005, 0.4, 0.0),
-                                                           (1e-300, 1e-300, 0.05)])    # noise below the halves
+@pytest.mark.parametrize("pot_std,gauge_std,gauge_res", [
+    (0.0005, 0.4, 0.05), (0.0, 0.4, 0.05), (0.0005, 0.4, 0.0),
+    (1e-300, 1e-300, 0.05)])    # noise below the halves
 def test_sensor_pair_reads_as_the_two_sensors_do_bit_for_bit(pot_std, gauge_std, gauge_res):
     """Read with SensorPair (one draw, per value in floats) as Potentiometers.measure then StrainGauges.measure do."""
     from sd2_sim.sensors import Potentiometers, SensorPair, StrainGauges
