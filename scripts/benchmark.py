@@ -8,12 +8,13 @@ Figures (keys of --json):
   raw_physics_steps_per_s      mj_step(nstep=28) of the robot standing on 3 deg, per CPU second
   batch_ticks_per_s            sd2_bringup.batch.run_episode of a level walk (sensors, PI, gait, monitor),
                                28 ms ticks per CPU second, after one warm-up episode (caches, imports)
-  batch_to_raw_physics_ratio   batch_ticks_per_s * 28 / raw_physics_steps_per_s (the issue's figure;
-                               the standing robot's physics is a few % cheaper than the walk's)
+  batch_to_raw_physics_ratio   batch ticks per CPU second * 28 / raw physics steps per CPU second (the
+                               issue's figure), each batch sample against the mean of the raw samples
+                               just before and after it, median over the samples
   raw_walk_physics_steps_per_s mj_step(nstep=28) replaying the batch walk's own commands from its
                                first state: the physics the batch runner runs, alone
-  batch_to_walk_physics_ratio  batch_ticks_per_s * 28 / raw_walk_physics_steps_per_s: the share of
-                               the batch runner's time that is physics
+  batch_to_walk_physics_ratio  the same against raw_walk_physics: the share of the batch runner's
+                               time that is physics
   graph_lockstep_rtf_running   run_stack.py level-walk (lockstep, no bag): sim time / wall time of the
                                running graph, first tick to stop (summary.json episodes[0])
   graph_lockstep_rtf_recording the same with the MCAP recorder on
@@ -119,10 +120,16 @@ def physics_vs_batch(repeats: int, steps: int) -> dict:
     walks.append(walk_physics(walk))
     raw, batch, wph = float(np.median(raws)), float(np.median(batches)), float(np.median(walks))
     n = RobotParams().substeps
+    # The ratios pair each batch sample with the physics samples just before and after it (their mean)
+    # and take the median over the pairs: a shared machine's speed drifts by tens of % within a minute
+    # (docs/benchmarks.md, session 10), and a ratio of medians taken at different moments carries that drift.
+    to_raw = [b * n / ((raws[k] + raws[k + 1]) / 2) for k, b in enumerate(batches)]
+    to_walk = [b * n / ((walks[k] + walks[k + 1]) / 2) for k, b in enumerate(batches)]
     return {"raw_physics_steps_per_s": raw, "batch_ticks_per_s": batch,
-            "batch_to_raw_physics_ratio": batch * n / raw,
-            "raw_walk_physics_steps_per_s": wph, "batch_to_walk_physics_ratio": batch * n / wph,
-            "raw_physics_samples": raws, "raw_walk_physics_samples": walks, "batch_samples": batches}
+            "batch_to_raw_physics_ratio": float(np.median(to_raw)),
+            "raw_walk_physics_steps_per_s": wph, "batch_to_walk_physics_ratio": float(np.median(to_walk)),
+            "raw_physics_samples": raws, "raw_walk_physics_samples": walks, "batch_samples": batches,
+            "batch_to_raw_physics_ratio_samples": to_raw, "batch_to_walk_physics_ratio_samples": to_walk}
 
 
 def graph_walk(steps: int, record: bool, workdir: Path, extra: tuple = ()) -> dict:
@@ -240,7 +247,7 @@ def main(argv=None) -> int:
     if not os.environ.get("AMENT_PREFIX_PATH"):
         ap.error("the ROS environment is not set: run `source scripts/env.sh` first")
     r: dict = {"quick": a.quick, "load_before": load()}
-    r.update(physics_vs_batch(repeats=3 if a.quick else 7, steps=1))
+    r.update(physics_vs_batch(repeats=5 if a.quick else 9, steps=1))
     print(f"raw physics {r['raw_physics_steps_per_s']:,.0f} steps/CPU-s, batch {r['batch_ticks_per_s']:,.0f} "
           f"ticks/CPU-s: ratio {r['batch_to_raw_physics_ratio']:.3f}; the walk's own physics "
           f"{r['raw_walk_physics_steps_per_s']:,.0f} steps/CPU-s: ratio {r['batch_to_walk_physics_ratio']:.3f}",
