@@ -465,16 +465,23 @@ class Stack:
     def _watch(self, ep: Episode) -> str:
         m = self.monitor
         t_ep0 = m.sim_time
+        next_look = 0.0
         while True:
-            self.executor.spin_once(timeout_sec=0.05)
-            self._check_children()
-            elapsed = time.monotonic() - self.wall0
-            rtf = (m.sim_time / elapsed) if elapsed > 0 else 0.0
+            self.executor.spin_once(timeout_sec=0.05)     # one message (EventsExecutor), several per tick
+            now = time.monotonic()
+            elapsed = now - self.wall0
             au = self.node.au_last
-            train = (f"train {au.training_step} df {au.df:+.1f} N (bal {au.df_bal:+.1f})" if au is not None
-                     else f"df {self.node.df:+.1f} N")
-            self.progress.show(f"[{ep.label or 'run'}] t={m.sim_time:7.2f} s  rtf {rtf:5.2f}  "
-                               f"step {m.steps_completed}  {train}")
+            if now >= next_look:
+                # The node processes' liveness (a waitpid each) and the progress line ten times a second,
+                # not after every message: they were 8 % of this process's CPU, which shares the 2 cores
+                # with the lockstep chain. The stop conditions below are still looked at per message.
+                next_look = now + 0.1
+                self._check_children()
+                rtf = (m.sim_time / elapsed) if elapsed > 0 else 0.0
+                train = (f"train {au.training_step} df {au.df:+.1f} N (bal {au.df_bal:+.1f})" if au is not None
+                         else f"df {self.node.df:+.1f} N")
+                self.progress.show(f"[{ep.label or 'run'}] t={m.sim_time:7.2f} s  rtf {rtf:5.2f}  "
+                                   f"step {m.steps_completed}  {train}")
             if self.node.fell or m.fell:
                 if not m.fell:     # seen in /ground_truth before the forces of that tick
                     m.fell, m.fall_reason = True, self.node.fall_reason
