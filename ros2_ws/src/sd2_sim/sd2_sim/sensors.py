@@ -65,10 +65,9 @@ class SensorPair:
         n = pots.n
         self.fused = min(pots.noise_std, gauges.noise_std, pots.resolution, gauges.resolution) > 0
         self._n = n
-        self._std = np.array([pots.noise_std] * n + [gauges.noise_std] * 4)
-        self._res = np.array([pots.resolution] * n + [gauges.resolution] * 4)
+        self._std_l = [pots.noise_std] * n + [gauges.noise_std] * 4      # per value, Python floats
+        self._res_l = [pots.resolution] * n + [gauges.resolution] * 4
         self._bias = gauges.bias.tolist()
-        self._std_l, self._res_l = self._std.tolist(), self._res.tolist()
 
     def measure(self, q: np.ndarray, forces: list, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
         """Return (pot readings, gauge readings) of true joint angles q (n,) and gauge loads `forces` (4 floats)."""
