@@ -15,14 +15,17 @@ Figures (keys of --json):
                                first state: the physics the batch runner runs, alone
   batch_to_walk_physics_ratio  the same against raw_walk_physics: the share of the batch runner's
                                time that is physics
-  graph_lockstep_rtf_running   run_stack.py level-walk (lockstep, no bag): sim time / wall time of the
-                               running graph, first tick to stop (summary.json episodes[0])
+  graph_lockstep_rtf_running   run_stack.py level-walk --compose events (lockstep, no bag): sim time /
+                               wall time of the running graph, first tick to stop (summary.json
+                               episodes[0]). The graph in its fast layout (graph_layout): the four nodes
+                               in one stack_container process on rclpy's EventsExecutor, the option the
+                               speed issue asks to keep beside a process per node
   graph_lockstep_rtf_recording the same with the MCAP recorder on
   graph_lockstep_rtf_walk_recording  a whole one-step walk with recording, start-up and stop included
                                (summary.json real_time_factor)
   graph_startup_s              node processes started -> graph connected and first tick (recording run)
-  composed_*                   the same three graph figures and start-up with run_stack --compose events
-                               (the four nodes in one stack_container process, rclpy EventsExecutor)
+  per_node_*                   the same four figures in run_stack's default layout, a process per node
+                               (what `ros2 run` of each node gives)
   sweep_speedup_jobs2          wall time of a 4-cell sweep (slope-walk, 1 step) with --jobs 1 / --jobs 2
 
 Raw physics and the batch runner are timed in CPU seconds of this process
@@ -184,14 +187,15 @@ def section(r: dict, quick: bool) -> str:
          f"{r['raw_walk_physics_steps_per_s']:,.0f} steps/CPU-s", f"{r['raw_walk_physics_steps_per_s'] * 1e-3:.1f}"),
         ("batch runner: run_episode, level walk", f"{r['batch_ticks_per_s']:,.0f} ticks/CPU-s",
          f"{r['batch_ticks_per_s'] * 0.028:.1f}"),
-        ("graph, lockstep, running, no bag", "", f"{r['graph_lockstep_rtf_running']:.2f}"),
-        ("graph, lockstep, running, recording MCAP", "", f"{r['graph_lockstep_rtf_recording']:.2f}"),
-        ("graph, lockstep, one-step walk incl. start-up and stop, recording", "",
+        ("graph, lockstep, composed (`--compose events`), running, no bag", "",
+         f"{r['graph_lockstep_rtf_running']:.2f}"),
+        ("graph, composed, running, recording MCAP", "", f"{r['graph_lockstep_rtf_recording']:.2f}"),
+        ("graph, composed, one-step walk incl. start-up and stop, recording", "",
          f"{r['graph_lockstep_rtf_walk_recording']:.2f}"),
-        ("composed graph (`--compose events`), running, no bag", "", f"{r['composed_lockstep_rtf_running']:.2f}"),
-        ("composed graph, running, recording MCAP", "", f"{r['composed_lockstep_rtf_recording']:.2f}"),
-        ("composed graph, one-step walk incl. start-up and stop, recording", "",
-         f"{r['composed_lockstep_rtf_walk_recording']:.2f}"),
+        ("graph, a process per node (default), running, no bag", "", f"{r['per_node_lockstep_rtf_running']:.2f}"),
+        ("graph, a process per node, running, recording MCAP", "", f"{r['per_node_lockstep_rtf_recording']:.2f}"),
+        ("graph, a process per node, one-step walk incl. start-up and stop, recording", "",
+         f"{r['per_node_lockstep_rtf_walk_recording']:.2f}"),
     ]
     return "\n".join([
         BEGIN, "## All figures from one run: scripts/benchmark.py", "",
@@ -208,8 +212,8 @@ def section(r: dict, quick: bool) -> str:
         f"**{r['batch_to_walk_physics_ratio']:.3f}** (samples: "
         f"{', '.join(f'{x:,.0f}' for x in r['raw_walk_physics_samples'])})",
         f"- graph start-up (node processes started to the first tick, recording): "
-        f"**{r['graph_startup_s']:.2f} s** (a process per node), **{r['composed_startup_s']:.2f} s** (composed); "
-        f"stop {r['graph_stop_s']:.2f} s",
+        f"**{r['graph_startup_s']:.2f} s** (composed), **{r['per_node_startup_s']:.2f} s** (a process per node); "
+        f"stop {r['graph_stop_s']:.2f} s / {r['per_node_stop_s']:.2f} s",
         f"- sweep of {r['sweep_cells']} one-step walks: {r['sweep_wall_jobs1_s']:.1f} s with --jobs 1, "
         f"{r['sweep_wall_jobs2_s']:.1f} s with --jobs 2: speed-up **{r['sweep_speedup_jobs2']:.2f}**",
         "", "![benchmark](figures/benchmark.png)", END])
@@ -219,12 +223,11 @@ def figure(r: dict, path: Path) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    names = ["raw physics", "batch runner", "graph running", "graph running\n+ MCAP", "graph 1-step walk\n+ MCAP",
-             "composed\nrunning", "composed\n+ MCAP", "composed 1-step\nwalk + MCAP"]
-    rtf = [r["raw_physics_steps_per_s"] * 1e-3, r["batch_ticks_per_s"] * 0.028, r["graph_lockstep_rtf_running"],
-           r["graph_lockstep_rtf_recording"], r["graph_lockstep_rtf_walk_recording"],
-           r["composed_lockstep_rtf_running"], r["composed_lockstep_rtf_recording"],
-           r["composed_lockstep_rtf_walk_recording"]]
+    names = ["raw physics", "batch runner", "composed\nrunning", "composed\n+ MCAP", "composed 1-step\nwalk + MCAP",
+             "per node\nrunning", "per node\n+ MCAP", "per node 1-step\nwalk + MCAP"]
+    rtf = [r["raw_physics_steps_per_s"] * 1e-3, r["batch_ticks_per_s"] * 0.028,
+           *(r[f"{k}_lockstep_rtf_{w}"] for k in ("graph", "per_node")
+             for w in ("running", "recording", "walk_recording"))]
     fig, ax = plt.subplots(figsize=(9, 3.5))
     ax.bar(names, rtf, color=["0.5", "C0", "C1", "C1", "C2", "C3", "C3", "C4"])
     for i, v in enumerate(rtf):
@@ -262,23 +265,18 @@ def main(argv=None) -> int:
             norec.append(graph_walk(1, False, tmp))
             cnorec.append(graph_walk(1, False, tmp, COMPOSED))
         med = lambda xs: float(np.median(xs))   # noqa: E731
-        r.update(composed_lockstep_rtf_running=med([x["rtf_running"] for x in cnorec]),
-                 composed_lockstep_rtf_recording=med([x["rtf_running"] for x in crec]),
-                 composed_lockstep_rtf_walk_recording=med([x["rtf_walk"] for x in crec]),
-                 composed_startup_s=med([x["startup_s"] for x in crec]),
-                 composed_runs={"recording": crec, "no_recording": cnorec})
-        r.update(graph_lockstep_rtf_running=med([x["rtf_running"] for x in norec]),
-                 graph_lockstep_rtf_recording=med([x["rtf_running"] for x in rec]),
-                 graph_lockstep_rtf_walk_recording=med([x["rtf_walk"] for x in rec]),
-                 graph_startup_s=med([x["startup_s"] for x in rec]),
-                 graph_stop_s=med([x["stop_s"] for x in rec]),
-                 graph_runs={"recording": rec, "no_recording": norec})
-        print(f"graph: running RTF {r['graph_lockstep_rtf_running']:.2f} (no bag), "
-              f"{r['graph_lockstep_rtf_recording']:.2f} (recording); one-step walk RTF "
-              f"{r['graph_lockstep_rtf_walk_recording']:.2f}; start-up {r['graph_startup_s']:.2f} s", flush=True)
-        print(f"composed: running RTF {r['composed_lockstep_rtf_running']:.2f} (no bag), "
-              f"{r['composed_lockstep_rtf_recording']:.2f} (recording); one-step walk RTF "
-              f"{r['composed_lockstep_rtf_walk_recording']:.2f}; start-up {r['composed_startup_s']:.2f} s", flush=True)
+        for key, recs, norecs in (("graph", crec, cnorec), ("per_node", rec, norec)):
+            r.update({f"{key}_lockstep_rtf_running": med([x["rtf_running"] for x in norecs]),
+                      f"{key}_lockstep_rtf_recording": med([x["rtf_running"] for x in recs]),
+                      f"{key}_lockstep_rtf_walk_recording": med([x["rtf_walk"] for x in recs]),
+                      f"{key}_startup_s": med([x["startup_s"] for x in recs]),
+                      f"{key}_stop_s": med([x["stop_s"] for x in recs]),
+                      f"{key}_runs": {"recording": recs, "no_recording": norecs}})
+        r["graph_layout"] = "run_stack.py --compose " + COMPOSED[1]
+        for key, what in (("graph", f"graph ({r['graph_layout']})"), ("per_node", "graph (a process per node)")):
+            print(f"{what}: running RTF {r[key + '_lockstep_rtf_running']:.2f} (no bag), "
+                  f"{r[key + '_lockstep_rtf_recording']:.2f} (recording); one-step walk RTF "
+                  f"{r[key + '_lockstep_rtf_walk_recording']:.2f}; start-up {r[key + '_startup_s']:.2f} s", flush=True)
         r.update(sweep_speedup(tmp, seeds=2 if a.quick else 4))
         print(f"sweep: {r['sweep_wall_jobs1_s']:.1f} s (jobs 1) / {r['sweep_wall_jobs2_s']:.1f} s (jobs 2) = "
               f"{r['sweep_speedup_jobs2']:.2f}", flush=True)
