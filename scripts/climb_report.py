@@ -6,10 +6,11 @@
     python scripts/climb_report.py runs/sweep_climb --reclimb runs/reclimb   # second climbs, neurons carried
 
 Reads OUT/runs/<cell>/summary.json only. Per slope: climbed (no fall and the
-asked steps done), falls (with the step they happened in), training steps
-and PPs trained (over all seeds, falls included), the smallest support-margin
-ratio of the last complete step (climbed runs), the largest |X/L - level
-reference| of the last complete step (climbed runs), the wall time. With
+asked steps done; with the Wilson 95 % interval of that fraction), falls
+(with the step they happened in), training steps and PPs trained (over all
+seeds, falls included), the smallest support-margin ratio of the last
+complete step (climbed runs), the largest |X/L - level reference| of the
+last complete step (climbed runs), the wall time. With
 --figures: per slope class (downhill, uphill) the X/L at each PP of every
 complete step of one seed's climb against the level reference.
 """
@@ -32,6 +33,23 @@ def load(sweep: Path) -> list[dict]:
     return out
 
 
+def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """Return the Wilson score interval (95 % for z = 1.96) of a fraction k/n.
+
+    A row of the table is one draw of the sensor noise per seed: one extra draw at the start moved
+    the default robot's +5 deg row from 6 to 2 of 10 (docs/climb.md, session 11), so a row's count
+    comes with its interval. Wilson, not k/n +- z sqrt(p(1-p)/n): it stays inside [0, 1] and is not
+    empty at 0/n or n/n.
+    """
+    if n <= 0 or not 0 <= k <= n:
+        raise ValueError(f"need 0 <= k <= n and n > 0, got k={k}, n={n}")
+    p = k / n
+    den = 1.0 + z * z / n
+    mid = (p + z * z / (2 * n)) / den
+    half = z * ((p * (1 - p) / n + z * z / (4 * n * n)) ** 0.5) / den
+    return max(0.0, mid - half), min(1.0, mid + half)
+
+
 def climbed(s: dict, steps: int) -> bool:
     return s.get("status") == "ok" and not s.get("fell") and (s.get("steps_completed") or 0) >= steps
 
@@ -48,7 +66,8 @@ def table(rows: list[dict], steps: int) -> str:
     by: dict[float, list[dict]] = {}
     for s in rows:
         by.setdefault(float(s["slope_deg"]), []).append(s)
-    lines = ["| slope, deg | climbed | falls (after N complete steps) | training steps, mean (max) | PPs trained | "
+    lines = ["| slope, deg | climbed (95 % interval) | falls (after N complete steps) | training steps, mean (max) | "
+             "PPs trained | "
              "min margin ratio (climbed) | max abs X/L - ref, last step (climbed) | wall s, mean |",
              "|---|---|---|---|---|---|---|---|"]
     for slope in sorted(by):
@@ -63,7 +82,8 @@ def table(rows: list[dict], steps: int) -> str:
         walls = [s.get("wall_time_s", float("nan")) for s in ss]
         fall_steps = ", ".join(str(s.get("steps_completed")) for s in falls)
         lines.append(
-            f"| {slope:+.0f} | {len(ok)}/{len(ss)} | {len(falls)}" + (f" ({fall_steps})" if falls else "")
+            f"| {slope:+.0f} | {len(ok)}/{len(ss)} ({'%.2f-%.2f' % wilson(len(ok), len(ss))}) | {len(falls)}"
+            + (f" ({fall_steps})" if falls else "")
             + f" | {np.mean(ts):.0f} ({max(ts)}) | {','.join(map(str, pps)) or '-'} | "
             + (f"{min(ratios):.2f}" if ratios else "-") + " | "
             + (f"{np.nanmax(devs):.3f}" if devs else "-") + f" | {np.nanmean(walls):.0f} |")
