@@ -210,7 +210,8 @@ def run_sweep(cells: Sequence[Cell], out: Path, jobs: Optional[int] = None,
                 if p.is_file():
                     p.unlink()
     prog = Progress(len(todo), "sweep ") if show_progress else None
-    from . import backends  # noqa: F401 - imported before the workers fork: each inherits it (0.55 s of imports)
+    if not ray_address:     # Ray's workers import it themselves: the driver needs none of it
+        from . import backends  # noqa: F401 - imported before the workers fork: each inherits it (0.55 s of imports)
     files = parallel_map(run_cell, [(c, str(runs / c.name)) for c in todo], jobs, ray_address, prog,
                          describe=lambda j: j[0].name)
     for c, fs in zip(todo, files):
