@@ -272,7 +272,7 @@ def main(argv=None) -> int:
                       f"{key}_startup_s": med([x["startup_s"] for x in recs]),
                       f"{key}_stop_s": med([x["stop_s"] for x in recs]),
                       f"{key}_runs": {"recording": recs, "no_recording": norecs}})
-        r["graph_layout"] = "run_stack.py --compose " + COMPOSED[1]
+        r["graph_layout"] = " ".join(("run_stack.py", *COMPOSED))
         for key, what in (("graph", f"graph ({r['graph_layout']})"), ("per_node", "graph (a process per node)")):
             print(f"{what}: running RTF {r[key + '_lockstep_rtf_running']:.2f} (no bag), "
                   f"{r[key + '_lockstep_rtf_recording']:.2f} (recording); one-step walk RTF "
