@@ -141,3 +141,6 @@ def test_graph_climb_matches_the_batch_runner(tmp_path):
     # (pytest.approx takes no nested lists: compare as arrays, None -> NaN)
     np.testing.assert_allclose(np.array(s["cog_x_over_l_by_step"], dtype=float),
                                np.array(b["cog_x_over_l_by_step"], dtype=float), rtol=0, atol=1e-12)
+    # the heading from /ground_truth is the batch runner's, and a uniform +3 deg slope does not turn the feet
+    assert s["torso_yaw_deg_by_step"] == b["torso_yaw_deg_by_step"] and len(b["torso_yaw_deg_by_step"]) >= 2
+    assert s["max_abs_torso_yaw_deg"] == b["max_abs_torso_yaw_deg"] < 1.0, b["torso_yaw_deg_by_step"]

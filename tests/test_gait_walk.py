@@ -63,6 +63,9 @@ def test_level_walk_two_steps_on_the_design(gait):
     assert abs(xl[2] - 1.10) < 0.03
     # df at the PPs repeats the stored level record (same seed, first 2 of its 10 steps).
     assert np.all(np.abs(np.array(s["df_by_pp"]) - gait.df_bal) < 5.0)
+    # The feet do not slip in yaw on level ground (the robot has no yaw joint to turn back): the heading
+    # stays within 0.3 deg (measured: 0.09 and -0.18 deg at the ends of steps 0 and 1, seed 0).
+    assert len(s["torso_yaw_deg_by_step"]) == 2 and s["max_abs_torso_yaw_deg"] < 0.3, s["torso_yaw_deg_by_step"]
 
 
 @pytest.mark.slow

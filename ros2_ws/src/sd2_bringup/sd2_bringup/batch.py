@@ -105,7 +105,8 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
             observer(k, sim, obs, gs_prev)
         monitor.on_tick(t, obs.gauges, gs_prev, obs.fell, obs.fall_reason)
         if monitor.wants_ground_truth(gs_prev):
-            monitor.on_support_margin(t, sim.ground_truth().support_margin)
+            gt = sim.ground_truth()
+            monitor.on_support_margin(t, gt.support_margin, gt.torso_yaw)
         if obs.fell:
             stop_reason = "fell"
             break

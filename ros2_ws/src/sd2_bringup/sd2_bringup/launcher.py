@@ -193,7 +193,7 @@ class StackMonitor(Node):
         if m.fell and not self.fell:
             self.fell, self.fall_reason = True, m.fall_reason
         self.margin = m.support_margin
-        self.monitor.on_support_margin(stamp_ns(m.header.stamp) * 1e-9, m.support_margin)
+        self.monitor.on_support_margin(stamp_ns(m.header.stamp) * 1e-9, m.support_margin, m.torso_yaw)
 
     def on_gait(self, m: GaitState) -> None:
         self.pairer.add_state(stamp_ns(m.header.stamp), m, int(round(m.setpoint_period * 1e9)))

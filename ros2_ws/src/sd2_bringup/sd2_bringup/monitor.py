@@ -88,6 +88,7 @@ class RunMonitor:
         self._round_closed = False
         self._pp_tick: dict[float, tuple[int, int]] = {}   # t of a PP-window tick -> (step, pp)
         self._margin_at: dict[float, float] = {}           # t -> ground-truth support margin, m
+        self._yaw_at: dict[float, float] = {}              # t -> ground-truth torso heading, rad
         self.reference_x_over_l: Optional[list] = None
         self.reference_support_margin: Optional[list] = None
         # (t, X/L or None if not holding) of recent ticks, and the round waiting for its end X/L
@@ -113,14 +114,16 @@ class RunMonitor:
         return (gs_prev is not None and not gs_prev.holding
                 and int(gs_prev.setpoint_index) >= self.n - PP_WINDOW)
 
-    def on_support_margin(self, t: float, margin: float) -> None:
-        """Take the ground-truth support margin (m) at time t.
+    def on_support_margin(self, t: float, margin: float, yaw: Optional[float] = None) -> None:
+        """Take the ground-truth support margin (m) and torso heading (rad) at time t.
 
         It may come before or after the forces of t (the graph's /ground_truth
         is its own topic).
         """
         if math.isfinite(margin):
             self._margin_at[t] = float(margin)
+        if yaw is not None and math.isfinite(yaw):
+            self._yaw_at[t] = float(yaw)
 
     def on_tick(self, t: float, gauges: Sequence[float], gs_prev, fell: bool = False,
                 fall_reason: str = "", support_margin: Optional[float] = None) -> None:
@@ -254,6 +257,24 @@ class RunMonitor:
                 acc.setdefault(step, [[] for _ in range(8)])[pp].append(self._margin_at[t])
         return {s: [_max(x) for x in acc[s]] for s in sorted(acc)}
 
+    def torso_yaw_by_step(self) -> list[Optional[float]]:
+        """Return the torso's heading (rad) at the last PP-window tick of each step walked.
+
+        A static gait of a robot without yaw joints cannot turn back: a heading the feet
+        slipped into stays, and on a slope it tilts the ground sideways under the robot by
+        about slope x sin(heading) (docs/climb.md "The edge turns the robot").
+        """
+        last: dict[int, tuple[float, float]] = {}
+        for t, (step, _) in self._pp_tick.items():
+            if t in self._yaw_at and (step not in last or t > last[step][0]):
+                last[step] = (t, self._yaw_at[t])
+        return [last[s][1] if s in last else None for s in range(max(last) + 1)] if last else []
+
+    def max_abs_torso_yaw(self) -> Optional[float]:
+        """Return the largest |torso heading| (rad) at the PP-window ticks, None without ground truth."""
+        ys = [abs(self._yaw_at[t]) for t in self._pp_tick if t in self._yaw_at]
+        return max(ys) if ys else None
+
     def support_margin_ratio_by_pp(self) -> Optional[list[Optional[float]]]:
         """In the last complete step, each PP's margin over the level gait's."""
         ref = self.reference_support_margin
@@ -279,6 +300,7 @@ class RunMonitor:
         return np.array(self._df_trace) / n
 
     def summary(self) -> dict[str, Any]:
+        yaw = self.max_abs_torso_yaw()
         return {
             "sim_time_s": self.sim_time,
             "ticks": self.ticks,
@@ -295,5 +317,7 @@ class RunMonitor:
             "support_margin_by_step_m": [v for _, v in sorted(self.support_margin_by_step().items())],
             "support_margin_ratio_by_pp": self.support_margin_ratio_by_pp(),
             "steps_without_training_at_end": self.steps_without_training_at_end(),
+            "torso_yaw_deg_by_step": [None if y is None else math.degrees(y) for y in self.torso_yaw_by_step()],
+            "max_abs_torso_yaw_deg": None if yaw is None else math.degrees(yaw),
             **self.extra,
         }

@@ -33,7 +33,7 @@ LOCAL_RAY = "local"      # ray_address for a local instance with this machine's 
 
 COLUMNS = ("cell", "scenario", "slope_deg", "seed", "status", "fell", "fall_reason", "steps_completed",
            "rounds", "training_steps", "converged", "cog_x_over_l_end", "cog_x_over_l_after", "sim_time_s", "ticks",
-           "wall_time_s")
+           "max_abs_torso_yaw_deg", "wall_time_s")
 
 
 # ---------------------------------------------------------------- the engine
@@ -176,6 +176,8 @@ def row_of(cell: Cell, summary: dict) -> dict:
         "cog_x_over_l_end": "" if last.get("cog_x_over_l_end") is None else repr(last["cog_x_over_l_end"]),
         "cog_x_over_l_after": "" if last.get("cog_x_over_l_after") is None else repr(last["cog_x_over_l_after"]),
         "sim_time_s": repr(summary.get("sim_time_s")), "ticks": summary.get("ticks"),
+        "max_abs_torso_yaw_deg": ("" if summary.get("max_abs_torso_yaw_deg") is None
+                                  else f"{summary['max_abs_torso_yaw_deg']:.3f}"),
         "wall_time_s": f"{summary.get('wall_time_s', math.nan):.3f}",
     }
 

@@ -10,6 +10,7 @@ float64 right_heel_x_slope              # m, right heel contact point, distance 
 float64 foot_length                     # m, toe-to-heel contact distance L
 float64 torso_roll                      # rad, torso roll in the world frame
 float64 torso_pitch                     # rad, torso pitch in the world frame
+float64 torso_yaw                       # rad, torso heading about the world vertical (0: facing +x, up the slope; + left)
 bool left_contact                       # left foot touches the ground
 bool right_contact                      # right foot touches the ground
 float64[] contact_forces                # N, true normal forces [l_toe, l_heel, l_third, r_toe, r_heel, r_third]

@@ -84,6 +84,7 @@ def ground_truth_msg(ns: int, g) -> GroundTruth:
     m.foot_length = float(g.foot_length)
     m.torso_roll = float(g.torso_roll)
     m.torso_pitch = float(g.torso_pitch)
+    m.torso_yaw = float(g.torso_yaw)
     m.left_contact = bool(g.left_contact)
     m.right_contact = bool(g.right_contact)
     m.contact_forces = [float(x) for x in g.contact_forces]

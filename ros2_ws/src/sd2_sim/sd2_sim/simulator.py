@@ -55,6 +55,7 @@ class GroundTruth:
     foot_length: float
     torso_roll: float
     torso_pitch: float
+    torso_yaw: float                # rad, heading about the world vertical (0: facing +x, up the slope)
     left_contact: bool
     right_contact: bool
     contact_forces: np.ndarray      # (6,) N [l_toe, l_heel, l_third, r_toe, r_heel, r_third]
@@ -510,13 +511,14 @@ class Simulator:
         _, along, _ = self._sphere_bottoms(d)
         loaded = self._forces > self.params.contact_load_threshold
         poly, margin = self._polygon(along, np.array([cog_s, cog_y]), loaded)
-        roll, pitch = tilt_of(d.xmat[self._torso])
+        x = d.xmat[self._torso]
+        roll, pitch = tilt_of(x)
         return GroundTruth(
             t=float(d.time), slope_deg=math.degrees(self.terrain.slope_at_x(float(com[0]))),
             com=com, cog_x_slope=cog_s, cog_y=cog_y,
             left_heel_x_slope=float(along[1, 0]), right_heel_x_slope=float(along[4, 0]),
             foot_length=self.params.foot_length,
-            torso_roll=roll, torso_pitch=pitch,
+            torso_roll=roll, torso_pitch=pitch, torso_yaw=math.atan2(float(x[3]), float(x[0])),
             left_contact=bool(loaded[:3].any()), right_contact=bool(loaded[3:].any()),
             contact_forces=self._forces.copy(), support_polygon=poly, support_margin=margin,
             fell=self._fell, fall_reason=self._fall_reason)
