@@ -90,7 +90,8 @@ def line(k: int, sim, obs, gs, effort: bool = False) -> str:
             f"F L[{f[0]:5.1f} {f[1]:5.1f} {f[2]:5.1f}] R[{f[3]:5.1f} {f[4]:5.1f} {f[5]:5.1f}] "
             f"h L[{' '.join(mm[:3])}] R[{' '.join(mm[3:])}] "
             f"m {1000 * gt.support_margin:6.1f} roll {math.degrees(gt.torso_roll):6.2f} "
-            f"pitch {math.degrees(gt.torso_pitch):6.2f} yaw {math.degrees(gt.torso_yaw):6.2f} cog({gt.cog_x_slope:.3f},{gt.cog_y:+.3f}) "
+            f"pitch {math.degrees(gt.torso_pitch):6.2f} yaw {math.degrees(gt.torso_yaw):6.2f} "
+            f"cog({gt.cog_x_slope:.3f},{gt.cog_y:+.3f}) "
             f"Lx[{along[0, 0]:.3f} {along[1, 0]:.3f}] Rx[{along[3, 0]:.3f} {along[4, 0]:.3f}]{extra}")
 
 
