@@ -209,6 +209,11 @@ class RobotParams:
     cut that 20-fold (0.03 mm/s), as MuJoCo's docs advise against slip."""
     impratio: float = 10.0
     """Ratio of frictional to normal constraint impedance (see friction_cone)."""
+    contact_condim: int = 3
+    """MuJoCo condim of the contact spheres: 3 sliding friction only (a point), 4 adds torsional
+    friction (a pad of finite size resists spinning about its normal)."""
+    torsional_friction: float = 0.005
+    """m: torsional friction per N of normal force with contact_condim >= 4 (MuJoCo's default)."""
     contact_load_threshold: float = 0.5
     """N; a contact carrying more counts as loaded (contact flags, polygon)."""
 
@@ -252,6 +257,9 @@ class RobotParams:
         if not -0.5 <= self.third_point_back <= 0.5:
             raise ValueError("RobotParams.third_point_back must be in [-0.5, 0.5] (toe .. heel), "
                              f"got {self.third_point_back}")
+        if self.contact_condim not in (3, 4, 6) or not self.torsional_friction >= 0.0:
+            raise ValueError(f"RobotParams.contact_condim must be 3, 4 or 6 and torsional_friction >= 0, got "
+                             f"{self.contact_condim}, {self.torsional_friction}")
         if self.friction_cone not in ("elliptic", "pyramidal"):
             raise ValueError(f"friction_cone must be 'elliptic' or 'pyramidal', got {self.friction_cone!r}")
         if self.actuator_mode not in ACTUATOR_MODES:
@@ -410,7 +418,7 @@ def mjcf(p: RobotParams | None = None) -> str:
                                 friction="{p.friction:.6g} 0.005 0.0001" {sol}/></default>
     <default class="plate"><geom contype="4" conaffinity="4" density="0" rgba="0.55 0.55 0.6 1"/></default>
     <default class="contact"><geom type="sphere" size="{p.contact_radius:.6g}" contype="5" conaffinity="6"
-                                   density="0" condim="3" friction="{p.friction:.6g} 0.005 0.0001" {sol}/></default>
+                                   density="0" condim="{p.contact_condim:d}" friction="{p.friction:.6g} {p.torsional_friction:.6g} 0.0001" {sol}/></default>
     <default class="ground"><geom type="box" contype="2" conaffinity="1" condim="3"
                                   friction="{p.friction:.6g} 0.005 0.0001" {sol} material="grid"/></default>
     {act_default}
