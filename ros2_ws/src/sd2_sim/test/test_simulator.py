@@ -2,10 +2,12 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from sd2_common.robot import JOINT_NAMES
 from sd2_sim import RobotParams, Simulator, Terrain, mjcf
@@ -361,3 +363,23 @@ def test_contact_geometry_in_floats_is_the_terrain_methods(ground):
             np.testing.assert_allclose(ground.surface_point(sp, y),
                                        origin + (sp - s0) * along_v + np.array([0.0, y, 0.0]),
                                        rtol=0, atol=NUMPY_ULPS_M)
+
+
+def test_contact_pads_give_the_feet_torsional_friction_and_the_default_keeps_points():
+    # The default robot's contact points: sliding friction only (condim 3), as before the option.
+    sim = Simulator(seed=0)
+    sim.reset(Terrain.level())
+    sim.step(np.zeros(8))       # one control period: toe and heel of each foot touch (the third points are raised)
+    assert sim.data.ncon >= 4 and set(sim.data.contact.dim[:sim.data.ncon].tolist()) == {3}
+    pads = yaml.safe_load((Path(__file__).resolve().parents[1] / "config" / "contact_pads.yaml").read_text())
+    over = pads["sim_node"]["ros__parameters"]
+    p = replace(RobotParams(), **over)
+    sim = Simulator(p, seed=0)
+    sim.reset(Terrain.level())
+    sim.step(np.zeros(8))
+    n = sim.data.ncon
+    # every foot-ground contact now has a torsional row, with the pad's coefficient (m per N)
+    assert n >= 4 and set(sim.data.contact.dim[:n].tolist()) == {4}
+    assert np.allclose(sim.data.contact.friction[:n, 2], over["torsional_friction"])
+    with pytest.raises(ValueError, match="contact_condim"):
+        replace(RobotParams(), contact_condim=5)
