@@ -10,9 +10,12 @@ asked steps done; with the Wilson 95 % interval of that fraction), falls
 (with the step they happened in), training steps and PPs trained (over all
 seeds, falls included), the smallest support-margin ratio of the last
 complete step (climbed runs), the largest |X/L - level reference| of the
-last complete step (climbed runs), the wall time. With
---figures: per slope class (downhill, uphill) the X/L at each PP of every
-complete step of one seed's climb against the level reference.
+last complete step (climbed runs), the wall time. Then the climbs by the largest
+heading the robot turned to (`max_abs_torso_yaw_deg`): a robot without yaw
+joints cannot turn back, and on a slope a heading tilts the ground sideways
+under it. With --figures: per slope class (downhill, uphill) the X/L at each
+PP of every complete step of one seed's climb against the level reference,
+and the largest heading of every climb over its slope (climb_yaw.png).
 """
 from __future__ import annotations
 
@@ -90,6 +93,20 @@ def table(rows: list[dict], steps: int) -> str:
     return "\n".join(lines)
 
 
+def yaw_table(rows: list[dict], steps: int, limit_deg: float = 4.0) -> str:
+    """Climbs and falls by the largest heading the robot turned to: above limit_deg, and not."""
+    lines = ["| largest heading (max_abs_torso_yaw_deg) | runs | climbed | fell | median heading of the falls, "
+             "of the climbs (deg) |", "|---|---|---|---|---|"]
+    for name, keep in ((f"more than {limit_deg:g} deg", lambda y: y > limit_deg),
+                       (f"{limit_deg:g} deg or less", lambda y: y <= limit_deg)):
+        ss = [s for s in rows if s.get("max_abs_torso_yaw_deg") is not None and keep(s["max_abs_torso_yaw_deg"])]
+        ok = [s for s in ss if climbed(s, steps)]
+        fell = [s for s in ss if s.get("fell")]
+        med = [f"{np.median([s['max_abs_torso_yaw_deg'] for s in g]):.1f}" if g else "-" for g in (fell, ok)]
+        lines.append(f"| {name} | {len(ss)} | {len(ok)} | {len(fell)} | {med[0]}, {med[1]} |")
+    return "\n".join(lines)
+
+
 def figures(rows: list[dict], out: Path, steps: int) -> list[Path]:
     import matplotlib
     matplotlib.use("Agg")
@@ -117,6 +134,24 @@ def figures(rows: list[dict], out: Path, steps: int) -> list[Path]:
         axes[0][0].legend(fontsize=6)
         fig.tight_layout()
         p = out / f"climb_xl_{name}.png"
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        made.append(p)
+    yawed = [s for s in rows if s.get("max_abs_torso_yaw_deg") is not None]
+    if yawed:
+        fig, ax = plt.subplots(figsize=(6.4, 3.4))
+        for ok, style, label in ((True, dict(marker="o", color="tab:green"), "climbed"),
+                                 (False, dict(marker="x", color="tab:red"), "fell / not done")):
+            ss = [s for s in yawed if climbed(s, steps) == ok]
+            # a little spread on x so that the seeds of one slope do not hide each other
+            xs = [float(s["slope_deg"]) + 0.25 * ((i % 5) - 2) / 2 for i, s in enumerate(ss)]
+            ax.scatter(xs, [s["max_abs_torso_yaw_deg"] for s in ss], s=18, label=label, **style)
+        ax.set_xlabel("slope, deg")
+        ax.set_ylabel("largest |heading|, deg")
+        ax.set_title("How far the robot turned on its feet in each climb", fontsize=9)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        p = out / "climb_yaw.png"
         fig.savefig(p, dpi=110)
         plt.close(fig)
         made.append(p)
@@ -156,6 +191,9 @@ def main(argv=None) -> int:
         print(f"no summary.json under {a.sweep}/runs", file=sys.stderr)
         return 1
     print(table(rows, a.steps))
+    if any(s.get("max_abs_torso_yaw_deg") is not None for s in rows):
+        print()
+        print(yaw_table(rows, a.steps))
     if a.reclimb:
         print()
         print(reclimb_table(rows, load(a.reclimb), a.steps))

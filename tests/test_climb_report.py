@@ -38,3 +38,16 @@ def test_table_row_counts_falls_and_interval():
     row = rep.table([ok, fell, dict(ok)], steps=8).splitlines()[2]
     assert row.startswith("| +5 | 2/3 (0.21-0.94) | 1 (3) | 33 (100) | 3 |")
     assert "| 1.00 | 0.050 |" in row
+
+
+def test_yaw_table_splits_the_climbs_at_the_heading_limit():
+    rep = _report()
+
+    def run(yaw, fell):
+        return {"slope_deg": 7.0, "status": "ok", "fell": fell, "steps_completed": 4 if fell else 8,
+                "max_abs_torso_yaw_deg": yaw}
+    rows = [run(7.2, True), run(8.8, True), run(2.6, False), run(1.0, False), run(3.0, True),
+            {"slope_deg": 7.0, "status": "ok", "fell": False, "steps_completed": 8}]   # no heading: not counted
+    big, small = rep.yaw_table(rows, steps=8, limit_deg=4.0).splitlines()[2:]
+    assert big == "| more than 4 deg | 2 | 0 | 2 | 8.0, - |"
+    assert small == "| 4 deg or less | 3 | 2 | 1 | 3.0, 1.8 |"
