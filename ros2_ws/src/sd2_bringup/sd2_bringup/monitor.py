@@ -262,7 +262,7 @@ class RunMonitor:
 
         A static gait of a robot without yaw joints cannot turn back: a heading the feet
         slipped into stays, and on a slope it tilts the ground sideways under the robot by
-        about slope x sin(heading) (docs/climb.md "The edge turns the robot").
+        about slope x sin(heading) (docs/climb.md "Session 12").
         """
         last: dict[int, tuple[float, float]] = {}
         for t, (step, _) in self._pp_tick.items():
