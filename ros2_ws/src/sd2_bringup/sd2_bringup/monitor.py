@@ -264,11 +264,11 @@ class RunMonitor:
         slipped into stays, and on a slope it tilts the ground sideways under the robot by
         about slope x sin(heading) (docs/climb.md "Session 12").
         """
-        last: dict[int, tuple[float, float]] = {}
-        for t, (step, _) in self._pp_tick.items():
-            if t in self._yaw_at and (step not in last or t > last[step][0]):
-                last[step] = (t, self._yaw_at[t])
-        return [last[s][1] if s in last else None for s in range(max(last) + 1)] if last else []
+        last: dict[int, float] = {}
+        for t, (step, _) in self._pp_tick.items():     # in tick order (on_tick's): a step's last one stays
+            if t in self._yaw_at:
+                last[step] = self._yaw_at[t]
+        return [last.get(s) for s in range(max(last) + 1)] if last else []
 
     def max_abs_torso_yaw(self) -> Optional[float]:
         """Return the largest |torso heading| (rad) at the PP-window ticks, None without ground truth."""
