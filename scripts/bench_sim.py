@@ -7,6 +7,7 @@ Prints the figures and rewrites only its own section of docs/benchmarks.md
 from __future__ import annotations
 
 import argparse
+import copy
 import platform
 import sys
 import time
@@ -27,14 +28,41 @@ def hold_command(sim: Simulator) -> np.ndarray:
     return np.clip(300.0 * (0.0 - sim.joint_positions()), -12.0, 12.0)
 
 
-def bench_raw(sim: Simulator, seconds: float, batch: int) -> float:
-    """mj_step steps/s with the robot standing (contacts active), `batch` steps per call."""
+def standing_commands(ticks: int) -> tuple:
+    """Return (model, first MjData, actuator ids, commands): `ticks` ticks of the robot standing on 3 deg.
+
+    The commands of hold_command under Simulator.step, recorded to be replayed by mj_step alone.
+    Raw physics needs a command: with none (ctrl 0) the robot collapses within 0.3 s and lies on
+    its torso, which is not the motion the simulator steps (this benchmark timed that until session 13).
+    """
+    sim = Simulator(RobotParams(), seed=0)
     sim.reset(Terrain.slope(3.0))
-    m, d = sim.model, sim.data
-    n, t0 = 0, time.perf_counter()
+    first = copy.copy(sim.data)
+    cmds = []
+    for _ in range(ticks):
+        c = hold_command(sim)
+        cmds.append(c)
+        if sim.step(c).fell:
+            raise SystemExit("bench_sim: the held robot fell")
+    return sim.model, first, sim._act, cmds
+
+
+def bench_raw(standing: tuple, seconds: float, batch: int) -> float:
+    """mj_step steps/s replaying the standing robot's commands (contacts active), `batch` steps per call."""
+    m, first, act, cmds = standing
+    n_sub = RobotParams().substeps
+    if n_sub % batch:
+        raise ValueError(f"batch {batch} must divide the {n_sub} substeps of a tick")
+    d = copy.copy(first)
+    n, k, t0 = 0, 0, time.perf_counter()
     while time.perf_counter() - t0 < seconds:
-        mujoco.mj_step(m, d, nstep=batch)
-        n += batch
+        if k == len(cmds):
+            d, k = copy.copy(first), 0
+        d.ctrl[act] = cmds[k]
+        k += 1
+        for _ in range(n_sub // batch):
+            mujoco.mj_step(m, d, nstep=batch)
+        n += n_sub
     return n / (time.perf_counter() - t0)
 
 
@@ -65,8 +93,9 @@ def main() -> int:
         raise SystemExit("--seconds must be > 0")
     p = RobotParams()
     sim = Simulator(p, seed=0)
-    raw1 = bench_raw(sim, args.seconds, 1)
-    raw28 = bench_raw(sim, args.seconds, p.substeps)
+    standing = standing_commands(500)
+    raw1 = bench_raw(standing, args.seconds, 1)
+    raw28 = bench_raw(standing, args.seconds, p.substeps)
     ticks = bench_ticks(sim, args.seconds)
     gt = bench_ground_truth(sim, args.seconds / 3)
     rtf_raw = raw28 * p.timestep
@@ -88,8 +117,9 @@ def main() -> int:
         "",
         f"`scripts/bench_sim.py --seconds {args.seconds:g}`: MuJoCo {mujoco.__version__}, "
         f"Python {platform.python_version()}, {platform.machine()}, timestep "
-        f"{p.timestep * 1e3:g} ms, implicitfast, robot standing on a 3 deg slope "
-        f"(4-6 active contacts). Shared 2-core machine: figures vary with load.",
+        f"{p.timestep * 1e3:g} ms, implicitfast, robot standing on a 3 deg slope, "
+        "held by a P law (4 active contacts; raw: its commands replayed by mj_step). "
+        "Shared 2-core machine: figures vary with load.",
         "",
         "| what | rate | real-time factor |",
         "|---|---|---|",

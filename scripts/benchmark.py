@@ -5,16 +5,20 @@
     python scripts/benchmark.py                              # full: more repeats; docs/benchmarks.md + figure
 
 Figures (keys of --json):
-  raw_physics_steps_per_s      mj_step(nstep=28) of the robot standing on 3 deg, per CPU second
+  raw_physics_steps_per_s      mj_step(nstep=28) replaying the batch walk's own commands from its first
+                               state (the same motion, bit for bit: checked), per CPU second: the
+                               physics the batch runner runs, without the runner
   batch_ticks_per_s            sd2_bringup.batch.run_episode of a level walk (sensors, PI, gait, monitor),
                                28 ms ticks per CPU second, after one warm-up episode (caches, imports)
   batch_to_raw_physics_ratio   batch ticks per CPU second * 28 / raw physics steps per CPU second (the
-                               issue's figure), each batch sample against the mean of the raw samples
-                               just before and after it, median over the samples
-  raw_walk_physics_steps_per_s mj_step(nstep=28) replaying the batch walk's own commands from its
-                               first state: the physics the batch runner runs, alone
-  batch_to_walk_physics_ratio  the same against raw_walk_physics: the share of the batch runner's
-                               time that is physics
+                               issue's figure), per walk, median over the walks. Raw physics runs in
+                               chunks of CHUNK ticks between the walk's ticks (Interleaved), so both
+                               rates of one walk are taken within the same fraction of a second
+  standing_physics_steps_per_s mj_step(nstep=28) of the robot standing on 3 deg, its P-law commands
+                               replayed (bench_sim.standing_commands), interleaved the same way
+  batch_to_standing_physics_ratio  the batch runner against that, for reference. (Until session 13 the
+                               "raw" figure stepped the robot with no command at all: it collapsed in
+                               0.3 s and lay on its torso, a cheaper and other motion.)
   graph_lockstep_rtf_running   run_stack.py level-walk --compose events (lockstep, no bag): sim time /
                                wall time of the running graph, first tick to stop (summary.json
                                episodes[0]). The graph in its fast layout (graph_layout): the four nodes
@@ -29,8 +33,8 @@ Figures (keys of --json):
   sweep_speedup_jobs2          wall time of a 4-cell sweep (slope-walk, 1 step) with --jobs 1 / --jobs 2
 
 Raw physics and the batch runner are timed in CPU seconds of this process
-(time.process_time), alternating, so that other jobs on a shared machine
-slow neither more than the other; the graph and the sweep are timed on the
+(time.process_time), interleaved every CHUNK ticks, so that other jobs on a
+shared machine slow neither more than the other; the graph and the sweep are timed on the
 wall clock (several processes). All figures come from the same run.
 """
 from __future__ import annotations
@@ -52,7 +56,7 @@ os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
-from sd2_sim import RobotParams, Simulator, Terrain  # noqa: E402
+from sd2_sim import RobotParams  # noqa: E402
 from sd2_common.fileio import atomic_write_text, replace_section  # noqa: E402
 
 BEGIN, END = "<!-- benchmark:begin -->", "<!-- benchmark:end -->"
@@ -61,20 +65,11 @@ STEP_TICKS = 2000
 COMPOSED = ("--compose", "events")
 
 
-def raw_physics(ticks: int) -> float:
-    """mj_step steps per CPU second, 28 substeps per call, robot standing on 3 deg (contacts active)."""
-    p = RobotParams()
-    sim = Simulator(p, seed=0)
-    sim.reset(Terrain.slope(3.0))
-    m, d = sim.model, sim.data
-    t0 = time.process_time()
-    for _ in range(ticks):
-        mujoco.mj_step(m, d, nstep=p.substeps)
-    return ticks * p.substeps / (time.process_time() - t0)
+CHUNK = 100        # ticks of each kind between switches (about 60 ms each)
 
 
 def walk_commands(steps: int) -> tuple:
-    """Return the batch walk's first MjData and the command of every tick (for walk_physics)."""
+    """Return the batch walk's model, first MjData, actuator ids and the command of every tick."""
     from sd2_bringup.batch import run_episode
     seen: dict = {}
 
@@ -83,56 +78,105 @@ def walk_commands(steps: int) -> tuple:
             seen["model"], seen["data"], seen["act"] = sim.model, copy.copy(sim.data), sim._act
         else:           # the ctrl written at tick k - 1, held over its 28 substeps
             seen.setdefault("ctrl", []).append(sim.data.ctrl[sim._act].copy())
+        seen["qpos"] = sim.data.qpos.copy()
     run_episode(WALK, max_ticks=steps * STEP_TICKS + 10, stop_steps=steps, observer=observer)
-    return seen["model"], seen["data"], seen["act"], seen["ctrl"]
-
-
-def walk_physics(walk: tuple) -> float:
-    """mj_step steps per CPU second replaying the walk's commands (mj_step alone, no observation)."""
-    m, d0, act, ctrls = walk
-    d = copy.copy(d0)
-    n = RobotParams().substeps
-    t0 = time.process_time()
+    m, d, act, ctrls = seen["model"], seen["data"], seen["act"], seen["ctrl"]
+    # Replayed by mj_step alone, the commands must give the batch walk itself, bit for bit (the
+    # runner's first-substep reuse and its closing mj_forward compute the same values): else the
+    # "raw physics" below would time some other motion.
+    r = copy.copy(d)
     for c in ctrls:
-        d.ctrl[act] = c
-        mujoco.mj_step(m, d, nstep=n)
-    return len(ctrls) * n / (time.process_time() - t0)
+        r.ctrl[act] = c
+        mujoco.mj_step(m, r, nstep=RobotParams().substeps)
+    if not np.array_equal(r.qpos, seen["qpos"]):
+        raise SystemExit("benchmark: mj_step replaying the batch walk's commands does not give the walk")
+    return m, d, act, ctrls
 
 
-def batch_ticks(steps: int) -> float:
-    """run_episode ticks per CPU second: a level walk of `steps` steps."""
-    from sd2_bringup.batch import run_episode
-    t0 = time.process_time()
-    r = run_episode(WALK, max_ticks=steps * STEP_TICKS + 10, stop_steps=steps)
-    cpu = time.process_time() - t0
-    if r.summary["fell"] or r.summary["steps_completed"] < steps:
-        raise SystemExit("benchmark: the batch walk did not complete")
-    return r.summary["ticks"] / cpu
+class Replay:
+    """mj_step alone over recorded commands (28 substeps each), CHUNK ticks at a time.
+
+    At the end of the recording it starts again from its first state.
+    """
+
+    def __init__(self, recorded: tuple) -> None:
+        self.m, self.first, self.act, self.ctrls = recorded
+        self.d, self.i = copy.copy(self.first), 0
+        self.n = RobotParams().substeps
+        self.cpu, self.ticks = 0.0, 0
+
+    def chunk(self) -> None:
+        cs = self.ctrls[self.i:self.i + CHUNK]
+        m, d, act, n = self.m, self.d, self.act, self.n
+        t0 = time.process_time()
+        for c in cs:
+            d.ctrl[act] = c
+            mujoco.mj_step(m, d, nstep=n)
+        self.cpu += time.process_time() - t0
+        self.ticks += len(cs)
+        self.i += len(cs)
+        if self.i >= len(self.ctrls):
+            self.d, self.i = copy.copy(self.first), 0
+
+    def steps_per_s(self) -> float:
+        return self.ticks * self.n / self.cpu
+
+
+class Interleaved:
+    """Physics alone, run in chunks between the batch runner's ticks and timed on its own.
+
+    Called as run_episode's observer: every CHUNK ticks it replays the next CHUNK of each
+    recording by mj_step alone and books the CPU time of the whole call apart from the batch
+    runner's. The rates are so measured within the same fraction of a second, again and again: a
+    shared machine's speed drifts by tens of % within a minute (docs/benchmarks.md, session 10),
+    and samples taken seconds apart carry that drift into their ratio (session 12: 0.71-0.83).
+    """
+
+    def __init__(self, recordings: dict) -> None:
+        self.replays = {k: Replay(v) for k, v in recordings.items()}
+        self.cpu = 0.0           # all of the observer's calls that ran physics
+
+    def __call__(self, k, sim, obs, gs) -> None:
+        if k % CHUNK:
+            return
+        t0 = time.process_time()
+        for r in self.replays.values():
+            r.chunk()
+        self.cpu += time.process_time() - t0
 
 
 def physics_vs_batch(repeats: int, steps: int) -> dict:
+    """The batch runner against physics alone, interleaved within each of `repeats` walks.
+
+    Raw physics: the batch walk's own commands replayed by mj_step (the same motion, bit for bit).
+    Standing: the robot held standing on 3 deg (bench_sim.standing_commands), for reference.
+    """
+    from bench_sim import standing_commands
     from sd2_bringup.batch import run_episode
     run_episode(WALK, max_ticks=5)            # warm-up: imports, gait file parsed once per process
-    walk = walk_commands(steps)
-    raws, walks, batches = [], [], []
+    rec = {"raw": walk_commands(steps), "standing": standing_commands(STEP_TICKS // 2)}
+    rates: dict = {"raw": [], "standing": [], "batch": []}
     for _ in range(repeats):
-        raws.append(raw_physics(steps * STEP_TICKS // 2))
-        walks.append(walk_physics(walk))
-        batches.append(batch_ticks(steps))
-    raws.append(raw_physics(steps * STEP_TICKS // 2))
-    walks.append(walk_physics(walk))
-    raw, batch, wph = float(np.median(raws)), float(np.median(batches)), float(np.median(walks))
+        inter = Interleaved(rec)
+        t0 = time.process_time()
+        r = run_episode(WALK, max_ticks=steps * STEP_TICKS + 10, stop_steps=steps, observer=inter)
+        cpu = time.process_time() - t0 - inter.cpu
+        if r.summary["fell"] or r.summary["steps_completed"] < steps:
+            raise SystemExit("benchmark: the batch walk did not complete")
+        rates["batch"].append(r.summary["ticks"] / cpu)
+        for k, rp in inter.replays.items():
+            rates[k].append(rp.steps_per_s())
     n = RobotParams().substeps
-    # The ratios pair each batch sample with the physics samples just before and after it (their mean)
-    # and take the median over the pairs: a shared machine's speed drifts by tens of % within a minute
-    # (docs/benchmarks.md, session 10), and a ratio of medians taken at different moments carries that drift.
-    to_raw = [b * n / ((raws[k] + raws[k + 1]) / 2) for k, b in enumerate(batches)]
-    to_walk = [b * n / ((walks[k] + walks[k + 1]) / 2) for k, b in enumerate(batches)]
-    return {"raw_physics_steps_per_s": raw, "batch_ticks_per_s": batch,
-            "batch_to_raw_physics_ratio": float(np.median(to_raw)),
-            "raw_walk_physics_steps_per_s": wph, "batch_to_walk_physics_ratio": float(np.median(to_walk)),
-            "raw_physics_samples": raws, "raw_walk_physics_samples": walks, "batch_samples": batches,
-            "batch_to_raw_physics_ratio_samples": to_raw, "batch_to_walk_physics_ratio_samples": to_walk}
+    to_raw = [b * n / x for b, x in zip(rates["batch"], rates["raw"])]
+    to_standing = [b * n / x for b, x in zip(rates["batch"], rates["standing"])]
+    med = lambda xs: float(np.median(xs))   # noqa: E731
+    return {"raw_physics_steps_per_s": med(rates["raw"]), "batch_ticks_per_s": med(rates["batch"]),
+            "batch_to_raw_physics_ratio": med(to_raw),
+            "standing_physics_steps_per_s": med(rates["standing"]),
+            "batch_to_standing_physics_ratio": med(to_standing), "interleave_chunk_ticks": CHUNK,
+            "raw_physics_samples": rates["raw"], "standing_physics_samples": rates["standing"],
+            "batch_samples": rates["batch"], "batch_to_raw_physics_ratio_samples": to_raw,
+            "batch_to_standing_physics_ratio_samples": to_standing}
 
 
 def graph_walk(steps: int, record: bool, workdir: Path, extra: tuple = ()) -> dict:
@@ -181,10 +225,10 @@ def load() -> str:
 
 def section(r: dict, quick: bool) -> str:
     rows = [
-        ("raw physics: mj_step, 28 substeps per call", f"{r['raw_physics_steps_per_s']:,.0f} steps/CPU-s",
-         f"{r['raw_physics_steps_per_s'] * 1e-3:.1f}"),
-        ("raw physics of the batch walk: its commands replayed, mj_step alone",
-         f"{r['raw_walk_physics_steps_per_s']:,.0f} steps/CPU-s", f"{r['raw_walk_physics_steps_per_s'] * 1e-3:.1f}"),
+        ("raw physics: the batch walk's commands replayed, mj_step alone (28 substeps per call)",
+         f"{r['raw_physics_steps_per_s']:,.0f} steps/CPU-s", f"{r['raw_physics_steps_per_s'] * 1e-3:.1f}"),
+        ("physics of the robot standing on 3 deg (P-law commands replayed)",
+         f"{r['standing_physics_steps_per_s']:,.0f} steps/CPU-s", f"{r['standing_physics_steps_per_s'] * 1e-3:.1f}"),
         ("batch runner: run_episode, level walk", f"{r['batch_ticks_per_s']:,.0f} ticks/CPU-s",
          f"{r['batch_ticks_per_s'] * 0.028:.1f}"),
         ("graph, lockstep, composed (`--compose events`), running, no bag", "",
@@ -202,15 +246,16 @@ def section(r: dict, quick: bool) -> str:
         f"`scripts/benchmark.py{' --quick' if quick else ''}` on {platform.machine()}, Python "
         f"{platform.python_version()}, MuJoCo {mujoco.__version__}, {os.cpu_count()} cores shared with other "
         f"jobs (load average {r['load_before']} before, {r['load_after']} after). Physics and batch runner in "
-        "CPU seconds of one process, alternating (median of "
-        f"{len(r['batch_samples'])}); graph and sweep on the wall clock, so they vary with the load.", "",
+        "CPU seconds of one process, interleaved every "
+        f"{r['interleave_chunk_ticks']} ticks within each walk (median of {len(r['batch_samples'])} walks); "
+        "graph and sweep on the wall clock, so they vary with the load.", "",
         "| what | rate | real-time factor |", "|---|---|---|",
         *[f"| {a} | {b} | {c} |" for a, b, c in rows], "",
         f"- batch runner / raw physics: **{r['batch_to_raw_physics_ratio']:.3f}** "
         f"(samples: raw {', '.join(f'{x:,.0f}' for x in r['raw_physics_samples'])}; "
-        f"batch {', '.join(f'{x:,.0f}' for x in r['batch_samples'])}); against the walk's own physics "
-        f"**{r['batch_to_walk_physics_ratio']:.3f}** (samples: "
-        f"{', '.join(f'{x:,.0f}' for x in r['raw_walk_physics_samples'])})",
+        f"batch {', '.join(f'{x:,.0f}' for x in r['batch_samples'])}); against the standing robot's physics "
+        f"**{r['batch_to_standing_physics_ratio']:.3f}** (samples: "
+        f"{', '.join(f'{x:,.0f}' for x in r['standing_physics_samples'])})",
         f"- graph start-up (node processes started to the first tick, recording): "
         f"**{r['graph_startup_s']:.2f} s** (composed), **{r['per_node_startup_s']:.2f} s** (a process per node); "
         f"stop {r['graph_stop_s']:.2f} s / {r['per_node_stop_s']:.2f} s",
@@ -252,8 +297,8 @@ def main(argv=None) -> int:
     r: dict = {"quick": a.quick, "load_before": load()}
     r.update(physics_vs_batch(repeats=5 if a.quick else 9, steps=1))
     print(f"raw physics {r['raw_physics_steps_per_s']:,.0f} steps/CPU-s, batch {r['batch_ticks_per_s']:,.0f} "
-          f"ticks/CPU-s: ratio {r['batch_to_raw_physics_ratio']:.3f}; the walk's own physics "
-          f"{r['raw_walk_physics_steps_per_s']:,.0f} steps/CPU-s: ratio {r['batch_to_walk_physics_ratio']:.3f}",
+          f"ticks/CPU-s: ratio {r['batch_to_raw_physics_ratio']:.3f}; the standing robot's physics "
+          f"{r['standing_physics_steps_per_s']:,.0f} steps/CPU-s: ratio {r['batch_to_standing_physics_ratio']:.3f}",
           flush=True)
     with tempfile.TemporaryDirectory(prefix="sd2_bench_") as td:
         tmp = Path(td)
