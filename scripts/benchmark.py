@@ -146,7 +146,7 @@ class Interleaved:
 
 
 def physics_vs_batch(repeats: int, steps: int) -> dict:
-    """The batch runner against physics alone, interleaved within each of `repeats` walks.
+    """Time the batch runner against physics alone, interleaved within each of `repeats` walks.
 
     Raw physics: the batch walk's own commands replayed by mj_step (the same motion, bit for bit).
     Standing: the robot held standing on 3 deg (bench_sim.standing_commands), for reference.
