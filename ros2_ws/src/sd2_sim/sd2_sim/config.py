@@ -20,6 +20,8 @@ SIM_SPECS: dict[str, ParamSpec] = {
     "terrain": ("level", f"ground: one of {KINDS}", None),
     "slope_deg": (0.0, "slope, deg, uphill positive (slope and course)", (-MAX_SLOPE_DEG, MAX_SLOPE_DEG)),
     "course_start": (0.3, "m along x where the course turns into the slope", (-10.0, 100.0)),
+    "course_blend": (0.0, "m of ground over which a course's inclination grows to slope_deg in pieces of at most "
+                     "1 deg (a staged course); 0: one edge", (0.0, 10.0)),
     "start_x": (0.0, "m, where along the ground the robot stands at reset", (-100.0, 100.0)),
     "initial_positions": ([], "rad, 8 joint angles at reset (empty: zeros; the launcher passes the gait's PP0)", None),
     "seed": (0, "run seed; the sensor noise of round r uses round_seed(seed, r)", (0, 2**31 - 1)),
@@ -61,7 +63,7 @@ def terrain_from(p: Mapping[str, Any]) -> Terrain:
     if kind == "slope":
         return Terrain.slope(p["slope_deg"])
     if kind == "course":
-        return Terrain.course(p["slope_deg"], p["course_start"])
+        return Terrain.course(p["slope_deg"], p["course_start"], p["course_blend"])
     raise ValueError(f"terrain must be one of {KINDS}, got {kind!r}")
 
 

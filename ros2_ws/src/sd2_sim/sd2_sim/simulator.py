@@ -20,7 +20,7 @@ from sd2_common.robot import JOINT_NAMES, N_JOINTS  # noqa: E402
 
 from .robot_params import CONTACT_NAMES, RobotParams, mjcf  # noqa: E402
 from .sensors import Inclinometer, Potentiometers, SensorPair, StrainGauges, substream, tilt_of  # noqa: E402
-from .terrain import Terrain  # noqa: E402
+from .terrain import MAX_BLEND_PIECES, Terrain  # noqa: E402
 
 STANCES = ("auto", "left", "right")
 TILT_STREAM = 1
@@ -198,7 +198,8 @@ class Simulator:
         self._sphere = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n) for n in CONTACT_NAMES])
         self._slot = {int(g): i for i, g in enumerate(self._sphere)}
         self._ground = {mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n): n
-                        for n in ("ground_level", "ground_slope")}
+                        for n in ("ground_level", "ground_slope",
+                                  *(f"ground_blend_{k}" for k in range(MAX_BLEND_PIECES)))}
         self._torso = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "torso")
         self._foot = {s: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"{s}_foot") for s in ("left", "right")}
         self._ground_rgba = m.geom_rgba[min(self._ground)].copy()
@@ -261,9 +262,13 @@ class Simulator:
         if not isinstance(terrain, Terrain):
             raise ValueError(f"terrain must be a Terrain, got {type(terrain).__name__}")
         m = self.model
+        geoms, half = terrain.geoms(), terrain.blend_half_length()
         for gid, name in self._ground.items():
-            pos, quat, enabled = terrain.geoms()[name]
+            pos, quat, enabled = geoms[name]
             m.geom_pos[gid], m.geom_quat[gid] = pos, quat
+            if name.startswith("ground_blend_") and enabled:
+                # shorter than compiled (1 m): the compile-time bounds stay conservative
+                m.geom_size[gid, 0] = half
             m.geom_contype[gid], m.geom_conaffinity[gid] = (2, 1) if enabled else (0, 0)
             # the slope tinted warm so that an edge and a few degrees show in a video
             rgba = self._ground_rgba if name == "ground_level" else SLOPE_TINT

@@ -1,5 +1,9 @@
 """Ground shapes: level, a uniform slope, or a level-to-slope course.
 
+A course turns into its slope at one edge (a fold of the full angle), or with
+`blend` > 0 over that much ground in pieces of at most BLEND_STEP_DEG each
+(a staged course: the inclination grows piece by piece, like a road's vertical curve).
+
 The slope is a rotation of the ground about the world y axis, uphill positive
 (walking +x climbs). Positions on the ground are given as `along`: the
 distance measured on the surface from the world origin in the walking
@@ -14,6 +18,9 @@ from dataclasses import dataclass
 import numpy as np
 
 MAX_SLOPE_DEG = 20.0
+BLEND_STEP_DEG = 1.0
+MAX_BLEND_PIECES = int(math.ceil(MAX_SLOPE_DEG / BLEND_STEP_DEG)) - 1
+"""Pieces between the level ground and the slope of a blended course (the model has a box for each)."""
 KINDS = ("level", "slope", "course")
 
 
@@ -23,17 +30,22 @@ class Terrain:
     slope_deg: float = 0.0
     course_start: float = 0.0
     """x (m) where the course turns from level into the slope (course only)."""
+    blend: float = 0.0
+    """m of ground (along it) over which a course's inclination grows from 0 to slope_deg, in
+    ceil(|slope| / BLEND_STEP_DEG) - 1 pieces of equal length; 0: one edge (course only)."""
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
             raise ValueError(f"terrain kind must be one of {KINDS}, got {self.kind!r}")
-        for name in ("slope_deg", "course_start"):
+        for name in ("slope_deg", "course_start", "blend"):
             if not math.isfinite(getattr(self, name)):
                 raise ValueError(f"Terrain.{name} must be finite, got {getattr(self, name)}")
         if abs(self.slope_deg) > MAX_SLOPE_DEG:
             raise ValueError(f"slope_deg must be within +-{MAX_SLOPE_DEG}, got {self.slope_deg}")
         if self.kind == "level" and self.slope_deg != 0.0:
             raise ValueError("a level terrain has slope_deg 0; use Terrain.slope()")
+        if not 0.0 <= self.blend <= 10.0 or (self.blend > 0.0 and self.kind != "course"):
+            raise ValueError(f"blend must be within [0, 10] m, and > 0 only for a course, got {self.blend}")
 
     @staticmethod
     def level() -> "Terrain":
@@ -44,25 +56,65 @@ class Terrain:
         return Terrain("slope", float(slope_deg))
 
     @staticmethod
-    def course(slope_deg: float, course_start: float) -> "Terrain":
-        return Terrain("course", float(slope_deg), float(course_start))
+    def course(slope_deg: float, course_start: float, blend: float = 0.0) -> "Terrain":
+        return Terrain("course", float(slope_deg), float(course_start), float(blend))
 
     # ---- the plane pieces
     @property
     def theta(self) -> float:
         return math.radians(self.slope_deg)
 
-    def _on_slope_piece(self, x: float) -> bool:
-        if self.kind == "level":
-            return False
-        return self.kind == "slope" or x >= self.course_start
+    def pieces(self) -> tuple[tuple[float, float, float, float], ...]:
+        """The plane pieces in walking order: (x, z, along, theta) of each one's start (rad for theta).
 
-    def _x0(self) -> float:
-        return self.course_start if self.kind == "course" else 0.0
+        The first piece's start is the world origin (it reaches back without end), the last
+        reaches forward without end. Level: one piece; slope: one; course: the level piece, the
+        blend's pieces (none for one edge), the slope.
+        """
+        ps = self.__dict__.get("_pieces")
+        if ps is None:
+            if self.kind == "level":
+                ps = ((0.0, 0.0, 0.0, 0.0),)
+            elif self.kind == "slope":
+                ps = ((0.0, 0.0, 0.0, self.theta),)
+            else:
+                ps = [(0.0, 0.0, 0.0, 0.0)]
+                n = self.blend_pieces()
+                x, z, s = self.course_start, 0.0, self.course_start
+                for k in range(n):
+                    th = self.theta * (k + 1) / (n + 1)
+                    ps.append((x, z, s, th))
+                    seg = self.blend / n
+                    x, z, s = x + seg * math.cos(th), z + seg * math.sin(th), s + seg
+                ps.append((x, z, s, self.theta))
+                ps = tuple(ps)
+            object.__setattr__(self, "_pieces", ps)     # a cache, not a field (frozen dataclass)
+        return ps
+
+    def blend_pieces(self) -> int:
+        """Number of pieces between level ground and the slope (0: one edge)."""
+        if self.kind != "course" or self.blend <= 0.0:
+            return 0
+        return max(0, int(math.ceil(abs(self.slope_deg) / BLEND_STEP_DEG - 1e-9)) - 1)
+
+    def _piece(self, x: float) -> int:
+        """Index of the piece under world x."""
+        ps = self.pieces()
+        i = len(ps) - 1
+        while i > 0 and x < ps[i][0]:
+            i -= 1
+        return i
+
+    def _piece_along(self, s: float) -> int:
+        ps = self.pieces()
+        i = len(ps) - 1
+        while i > 0 and s < ps[i][2]:
+            i -= 1
+        return i
 
     def slope_at_x(self, x: float) -> float:
         """Slope (rad) of the piece under world x."""
-        return self.theta if self._on_slope_piece(x) else 0.0
+        return self.pieces()[self._piece(x)][3]
 
     def _frame(self, x: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
         """frame_at_x(x), made once per piece (the same values): the arrays are shared, read them only."""
@@ -70,13 +122,12 @@ class Terrain:
         if frames is None:
             frames = {}
             object.__setattr__(self, "_frames", frames)     # a cache, not a field (frozen dataclass)
-        on_slope = self._on_slope_piece(x)
-        f = frames.get(on_slope)
+        i = self._piece(x)
+        f = frames.get(i)
         if f is None:
-            th = self.theta if on_slope else 0.0
-            x0 = self._x0() if on_slope else 0.0
-            f = frames[on_slope] = (np.array([x0, 0.0, 0.0]), np.array([math.cos(th), 0.0, math.sin(th)]),
-                                    self._normal(th), x0)
+            x0, z0, s0, th = self.pieces()[i]
+            f = frames[i] = (np.array([x0, 0.0, z0]), np.array([math.cos(th), 0.0, math.sin(th)]),
+                             self._normal(th), s0)
         return f
 
     def frame_floats(self, x: float) -> tuple[float, ...]:
@@ -85,11 +136,11 @@ class Terrain:
         if ff is None:
             ff = {}
             object.__setattr__(self, "_frames_f", ff)     # a cache, as _frames
-        on_slope = self._on_slope_piece(x)
-        f = ff.get(on_slope)
+        i = self._piece(x)
+        f = ff.get(i)
         if f is None:
             origin, along, normal, s0 = self._frame(x)
-            f = ff[on_slope] = (*origin.tolist(), *along.tolist(), *normal.tolist(), float(s0))
+            f = ff[i] = (*origin.tolist(), *along.tolist(), *normal.tolist(), float(s0))
         return f
 
     def frame_at_x(self, x: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
@@ -109,10 +160,10 @@ class Terrain:
         """World x of the surface point at ground distance s."""
         if self.kind == "level":
             return s
-        x0 = self._x0()
-        if self.kind == "course" and s < x0:
+        x0, _, s0, th = self.pieces()[self._piece_along(s)]
+        if th == 0.0:
             return s
-        return x0 + (s - x0) * math.cos(self.theta)
+        return x0 + (s - s0) * math.cos(th)
 
     # The three below run for every contact sphere at every tick (Simulator.ground_truth): in Python
     # floats, the operations of their array forms in numpy's order (its dot of 3-vectors sums left to
@@ -159,10 +210,26 @@ class Terrain:
             return pos, quat
 
         off = (np.array([0.0, 0.0, -100.0]), np.array([1.0, 0, 0, 0]), False)
+        blend = {f"ground_blend_{k}": off for k in range(MAX_BLEND_PIECES)}
         if self.kind == "level":
-            return {"ground_level": (*box(0.0, None), True), "ground_slope": off}
+            return {"ground_level": (*box(0.0, None), True), "ground_slope": off, **blend}
         if self.kind == "slope":
-            return {"ground_level": off, "ground_slope": (*box(self.theta, None), True)}
+            return {"ground_level": off, "ground_slope": (*box(self.theta, None), True), **blend}
         lvl_pos = np.array([self.course_start - half_length, 0.0, -half_thickness])
+        ps = self.pieces()
+        x, z, _, th = ps[-1]
+        along = np.array([math.cos(th), 0.0, math.sin(th)])
+        slope_pos = np.array([x, 0.0, z]) + half_length * along - half_thickness * self._normal(th)
+        for k, (x0, z0, _, t) in enumerate(ps[1:-1]):
+            seg = self.blend / (len(ps) - 2)
+            a = np.array([math.cos(t), 0.0, math.sin(t)])
+            pos = np.array([x0, 0.0, z0]) + 0.5 * seg * a - half_thickness * self._normal(t)
+            blend[f"ground_blend_{k}"] = (pos, np.array([math.cos(-t / 2), 0.0, math.sin(-t / 2), 0.0]), True)
         return {"ground_level": (lvl_pos, np.array([1.0, 0, 0, 0]), True),
-                "ground_slope": (*box(self.theta, self.course_start), True)}
+                "ground_slope": (slope_pos, np.array([math.cos(-th / 2), 0.0, math.sin(-th / 2), 0.0]), True),
+                **blend}
+
+    def blend_half_length(self) -> float:
+        """m, half the length of each blend piece (its box's half size along it; 0 without a blend)."""
+        n = self.blend_pieces()
+        return 0.5 * self.blend / n if n else 0.0
