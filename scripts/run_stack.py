@@ -34,7 +34,7 @@ from pathlib import Path
 from sd2_bringup.backends import BACKENDS, run_batch, scenario_summary
 from sd2_bringup.run_io import (COMPOSE_CHOICES, LaunchError, Progress, Terminated, domain_arg, positive_int,
                                 prepare_out_dir, write_results)
-from sd2_bringup.scenarios import SCENARIOS, episodes
+from sd2_bringup.scenarios import SCENARIOS, course_blend_error, episodes
 from sd2_bringup.stack_params import check_stack_params
 from sd2_common.discovery import local_discovery
 
@@ -55,6 +55,9 @@ def parse_args(argv=None) -> argparse.Namespace:
     ap.add_argument("--neurons-out", default=None, help="write the trained neuron values here (JSON)")
     ap.add_argument("--course-start", type=float, default=None,
                     help="course, climb: m of level ground before the slope (default course 0.3, climb 0.7)")
+    ap.add_argument("--course-blend", type=float, default=None, metavar="M",
+                    help="course, climb: a staged course, the inclination growing over M m of ground in "
+                         "pieces of at most 1 deg (default: one edge; at most 10 m)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--out", default=None, help="run folder (default runs/<time>-<scenario>)")
     ap.add_argument("--mode", choices=("lockstep", "paced"), default="lockstep")
@@ -92,6 +95,8 @@ def parse_args(argv=None) -> argparse.Namespace:
         ap.error(f"--neurons-in {a.neurons_in} does not exist")
     if a.record and a.no_record:
         ap.error("--record and --no-record contradict each other")
+    if course_blend_error(a.scenario, a.course_blend):
+        ap.error(course_blend_error(a.scenario, a.course_blend))
     if a.backend == "batch" and a.mode != "lockstep":
         ap.error("--backend batch runs in lockstep only (there is no wall clock to pace)")
     return a

@@ -25,7 +25,7 @@ from pathlib import Path
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
 
-from sd2_bringup.scenarios import SCENARIOS  # noqa: E402
+from sd2_bringup.scenarios import SCENARIOS, course_blend_error  # noqa: E402
 from sd2_bringup.sweep import LOCAL_RAY, make_cells, plot_sweep, run_sweep  # noqa: E402
 
 
@@ -59,6 +59,7 @@ def parse_args(argv=None) -> argparse.Namespace:
     ap.add_argument("--rounds", type=int, default=None, help="as run_stack.py")
     ap.add_argument("--neurons-in", default=None, help="as run_stack.py (a path every worker can read)")
     ap.add_argument("--course-start", type=float, default=None, help="as run_stack.py")
+    ap.add_argument("--course-blend", type=float, default=None, metavar="M", help="as run_stack.py")
     ap.add_argument("--params", default=None, help="as run_stack.py (a path every worker can read)")
     ap.add_argument("--jobs", type=int, default=None, help="worker processes (default: all cores)")
     ap.add_argument("--ray", nargs="?", const=LOCAL_RAY, default=None, metavar="ADDRESS",
@@ -77,6 +78,8 @@ def parse_args(argv=None) -> argparse.Namespace:
         ap.error("--rounds must be >= 1")
     if a.scenario == "pseudo-dynamic" and (a.rounds or 1) < 3:
         ap.error("pseudo-dynamic needs --rounds >= 3")
+    if course_blend_error(a.scenario, a.course_blend):
+        ap.error(course_blend_error(a.scenario, a.course_blend))
     for f in (a.neurons_in, a.params):
         if f and not os.path.exists(f):
             ap.error(f"{f} does not exist")
@@ -85,7 +88,7 @@ def parse_args(argv=None) -> argparse.Namespace:
 
 def main(argv=None) -> int:
     a = parse_args(argv)
-    opts = {k: getattr(a, k) for k in ("steps", "pp", "rounds", "course_start")}
+    opts = {k: getattr(a, k) for k in ("steps", "pp", "rounds", "course_start", "course_blend")}
     opts.update({k: os.path.abspath(getattr(a, k)) if getattr(a, k) else None for k in ("neurons_in", "params")})
     cells = make_cells(a.scenario, a.slopes, a.seeds, **opts)
     out = Path(a.out)

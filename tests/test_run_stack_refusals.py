@@ -104,3 +104,23 @@ def test_start_up_handshake_waits_for_every_endpoint_to_match_every_other():
     rec = {"pub": {}, "sub": {"/joint_states": [0], "/joint_commands": [1]}}   # not matched by the sim yet
     assert unmatched({"sim": sim, "pi": pi, "gait": gait, "rec": rec}) == [
         "sim pub /joint_states 2/3", "pi pub /joint_commands 1/2", "rec sub /joint_states 0/1"]
+
+
+@pytest.mark.parametrize("args,words", [
+    (("static", "--course-blend", "2"), "needs a course"),
+    (("climb", "--course-blend", "0"), "within (0, 10] m"),
+    (("climb", "--course-blend", "12"), "within (0, 10] m")])
+def test_course_blend_only_for_a_course_and_within_range(capsys, tmp_path, args, words):
+    err = refused(capsys, *args, "--backend", "batch", "--out", str(tmp_path / "run"))
+    assert words in err
+    assert not (tmp_path / "run").exists()
+
+
+def test_course_blend_reaches_the_simulator_only(tmp_path):
+    from sd2_bringup.scenarios import episodes, scenario_args
+    ep, = episodes(scenario_args("climb", slope=10.0, course_blend=4.0), tmp_path)
+    sim = ep.params["sim_node"]
+    assert (sim["terrain"], sim["slope_deg"], sim["course_blend"]) == ("course", 10.0, 4.0)
+    assert "course_blend" not in ep.params.get("gait_memory", {}) and "slope_deg" not in ep.params["adaptive_unit"]
+    plain, = episodes(scenario_args("climb", slope=10.0), tmp_path)
+    assert plain.params["sim_node"]["course_blend"] == 0.0      # one edge: the parameter's default

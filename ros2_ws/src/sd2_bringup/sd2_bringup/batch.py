@@ -25,7 +25,6 @@ from sd2_control.config import gait_from_params, pi_from_params
 from sd2_control.gait import store_learned_gait
 from sd2_learning.config import au_from_params
 from sd2_sim.config import sim_setup
-from sd2_sim.simulator import Simulator
 from sd2_sim.visual import FrameRecorder
 
 from .monitor import POST_ROUND_SETPOINTS, RunMonitor
@@ -66,7 +65,7 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     """
     gm_p, walker = gait_from_params(params.get("gait_memory"))
     setup = sim_setup(params.get("sim_node"), q0_default=walker.current_gait.pps[0])
-    sim = Simulator(setup.robot, seed=setup.seed)
+    sim = setup.simulator()
     obs = sim.reset(setup.terrain, setup.q0, setup.x0, seed=setup.seed)
     video = FrameRecorder.from_params(setup.params, setup.robot.control_period)
     pi_p, pi, _ = pi_from_params(params.get("pi_controller"))

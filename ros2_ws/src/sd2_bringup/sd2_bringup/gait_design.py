@@ -251,10 +251,10 @@ def support_margins(params: dict, max_ticks: int, stop_steps: Optional[int] = No
     """
     from sd2_control.config import gait_from_params, pi_from_params
     from sd2_sim.config import sim_setup
-    from sd2_sim.simulator import Simulator, _convex_hull, support_margin
+    from sd2_sim.simulator import _convex_hull, support_margin
     _, walker = gait_from_params(params["gait_memory"])
     setup = sim_setup(params["sim_node"], q0_default=walker.current_gait.pps[0])
-    s = Simulator(setup.robot, seed=setup.seed)
+    s = setup.simulator()
     obs = s.reset(setup.terrain, setup.q0, setup.x0, seed=setup.seed)
     pp, pi, _ = pi_from_params(params.get("pi_controller"))
     raw, win, n_neg, n = math.inf, math.inf, 0, 0

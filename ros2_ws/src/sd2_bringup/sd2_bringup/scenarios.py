@@ -42,7 +42,7 @@ class Episode:
 def scenario_args(scenario: str, **kw) -> argparse.Namespace:
     """Return the options of run_stack.py with their defaults, for callers in Python."""
     d = dict(steps=None, slope=None, pp=2, rounds=1, neurons_in=None, neurons_out=None,
-             course_start=None, seed=0, mode="lockstep", rtf=1.0, params=None)
+             course_start=None, course_blend=None, seed=0, mode="lockstep", rtf=1.0, params=None)
     d.update(kw)
     return argparse.Namespace(scenario=scenario, **d)
 
@@ -85,9 +85,23 @@ def base_overrides(a: argparse.Namespace) -> dict:
     }
 
 
-def terrain(slope: float, course_start: float | None = None) -> dict:
+def course_blend_error(scenario: str, blend: float | None) -> str:
+    """Return why a --course-blend does not fit the scenario ('' if it does; None: not given)."""
+    if blend is None:
+        return ""
+    if scenario not in ("course", "climb"):
+        return f"--course-blend needs a course (scenario course or climb), not {scenario}"
+    if not 0.0 < blend <= 10.0:
+        return f"--course-blend must be within (0, 10] m, got {blend:g}"
+    return ""
+
+
+def terrain(slope: float, course_start: float | None = None, blend: float | None = None) -> dict:
     if course_start is not None:
-        return {"terrain": "course", "slope_deg": slope, "course_start": course_start}
+        t = {"terrain": "course", "slope_deg": slope, "course_start": course_start}
+        if blend:       # a staged course (sim_node course_blend); none: one edge, the parameter's default
+            t["course_blend"] = blend
+        return t
     return {"terrain": "level" if slope == 0.0 else "slope", "slope_deg": slope}
 
 
@@ -142,7 +156,8 @@ def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
     elif a.scenario == "course":
         slope = a.slope if a.slope is not None else 5.0
         steps = a.steps or 6
-        p = layer(base, sim_node=terrain(slope, COURSE_START if a.course_start is None else a.course_start),
+        p = layer(base, sim_node=terrain(slope, COURSE_START if a.course_start is None else a.course_start,
+                                         a.course_blend),
                   gait_memory={**PSEUDO_DYNAMIC_GAIT, "wait_for_corrections": lock, "slope_deg": slope,
                                "learned_gaits_file": str(out / "learned_gaits.yaml")},
                   adaptive_unit={**PSEUDO_DYNAMIC,
@@ -160,7 +175,7 @@ def episodes(a: argparse.Namespace, out: Path) -> Iterator[Episode]:
         start = CLIMB_COURSE_START if a.course_start is None else a.course_start
         # the roll reflex reads the torso inclinometer: the simulator publishes /imu for it
         imu = {"publish_imu": True} if reads_tilt({**base.get("adaptive_unit", {}), "mode": "climb"}) else {}
-        p = layer(base, sim_node={**terrain(slope, start), **imu},
+        p = layer(base, sim_node={**terrain(slope, start, a.course_blend), **imu},
                   # slope_deg 0: start with the gait for level ground (the default NaN,
                   # "unknown", also walks it, but reads as a non-zero value)
                   gait_memory={"wait_for_corrections": lock, "slope_deg": 0.0},

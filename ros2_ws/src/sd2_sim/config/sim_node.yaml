@@ -18,6 +18,7 @@ sim_node:
     terrain: level  # ground: one of ('level', 'slope', 'course')
     slope_deg: 0.0  # slope, deg, uphill positive (slope and course) [-20.0, 20.0]
     course_start: 0.3  # m along x where the course turns into the slope [-10.0, 100.0]
+    course_blend: 0.0  # m of ground over which a course's inclination grows to slope_deg in pieces of at most 1 deg (a staged course); 0: one edge [0.0, 10.0]
     start_x: 0.0  # m, where along the ground the robot stands at reset [-100.0, 100.0]
     seed: 0  # sensor-noise seed [0, 2147483647]
     lockstep: true  # advance only when the command for the current time arrived

@@ -76,6 +76,11 @@ class SimSetup:
     x0: float
     seed: int
 
+    def simulator(self):
+        """Return the Simulator of these parameters, with the ground boxes its terrain needs."""
+        from .simulator import Simulator
+        return Simulator(self.robot, seed=self.seed, blend_boxes=self.terrain.blend_pieces())
+
 
 def sim_setup(values: Mapping[str, Any] | None, q0_default: np.ndarray | None = None) -> SimSetup:
     p = resolve(SIM_SPECS, values, "sim_node")

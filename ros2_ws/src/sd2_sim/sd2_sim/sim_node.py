@@ -25,7 +25,6 @@ from sd2_common.robot import by_joint_name
 from sd2_common.ros_utils import LOCKSTEP_QOS, Rejections, declare_specs, spin_node, stamp_ns
 
 from .config import SIM_SPECS, sim_setup
-from .simulator import Simulator
 from .terrain import Terrain
 from .messages import RobotMarkers, clock_msg, foot_forces_msg, ground_truth_msg, imu_msg, joint_state_msg
 from .visual import FrameRecorder
@@ -51,7 +50,7 @@ class SimNode(Node):
         super().__init__("sim_node")
         p = declare_specs(self, SIM_SPECS)
         self.setup = sim_setup(p)
-        self.sim = Simulator(self.setup.robot, seed=self.setup.seed)
+        self.sim = self.setup.simulator()
         self.markers = RobotMarkers(self.sim.model)    # the MarkerArray, built once, re-posed
         self.obs = self.sim.reset(self.setup.terrain, self.setup.q0, self.setup.x0, seed=self.setup.seed)
         self.lockstep = p["lockstep"]

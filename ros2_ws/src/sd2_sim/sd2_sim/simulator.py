@@ -20,7 +20,7 @@ from sd2_common.robot import JOINT_NAMES, N_JOINTS  # noqa: E402
 
 from .robot_params import CONTACT_NAMES, RobotParams, mjcf  # noqa: E402
 from .sensors import Inclinometer, Potentiometers, SensorPair, StrainGauges, substream, tilt_of  # noqa: E402
-from .terrain import MAX_BLEND_PIECES, Terrain  # noqa: E402
+from .terrain import Terrain  # noqa: E402
 
 STANCES = ("auto", "left", "right")
 TILT_STREAM = 1
@@ -184,10 +184,12 @@ def _integrator(m: mujoco.MjModel):
 class Simulator:
     """SD-2 in MuJoCo. Commands are volts (default) or N m (torque mode)."""
 
-    def __init__(self, params: RobotParams | None = None, seed: int = 0) -> None:
+    def __init__(self, params: RobotParams | None = None, seed: int = 0, blend_boxes: int = 0) -> None:
+        """blend_boxes: ground boxes for a staged course (at least its Terrain.blend_pieces(); none by default)."""
         self.params = params or RobotParams()
         p = self.params
-        self.model = _compiled_model(mjcf(p))
+        self.model = _compiled_model(mjcf(p, blend_boxes))
+        self.blend_boxes = blend_boxes
         self.data = mujoco.MjData(self.model)
         self._kin = mujoco.MjData(self.model)   # scratch data for com_and_feet
         m = self.model
@@ -199,7 +201,7 @@ class Simulator:
         self._slot = {int(g): i for i, g in enumerate(self._sphere)}
         self._ground = {mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n): n
                         for n in ("ground_level", "ground_slope",
-                                  *(f"ground_blend_{k}" for k in range(MAX_BLEND_PIECES)))}
+                                  *(f"ground_blend_{k}" for k in range(blend_boxes)))}
         self._torso = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "torso")
         self._foot = {s: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"{s}_foot") for s in ("left", "right")}
         self._ground_rgba = m.geom_rgba[min(self._ground)].copy()
@@ -261,13 +263,17 @@ class Simulator:
         """
         if not isinstance(terrain, Terrain):
             raise ValueError(f"terrain must be a Terrain, got {type(terrain).__name__}")
+        if terrain.blend_pieces() > self.blend_boxes:
+            raise ValueError(f"a staged course of {terrain.blend_pieces()} pieces needs a Simulator with "
+                             f"blend_boxes >= {terrain.blend_pieces()} (this one has {self.blend_boxes})")
         m = self.model
         geoms, half = terrain.geoms(), terrain.blend_half_length()
         for gid, name in self._ground.items():
             pos, quat, enabled = geoms[name]
             m.geom_pos[gid], m.geom_quat[gid] = pos, quat
             if name.startswith("ground_blend_") and enabled:
-                # shorter than compiled (1 m): the compile-time bounds stay conservative
+                # no longer than compiled (5 m, a 10 m blend in one piece): the compile-time
+                # bounding sphere, which the collision and ray tests use, still holds the box
                 m.geom_size[gid, 0] = half
             m.geom_contype[gid], m.geom_conaffinity[gid] = (2, 1) if enabled else (0, 0)
             # the slope tinted warm so that an edge and a few degrees show in a video

@@ -65,7 +65,7 @@ class Terrain:
         return math.radians(self.slope_deg)
 
     def pieces(self) -> tuple[tuple[float, float, float, float], ...]:
-        """The plane pieces in walking order: (x, z, along, theta) of each one's start (rad for theta).
+        """Return the plane pieces in walking order: (x, z, along, theta) of each one's start (rad for theta).
 
         The first piece's start is the world origin (it reaches back without end), the last
         reaches forward without end. Level: one piece; slope: one; course: the level piece, the
@@ -92,7 +92,7 @@ class Terrain:
         return ps
 
     def blend_pieces(self) -> int:
-        """Number of pieces between level ground and the slope (0: one edge)."""
+        """Return the number of pieces between level ground and the slope (0: one edge)."""
         if self.kind != "course" or self.blend <= 0.0:
             return 0
         return max(0, int(math.ceil(abs(self.slope_deg) / BLEND_STEP_DEG - 1e-9)) - 1)

@@ -37,26 +37,6 @@
          must collide at compile time, or MuJoCo leaves them out of the BVH. -->
     <geom name="ground_level" class="ground" size="100 10 0.5" pos="0 0 -0.5"/>
     <geom name="ground_slope" class="ground" size="100 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <!-- The pieces of a blended course (Terrain.blend): set_terrain shortens each to its piece. -->
-    <geom name="ground_blend_0" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_1" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_2" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_3" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_4" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_5" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_6" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_7" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_8" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_9" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_10" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_11" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_12" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_13" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_14" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_15" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_16" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_17" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
-    <geom name="ground_blend_18" class="ground" size="1 10 0.5" pos="0 0 -100" rgba="0 0 0 0"/>
     <body name="torso" pos="0 0 0.43">
       <freejoint name="root"/>
       <inertial pos="0 0 0.4" mass="9"
