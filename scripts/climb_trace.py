@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from sd2_bringup.batch import run_episode
-from sd2_bringup.scenarios import episodes, scenario_args
+from sd2_bringup.scenarios import course_blend_error, episodes, scenario_args
 from sd2_common.robot import JOINT_NAMES
 
 ANKLES = [JOINT_NAMES.index(n) for n in ("left_ankle_pitch", "left_ankle_roll",
@@ -126,6 +126,7 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--steps", type=int, default=8)
     ap.add_argument("--course-start", type=float, default=None)
+    ap.add_argument("--course-blend", type=float, default=None, help="a staged course, as run_stack.py")
     ap.add_argument("--params", default=None, help="parameter file with overrides, as run_stack.py")
     ap.add_argument("--every", type=int, default=10, help="ticks between lines before a fall")
     ap.add_argument("--last", type=float, default=4.0, help="s of lines kept before a fall")
@@ -134,9 +135,11 @@ def main(argv=None) -> int:
                     help="also print ankle efforts (N m) and each foot's lateral COP and COG (mm, medial > 0)")
     ap.add_argument("--record", default=None, metavar="FILE.npz", help="keep every tick's numbers in FILE.npz")
     a = ap.parse_args(argv)
+    if course_blend_error("climb", a.course_blend):
+        ap.error(course_blend_error("climb", a.course_blend))
     out = Path(tempfile.mkdtemp(prefix="sd2-trace-"))
     args = scenario_args("climb", slope=a.slope, seed=a.seed, steps=a.steps,
-                         course_start=a.course_start, params=a.params)
+                         course_start=a.course_start, course_blend=a.course_blend, params=a.params)
     (ep,) = list(episodes(args, out))
     recent: collections.deque = collections.deque(maxlen=max(1, int(a.last / 0.028 / a.every)))
     state = {"gs": None}
