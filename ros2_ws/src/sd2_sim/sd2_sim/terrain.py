@@ -81,10 +81,10 @@ class Terrain:
                 ps = [(0.0, 0.0, 0.0, 0.0)]
                 n = self.blend_pieces()
                 x, z, s = self.course_start, 0.0, self.course_start
+                seg = self.blend / n if n else 0.0
                 for k in range(n):
                     th = self.theta * (k + 1) / (n + 1)
                     ps.append((x, z, s, th))
-                    seg = self.blend / n
                     x, z, s = x + seg * math.cos(th), z + seg * math.sin(th), s + seg
                 ps.append((x, z, s, self.theta))
                 ps = tuple(ps)
@@ -97,20 +97,21 @@ class Terrain:
             return 0
         return max(0, int(math.ceil(abs(self.slope_deg) / BLEND_STEP_DEG - 1e-9)) - 1)
 
-    def _piece(self, x: float) -> int:
-        """Index of the piece under world x."""
+    def _piece_at(self, v: float, col: int) -> int:
+        """Index of the last piece whose start (column col of pieces(): 0 world x, 2 along) is <= v."""
         ps = self.pieces()
         i = len(ps) - 1
-        while i > 0 and x < ps[i][0]:
+        while i > 0 and v < ps[i][col]:
             i -= 1
         return i
 
+    def _piece(self, x: float) -> int:
+        """Index of the piece under world x."""
+        return self._piece_at(x, 0)
+
     def _piece_along(self, s: float) -> int:
-        ps = self.pieces()
-        i = len(ps) - 1
-        while i > 0 and s < ps[i][2]:
-            i -= 1
-        return i
+        """Index of the piece at ground distance s."""
+        return self._piece_at(s, 2)
 
     def slope_at_x(self, x: float) -> float:
         """Slope (rad) of the piece under world x."""
@@ -200,10 +201,12 @@ class Terrain:
 
         Each box's top face is the surface; the unused box is disabled.
         """
-        def box(theta: float, x_start: float | None) -> tuple[np.ndarray, np.ndarray]:
+        def box(theta: float, start: tuple[float, float] | None, half: float = half_length
+                ) -> tuple[np.ndarray, np.ndarray]:
+            """Pose of a box whose top face starts at world (x, z) = start (None: centred on the origin)."""
             along = np.array([math.cos(theta), 0.0, math.sin(theta)])
             normal = np.array([-math.sin(theta), 0.0, math.cos(theta)])
-            top_centre = np.zeros(3) if x_start is None else np.array([x_start, 0, 0]) + half_length * along
+            top_centre = np.zeros(3) if start is None else np.array([start[0], 0.0, start[1]]) + half * along
             pos = top_centre - half_thickness * normal
             # Rotation about +y by -theta maps z onto the normal.
             quat = np.array([math.cos(-theta / 2), 0.0, math.sin(-theta / 2), 0.0])
@@ -217,17 +220,13 @@ class Terrain:
             return {"ground_level": off, "ground_slope": (*box(self.theta, None), True), **blend}
         lvl_pos = np.array([self.course_start - half_length, 0.0, -half_thickness])
         ps = self.pieces()
+        if len(ps) > 2:
+            half_piece = 0.5 * (self.blend / (len(ps) - 2))
+            for k, (x0, z0, _, t) in enumerate(ps[1:-1]):
+                blend[f"ground_blend_{k}"] = (*box(t, (x0, z0), half_piece), True)
         x, z, _, th = ps[-1]
-        along = np.array([math.cos(th), 0.0, math.sin(th)])
-        slope_pos = np.array([x, 0.0, z]) + half_length * along - half_thickness * self._normal(th)
-        for k, (x0, z0, _, t) in enumerate(ps[1:-1]):
-            seg = self.blend / (len(ps) - 2)
-            a = np.array([math.cos(t), 0.0, math.sin(t)])
-            pos = np.array([x0, 0.0, z0]) + 0.5 * seg * a - half_thickness * self._normal(t)
-            blend[f"ground_blend_{k}"] = (pos, np.array([math.cos(-t / 2), 0.0, math.sin(-t / 2), 0.0]), True)
         return {"ground_level": (lvl_pos, np.array([1.0, 0, 0, 0]), True),
-                "ground_slope": (slope_pos, np.array([math.cos(-th / 2), 0.0, math.sin(-th / 2), 0.0]), True),
-                **blend}
+                "ground_slope": (*box(th, (x, z)), True), **blend}
 
     def blend_half_length(self) -> float:
         """m, half the length of each blend piece (its box's half size along it; 0 without a blend)."""
