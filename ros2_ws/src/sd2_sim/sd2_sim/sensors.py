@@ -58,10 +58,19 @@ class SensorPair:
     sums, divisions and roundings are the same float64 operations, per value in Python
     floats instead of on two arrays (two dozen fewer numpy calls per tick). Where either sensor has no
     noise or no quantisation the two measure() calls run as they are.
+
+    With `block` > 0 the fused path draws the noise of `block` readings at once and hands it
+    out in order: the same values (a draw of k values is the values of k draws of one, in
+    turn), one generator call per `block` ticks. Only for a generator this pair alone reads:
+    it runs up to `block` readings ahead of the last one taken.
     """
 
-    def __init__(self, pots: Potentiometers, gauges: StrainGauges) -> None:
+    def __init__(self, pots: Potentiometers, gauges: StrainGauges, block: int = 0) -> None:
         self.pots, self.gauges = pots, gauges
+        if block < 0:
+            raise ValueError(f"block must be >= 0, got {block}")
+        self.block = int(block)
+        self._buf_rng, self._buf, self._at = None, [], 0   # the pre-drawn noise of generator _buf_rng
         n = pots.n
         self.fused = min(pots.noise_std, gauges.noise_std, pots.resolution, gauges.resolution) > 0
         self._n = n
@@ -80,7 +89,17 @@ class SensorPair:
         # arrays' (noise = 0.0 + std * z, truth + noise, / resolution, rint, * resolution; x * y
         # and 0.0 + y as y * x and y + 0.0: IEEE addition and multiplication commute, signed
         # zeros too): a dozen numpy calls on 12 values were 4 % of a batch tick.
-        z = rng.standard_normal(self._n + 4).tolist()
+        k = self._n + 4
+        if not self.block:
+            z = rng.standard_normal(k).tolist()
+        else:
+            if rng is not self._buf_rng or self._at + k > len(self._buf):
+                if rng is not self._buf_rng:
+                    self._buf_rng, self._buf, self._at = rng, [], 0
+                self._buf = self._buf[self._at:] + rng.standard_normal(k * self.block).tolist()
+                self._at = 0
+            z = self._buf[self._at:self._at + k]
+            self._at += k
         truth = q.tolist()
         truth += [f + b for f, b in zip(forces, self._bias)]   # f + bias per gauge, as the array's
         out = []

@@ -197,6 +197,10 @@ class Simulator:
         self._qadr = np.array([m.jnt_qposadr[j] for j in jid])
         self._dadr = np.array([m.jnt_dofadr[j] for j in jid])
         self._act = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, n) for n in JOINT_NAMES])
+        # the same elements as a slice where the actuators are in joint order (a quarter of the cost)
+        a0 = int(self._act[0])
+        self._act_ix = slice(a0, a0 + len(self._act)) if (self._act == np.arange(a0, a0 + len(self._act))).all() \
+            else self._act
         self._sphere = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n) for n in CONTACT_NAMES])
         self._slot = {int(g): i for i, g in enumerate(self._sphere)}
         self._ground = {mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n): n
@@ -209,19 +213,20 @@ class Simulator:
             m.geom_sameframe[gid] = 0  # body" and would ignore the new geom_quat
         self._pots = Potentiometers(p.pot_noise_std, p.pot_resolution)
         self._gauges = StrainGauges(p.gauge_bias, p.gauge_noise_std, p.gauge_resolution)
-        self._sensors = SensorPair(self._pots, self._gauges)
+        # self._rng is the pots' and gauges' alone: their noise is drawn 256 ticks at a time
+        self._sensors = SensorPair(self._pots, self._gauges, block=256)
         self._rng = np.random.Generator(np.random.PCG64(seed))
         self._tilt = Inclinometer(p.tilt_noise_std)
         self._tilt_rng = substream(seed, TILT_STREAM)
         self._renderer: mujoco.Renderer | None = None
         self._fell, self._fall_reason = False, ""
-        self._forces = np.zeros(6)
-        self._forces_l = [0.0] * 6                     # the same, as Python floats
+        self._forces_l = [0.0] * 6                     # true normal force per contact sphere, N (Python floats)
         self._f6 = np.zeros(6)                         # mj_contactForce's output
         self._pairs: dict[tuple[int, int], tuple] = {}  # _update_contacts: geom pair -> _pair_action
         self._elliptic = m.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
         self._substeps_of, self._substeps = None, 0    # step(): params.substeps, for this params
-        self._normals: dict[float, np.ndarray] = {}    # _torso_tilt: slope angle -> surface normal
+        # _torso_tilt: the terrain piece under the torso's COG, (terrain, x from, x to, its normal)
+        self._tilt_piece: tuple = (None, 0.0, 0.0, ())
         # step(): the state (time, qpos, qvel) the last full mj_forward was computed at, and
         # mj_step's integrator for this model (None: step() always calls mj_step alone)
         self._forwarded: tuple | None = None
@@ -230,7 +235,7 @@ class Simulator:
         # new array object; these buffers stay where they are for the life of the MjData).
         d = self.data
         self._qpos, self._qvel, self._ctrl, self._actuator_force = d.qpos, d.qvel, d.ctrl, d.actuator_force
-        self._torso_z = d.xmat[self._torso].reshape(3, 3)[:, 2]     # the torso's z axis in the world
+        self._torso_rot = d.xmat[self._torso]     # the torso's world rotation, row-major (9,)
         self._torso_com = d.subtree_com[self._torso]
         self.terrain = Terrain.level()
         self.reset(Terrain.level())
@@ -364,7 +369,7 @@ class Simulator:
         Out-of-range commands are clipped to the actuator range by MuJoCo.
         """
         cmd = self._check_vec(command, "command")
-        self._ctrl[self._act] = cmd
+        self._ctrl[self._act_ix] = cmd
         p = self.params
         if p is not self._substeps_of:      # RobotParams is frozen: its substeps once per params
             self._substeps_of, self._substeps = p, p.substeps
@@ -391,8 +396,11 @@ class Simulator:
         self._forwarded = (d.time, self._qpos.tobytes(), self._qvel.tobytes())
         return self._observe()
 
-    def _update_contacts(self) -> None:
-        """Update the true normal force per contact sphere and the non-foot ground-contact check."""
+    def _update_contacts(self, rot: list | None = None) -> None:
+        """Update the true normal force per contact sphere and the non-foot ground-contact check.
+
+        rot: the torso's rotation as 9 Python floats (read from the data if not given).
+        """
         m, d = self.model, self.data
         forces = [0.0] * 6    # Python floats: the same float64 sums, in the same order, as an array's
         bad = ""
@@ -423,9 +431,8 @@ class Simulator:
                 if name and not bad:
                     bad = name
         self._forces_l = forces
-        self._forces = np.array(forces)
         if not self._fell:
-            tilt = self._torso_tilt()
+            tilt = self._torso_tilt(self._torso_rot.tolist() if rot is None else rot)
             if bad:
                 self._fell, self._fall_reason = True, bad
             elif tilt > math.radians(self.params.fall_tilt_deg):
@@ -447,25 +454,39 @@ class Simulator:
         act = self._pairs[(g1, g2)] = (tuple(slots), name)
         return act
 
-    def _torso_tilt(self) -> float:
-        z_axis = self._torso_z
-        # terrain.normal_at_x(x), one array per slope angle (the same values, made once)
-        th = self.terrain.slope_at_x(float(self._torso_com[0]))
-        normal = self._normals.get(th)
-        if normal is None:
-            normal = self._normals[th] = Terrain._normal(th)
-        return math.acos(min(max(float(np.dot(z_axis, normal)), -1.0), 1.0))
+    def _torso_tilt(self, rot: list) -> float:
+        """Return the angle (rad) between the torso's z axis (rot: its rotation, 9 floats) and the ground normal.
+
+        The ground under the torso's COG: terrain.normal_at_x(x), looked up again only when x leaves
+        the piece it was found on. The dot product in Python floats, left to right from 0.0, as
+        np.dot sums a strided column (the same float64 value: test_simulator.py).
+        """
+        x = float(self._torso_com[0])
+        terrain, lo, hi, normal = self._tilt_piece
+        if terrain is not self.terrain or not lo <= x < hi:
+            terrain = self.terrain
+            ps = terrain.pieces()
+            i = terrain._piece(x)
+            lo = ps[i][0] if i > 0 else -math.inf
+            hi = ps[i + 1][0] if i + 1 < len(ps) else math.inf
+            normal = tuple(Terrain._normal(ps[i][3]).tolist())
+            self._tilt_piece = (terrain, lo, hi, normal)
+        c = 0.0 + rot[2] * normal[0] + rot[5] * normal[1] + rot[8] * normal[2]
+        return math.acos(min(max(c, -1.0), 1.0))
 
     def _observe(self) -> Observation:
-        self._update_contacts()
+        rot = self._torso_rot.tolist()      # one read of the torso's rotation: fall check and inclinometer
+        self._update_contacts(rot)
         d = self.data
-        q, gauges = self._sensors.measure(self._qpos[self._qadr], self._gauge_loads(), self._rng)
-        # index arrays: copies already. Filled in without the frozen dataclass's __init__ (its
-        # object.__setattr__ per field cost 3 of this tick's few microseconds); the same fields.
+        q, gauges = self._sensors.measure(self._qpos.take(self._qadr), self._gauge_loads(), self._rng)
+        # take(): copies, as [] with an index array gives, at 2/3 of its cost for 8 values. Filled in
+        # without the frozen dataclass's __init__ (its object.__setattr__ per field cost 3 of this
+        # tick's few microseconds); the same fields.
         o = object.__new__(Observation)
-        o.__dict__.update(t=float(d.time), q=q, qd=self._qvel[self._dadr], effort=self._actuator_force[self._act],
+        o.__dict__.update(t=float(d.time), q=q, qd=self._qvel.take(self._dadr),
+                          effort=self._actuator_force[self._act_ix].copy(),
                           gauges=gauges, fell=self._fell, fall_reason=self._fall_reason,
-                          tilt=self._tilt.measure(d.xmat[self._torso], self._tilt_rng))
+                          tilt=self._tilt.measure(rot, self._tilt_rng))
         return o
 
     def _gauge_loads(self) -> list[float]:
@@ -520,7 +541,8 @@ class Simulator:
         com = d.subtree_com[self._torso].copy()
         cog_s, cog_y = self.terrain.project_vertical(com)
         _, along, _ = self._sphere_bottoms(d)
-        loaded = self._forces > self.params.contact_load_threshold
+        forces = np.array(self._forces_l)
+        loaded = forces > self.params.contact_load_threshold
         poly, margin = self._polygon(along, np.array([cog_s, cog_y]), loaded)
         x = d.xmat[self._torso]
         roll, pitch = tilt_of(x)
@@ -531,7 +553,7 @@ class Simulator:
             foot_length=self.params.foot_length,
             torso_roll=roll, torso_pitch=pitch, torso_yaw=math.atan2(float(x[3]), float(x[0])),
             left_contact=bool(loaded[:3].any()), right_contact=bool(loaded[3:].any()),
-            contact_forces=self._forces.copy(), support_polygon=poly, support_margin=margin,
+            contact_forces=forces, support_polygon=poly, support_margin=margin,
             fell=self._fell, fall_reason=self._fall_reason)
 
     # ---- kinematics helper for gait design

@@ -251,6 +251,46 @@ def test_sensor_pair_reads_as_the_two_sensors_do_bit_for_bit(pot_std, gauge_std,
         assert a[0].tobytes() == b[0].tobytes() and a[1].tobytes() == b[1].tobytes(), (k, a, b)
 
 
+def test_sensor_pair_with_a_noise_block_reads_as_without_it():
+    """Noise drawn 5 readings ahead gives the readings of one draw per reading, through a new generator too."""
+    from sd2_sim.sensors import Potentiometers, SensorPair, StrainGauges
+    pots, gauges = Potentiometers(0.0005, 0.0012783), StrainGauges((0.3, -0.2, 0.1, 0.0), 0.4, 0.05)
+    ahead, one = SensorPair(pots, gauges, block=5), SensorPair(pots, gauges)
+    src = np.random.default_rng(3)
+    for seed in (11, 12):           # a reset with a seed: a new generator, the old one's noise dropped
+        r1, r2 = np.random.Generator(np.random.PCG64(seed)), np.random.Generator(np.random.PCG64(seed))
+        for k in range(23):          # not a multiple of the block
+            q, f = src.normal(0.0, 0.3, 8), src.normal(5.0, 8.0, 4).tolist()
+            a, b = ahead.measure(q, f, r1), one.measure(q, f, r2)
+            assert a[0].tobytes() == b[0].tobytes() and a[1].tobytes() == b[1].tobytes(), (seed, k)
+    with pytest.raises(ValueError, match="block"):
+        SensorPair(pots, gauges, block=-1)
+
+
+def test_torso_tilt_is_the_angle_to_the_normal_of_the_piece_under_the_cog():
+    """Simulator._torso_tilt (floats, the piece looked up again when x leaves it) against the array formula."""
+    from sd2_sim.terrain import Terrain
+    terrain = Terrain.course(10.0, 0.3, 0.6)       # level, nine 1-deg folds over 0.6 m, then 10 deg
+    sim = Simulator(blend_boxes=terrain.blend_pieces())
+    sim.reset(terrain)
+    src = np.random.default_rng(4)
+    rots = [np.linalg.qr(src.normal(size=(3, 3)))[0] for _ in range(6)]
+    xs = [-1.0, 0.0, 0.29, 0.31, 0.5, 0.45, 0.62, 0.9, 2.0, 0.1, 0.95, 0.35]     # forward, back, across pieces
+    for k, x in enumerate(xs):
+        rot = rots[k % len(rots)]
+        sim.data.subtree_com[sim._torso][0] = x
+        z_axis = rot[:, 2]           # a strided view, as the old code's column of d.xmat
+        normal = terrain.normal_at_x(x)
+        want = math.acos(min(max(float(np.dot(z_axis, normal)), -1.0), 1.0))    # the old code
+        got = sim._torso_tilt(rot.reshape(9).tolist())
+        assert got == want, (x, got, want)          # the same float64 value
+    sim.data.subtree_com[sim._torso][0] = 0.0
+    level_up = np.eye(3)
+    assert sim._torso_tilt(level_up.reshape(9).tolist()) == 0.0
+    sim.data.subtree_com[sim._torso][0] = 5.0                    # on the slope: 10 deg from its normal
+    assert math.degrees(sim._torso_tilt(level_up.reshape(9).tolist())) == pytest.approx(10.0, abs=1e-9)
+
+
 def test_third_point_back_spans_heel_to_toe_and_the_lever_rule_follows_it():
     from sd2_sim.robot_params import RobotParams
     for bad in (-0.51, 0.6):
