@@ -322,7 +322,9 @@ def main(argv=None) -> int:
             print(f"{what}: running RTF {r[key + '_lockstep_rtf_running']:.2f} (no bag), "
                   f"{r[key + '_lockstep_rtf_recording']:.2f} (recording); one-step walk RTF "
                   f"{r[key + '_lockstep_rtf_walk_recording']:.2f}; start-up {r[key + '_startup_s']:.2f} s", flush=True)
-        r.update(sweep_speedup(tmp, seeds=2 if a.quick else 4))
+        # 8 cells in both modes: one-step walks of the same 2,001 ticks took 1.5-2.6 s each on this shared
+        # machine, so with 4 cells two slow ones on one worker set the figure (docs/benchmarks.md, session 14)
+        r.update(sweep_speedup(tmp, seeds=4))
         print(f"sweep: {r['sweep_wall_jobs1_s']:.1f} s (jobs 1) / {r['sweep_wall_jobs2_s']:.1f} s (jobs 2) = "
               f"{r['sweep_speedup_jobs2']:.2f}", flush=True)
     r["load_after"] = load()
