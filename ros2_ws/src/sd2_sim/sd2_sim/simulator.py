@@ -396,10 +396,10 @@ class Simulator:
         self._forwarded = (d.time, self._qpos.tobytes(), self._qvel.tobytes())
         return self._observe()
 
-    def _update_contacts(self, rot: list | None = None) -> None:
+    def _update_contacts(self, rot: list) -> None:
         """Update the true normal force per contact sphere and the non-foot ground-contact check.
 
-        rot: the torso's rotation as 9 Python floats (read from the data if not given).
+        rot: the torso's rotation as 9 Python floats.
         """
         m, d = self.model, self.data
         forces = [0.0] * 6    # Python floats: the same float64 sums, in the same order, as an array's
@@ -432,7 +432,7 @@ class Simulator:
                     bad = name
         self._forces_l = forces
         if not self._fell:
-            tilt = self._torso_tilt(self._torso_rot.tolist() if rot is None else rot)
+            tilt = self._torso_tilt(rot)
             if bad:
                 self._fell, self._fall_reason = True, bad
             elif tilt > math.radians(self.params.fall_tilt_deg):
@@ -465,11 +465,8 @@ class Simulator:
         terrain, lo, hi, normal = self._tilt_piece
         if terrain is not self.terrain or not lo <= x < hi:
             terrain = self.terrain
-            ps = terrain.pieces()
-            i = terrain._piece(x)
-            lo = ps[i][0] if i > 0 else -math.inf
-            hi = ps[i + 1][0] if i + 1 < len(ps) else math.inf
-            normal = tuple(Terrain._normal(ps[i][3]).tolist())
+            lo, hi, th = terrain.span_at_x(x)
+            normal = tuple(Terrain._normal(th).tolist())
             self._tilt_piece = (terrain, lo, hi, normal)
         c = 0.0 + rot[2] * normal[0] + rot[5] * normal[1] + rot[8] * normal[2]
         return math.acos(min(max(c, -1.0), 1.0))

@@ -117,6 +117,12 @@ class Terrain:
         """Slope (rad) of the piece under world x."""
         return self.pieces()[self._piece(x)][3]
 
+    def span_at_x(self, x: float) -> tuple[float, float, float]:
+        """(x from, x to, slope rad) of the piece under world x: the world x it covers, [from, to)."""
+        ps = self.pieces()
+        i = self._piece(x)
+        return (ps[i][0] if i > 0 else -math.inf, ps[i + 1][0] if i + 1 < len(ps) else math.inf, ps[i][3])
+
     def _frame(self, x: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
         """frame_at_x(x), made once per piece (the same values): the arrays are shared, read them only."""
         frames = self.__dict__.get("_frames")

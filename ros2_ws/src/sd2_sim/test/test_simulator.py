@@ -269,7 +269,6 @@ def test_sensor_pair_with_a_noise_block_reads_as_without_it():
 
 def test_torso_tilt_is_the_angle_to_the_normal_of_the_piece_under_the_cog():
     """Simulator._torso_tilt (floats, the piece looked up again when x leaves it) against the array formula."""
-    from sd2_sim.terrain import Terrain
     terrain = Terrain.course(10.0, 0.3, 0.6)       # level, nine 1-deg folds over 0.6 m, then 10 deg
     sim = Simulator(blend_boxes=terrain.blend_pieces())
     sim.reset(terrain)
