@@ -16,7 +16,7 @@ from sd2_control.gait import Gait, GaitMemory, GaitMemoryConfig, GaitStateData, 
 from sd2_control.sequencer import REQUEST_HOLD, REQUEST_NONE, REQUEST_RELEASE, GaitSequencer
 from sd2_learning.adaptive_unit import AdaptiveUnit, AUParams
 from sd2_learning.driver import DriverConfig, GaitPosition
-from sd2_learning.sensor_unit import SensorUnit
+from sd2_learning.sensor_unit import SensorUnit, landing_df, landing_profile
 
 N = 10          # setpoints per phase in these tests
 F = 100.0       # N on the feet
@@ -39,7 +39,7 @@ def xl_of(df):
 def cfg(**kw):
     d = dict(mode="climb", settle_setpoints=2, train_every=1, df_window=1, su_tolerance_xl=0.08,
              su_xl_window=3, su_converge_window=3, su_max_training_steps=500,
-             su_touchdown_reflex=False, su_landing_stop=False)
+             su_touchdown_reflex=False, su_landing_stop=False, su_landing_band=False)
     d.update(kw)
     return DriverConfig(**d)
 
@@ -400,6 +400,36 @@ def test_landing_rule_turns_the_landing_ankle_towards_the_end_that_has_not_touch
     r = su.on_tick([50.0, 50.0, 0.0, 10.0], pos(4, 4))
     assert r.correction_pp == 4 and r.delta[6] == pytest.approx(math.radians(0.5))
     assert su.landings[-1] == {"step": 0, "pp": 4, "foot": "right", "turn_deg": pytest.approx(0.5)}
+
+
+def test_landing_rule_with_the_level_band_follows_only_what_a_level_landing_does_not_do():
+    # phase 4 (row 3), setpoint 4: on level ground toe - heel is 15 N +- 2 N, so the band is 15 +- (3 x 2 + 2) N
+    mean, spread = np.full((8, N), np.nan), np.full((8, N), np.nan)
+    mean[3], spread[3] = 15.0, 2.0
+    c = cfg(su_landing_dq_deg=0.5, su_landing_band=True, su_landing_band_sigma=3.0, su_landing_band_floor_n=2.0)
+    su = SensorUnit(Recorder(), c, REF, DF_BAL, SWING, landing_band=(mean, spread))
+    assert su.on_tick([50.0, 50.0, 20.0, 0.0], pos(4, 4)).correction_pp == -1   # toe only, 5 N off: level rocking
+    r = su.on_tick([50.0, 50.0, 24.0, 0.0], pos(4, 5))                            # toe only, 9 N off: toe up
+    assert r.correction_pp == 4 and r.delta[6] == pytest.approx(-math.radians(0.5))
+    r = su.on_tick([50.0, 50.0, 0.0, 10.0], pos(4, 6))                            # heel only, 25 N off: toe down
+    assert r.correction_pp == 4 and r.delta[6] == pytest.approx(math.radians(0.5))
+    assert su.landings[-1]["turn_deg"] == pytest.approx(0.0)
+    # the landing phase 3 has no level record here (NaN): the rule follows a one-ended touch as without the band
+    r = su.on_tick([50.0, 50.0, 10.0, 0.0], pos(3, 6))
+    assert r.correction_pp == 3 and r.delta[6] == pytest.approx(-math.radians(0.5))
+    with pytest.raises(ValueError, match="su_landing_band"):
+        SensorUnit(Recorder(), c, REF, DF_BAL, SWING)
+
+
+def test_landing_profile_pools_neighbouring_setpoints_of_every_step():
+    rows = np.array([[0.0, 2.0, 4.0, 6.0], [2.0, 4.0, np.nan, 8.0]])     # two level steps of phase 4
+    mean, spread = landing_profile({4: rows}, 4, window=1)
+    assert mean.shape == (8, 4) and np.all(np.isnan(mean[[0, 1, 2, 4, 5, 6, 7]]))
+    assert mean[3, 0] == pytest.approx(np.mean([0, 2, 2, 4])) and spread[3, 0] == pytest.approx(np.std([0, 2, 2, 4]))
+    assert mean[3, 2] == pytest.approx(np.mean([2, 4, 6, 4, 8]))                # the NaN left out
+    assert landing_df([1.0, 2.0, 30.0, 5.0], "right") == 25.0 and landing_df([1.0, 2.0, 3.0, 5.0], "left") == -1.0
+    with pytest.raises(ValueError, match="window"):
+        landing_profile({4: rows}, 4, window=-1)
 
 
 def test_gait_memory_takes_a_static_change_of_the_pp_the_phase_heads_for():

@@ -97,7 +97,8 @@ def test_the_sensor_unit_judges_a_climb_round_with_the_convergence_rule():
     for rule in ("window", "paper"):
         cr = ConvergenceRule(rule, 10, 1.0)
         su = SensorUnit(SimpleNamespace(params=SimpleNamespace(eps_n=1.0)),
-                        DriverConfig(mode="climb", su_converge_rule=rule, su_converge_window=10, su_landing_stop=False),
+                        DriverConfig(mode="climb", su_converge_rule=rule, su_converge_window=10, su_landing_stop=False,
+                                     su_landing_band=False),
                         [1.0] * 8, [0.0] * 8, ["none"] * 8)
         a = [cr.update(e, abs(e) < 1.0) for e in errors]
         b = [su._converged(SimpleNamespace(df_error=e, converged=abs(e) < 1.0)) for e in errors]

@@ -151,6 +151,18 @@ def interpolate(start: np.ndarray, target: np.ndarray, index: int, n: int) -> np
     return (1.0 - w) * start + w * target
 
 
+def _rows(a: Optional[np.ndarray]) -> Optional[list]:
+    """Return a per-setpoint table (8, n) as lists, NaN as None and an all-NaN row as None (YAML/JSON)."""
+    return None if a is None else [None if np.all(np.isnan(row)) else nan_to_none(row) for row in a]
+
+
+def _unrows(rows: Optional[list], n: int) -> Optional[np.ndarray]:
+    """Return the table _rows wrote (n setpoints per row), or None."""
+    if rows is None:
+        return None
+    return np.array([np.full(n, np.nan) if row is None else none_to_nan(row) for row in rows], dtype=float)
+
+
 @dataclass(eq=False)
 class Gait:
     """One gait: 8 PPs plus what is known about it.
@@ -175,6 +187,12 @@ class Gait:
     df_bal_trace: Optional[np.ndarray] = None
     x_over_l_level: Optional[np.ndarray] = None   # X/L (eqs. 1-3) per PP measured on level ground: the SU's reference
     support_margin_level_m: Optional[np.ndarray] = None  # m, ground-truth support margin per PP on level ground
+    # N, shape (8, setpoints_per_phase), row k = phase k+1: the landing foot's toe minus heel gauge on level
+    # ground at every setpoint of a landing phase and the phase after it (mean, and its standard deviation
+    # over steps and neighbouring setpoints); NaN in the other phases. The climb's landing-ankle rule
+    # acts only outside this level band (scripts/record_level_reference.py, docs/climb.md).
+    landing_df_level: Optional[np.ndarray] = None
+    landing_df_spread: Optional[np.ndarray] = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name:
@@ -195,9 +213,12 @@ class Gait:
         for name in ("x_over_l_level", "support_margin_level_m"):
             if getattr(self, name) is not None:
                 setattr(self, name, _vector(getattr(self, name), (N_PPS,), name, allow_nan=True))
-        if self.df_bal_trace is not None:
-            self.df_bal_trace = _vector(self.df_bal_trace, (N_PPS, self.setpoints_per_phase),
-                                        "df_bal_trace", allow_nan=True)
+        for name in ("df_bal_trace", "landing_df_level", "landing_df_spread"):
+            if getattr(self, name) is not None:
+                setattr(self, name, _vector(getattr(self, name), (N_PPS, self.setpoints_per_phase),
+                                            name, allow_nan=True))
+        if (self.landing_df_level is None) != (self.landing_df_spread is None):
+            raise ValueError("landing_df_level and landing_df_spread go together (scripts/record_level_reference.py)")
         legs = tuple(self.swing_leg)
         if len(legs) != 8 or any(leg not in SWING_LEGS for leg in legs):
             raise ValueError(f"swing_leg must be 8 entries from {SWING_LEGS}, got {self.swing_leg!r}")
@@ -230,7 +251,7 @@ class Gait:
     def to_dict(self) -> dict[str, Any]:
         """YAML/JSON-friendly dict; radians are authoritative, ``pps_deg`` is a view."""
         d = self._to_dict()
-        for k in ("x_over_l_level", "support_margin_level_m"):
+        for k in ("x_over_l_level", "support_margin_level_m", "landing_df_level_n", "landing_df_spread_n"):
             if d[k] is None:
                 del d[k]      # recorded separately (scripts/record_level_reference.py)
         return d
@@ -248,10 +269,11 @@ class Gait:
             "x_over_l_design": nan_to_none(self.x_over_l_design),
             "swing_leg": list(self.swing_leg),
             "notes": self.notes,
-            "df_bal_trace_n": None if self.df_bal_trace is None
-            else [nan_to_none(row) for row in self.df_bal_trace],
+            "df_bal_trace_n": _rows(self.df_bal_trace),
             "x_over_l_level": nan_to_none(self.x_over_l_level),
             "support_margin_level_m": nan_to_none(self.support_margin_level_m),
+            "landing_df_level_n": _rows(self.landing_df_level),
+            "landing_df_spread_n": _rows(self.landing_df_spread),
         }
 
     @classmethod
@@ -275,20 +297,22 @@ class Gait:
         else:
             raise ValueError("gait dict needs pps_rad or pps_deg")
         slope = d.get("slope_deg")
+        n = d.get("setpoints_per_phase", 250)
         return cls(
             name=d["name"],
             pps=pps,
-            setpoints_per_phase=d.get("setpoints_per_phase", 250),
+            setpoints_per_phase=n,
             slope_deg=math.nan if slope is None else slope,
             learned=d.get("learned", False),
             df_bal=none_to_nan(d.get("df_bal_n")),
             x_over_l_design=none_to_nan(d.get("x_over_l_design")),
             swing_leg=tuple(d.get("swing_leg", DEFAULT_SWING_LEG)),
             notes=d.get("notes", ""),
-            df_bal_trace=None if d.get("df_bal_trace_n") is None
-            else np.array([none_to_nan(row) for row in d["df_bal_trace_n"]], dtype=float),
+            df_bal_trace=_unrows(d.get("df_bal_trace_n"), n),
             x_over_l_level=none_to_nan(d.get("x_over_l_level")),
             support_margin_level_m=none_to_nan(d.get("support_margin_level_m")),
+            landing_df_level=_unrows(d.get("landing_df_level_n"), n),
+            landing_df_spread=_unrows(d.get("landing_df_spread_n"), n),
         )
 
 

@@ -75,6 +75,8 @@ def test_mirror_pp_and_from_half():
         {"swing_leg": ("none",) * 7 + ("both",)},
         {"df_bal_trace": np.zeros((8, 249))},
         {"df_bal_trace": np.full((8, 250), math.inf)},
+        {"landing_df_level": np.zeros((8, 250))},                                   # without its spread
+        {"landing_df_level": np.zeros((8, 250)), "landing_df_spread": np.zeros((8, 249))},
     ],
 )
 def test_gait_validation(kwargs):
@@ -117,6 +119,22 @@ def test_df_bal_trace_round_trip_yaml_and_memory(tmp_path):
     bad = dict(d, df_bal_trace_n=d["df_bal_trace_n"][:7])
     with pytest.raises(ValueError, match="df_bal_trace"):
         Gait.from_dict(bad)
+
+
+def test_landing_band_round_trip_with_unrecorded_phases(tmp_path):
+    mean, spread = np.full((8, N), math.nan), np.full((8, N), math.nan)
+    mean[[2, 3, 6, 7]] = np.arange(4 * N, dtype=float).reshape(4, N)       # phases 3, 4, 7, 8
+    spread[[2, 3, 6, 7]] = 1.5
+    g = level_gait(landing_df_level=mean, landing_df_spread=spread)
+    d = g.to_dict()
+    assert d["landing_df_level_n"][0] is None and len(d["landing_df_level_n"][2]) == N   # an all-NaN row: null
+    assert "landing_df_level_n" not in level_gait().to_dict()
+    path = tmp_path / "mem.yaml"
+    GaitLibrary(g).save(path)
+    back = GaitLibrary.load(path).level_gait
+    assert back.equals(g)
+    np.testing.assert_array_equal(back.landing_df_level[3], mean[3])
+    assert np.all(np.isnan(back.landing_df_spread[[0, 1, 4, 5]]))
 
 
 # -- walking ---------------------------------------------------------------------

@@ -23,7 +23,8 @@ AU_SPECS: dict[str, ParamSpec] = {
         "train_every": (1, 1000), "df_window": (1, 1000), "su_tolerance_xl": (1e-4, 10.0),
         "su_xl_window": (1, 10000), "su_converge_window": (1, 10000),
         "converge_window": (1, 10000), "su_max_training_steps": (1, 10**7),
-        "su_recall_dq_deg": (1e-4, 10.0), "static_approach_tolerance_xl": (1e-4, 10.0)}),
+        "su_recall_dq_deg": (1e-4, 10.0), "static_approach_tolerance_xl": (1e-4, 10.0),
+        "su_landing_band_sigma": (0.0, 100.0), "su_landing_band_floor_n": (0.0, 1000.0)}),
     "seed": (0, "run seed; the selection noise of round r uses round_seed(seed, r)", (0, 2**31 - 1)),
     "round": (1, "training round number (neurons carried between rounds by file)", (1, 100000)),
     "neurons_in": ("", "JSON of neuron values to start from (empty: all zero, paper STEP 1); "
@@ -61,7 +62,8 @@ def au_from_params(values: Mapping[str, Any] | None) -> tuple[dict, LearningDriv
         if gait.x_over_l_level is None:
             raise ValueError("adaptive_unit: climb needs the level gait's reference X/L per PP "
                              "(x_over_l_level in the gait file: scripts/record_level_reference.py)")
-        su = SensorUnit(au, cfg, gait.x_over_l_level, df_bal, gait.swing_leg, pps=gait.pps)
+        band = None if gait.landing_df_level is None else (gait.landing_df_level, gait.landing_df_spread)
+        su = SensorUnit(au, cfg, gait.x_over_l_level, df_bal, gait.swing_leg, pps=gait.pps, landing_band=band)
         if p["neurons_in"]:
             su.load_memory(AdaptiveUnit.read_state(p["neurons_in"]).get("climb_learned", []))
         driver.attach_sensor_unit(su)

@@ -187,6 +187,13 @@ class DriverConfig:
     su_landing_max_deg: float = 25.0    # deg, the most the rule turns the ankle in one landing phase
     su_landing_from: float = 0.5        # part of the landing phase after which the rule acts
     su_landing_weight_phase: bool = True  # also in the phase after the landing (the landed foot takes the weight)
+    # only where the landing foot's toe - heel lies outside the level walk's band at that setpoint, mean +-
+    # (sigma x its deviation + floor) (the gait file's landing_df_level/_spread): a level landing rocks the
+    # three-point foot from toe to heel, and following that made a level climb fall in 3 of 10 seeds
+    # (docs/climb.md, session 15)
+    su_landing_band: bool = True
+    su_landing_band_sigma: float = 3.0
+    su_landing_band_floor_n: float = 2.0
     # climb, landing stop (docs/climb.md "The landing stop"): from su_landing_from of a landing phase on, the
     # first setpoint at which a gauge of the landing foot carries su_landing_load_n freezes the four roll
     # joints (the swing foot's descent, by hip roll) at that setpoint for the rest of the phase. On by default

@@ -33,7 +33,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import Optional, Sequence
+from typing import Mapping, Optional, Sequence
 
 import numpy as np
 
@@ -85,6 +85,34 @@ def landing_foot(swing_leg: Sequence[str], pp: int) -> Optional[str]:
     return a if a != "none" and b == "none" else None
 
 
+def landing_df(gauges: Sequence[float], foot: str) -> float:
+    """Return the foot's toe gauge minus its heel gauge, N (> 0: the toe carries more)."""
+    toe, heel = GAUGES[foot]
+    return float(gauges[toe]) - float(gauges[heel])
+
+
+def landing_profile(samples: Mapping[int, Sequence[Sequence[float]]], n: int,
+                    window: int) -> tuple[np.ndarray, np.ndarray]:
+    """Return the level band of the landing foot: mean and standard deviation (8, n), N.
+
+    samples: phase (1..8) -> one row of n landing_df values per level step
+    (NaN where not read). The statistics at setpoint i pool the setpoints
+    i - window .. i + window of every step: a few tens of level steps give
+    too few samples per setpoint alone. Rows of phases not given are NaN.
+    """
+    if window < 0:
+        raise ValueError(f"window must be >= 0, got {window}")
+    mean, spread = np.full((8, n), np.nan), np.full((8, n), np.nan)
+    for phase, rows in samples.items():
+        d = np.asarray(rows, dtype=float).reshape(-1, n)
+        for i in range(n):
+            v = d[:, max(0, i - window):i + window + 1].ravel()
+            v = v[np.isfinite(v)]
+            if v.size:
+                mean[phase - 1, i], spread[phase - 1, i] = v.mean(), v.std()
+    return mean, spread
+
+
 @dataclass(frozen=True)
 class PPCheck:
     """One end-of-phase comparison of the SU."""
@@ -101,7 +129,8 @@ class SensorUnit:
 
     def __init__(self, au: AdaptiveUnit, config: DriverConfig, reference_xl: Sequence[float],
                  df_bal: Sequence[float], swing_leg: Sequence[str],
-                 pps: Optional[np.ndarray] = None, approach_until_pp: Optional[int] = None) -> None:
+                 pps: Optional[np.ndarray] = None, approach_until_pp: Optional[int] = None,
+                 landing_band: Optional[tuple[np.ndarray, np.ndarray]] = None) -> None:
         self.au = au
         # static learning's approach (docs/climb.md "The approach"): the climb's unit with its own
         # tolerance and no landing rule, judging only the PPs of step 0 before approach_until_pp
@@ -120,6 +149,16 @@ class SensorUnit:
         self.pps = None if pps is None else np.asarray(pps, dtype=float).reshape(8, 8)
         if config.su_landing_stop and self.pps is None:
             raise ValueError("su_landing_stop needs the level gait's PPs (pps=)")
+        # the level band of the landing foot's toe - heel (landing_profile): mean, and the half width
+        # su_landing_band_sigma x its deviation + su_landing_band_floor_n, per phase row and setpoint
+        self._band: Optional[tuple[np.ndarray, np.ndarray]] = None
+        if config.su_landing_follow and config.su_landing_band:
+            if landing_band is None:
+                raise ValueError("su_landing_band needs the level gait's landing band (landing_df_level and "
+                                 "landing_df_spread in the gait file: scripts/record_level_reference.py), "
+                                 "or su_landing_band false")
+            mean, spread = (np.asarray(a, dtype=float) for a in landing_band)
+            self._band = (mean, config.su_landing_band_sigma * spread + config.su_landing_band_floor_n)
         self._roll_corr = np.zeros((8, 8))   # roll changes the landing stop put into each PP (nobody else
         #                                      changes rolls; the prior drops them at untrained PPs)
         self._released: set[int] = set()     # PPs held and released: the gait memory keeps their changes
@@ -504,6 +543,13 @@ class SensorUnit:
         f = c.su_landing_load_n
         if (toe >= f) == (heel >= f):
             return out                         # both ends down, or neither: nothing to follow
+        if self._band is not None:
+            # a level landing rocks the three-point foot from toe to heel too: follow only what the
+            # level walk does not do at this setpoint (NaN: no level record there, follow as before)
+            mean, half = (a[g.phase - 1, g.setpoint_index] for a in self._band)
+            dev = toe - heel - mean
+            if dev <= half if toe >= f else dev >= -half:
+                return out
         dq = math.radians(c.su_landing_dq_deg)
         if abs(self._land_turn) + dq > math.radians(c.su_landing_max_deg):
             return out
