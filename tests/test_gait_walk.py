@@ -12,6 +12,7 @@ from sd2_bringup import gait_design as dg
 from sd2_bringup.batch import run_episode
 from sd2_control.config import load_gait
 from sd2_control.gait import Gait
+from sd2_learning.sensor_unit import landing_df, landing_foot
 
 GAIT = str(dg.GAIT_FILE)
 HOLD_TICKS = 500 + 180          # phases 1-2, then PP2 held for 5 s
@@ -52,7 +53,21 @@ def test_gait_file_validates_and_matches_the_design(gait):
 
 @pytest.mark.slow
 def test_level_walk_two_steps_on_the_design(gait):
-    s = run_episode(dg.episode_params(GAIT), max_ticks=4010, stop_steps=2).summary
+    # the landing foot's toe - heel against the recorded level band, as the landing-ankle rule reads it
+    half = 3.0 * gait.landing_df_spread + 2.0
+    band = {"read": 0, "outside": 0}
+
+    def observer(k, sim, obs, gs):
+        foot = None if gs is None else (landing_foot(gait.swing_leg, gs.phase % 8)
+                                         or landing_foot(gait.swing_leg, (gs.phase - 1) % 8))
+        if foot is not None:
+            i, j = gs.phase - 1, gs.setpoint_index
+            band["read"] += 1
+            band["outside"] += abs(landing_df(obs.gauges, foot) - gait.landing_df_level[i, j]) > half[i, j]
+
+    s = run_episode(dg.episode_params(GAIT), max_ticks=4010, stop_steps=2, observer=observer).summary
+    # a level walk stays inside its own band (measured: 1 of 2000 readings outside, in step 0)
+    assert band["read"] > 1900 and band["outside"] <= 0.01 * band["read"], band
     assert not s["fell"] and s["steps_completed"] == 2
     xl = np.array(s["cog_x_over_l_by_pp"], float)
     # The recorded level reference (record_level_reference.py: the same gauges, other seeds and steps).
