@@ -58,8 +58,9 @@ def test_level_walk_two_steps_on_the_design(gait):
     band = {"read": 0, "outside": 0}
 
     def observer(k, sim, obs, gs):
-        foot = None if gs is None else (landing_foot(gait.swing_leg, gs.phase % 8)
-                                         or landing_foot(gait.swing_leg, (gs.phase - 1) % 8))
+        if gs is None:
+            return
+        foot = landing_foot(gait.swing_leg, gs.phase % 8) or landing_foot(gait.swing_leg, (gs.phase - 1) % 8)
         if foot is not None:
             i, j = gs.phase - 1, gs.setpoint_index
             band["read"] += 1
