@@ -34,7 +34,8 @@ from sd2_bringup.batch import run_episode
 from sd2_bringup.gait_design import FOOT_VARIANTS, foot_file
 from sd2_common.fileio import atomic_write_text
 from sd2_control.config import load_gait
-from sd2_learning.sensor_unit import landing_df, landing_foot, landing_profile
+from sd2_control.gait import table_rows
+from sd2_learning.sensor_unit import landing_df, landing_profile, landing_rule_foot
 
 ROOT = Path(__file__).resolve().parents[1]
 KEYS = ("x_over_l_level", "support_margin_level_m")
@@ -59,7 +60,7 @@ def level_walk(gait_file: str, seed: int, steps: int,
               "gait_memory": {"gait_file": gait_file},
               "adaptive_unit": {"mode": "off", "gait_file": gait_file}}
     swing = load_gait(gait_file).swing_leg
-    feet = {ph: landing_foot(swing, ph % 8) or landing_foot(swing, (ph - 1) % 8) for ph in range(1, 9)}
+    feet = {ph: landing_rule_foot(swing, ph % 8) for ph in range(1, 9)}
     rows: dict[tuple[int, int], np.ndarray] = {}
 
     def observer(k, sim, obs, gs):
@@ -155,8 +156,7 @@ def main(argv=None) -> int:
     # PPs (3, 7) the level margin is two-valued (25 mm when the landed foot touches
     # within the PP window, 15 mm when it does not, both seen on level ground), and a
     # ratio over the mean would call a level step 0.6 of level (docs/climb.md).
-    band = {k: [None if np.all(np.isnan(row)) else [round(float(x), 2) for x in row] for row in table]
-            for k, table in zip(BAND_KEYS, (mean, spread))}
+    band = {k: table_rows(table, 2) for k, table in zip(BAND_KEYS, (mean, spread))}
     write_keys(Path(a.gait_file), {KEYS[0]: ref_xl.tolist(), KEYS[1]: m.min(axis=0).tolist()}, band)
     g = load_gait(a.gait_file)
     assert g.x_over_l_level is not None and g.landing_df_level is not None

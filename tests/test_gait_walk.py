@@ -12,7 +12,8 @@ from sd2_bringup import gait_design as dg
 from sd2_bringup.batch import run_episode
 from sd2_control.config import load_gait
 from sd2_control.gait import Gait
-from sd2_learning.sensor_unit import landing_df, landing_foot
+from sd2_learning.driver import DriverConfig
+from sd2_learning.sensor_unit import landing_df, landing_rule_foot
 
 GAIT = str(dg.GAIT_FILE)
 HOLD_TICKS = 500 + 180          # phases 1-2, then PP2 held for 5 s
@@ -54,13 +55,14 @@ def test_gait_file_validates_and_matches_the_design(gait):
 @pytest.mark.slow
 def test_level_walk_two_steps_on_the_design(gait):
     # the landing foot's toe - heel against the recorded level band, as the landing-ankle rule reads it
-    half = 3.0 * gait.landing_df_spread + 2.0
+    c = DriverConfig()
+    half = c.su_landing_band_sigma * gait.landing_df_spread + c.su_landing_band_floor_n
     band = {"read": 0, "outside": 0}
 
     def observer(k, sim, obs, gs):
         if gs is None:
             return
-        foot = landing_foot(gait.swing_leg, gs.phase % 8) or landing_foot(gait.swing_leg, (gs.phase - 1) % 8)
+        foot = landing_rule_foot(gait.swing_leg, gs.phase % 8)
         if foot is not None:
             i, j = gs.phase - 1, gs.setpoint_index
             band["read"] += 1

@@ -151,13 +151,21 @@ def interpolate(start: np.ndarray, target: np.ndarray, index: int, n: int) -> np
     return (1.0 - w) * start + w * target
 
 
-def _rows(a: Optional[np.ndarray]) -> Optional[list]:
-    """Return a per-setpoint table (8, n) as lists, NaN as None and an all-NaN row as None (YAML/JSON)."""
-    return None if a is None else [None if np.all(np.isnan(row)) else nan_to_none(row) for row in a]
+def table_rows(a: Optional[np.ndarray], digits: Optional[int] = None) -> Optional[list]:
+    """Return a per-setpoint table (8, n) as lists, NaN as None and an all-NaN row as None (YAML/JSON).
+
+    digits: round every value to that many decimals (the gait files' precision).
+    """
+    if a is None:
+        return None
+    rows = [None if np.all(np.isnan(row)) else nan_to_none(row) for row in a]
+    if digits is None:
+        return rows
+    return [None if row is None else [None if v is None else round(v, digits) for v in row] for row in rows]
 
 
 def _unrows(rows: Optional[list], n: int) -> Optional[np.ndarray]:
-    """Return the table _rows wrote (n setpoints per row), or None."""
+    """Return the table table_rows wrote (n setpoints per row), or None."""
     if rows is None:
         return None
     return np.array([np.full(n, np.nan) if row is None else none_to_nan(row) for row in rows], dtype=float)
@@ -269,11 +277,11 @@ class Gait:
             "x_over_l_design": nan_to_none(self.x_over_l_design),
             "swing_leg": list(self.swing_leg),
             "notes": self.notes,
-            "df_bal_trace_n": _rows(self.df_bal_trace),
+            "df_bal_trace_n": table_rows(self.df_bal_trace),
             "x_over_l_level": nan_to_none(self.x_over_l_level),
             "support_margin_level_m": nan_to_none(self.support_margin_level_m),
-            "landing_df_level_n": _rows(self.landing_df_level),
-            "landing_df_spread_n": _rows(self.landing_df_spread),
+            "landing_df_level_n": table_rows(self.landing_df_level),
+            "landing_df_spread_n": table_rows(self.landing_df_spread),
         }
 
     @classmethod

@@ -85,6 +85,15 @@ def landing_foot(swing_leg: Sequence[str], pp: int) -> Optional[str]:
     return a if a != "none" and b == "none" else None
 
 
+def landing_rule_foot(swing_leg: Sequence[str], pp: int) -> Optional[str]:
+    """Return the foot the landing-ankle rule watches in the phase towards PP pp, else None.
+
+    The foot that lands at pp, or in the phase after a landing the foot that
+    landed at the PP before (it takes the weight there).
+    """
+    return landing_foot(swing_leg, pp) or landing_foot(swing_leg, (pp - 1) % 8)
+
+
 def landing_df(gauges: Sequence[float], foot: str) -> float:
     """Return the foot's toe gauge minus its heel gauge, N (> 0: the toe carries more)."""
     toe, heel = GAUGES[foot]
@@ -529,9 +538,7 @@ class SensorUnit:
         c = self.config
         pp = g.phase % 8
         out = NOTHING if stop is None else TickResult(None, pp, "static", delta=stop)
-        foot = landing_foot(self.swing_leg, pp)
-        if foot is None and c.su_landing_weight_phase:
-            foot = landing_foot(self.swing_leg, (pp - 1) % 8)   # the next phase: the foot takes the weight
+        foot = (landing_rule_foot if c.su_landing_weight_phase else landing_foot)(self.swing_leg, pp)
         n = g.setpoints_per_phase
         if g.setpoint_index == 0:
             self._land_turn = 0.0
