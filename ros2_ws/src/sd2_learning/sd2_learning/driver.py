@@ -235,6 +235,12 @@ class DriverConfig:
     # only against a roll that takes the COG out over the foot the weight is on (phases 1-3: the left foot's
     # outer side, 5-7: the right's), never in the phases that centre the COG between the feet (4, 8)
     su_roll_outward_only: bool = False
+    # lift-off (docs/climb.md "Session 16"): in a phase that shifts the weight onto one foot before the other
+    # lifts (phases 1 and 5: the next phase swings a leg), from su_roll_liftoff_from of the phase on, the gain is
+    # su_roll_liftoff_gain x su_roll_gain. The lift-off leaves the COG 8 mm inside the stance foot's toe-heel
+    # line, and a roll there left uncorrected rolls the robot out over it as the other foot lifts (1.0: off)
+    su_roll_liftoff_gain: float = 5.0
+    su_roll_liftoff_from: float = 0.5
 
     @property
     def reads_tilt(self) -> bool:
@@ -281,6 +287,8 @@ class DriverConfig:
                              "_min_load_n, _swing_max_n > 0; su_lateral_window >= 1; su_lateral_b finite")
         if not (self.su_roll_gain > 0.0 and self.su_roll_deadband_deg >= 0.0 and self.su_roll_max_deg > 0.0):
             raise ValueError("su_roll_gain and su_roll_max_deg must be > 0, su_roll_deadband_deg >= 0")
+        if not (self.su_roll_liftoff_gain >= 1.0 and 0.0 <= self.su_roll_liftoff_from < 1.0):
+            raise ValueError("su_roll_liftoff_gain must be >= 1 and su_roll_liftoff_from in [0, 1)")
         if self.pd_support_from not in SUPPORT_FROM:
             raise ValueError(f"pd_support_from must be one of {SUPPORT_FROM}, got {self.pd_support_from!r}")
         if self.pd_reward not in PD_REWARDS:

@@ -85,6 +85,14 @@ def landing_foot(swing_leg: Sequence[str], pp: int) -> Optional[str]:
     return a if a != "none" and b == "none" else None
 
 
+def liftoff_phase(swing_leg: Sequence[str], phase: int) -> bool:
+    """Return whether phase (1..8) shifts the weight onto one foot before the other lifts.
+
+    No leg swings in it and one swings in the next: phases 1 and 5.
+    """
+    return swing_leg[phase - 1] == "none" and swing_leg[phase % 8] != "none"
+
+
 def landing_rule_foot(swing_leg: Sequence[str], pp: int) -> Optional[str]:
     """Return the foot the landing-ankle rule watches in the phase towards PP pp, else None.
 
@@ -407,7 +415,8 @@ class SensorUnit:
         the phase's PP (not at the phase's last setpoint: the next one
         starts the next phase, from this PP as it is), while holding the
         held PP. Its change is -gain (roll - deadband) ROLL_PATTERN per
-        setpoint, summed per PP and step within +-su_roll_max_deg. As the
+        setpoint (gain x su_roll_liftoff_gain late in a lift-off phase),
+        summed per PP and step within +-su_roll_max_deg. As the
         landing rule's turns it goes into the PP as a static correction (the
         gait memory makes that PP the source of its prior) and into the
         landing stop's account of the rolls.
@@ -431,7 +440,11 @@ class SensorUnit:
         key = (g.step_count, pp)
         a = self._roll_acc.get(key, 0.0)
         cap = math.radians(c.su_roll_max_deg)
-        want = -c.su_roll_gain * (roll - math.copysign(db, roll))
+        gain = c.su_roll_gain
+        if (not g.holding and liftoff_phase(self.swing_leg, g.phase)
+                and g.setpoint_index >= c.su_roll_liftoff_from * g.setpoints_per_phase):
+            gain *= c.su_roll_liftoff_gain
+        want = -gain * (roll - math.copysign(db, roll))
         da = max(-cap - a, min(cap - a, want))
         if da != want:
             self.roll_capped += 1
