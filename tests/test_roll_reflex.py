@@ -12,7 +12,7 @@ import pytest
 from sd2_common import checks
 from sd2_common.tilt import quaternion_of_tilt, through_quaternion, tilt_of_quaternion
 from sd2_learning.driver import DriverConfig, GaitPosition, TickResult
-from sd2_learning.sensor_unit import ROLL_PATTERN, SensorUnit
+from sd2_learning.sensor_unit import ROLL_PATTERN, SensorUnit, liftoff_phase
 from sd2_learning.adaptive_unit import AdaptiveUnit, AUParams
 from sd2_sim.messages import imu_msg
 from sd2_sim.robot_params import RobotParams
@@ -114,6 +114,54 @@ def test_reflex_moves_the_pp_ahead_against_the_roll_within_its_cap():
     assert s.roll_capped >= 1 and s.roll_summary()["max_deg_by_pp"]["2"] == pytest.approx(1.0)
     # the next step starts a new account for the same PP
     assert s.on_tick(GAUGES, pos(2, 1, step=1), tilt=(math.radians(-5.0), 0.0)).correction_pp == 2
+
+
+def test_reflex_is_stronger_late_in_the_weight_shift_before_a_leg_lifts():
+    # phases 1 and 5 shift the weight onto one foot, and the next phase swings the other leg
+    assert [p for p in range(1, 9) if liftoff_phase(SWING, p)] == [1, 5]
+    roll, db = math.radians(0.3), math.radians(0.1)
+    base = -0.5 * (roll - db)
+
+    def change(phase, index, holding=False, **kw):
+        r = su(**kw)._roll(roll, pos(phase, index, holding), TickResult(None))
+        return r.correction_delta[1] / ROLL_PATTERN[1]
+
+    for phase in (1, 5):
+        assert change(phase, N // 2 - 1) == pytest.approx(base, rel=1e-12)       # first half: the plain gain
+        assert change(phase, N // 2) == pytest.approx(5.0 * base, rel=1e-12)     # from su_roll_liftoff_from on
+        assert change(phase, N - 2) == pytest.approx(5.0 * base, rel=1e-12)
+        assert change(phase, N // 2, su_roll_liftoff_gain=1.0) == pytest.approx(base, rel=1e-12)
+        assert change(phase, 2, su_roll_liftoff_from=0.2) == pytest.approx(5.0 * base, rel=1e-12)
+        assert change(phase, N - 1, holding=True) == pytest.approx(base, rel=1e-12)  # a held PP lifts nothing
+    for phase in (2, 3, 4, 6, 7, 8):
+        assert change(phase, N - 2) == pytest.approx(base, rel=1e-12)
+    # still within su_roll_max_deg per PP and step
+    s = su()
+    deltas = [s._roll(math.radians(5.0), pos(1, i), TickResult(None)).correction_delta for i in range(5, 9)]
+    assert deltas[1:] == [None] * 3                       # the first one reached the cap
+    total = deltas[0][1]
+    assert math.degrees(-total) == pytest.approx(1.0, abs=1e-9)
+    for bad in (dict(su_roll_liftoff_gain=0.5), dict(su_roll_liftoff_from=1.0), dict(su_roll_liftoff_from=-0.1)):
+        with pytest.raises(ValueError, match="su_roll_liftoff"):
+            su(**bad)
+
+
+def test_the_lift_off_gain_keeps_a_level_walk_up_that_rolls_out_without_it(tmp_path):
+    # level ground, seed 7: with the plain gain the robot rolls out over the right foot's toe-heel line as the
+    # left foot lifts (phase 5) after 8 steps; the lift-off gain walks it on (docs/climb.md "Session 16")
+    from sd2_bringup.batch import run_episode
+    from sd2_bringup.scenarios import episodes, scenario_args
+
+    def walk(**au):
+        out = tmp_path / str(len(au))
+        out.mkdir()
+        (ep,) = episodes(scenario_args("climb", slope=0.0, steps=12, seed=7), out)
+        ep.params["adaptive_unit"].update(au)
+        return run_episode(ep.params, max_ticks=int(ep.max_sim_time / 0.028) + 2, stop_steps=ep.stop_steps).summary
+
+    on, off = walk(), walk(su_roll_liftoff_gain=1.0)
+    assert not on["fell"] and on["steps_completed"] == 12
+    assert off["fell"] and off["steps_completed"] < 12
 
 
 def test_reflex_is_silent_where_no_pp_lies_ahead_and_without_a_reading():
