@@ -128,10 +128,11 @@ def test_reflex_is_stronger_late_in_the_weight_shift_before_a_leg_lifts():
 
     for phase in (1, 5):
         assert change(phase, N // 2 - 1) == pytest.approx(base, rel=1e-12)       # first half: the plain gain
-        assert change(phase, N // 2) == pytest.approx(5.0 * base, rel=1e-12)     # from su_roll_liftoff_from on
-        assert change(phase, N - 2) == pytest.approx(5.0 * base, rel=1e-12)
+        assert change(phase, N // 2) == pytest.approx(2.0 * base, rel=1e-12)     # from su_roll_liftoff_from on
+        assert change(phase, N - 2) == pytest.approx(2.0 * base, rel=1e-12)
+        assert change(phase, N - 2, su_roll_liftoff_gain=5.0) == pytest.approx(5.0 * base, rel=1e-12)
         assert change(phase, N // 2, su_roll_liftoff_gain=1.0) == pytest.approx(base, rel=1e-12)
-        assert change(phase, 2, su_roll_liftoff_from=0.2) == pytest.approx(5.0 * base, rel=1e-12)
+        assert change(phase, 2, su_roll_liftoff_from=0.2) == pytest.approx(2.0 * base, rel=1e-12)
         assert change(phase, N - 1, holding=True) == pytest.approx(base, rel=1e-12)  # a held PP lifts nothing
     for phase in (2, 3, 4, 6, 7, 8):
         assert change(phase, N - 2) == pytest.approx(base, rel=1e-12)

@@ -238,8 +238,9 @@ class DriverConfig:
     # lift-off (docs/climb.md "Session 16"): in a phase that shifts the weight onto one foot before the other
     # lifts (phases 1 and 5: the next phase swings a leg), from su_roll_liftoff_from of the phase on, the gain is
     # su_roll_liftoff_gain x su_roll_gain. The lift-off leaves the COG 8 mm inside the stance foot's toe-heel
-    # line, and a roll there left uncorrected rolls the robot out over it as the other foot lifts (1.0: off)
-    su_roll_liftoff_gain: float = 5.0
+    # line, and a roll there left uncorrected rolls the robot out over it as the other foot lifts (1.0: off;
+    # 2 walks level seeds 6 and 7 38 steps, as 3 and 5 do; 3 and 5 climbed fewer -3..+5 deg one-edge cells)
+    su_roll_liftoff_gain: float = 2.0
     su_roll_liftoff_from: float = 0.5
 
     @property
