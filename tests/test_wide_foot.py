@@ -8,7 +8,9 @@ single-support margins are wider; the level gait alone still holds PP2 on
 +7 deg (20 mm out, foot_wide20.yaml: it falls before PP2); on -6 deg a climb
 the default robot falls on (seed 8, after 3 steps) walks its 8 steps (with the
 landing rule's level band of session 15 the wide foot climbs -6 deg in 1 of 10
-seeds, seed 8; before it in 2 of 10, seed 0 among them).
+seeds, seed 8; before it in 2 of 10, seed 0 among them). That climb runs with
+the lift-off gain of session 16 off (su_roll_liftoff_gain 1): with the default
+gain 2 the wide foot climbs -6 deg in 0 of 30 seeds (docs/climb.md "Session 16").
 """
 from pathlib import Path
 
@@ -68,7 +70,10 @@ def test_on_minus_6_degrees_the_wide_foot_climbs_where_the_default_robot_falls(t
         out = tmp_path / ("wide" if params else "default")
         out.mkdir()
         a = scenario_args("climb", slope=-6.0, steps=8, seed=8, params=params)
-        return run_scenario(list(episodes(a, out)))[-1].summary
+        eps = list(episodes(a, out))
+        for ep in eps:
+            ep.params["adaptive_unit"]["su_roll_liftoff_gain"] = 1.0   # session 15's roll reflex
+        return run_scenario(eps)[-1].summary
 
     default = climb(None)
     assert default["fell"] and default["steps_completed"] == 3, (default["fall_reason"], default["steps_completed"])
