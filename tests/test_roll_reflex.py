@@ -150,17 +150,18 @@ def test_reflex_is_stronger_late_in_the_weight_shift_before_a_leg_lifts():
 def test_the_lift_off_gain_keeps_a_level_walk_up_that_rolls_out_without_it(tmp_path):
     # level ground, seed 7: with the plain gain the robot rolls out over the right foot's toe-heel line as the
     # left foot lifts (phase 5) after 8 steps; the lift-off gain walks it on (docs/climb.md "Session 16")
-    from sd2_bringup.batch import run_episode
+    from sd2_bringup.batch import run_scenario
     from sd2_bringup.scenarios import episodes, scenario_args
 
-    def walk(**au):
-        out = tmp_path / str(len(au))
+    def walk(name, **au):
+        out = tmp_path / name
         out.mkdir()
-        (ep,) = episodes(scenario_args("climb", slope=0.0, steps=12, seed=7), out)
-        ep.params["adaptive_unit"].update(au)
-        return run_episode(ep.params, max_ticks=int(ep.max_sim_time / 0.028) + 2, stop_steps=ep.stop_steps).summary
+        eps = list(episodes(scenario_args("climb", slope=0.0, steps=12, seed=7), out))
+        for ep in eps:
+            ep.params["adaptive_unit"].update(au)
+        return run_scenario(eps)[-1].summary
 
-    on, off = walk(), walk(su_roll_liftoff_gain=1.0)
+    on, off = walk("on"), walk("off", su_roll_liftoff_gain=1.0)
     assert not on["fell"] and on["steps_completed"] == 12
     assert off["fell"] and off["steps_completed"] < 12
 
