@@ -4,13 +4,15 @@
 usage: analyze_bag.py RUN_DIR [--out DIR] [--reference RUN_DIR_OR_BAG]
 
 RUN_DIR is a run folder holding bag/ or a bag folder itself (or an .mcap file).
+A bag left unfinished by a recorder that died (no metadata.yaml, its writer's
+lock free) is finished first, in place: every readable message kept.
 """
 from __future__ import annotations
 
 import argparse
 import sys
 
-from sd2_bag.mcap_bag import find_bag
+from sd2_bag.mcap_bag import find_bag, recover_if_abandoned
 from sd2_bag.report import analyze
 
 
@@ -28,6 +30,15 @@ def main(argv=None) -> int:
         except FileNotFoundError as e:
             print(f"analyze_bag: {what}: {e}", file=sys.stderr)
             return 1
+    for p in (a.run_dir, a.reference):
+        bag = find_bag(p) if p is not None else None
+        if bag is not None and bag.is_dir():
+            # A bag whose recorder died with it (run_stack --compose killed with -9): finished first, so that
+            # every reader, not only this tool's tolerant one, reads it afterwards
+            rep = recover_if_abandoned(bag)
+            if rep is not None:
+                print(f"bag {bag} was not finished (its recorder died): recovered {rep.message_count} messages"
+                      + (f" ({rep.error})" if rep.error else ""))
     res = analyze(a.run_dir, a.out, a.reference)
     print(f"bag: {res.bag}")
     for f in res.figures:

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The project's speed figures, measured in one run on this machine.
 
-    python scripts/benchmark.py --quick --json bench.json    # about a minute on a quiet machine
+    python scripts/benchmark.py --quick --json bench.json    # about two minutes on a quiet machine
     python scripts/benchmark.py                              # full: more repeats; docs/benchmarks.md + figure
 
 Figures (keys of --json):
@@ -30,7 +30,11 @@ Figures (keys of --json):
   graph_startup_s              node processes started -> graph connected and first tick (recording run)
   per_node_*                   the same four figures in run_stack's default layout, a process per node
                                (what `ros2 run` of each node gives)
-  sweep_speedup_jobs2          wall time of a 4-cell sweep (slope-walk, 1 step) with --jobs 1 / --jobs 2
+  sweep_speedup_jobs2          wall time of an 8-cell sweep (slope-walk, 1 step) with --jobs 1 / --jobs 2, the
+                               faster of two runs of each (order 1, 2, 2, 1)
+
+The composed recorded walk runs three times in both modes (median); the other graph walks once with
+--quick, three times without.
 
 Raw physics and the batch runner are timed in CPU seconds of this process
 (time.process_time), interleaved every CHUNK ticks, so that other jobs on a
@@ -196,24 +200,30 @@ def graph_walk(steps: int, record: bool, workdir: Path, extra: tuple = ()) -> di
 
 
 def sweep_speedup(workdir: Path, seeds: int) -> dict:
-    """Time the same small sweep with --jobs 1 and --jobs 2 (fresh folders), wall clock."""
-    walls = {}
-    for jobs in (1, 2):
-        out = workdir / f"sweep_jobs{jobs}"
+    """Time the same small sweep with --jobs 1 and --jobs 2 (fresh folders), wall clock.
+
+    In the order 1, 2, 2, 1, and the faster of each pair taken (as timeit takes the best of its
+    repeats): a burst of other users' jobs on the shared 2 cores then slows one run, not the figure.
+    One of each gave 1.52 to 1.83 within half an hour on the same code (docs/benchmarks.md).
+    """
+    walls: dict[int, list] = {1: [], 2: []}
+    tables = []
+    for k, jobs in enumerate((1, 2, 2, 1)):
+        out = workdir / f"sweep_jobs{jobs}_{k}"
         cmd = [sys.executable, str(ROOT / "scripts/sweep.py"), "slope-walk", "--slopes", "0,3",
                "--seeds", str(seeds), "--steps", "1", "--jobs", str(jobs), "--no-plot", "--out", str(out)]
         t0 = time.monotonic()
         p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
-        walls[jobs] = time.monotonic() - t0
+        walls[jobs].append(time.monotonic() - t0)
         if p.returncode != 0:
             raise SystemExit(f"benchmark: {' '.join(cmd)} exited {p.returncode}:\n{p.stderr[-2000:]}")
-    same = (workdir / "sweep_jobs1/results.csv").read_text().splitlines()
-    other = (workdir / "sweep_jobs2/results.csv").read_text().splitlines()
-    strip = lambda lines: [ln.rsplit(",", 1)[0] for ln in lines]   # noqa: E731 - all but wall_time_s
-    if strip(same) != strip(other):
+        lines = (out / "results.csv").read_text().splitlines()
+        tables.append([ln.rsplit(",", 1)[0] for ln in lines])     # all but wall_time_s
+    if any(t != tables[0] for t in tables):
         raise SystemExit("benchmark: --jobs 1 and --jobs 2 gave different tables")
-    return {"sweep_cells": 2 * seeds, "sweep_wall_jobs1_s": walls[1], "sweep_wall_jobs2_s": walls[2],
-            "sweep_speedup_jobs2": walls[1] / walls[2]}
+    return {"sweep_cells": 2 * seeds, "sweep_wall_jobs1_s": min(walls[1]), "sweep_wall_jobs2_s": min(walls[2]),
+            "sweep_speedup_jobs2": min(walls[1]) / min(walls[2]),
+            "sweep_wall_jobs1_samples_s": walls[1], "sweep_wall_jobs2_samples_s": walls[2]}
 
 
 def load() -> str:
@@ -288,7 +298,7 @@ def figure(r: dict, path: Path) -> None:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--quick", action="store_true", help="fewer repeats (about a minute)")
+    ap.add_argument("--quick", action="store_true", help="fewer repeats (about two minutes)")
     ap.add_argument("--json", default=None, help="write the figures here")
     ap.add_argument("--no-write", action="store_true", help="do not touch docs/ (default without --quick: write)")
     a = ap.parse_args(argv)
@@ -304,11 +314,15 @@ def main(argv=None) -> int:
         tmp = Path(td)
         runs = 1 if a.quick else 3
         rec, norec, crec, cnorec = [], [], [], []
-        for _ in range(runs):     # alternating, so a change of load hits both layouts alike
-            rec.append(graph_walk(1, True, tmp))
+        # The composed recorded walk (the issue's recording target) three times in both modes, the median
+        # taken: single --quick runs of it read 5.6 to 12.3 on the same code (docs/benchmarks.md)
+        for k in range(3):     # alternating, so a change of load hits both layouts alike
+            if k < runs:
+                rec.append(graph_walk(1, True, tmp))
             crec.append(graph_walk(1, True, tmp, COMPOSED))
-            norec.append(graph_walk(1, False, tmp))
-            cnorec.append(graph_walk(1, False, tmp, COMPOSED))
+            if k < runs:
+                norec.append(graph_walk(1, False, tmp))
+                cnorec.append(graph_walk(1, False, tmp, COMPOSED))
         med = lambda xs: float(np.median(xs))   # noqa: E731
         for key, recs, norecs in (("graph", crec, cnorec), ("per_node", rec, norec)):
             r.update({f"{key}_lockstep_rtf_running": med([x["rtf_running"] for x in norecs]),

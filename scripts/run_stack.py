@@ -74,7 +74,8 @@ def parse_args(argv=None) -> argparse.Namespace:
                     help="render the run offscreen into OUT/run<N>.gif (one per episode; slower)")
     ap.add_argument("--compose", choices=COMPOSE_CHOICES, default="off",
                     help="graph: 'off' runs each node in its own process (as `ros2 run`); 'single' or 'events' "
-                         "runs them all in one stack_container process on that rclpy executor")
+                         "runs them all in one stack_container process on that rclpy executor (the recorder then runs "
+                         "in run_stack's own process)")
     ap.add_argument("--timeout", type=float, default=3000.0, help="wall-clock limit, s")
     ap.add_argument("--domain-id", type=domain_arg, default=None,
                     help="ROS_DOMAIN_ID of the graph: an integer, or 'auto' for one on which no other "

@@ -118,6 +118,43 @@ def test_kill_9_of_the_launcher_leaves_no_node_and_a_readable_bag(tmp_path, when
     assert a.returncode == 0, a.stderr
 
 
+def test_kill_9_of_a_composed_launcher_leaves_no_node_and_analyze_bag_finishes_its_bag(tmp_path):
+    """--compose records in run_stack's own process: a kill -9 takes the recorder with it.
+
+    The container stops by itself, and analyze_bag.py finishes the bag in place (the writer's lock is
+    gone), after which a strict reader (CRCs, summary) reads every message metadata.yaml counts.
+    """
+    out = tmp_path / "killed_composed"
+    p = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk", "--steps", "3",
+                          "--compose", "events", "--domain-id", "auto", "--out", str(out)], cwd=ROOT,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 180
+    while not any(f.stat().st_size > 200_000 for f in (out / "bag").glob("*.mcap")):   # chunks written
+        assert time.monotonic() < deadline and p.poll() is None, "the graph never started recording"
+        time.sleep(0.25)
+    p.kill()
+    p.wait()
+    deadline, left = time.monotonic() + 10.0, "?"
+    while time.monotonic() < deadline:
+        left = subprocess.run(["pgrep", "-f", str(out)], capture_output=True, text=True).stdout.strip()
+        if not left:
+            break
+        time.sleep(0.25)
+    if left:
+        subprocess.run(["pkill", "-KILL", "-f", str(out)])
+    assert not left, f"the container outlived the launcher: {left}"
+    assert not (out / "bag" / "metadata.yaml").exists()
+    a = subprocess.run([sys.executable, str(ROOT / "scripts" / "analyze_bag.py"), str(out)],
+                       capture_output=True, text=True, timeout=300)
+    assert a.returncode == 0, a.stderr
+    assert "recovered" in a.stdout
+    meta = yaml.safe_load((out / "bag" / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    assert len(list((out / "bag").glob("*.mcap*"))) == 1
+    with open(next((out / "bag").glob("*.mcap")), "rb") as f:
+        n = sum(1 for _ in make_reader(f, validate_crcs=True).iter_messages())
+    assert n == meta["message_count"] > 1000
+
+
 def test_sigterm_is_reported_as_terminated(tmp_path):
     import json
     out = tmp_path / "term"

@@ -20,7 +20,8 @@ from mcap_ros2.reader import read_ros2_messages
 
 from sd2_bag.mcap_bag import (SEPARATOR, BagWriter, MessageDefinitionSource,
                               QosProfile, needs_recovery, parse_msg_dependencies,
-                              qos_profiles_yaml, read_metadata, read_partial, recover_bag)
+                              qos_profiles_yaml, read_metadata, read_partial, recover_bag,
+                              being_written, recover_if_abandoned)
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -241,6 +242,25 @@ KILLED_WRITER = textwrap.dedent("""
 """)
 
 
+def test_a_bag_being_written_is_not_recovered_under_its_writer(tmp_path):
+    """recover_if_abandoned (analyze_bag's repair) leaves a live writer's file alone, and a finished bag too."""
+    from rclpy.serialization import serialize_message
+    from sensor_msgs.msg import JointState
+    w = BagWriter(tmp_path / "live", chunk_size=1024)
+    w.add_topic("/joint_states", "sensor_msgs/msg/JointState", "", "RIHS01_x")
+    for i in range(200):
+        m = JointState()
+        m.position = [float(i)]
+        w.write("/joint_states", serialize_message(m), 1_000 + i)
+    assert w.chunks_written > 0 and needs_recovery(tmp_path / "live")
+    size = w.path.stat().st_size
+    assert being_written(tmp_path / "live") and recover_if_abandoned(tmp_path / "live") is None
+    assert w.path.stat().st_size == size and not (tmp_path / "live" / "metadata.yaml").exists()
+    w.close()
+    assert not being_written(tmp_path / "live") and recover_if_abandoned(tmp_path / "live") is None
+    assert read_metadata(tmp_path / "live")["message_count"] == 200
+
+
 @pytest.mark.parametrize("sig", ["SIGKILL", "SIGTERM"])
 def test_killed_writer_leaves_readable_chunks_and_recovers(tmp_path, sig):
     bag = tmp_path / "crashed"
@@ -250,7 +270,7 @@ def test_killed_writer_leaves_readable_chunks_and_recovers(tmp_path, sig):
     assert out.returncode == -getattr(signal, sig), out.stderr
     flushed, total = map(int, out.stdout.split())
     assert 0 < flushed < total == 901          # some messages were still in the open chunk
-    assert needs_recovery(bag)
+    assert needs_recovery(bag) and not being_written(bag)      # the dead writer's lock went with it
     part = read_partial(bag / "crashed_0.mcap")
     assert not part.complete
     assert len(part.messages) == flushed

@@ -187,15 +187,33 @@ def test_batch_backend_bag_holds_the_graphs_messages(level_run, tmp_path):
 
 @pytest.mark.parametrize("executor", ["single", "events"])
 def test_composed_graph_walks_the_same_walk(level_run, tmp_path, executor):
-    """--compose: the four nodes in one stack_container process give the same walk, bit for bit."""
+    """--compose: the four nodes in one stack_container process give the same walk, bit for bit.
+
+    Recorded with the events executor (the benchmark's layout): the recorder is then a node of run_stack's
+    own process, and its bag holds the per-node run's messages, bit for bit, with the same metadata.
+    """
     out = tmp_path / f"composed_{executor}"
-    p = run_stack("level-walk", "--steps", "1", "--seed", "3", "--compose", executor, "--no-record", "--out", str(out))
+    record = executor == "events"
+    p = run_stack("level-walk", "--steps", "1", "--seed", "3", "--compose", executor,
+                  *(() if record else ("--no-record",)), "--out", str(out))
     assert p.returncode == 0, p.stdout + p.stderr
     g, c = (json.loads((d / "summary.json").read_text()) for d in (level_run, out))
     for k in SAME_IN_BOTH:
         assert g[k] == c[k], (k, g[k], c[k])
     assert c["episodes"][0]["exit_codes"] == {"stack_container": 0}
     assert g["ticks"] == c["ticks"] == 2001
+    if not record:
+        return
+    assert c["recorder_exit"] == 0 and "recorder" not in c["episodes"][0]["exit_codes"]
+    gb, cb = _raw_by_stamp(level_run), _raw_by_stamp(out)
+    for topic in ("/clock", "/joint_states", "/foot_forces", "/ground_truth", "/joint_commands",
+                  "/joint_setpoints", "/gait_state"):
+        assert len(cb[topic]) >= 2000, (topic, len(cb[topic]))
+        assert cb[topic] == gb[topic], topic
+    metas = [yaml.safe_load((d / "bag" / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+             for d in (level_run, out)]
+    assert [m["storage_identifier"] for m in metas] == ["mcap", "mcap"]
+    assert "messages to" in (out / "logs" / "recorder.log").read_text()
 
 
 def test_static_learning_graph_matches_batch(tmp_path):

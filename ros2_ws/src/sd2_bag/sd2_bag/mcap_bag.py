@@ -15,6 +15,7 @@ the analysis tools alike.
 """
 from __future__ import annotations
 
+import fcntl
 import math
 import os
 import re
@@ -311,6 +312,9 @@ class BagWriter:
         self._clock = clock
         self._lock = threading.Lock()
         self._file = open(self.path, "wb")
+        # Held while the file is open; the OS drops it when the writer's process dies however it dies (kill -9
+        # included), so a reader can tell an abandoned bag (recover it) from one still being written (leave it).
+        fcntl.flock(self._file.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
         # The mcap Writer never closes a chunk by itself (huge chunk_size): we
         # close chunks here, so each one reaches the OS as soon as it is done.
         self._writer = Writer(self._file, chunk_size=1 << 62, compression=comp)
@@ -636,10 +640,33 @@ def needs_recovery(bag_dir: str | os.PathLike) -> bool:
     return bool(find_mcap_files(bag_dir)) and not (bag_dir / METADATA_FILE).exists()
 
 
+def being_written(bag_dir: str | os.PathLike) -> bool:
+    """Tell whether a live BagWriter (of any process) holds one of the folder's .mcap files open."""
+    for f in find_mcap_files(bag_dir):
+        with open(f, "rb") as fh:
+            try:
+                fcntl.flock(fh.fileno(), fcntl.LOCK_SH | fcntl.LOCK_NB)
+            except BlockingIOError:
+                return True
+    return False
+
+
+def recover_if_abandoned(bag_dir: str | os.PathLike) -> Optional[RecoveryReport]:
+    """Finish a bag whose writer died before closing it (as `ros2 bag reindex` would); None if nothing to do.
+
+    A bag still being written (its writer's lock held) is left alone. The damaged file is
+    replaced, not kept beside it (two .mcap-like files in one bag confuse its readers).
+    """
+    if not needs_recovery(bag_dir) or being_written(bag_dir):
+        return None
+    return recover_bag(bag_dir, keep_partial=False)
+
+
 __all__ = [
     "BagWriter", "MessageDefinitionSource", "QosProfile", "TopicInfo", "PartialRead",
     "RecoveryReport", "SEPARATOR", "INFINITE_NS", "parse_msg_dependencies",
     "qos_profiles_yaml", "metadata_dict", "write_metadata", "read_metadata",
     "read_partial", "iter_records_tolerant", "iter_bag_messages", "recover_bag", "needs_recovery",
+    "being_written", "recover_if_abandoned",
     "find_mcap_files", "split_type_name",
 ]

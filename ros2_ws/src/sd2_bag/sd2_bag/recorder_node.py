@@ -183,6 +183,16 @@ class RecorderNode(Node):
             self.get_logger().info(f"bag finished: {self.message_count} messages, {path}")
 
 
+def drain(executor, node: RecorderNode, quiet_s: float = 0.2, max_s: float = 2.0) -> None:
+    """Take what has arrived until `quiet_s` pass without a new message (at most `max_s`), before close()."""
+    deadline = time.monotonic() + max_s
+    quiet_since, last = time.monotonic(), node.message_count
+    while rclpy.ok(context=node.context) and time.monotonic() < deadline and time.monotonic() - quiet_since < quiet_s:
+        executor.spin_once(timeout_sec=0.02)
+        if node.message_count != last:
+            last, quiet_since = node.message_count, time.monotonic()
+
+
 def main(args: Optional[List[str]] = None) -> int:
     """Record until SIGINT/SIGTERM; with $SD2_RECORDER_PROFILE=PATH under cProfile, stats written to PATH."""
     path = os.environ.get("SD2_RECORDER_PROFILE")
@@ -231,13 +241,7 @@ def _main(args: Optional[List[str]] = None) -> int:
         spin_until_stopped(executor, stop)
         if parent.gone():
             node.get_logger().error(f"the launcher (pid {parent.ppid}) is gone; finishing the bag")
-        # Drain: take what has arrived until 0.2 s pass without a new message (max 2 s).
-        deadline = time.monotonic() + 2.0
-        quiet_since, last = time.monotonic(), node.message_count
-        while rclpy.ok() and time.monotonic() < deadline and time.monotonic() - quiet_since < 0.2:
-            executor.spin_once(timeout_sec=0.02)
-            if node.message_count != last:
-                last, quiet_since = node.message_count, time.monotonic()
+        drain(executor, node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:

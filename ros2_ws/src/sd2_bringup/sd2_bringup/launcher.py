@@ -24,15 +24,18 @@ from typing import Any, Optional
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.experimental import EventsExecutor
+from rclpy.logging import LoggingSeverity
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 from std_srvs.srv import Trigger
 
 from sd2_bag.mcap_bag import needs_recovery, recover_bag
+from sd2_bag.recorder_node import RecorderNode, drain
 from sd2_common import topics
 from sd2_common.discovery import localhost_profile
-from sd2_common.ros_utils import LAUNCHER_PID_ENV, matched_counts, stamp_ns
+from sd2_common.ros_utils import LAUNCHER_PID_ENV, matched_counts, serve_matched, stamp_ns
 from sd2_common.ticks import TickPairer
 from sd2_control.cog import force_difference
 from sd2_control.config import gait_from_params
@@ -272,7 +275,8 @@ class Stack:
         # a machine whose 2 cores the graph needs (docs/benchmarks.md, "Executors").
         self.executor = EventsExecutor()
         self.executor.add_node(self.node)
-        self.recorder: Optional[Proc] = None
+        self.recorder: Optional[Proc] = None     # the recorder process (a process per node)
+        self.recorder_node: Optional[RecorderNode] = None     # or the recorder in this process (composed)
         self.wall0 = time.monotonic()
         self.interrupted = False
         self.rejected: dict[str, dict[str, int]] = {}     # node -> reason -> messages
@@ -351,11 +355,30 @@ class Stack:
             self.spin_for(0.01)
 
     def start_recorder(self, params_file: Path) -> None:
+        overrides = {"bag_dir": str(self.out / "bag"), "use_sim_time": True, "discovery_period": 0.1}
+        if self.compose != "off":
+            # A composed graph's recorder is a node of this process, on this executor, as the monitor is: the
+            # graph's topics then go to one process besides the container, not two (the four the monitor
+            # reads were sent twice), and one interpreter fewer shares the 2 cores. Recorded 2-step composed
+            # walks, alternating: monitor + recorder CPU 6.2-7.0 s against 8.2-10.2 s, running RTF 9.1-10.2
+            # against 7.0-9.7 (docs/benchmarks.md, session 17). The cost: a kill -9 of run_stack leaves
+            # the bag without its end (its chunks are readable; analyze_bag.py recovers it).
+            # Its topic list and 5 s counts went to logs/recorder.log as a process; here they would break the
+            # progress line: warnings and errors only, and the counts in logs/recorder.log at the end (close)
+            rclpy.logging.set_logger_level("recorder", LoggingSeverity.WARN)
+            try:
+                self.recorder_node = RecorderNode(
+                    parameter_overrides=[Parameter(k, value=v) for k, v in overrides.items()])
+            except (ValueError, OSError) as e:
+                raise LaunchError(f"recorder: {e}") from e
+            serve_matched(self.recorder_node)      # the same start-up handshake as the recorder process
+            self.executor.add_node(self.recorder_node)
+            return
         # discovery_period 0.1 s (default 0.5 s): the recorder subscribes to a topic at its first poll
         # after it has seen the topic's publisher, and the first tick waits for that (start-up).
         # --executor events: rclpy's EventsExecutor takes each message with less Python (recording RTF).
-        self.recorder = self.group.start("recorder", params_file, (
-            "-p", f"bag_dir:={self.out / 'bag'}", "-p", "use_sim_time:=true", "-p", "discovery_period:=0.1"),
+        self.recorder = self.group.start("recorder", params_file, tuple(
+            a for k, v in overrides.items() for a in ("-p", f"{k}:={str(v).lower() if v is True else v}")),
             pre=("--executor", "events"))
 
     # ---- one episode
@@ -370,7 +393,7 @@ class Stack:
         write_params_file(ep.params, pfile)
         wall_launch = time.monotonic()
         self.trace, self.trace_t0 = [], wall_launch
-        if self.record and self.recorder is None:
+        if self.record and self.recorder is None and self.recorder_node is None:
             self.start_recorder(pfile)
         if self.compose == "off":
             for name in self.NODES:
@@ -504,6 +527,16 @@ class Stack:
         self.progress.done()
         self.group.stop(self._node_procs())
         info: dict[str, Any] = {"rejected_messages": self.rejected}
+        if self.recorder_node is not None:
+            drain(self.executor, self.recorder_node)
+            self.recorder_node.close()
+            counts = self.recorder_node.counts
+            (self.log_dir / "recorder.log").write_text(
+                f"recorder in run_stack (composed graph): {sum(counts.values())} messages to {self.out / 'bag'}\n"
+                + "".join(f"  {t}: {n}\n" for t, n in sorted(counts.items())))
+            self.executor.remove_node(self.recorder_node)
+            self.recorder_node.destroy_node()
+            info["recorder_exit"] = 0
         if self.recorder is not None:
             codes = self.group.stop({"recorder"}, timeout=15.0)
             info["recorder_exit"] = codes.get("recorder")
