@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, ImageDraw
 
-from sd2_bringup.batch import run_episode
+from sd2_bringup.batch import run_planned_episode
 from sd2_bringup.scenarios import episodes, scenario_args
 from sd2_sim.visual import SIDE_VIEW, write_gif
 
@@ -57,8 +57,7 @@ def main(argv=None) -> int:
                                          f"   {what}   t {obs.t:6.1f} s", fill=(255, 255, 255))
         frames.append(np.asarray(img))
 
-    r = run_episode(ep.params, max_ticks=int(ep.max_sim_time / 0.028) + 2, stop_steps=ep.stop_steps,
-                    observer=observer)
+    r = run_planned_episode(ep, observer=observer)
     s = r.summary
     a.out.parent.mkdir(parents=True, exist_ok=True)
     write_gif(frames, str(a.out), fps=a.fps)

@@ -32,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-from sd2_bringup.batch import run_episode
+from sd2_bringup.batch import run_planned_episode
 from sd2_bringup.scenarios import course_blend_error, episodes, scenario_args
 from sd2_common.robot import JOINT_NAMES
 
@@ -158,8 +158,7 @@ def main(argv=None) -> int:
             print("\n".join(recent))
         state["gs"] = gs
 
-    r = run_episode(ep.params, max_ticks=int(ep.max_sim_time / 0.028) + 2, stop_steps=ep.stop_steps,
-                    observer=observer)
+    r = run_planned_episode(ep, observer=observer)
     s = r.summary
     if rec is not None:
         rec.save(a.record, slope=a.slope, seed=a.seed, fell=s["fell"], fall_reason=s["fall_reason"] or "")

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from sd2_bringup import gait_design as dg
-from sd2_bringup.batch import run_episode
+from sd2_bringup.batch import run_episode, run_planned_episode
 from sd2_control.config import load_gait
 from sd2_control.gait import Gait
 from sd2_learning.driver import DriverConfig
@@ -113,7 +113,7 @@ def test_on_minus_6_degrees_static_learning_with_the_approach_trains_pp1_then_pp
         out.mkdir()
         (ep,) = list(episodes(scenario_args("static", slope=-6.0, pp=2, rounds=1, seed=11), out))
         ep.params["adaptive_unit"]["static_approach"] = approach
-        return run_episode(ep.params, max_ticks=int(ep.max_sim_time / 0.028) + 2, stop_steps=ep.stop_steps).summary
+        return run_planned_episode(ep).summary
 
     alone = run(False)
     assert alone["fell"] and alone["cog_x_over_l_by_pp"][2] is None

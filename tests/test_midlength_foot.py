@@ -14,7 +14,7 @@ import pytest
 import yaml
 
 from sd2_bringup import gait_design as dg
-from sd2_bringup.batch import run_episode, run_scenario
+from sd2_bringup.batch import run_episode, run_planned_episode, run_scenario
 from sd2_bringup.scenarios import episodes, scenario_args
 from sd2_control.config import load_gait
 
@@ -25,7 +25,7 @@ GAIT = ROOT / "ros2_ws" / "src" / "sd2_control" / "config" / "gait_level_midleng
 
 def _run(tmp_path, scenario, **kw):
     (ep,) = list(episodes(scenario_args(scenario, params=str(OVERLAY), **kw), tmp_path))
-    return run_episode(ep.params, max_ticks=int(ep.max_sim_time / 0.028) + 2, stop_steps=ep.stop_steps)
+    return run_planned_episode(ep)
 
 
 def test_the_overlay_loads_the_designed_midlength_gait():

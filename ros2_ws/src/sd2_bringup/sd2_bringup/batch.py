@@ -162,6 +162,15 @@ def run_episode(params: Mapping[str, Mapping[str, Any]], max_ticks: int,
     return EpisodeResult(summary, monitor, driver, walker, trace, stop_reason)
 
 
+def run_planned_episode(ep, **kw) -> EpisodeResult:
+    """run_episode for one planned episode (sd2_bringup.scenarios.Episode): its parameters and stop steps.
+
+    Ticks until its sim-time limit (`max_sim_time` over the 28 ms period, two spare: the first
+    tick and the one that ends on the limit); `kw` as run_episode (observer, record, ...).
+    """
+    return run_episode(ep.params, max_ticks=int(ep.max_sim_time / 0.028) + 2, stop_steps=ep.stop_steps, **kw)
+
+
 def run_scenario(episodes, progress=None, record: bool = False,
                  monitor: Optional[RunMonitor] = None, bag: Any = None) -> list[EpisodeResult]:
     """Run the episodes of a scenario (sd2_bringup.scenarios.episodes) in one process.
@@ -175,10 +184,8 @@ def run_scenario(episodes, progress=None, record: bool = False,
     t = 0.0
     for ep in episodes:
         ep.params["sim_node"]["time_offset"] = (t + 0.028) if results else 0.0
-        max_ticks = int(ep.max_sim_time / 0.028) + 2
-        r = run_episode(ep.params, max_ticks=max_ticks, stop_steps=ep.stop_steps,
-                        round_number=max(ep.round_number, 1), progress=progress, record=record,
-                        monitor=monitor, bag=bag)
+        r = run_planned_episode(ep, round_number=max(ep.round_number, 1), progress=progress, record=record,
+                                monitor=monitor, bag=bag)
         results.append(r)
         t = r.monitor.sim_time
         if r.summary["fell"]:
