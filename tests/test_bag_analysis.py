@@ -178,13 +178,31 @@ def test_the_converging_step_published_inactive_is_counted(tmp_path):
     assert [(d["round"], d["training_steps"], d["converged"]) for d in rounds] == [(1, 12, True), (2, 7, False)]
 
 
+def test_a_round_that_is_within_eps_before_its_end_counts_to_its_end():
+    """Under the 'window' rule a step's STEP 2 flag is set before the round ends: the round is its last step.
+
+    As summary.json counts it (the reliability check compares the two: 1817 against 1844 on static +3 deg seed 5).
+    """
+    from sd2_bag.analysis import training_trace_from_rows
+    flags = [False, False, True, False, True, True, False, True]        # the last step: the round's verdict
+    rows = [{"round": 1, "t": 0.1 * k, "x_over_l": 1.0, "df": 1.0, "df_bal": 0.5, "z": 0.0, "joint": 1,
+             "direction": 1, "joint_change": [0.0] * 8, "w": [0.1, 0.2, 0.3], "converged": c}
+            for k, c in enumerate(flags)]
+    (d,) = rounds_summary(training_trace_from_rows(rows))
+    assert (d["training_steps"], d["converged"], d["first_within_eps_step"]) == (8, True, 3)
+    rows[-1]["converged"] = False                                          # ran out of steps: not converged
+    (d,) = rounds_summary(training_trace_from_rows(rows))
+    assert (d["training_steps"], d["converged"]) == (8, False)
+
+
 def test_training_rounds(bag):
     data = read_bag(bag)
     tr = training_trace(data, xl_trace(data))
     assert len(tr.training_step) == 40
     rounds = rounds_summary(tr)
-    assert [(d["round"], d["training_steps"], d["converged"]) for d in rounds] == \
-        [(1, 25, True), (2, 8, True)]
+    # each round's last step (30, 10: as summary.json counts), its STEP 2 first within eps at 25, 8
+    assert [(d["round"], d["training_steps"], d["converged"], d["first_within_eps_step"]) for d in rounds] == \
+        [(1, 30, True, 25), (2, 10, True, 8)]
     assert rounds[0]["total_joint_change_rad"] == pytest.approx(2 * 0.030)
     assert tr.w.shape == (40, 3) and tr.v.shape == (40, 12) and tr.joint_change.shape == (40, 8)
     # training states come after the walk: their X/L is the last force sample's,
@@ -206,7 +224,7 @@ def test_analyze_writes_figures_and_summary(bag, tmp_path):
         assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     text = res.summary_path.read_text()
     assert "mean_xl_per_pp (PP0..PP7): 0.750 " in text
-    assert "  1: 25, True, [2]" in text and "  2: 8, True, [2]" in text
+    assert "  1: 30, True, [2]" in text and "  2: 10, True, [2]" in text
     assert "converged: True" in text and "fell: False" in text
     assert f"/foot_forces: {2 * 8 * SPP + 1}" in text
 

@@ -297,19 +297,23 @@ def training_trace_from_rows(rows: Sequence[Mapping[str, Any]]) -> TrainingTrace
 
 
 def rounds_summary(tr: TrainingTrace) -> List[dict]:
-    """Per round.
+    """Per round, as summary.json has it (sd2_bringup.monitor.RunMonitor).
 
-    Training steps (to the first converged state, else the last step seen),
-    converged flag, PPs trained and the final total joint change.
+    Training steps: the round's last step, where it ended. Converged: that step's flag, which the
+    adaptive unit sets to the round's verdict. A step's own flag is its STEP 2 (|df - df_bal| < eps):
+    under the 'window' converge rule it can be set steps before the round ends (static +3 deg seed 5:
+    first at 1817, the round over at 1844), so the first set flag is not the end; it is kept as
+    first_within_eps_step (None if never). PPs trained and the final total joint change.
     """
     out = []
     for r in np.unique(tr.round):
         m = tr.round == r
         steps = tr.training_step[m]
         conv = tr.converged[m]
-        n = int(steps[np.argmax(conv)]) if conv.any() else int(steps.max())
+        last = int(np.argmax(steps))
         jc = tr.joint_change[m][-1]
-        out.append({"round": int(r), "training_steps": n, "converged": bool(conv.any()),
+        out.append({"round": int(r), "training_steps": int(steps[last]), "converged": bool(conv[last]),
+                    "first_within_eps_step": int(steps[np.argmax(conv)]) if conv.any() else None,
                     "pps": sorted(int(p) for p in np.unique(tr.pp[m])),
                     "total_joint_change_rad": float(np.nansum(np.abs(jc))),
                     "final_xl": float(tr.xl[m][-1])})
