@@ -14,6 +14,7 @@ import yaml
 from mcap.reader import make_reader
 
 from sd2_bringup.launcher import LaunchError, choose_domain, free_domain_id, nodes_on_domain
+from sd2_common import ros_utils
 
 pytestmark = pytest.mark.graph
 ROOT = Path(__file__).resolve().parents[1]
@@ -207,7 +208,11 @@ sys.exit(ros_utils.spin_node(Stuck, ["stuck"]))
 
 
 def test_a_teardown_hung_with_the_gil_held_exits_with_its_stack_before_the_launchers_sigterm(tmp_path):
-    """The launcher SIGTERMs a node 10 s after SIGINT; the Python guard cannot run while the GIL is held."""
+    """The launcher SIGTERMs a node 10 s after SIGINT; the Python guard cannot run while the GIL is held.
+
+    faulthandler prints the stacks, then the kernel ends the process (SIGALRM): TEARDOWN_EXIT, which the
+    launcher counts as a clean run whose teardown was cut short, not as a failed node.
+    """
     script = tmp_path / "stuck.py"
     script.write_text(HUNG_TEARDOWN)
     p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -219,6 +224,6 @@ def test_a_teardown_hung_with_the_gil_held_exits_with_its_stack_before_the_launc
         took = time.monotonic() - t0
     finally:
         p.kill()
-    assert p.returncode == 1, out
+    assert p.returncode == ros_utils.TEARDOWN_EXIT, (p.returncode, out)
     assert 6.0 < took < 10.0, (took, out)         # TEARDOWN_TIMEOUT_S + 2 s, before the launcher's 10 s
     assert "Timeout" in out and "destroy_node" in out, out    # faulthandler's dump names the stuck call

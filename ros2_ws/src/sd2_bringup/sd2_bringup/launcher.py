@@ -35,7 +35,7 @@ from sd2_bag.mcap_bag import needs_recovery, recover_bag
 from sd2_bag.recorder_node import RecorderNode, drain
 from sd2_common import topics
 from sd2_common.discovery import localhost_profile
-from sd2_common.ros_utils import LAUNCHER_PID_ENV, matched_counts, serve_matched, stamp_ns
+from sd2_common.ros_utils import LAUNCHER_PID_ENV, TEARDOWN_EXIT, matched_counts, serve_matched, stamp_ns
 from sd2_common.ticks import TickPairer
 from sd2_control.cog import force_difference
 from sd2_control.config import gait_from_params
@@ -280,6 +280,7 @@ class Stack:
         self.wall0 = time.monotonic()
         self.interrupted = False
         self.rejected: dict[str, dict[str, int]] = {}     # node -> reason -> messages
+        self.teardown_timeouts: list[str] = []     # nodes whose teardown was cut short, per episode
         self.trace_path = os.environ.get(TRACE_ENV)
         self.trace: list[tuple[float, str]] = []
         self.trace_t0 = time.monotonic()
@@ -447,7 +448,13 @@ class Stack:
         wall_stop = time.monotonic()
         self.collect_rejections()
         codes = self.group.stop(self._node_procs())
-        bad = {n: c for n, c in codes.items() if c not in (0, -2, 130)}
+        # TEARDOWN_EXIT: the node closed its files, then its DDS teardown hung and was cut short (ros_utils)
+        hung = sorted(n for n, c in codes.items() if c == TEARDOWN_EXIT)
+        if hung:
+            self.teardown_timeouts.extend(hung)
+            print(f"[warn] {', '.join(hung)}: DDS teardown hung after a clean close; cut short "
+                  f"(stacks in logs/)", file=sys.stderr, flush=True)
+        bad = {n: c for n, c in codes.items() if c not in (0, -2, 130, TEARDOWN_EXIT)}
         # startup: node processes started -> graph connected and the first tick
         # published; running: first tick -> stop seen (the lockstep loop alone).
         return {"stop_reason": reason, "exit_codes": codes, "bad_exits": bad,
@@ -526,7 +533,7 @@ class Stack:
     def close(self) -> dict:
         self.progress.done()
         self.group.stop(self._node_procs())
-        info: dict[str, Any] = {"rejected_messages": self.rejected}
+        info: dict[str, Any] = {"rejected_messages": self.rejected, "teardown_timeouts": self.teardown_timeouts}
         if self.recorder_node is not None:
             drain(self.executor, self.recorder_node)
             self.recorder_node.close()

@@ -249,19 +249,28 @@ def spin_nodes(factories: Sequence[Callable[[], Node]], args=None, events_execut
         # The guard is a Python thread: a teardown stuck in C++ with the GIL held starves it (seen in CI:
         # gait_memory logged its close() and was SIGKILLed 13 s later, the guard's line never printed).
         # faulthandler's watchdog is a C thread: it prints every thread's Python stack, so the next such
-        # hang says where it was, and exits (code 1) before the launcher's SIGTERM and SIGKILL.
-        faulthandler.dump_traceback_later(TEARDOWN_TIMEOUT_S + 2.0, exit=True)
+        # hang says where it was. Then, after a clean run, the kernel ends the process (SIGALRM's default
+        # action needs no GIL): TEARDOWN_EXIT, which the launcher reads as the Python guard's exit, a clean
+        # run whose teardown hung (check 10 saw exit 1 here fail a static round whose results were written).
+        # After a failed run (rc != 0) faulthandler exits with 1, which stays a failure.
+        faulthandler.dump_traceback_later(TEARDOWN_TIMEOUT_S + 1.5, exit=rc != 0)
+        if rc == 0:
+            signal.signal(signal.SIGALRM, signal.SIG_DFL)
+            signal.alarm(int(TEARDOWN_TIMEOUT_S + 2.0))
         for node in nodes:
             executor.remove_node(node)
             node.destroy_node()
         executor.shutdown()
         rclpy.try_shutdown()
+        signal.alarm(0)
         faulthandler.cancel_dump_traceback_later()
         guard.cancel()
     return rc
 
 
 TEARDOWN_TIMEOUT_S = 5.0
+TEARDOWN_EXIT = -signal.SIGALRM
+"""Popen return code of a node whose run ended cleanly but whose DDS teardown hung with the GIL held."""
 
 
 class Rejections:
