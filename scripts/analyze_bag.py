@@ -26,13 +26,11 @@ def main(argv=None) -> int:
         if p is None:
             continue
         try:
-            find_bag(p)
+            bag = find_bag(p)
         except FileNotFoundError as e:
             print(f"analyze_bag: {what}: {e}", file=sys.stderr)
             return 1
-    for p in (a.run_dir, a.reference):
-        bag = find_bag(p) if p is not None else None
-        if bag is not None and bag.is_dir():
+        if bag.is_dir():
             # A bag whose recorder died with it (run_stack --compose killed with -9): finished first, so that
             # every reader, not only this tool's tolerant one, reads it afterwards
             rep = recover_if_abandoned(bag)

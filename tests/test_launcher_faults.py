@@ -72,6 +72,24 @@ def _wait_recording(out: Path, timeout=180.0):
     raise AssertionError("the graph never started recording")
 
 
+def _kill_9_and_find_survivors(p: subprocess.Popen, out: Path) -> str:
+    """SIGKILL run_stack `p`; return the pids of processes of its run folder still alive 10 s later ('' if none).
+
+    Survivors are SIGKILLed after (only this test's own run folder), so that a failing test leaves none.
+    """
+    p.kill()
+    p.wait()
+    deadline, left = time.monotonic() + 10.0, "?"
+    while time.monotonic() < deadline:
+        left = subprocess.run(["pgrep", "-f", str(out)], capture_output=True, text=True).stdout.strip()
+        if not left:
+            break
+        time.sleep(0.25)
+    if left:
+        subprocess.run(["pkill", "-KILL", "-f", str(out)])
+    return left
+
+
 @pytest.mark.parametrize("when", ["starting", "running"])
 def test_kill_9_of_the_launcher_leaves_no_node_and_a_readable_bag(tmp_path, when):
     """Kill -9 a static round mid-run (as the acceptance check does), or while its nodes start.
@@ -90,16 +108,7 @@ def test_kill_9_of_the_launcher_leaves_no_node_and_a_readable_bag(tmp_path, when
         while not (out / "logs" / "adaptive_unit.log").exists():     # every process spawned
             assert time.monotonic() < deadline
             time.sleep(0.05)
-    p.kill()
-    p.wait()
-    deadline, left = time.monotonic() + 10.0, "?"
-    while time.monotonic() < deadline:
-        left = subprocess.run(["pgrep", "-f", str(out)], capture_output=True, text=True).stdout.strip()
-        if not left:
-            break
-        time.sleep(0.25)
-    if left:
-        subprocess.run(["pkill", "-KILL", "-f", str(out)])   # only this test's own run folder
+    left = _kill_9_and_find_survivors(p, out)
     assert not left, f"node processes outlived the launcher: {left}"
     for name in ("sim_node", "pi_controller", "gait_memory", "adaptive_unit", "recorder"):
         assert "is gone; " in (out / "logs" / f"{name}.log").read_text(errors="replace"), name
@@ -133,16 +142,7 @@ def test_kill_9_of_a_composed_launcher_leaves_no_node_and_analyze_bag_finishes_i
     while not any(f.stat().st_size > 200_000 for f in (out / "bag").glob("*.mcap")):   # chunks written
         assert time.monotonic() < deadline and p.poll() is None, "the graph never started recording"
         time.sleep(0.25)
-    p.kill()
-    p.wait()
-    deadline, left = time.monotonic() + 10.0, "?"
-    while time.monotonic() < deadline:
-        left = subprocess.run(["pgrep", "-f", str(out)], capture_output=True, text=True).stdout.strip()
-        if not left:
-            break
-        time.sleep(0.25)
-    if left:
-        subprocess.run(["pkill", "-KILL", "-f", str(out)])
+    left = _kill_9_and_find_survivors(p, out)
     assert not left, f"the container outlived the launcher: {left}"
     assert not (out / "bag" / "metadata.yaml").exists()
     a = subprocess.run([sys.executable, str(ROOT / "scripts" / "analyze_bag.py"), str(out)],

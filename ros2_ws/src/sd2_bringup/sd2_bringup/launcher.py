@@ -31,7 +31,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from rclpy.signals import SignalHandlerOptions
 from std_srvs.srv import Trigger
 
-from sd2_bag.mcap_bag import needs_recovery, recover_bag
+from sd2_bag.mcap_bag import recover_if_abandoned
 from sd2_bag.recorder_node import RecorderNode, drain
 from sd2_common import topics
 from sd2_common.discovery import localhost_profile
@@ -547,12 +547,10 @@ class Stack:
         if self.recorder is not None:
             codes = self.group.stop({"recorder"}, timeout=15.0)
             info["recorder_exit"] = codes.get("recorder")
-            bag = self.out / "bag"
-            if needs_recovery(bag):
-                # The rewritten bag holds every readable message of the damaged
-                # file; what it lacks is unreadable, so no .partial copy is kept
-                # beside it (two .mcap-like files confused readers of bag/).
-                rep = recover_bag(bag, keep_partial=False)
+            # A recorder that died before finishing: the rewritten bag holds every readable message
+            # of the damaged file (no .partial copy beside it, see recover_if_abandoned)
+            rep = recover_if_abandoned(self.out / "bag")
+            if rep is not None:
                 info["bag_recovered"] = {"messages": rep.message_count, "error": rep.error}
         self.executor.shutdown()
         self.node.destroy_node()
