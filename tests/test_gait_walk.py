@@ -105,7 +105,11 @@ def test_pp2_holds_on_7_degrees(pp2_by_slope):
 
 @pytest.mark.slow
 def test_on_minus_6_degrees_static_learning_with_the_approach_trains_pp1_then_pp2(tmp_path):
-    """The level gait alone falls before PP2 on -6 deg; with static_approach on, PP1 is trained first."""
+    """The level gait alone falls on -6 deg; with static_approach on, PP1 is trained first, then PP2.
+
+    Alone it fell before PP2 until the sole plate met the ground (session 18); on the plate it reaches PP2
+    0.37 off the level X/L, trains it for 898 steps and falls.
+    """
     from sd2_bringup.scenarios import episodes, scenario_args
 
     def run(approach):
@@ -116,7 +120,7 @@ def test_on_minus_6_degrees_static_learning_with_the_approach_trains_pp1_then_pp
         return run_planned_episode(ep).summary
 
     alone = run(False)
-    assert alone["fell"] and alone["cog_x_over_l_by_pp"][2] is None
+    assert alone["fell"] and alone["cog_x_over_l_by_pp"][2] > 1.3 and not alone["rounds"][0]["converged"]
     s = run(True)
     assert not s["fell"], s["fall_reason"]
     r1, r2 = s["rounds"]

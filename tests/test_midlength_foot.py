@@ -34,7 +34,7 @@ def test_the_overlay_loads_the_designed_midlength_gait():
     for node in ("gait_memory", "adaptive_unit"):
         assert ROOT / over[node]["ros__parameters"]["gait_file"] == GAIT
     sim, targets, _, path = dg.FOOT_VARIANTS["midlength"]
-    assert path == GAIT and sim == {"third_point_back": 0.0}
+    assert path == GAIT and sim == {"third_point_back": 0.0, "sole_plate_contact": False}
     gait = load_gait(str(GAIT))
     np.testing.assert_allclose(dg.foot_gait("midlength").pps, gait.pps, atol=1e-9)
     assert gait.x_over_l_level is not None and gait.support_margin_level_m is not None
@@ -46,7 +46,7 @@ def test_the_overlay_loads_the_designed_midlength_gait():
 @pytest.mark.slow
 def test_on_7_degrees_the_approach_trains_pp1_before_the_held_pp2(tmp_path, monkeypatch):
     monkeypatch.chdir(ROOT)          # the overlay's gait files are relative to the project root
-    alone = run_episode({**dg.episode_params(str(GAIT), 7.0, hold_pp=2, sim={"third_point_back": 0.0})},
+    alone = run_episode({**dg.episode_params(str(GAIT), 7.0, hold_pp=2, sim=dg.FOOT_VARIANTS["midlength"][0])},
                         max_ticks=500 + 180).summary
     assert alone["fell"] and alone["cog_x_over_l_by_pp"][2] is None      # never reached PP2
     s = _run(tmp_path, "static", slope=7.0, pp=2, rounds=1, seed=11).summary

@@ -31,14 +31,15 @@ GAIT = ROOT / "ros2_ws" / "src" / "sd2_control" / "config" / "gait_level_wide.ya
 def test_the_overlay_loads_the_default_pps_with_the_wide_foots_own_reference():
     over = yaml.safe_load(OVERLAY.read_text())
     sim = over["sim_node"]["ros__parameters"]
-    assert sim == {"toe_outward": 0.01, "heel_outward": 0.01}
+    assert sim == {"toe_outward": 0.01, "heel_outward": 0.01, "sole_plate_contact": False}
     for node in ("gait_memory", "adaptive_unit"):
         assert ROOT / over[node]["ros__parameters"]["gait_file"] == GAIT
     foot, _, _, path = dg.FOOT_VARIANTS["wide"]
     assert path == GAIT and foot == sim
     over20 = yaml.safe_load((OVERLAY.parent / "foot_wide20.yaml").read_text())
     foot20, _, _, path20 = dg.FOOT_VARIANTS["wide20"]
-    assert over20["sim_node"]["ros__parameters"] == foot20 == {"toe_outward": 0.02, "heel_outward": 0.02}
+    assert over20["sim_node"]["ros__parameters"] == foot20 == {"toe_outward": 0.02, "heel_outward": 0.02,
+                                                               "sole_plate_contact": False}
     assert ROOT / over20["gait_memory"]["ros__parameters"]["gait_file"] == path20
     wide, default = load_gait(str(GAIT)), load_gait("")
     np.testing.assert_allclose(load_gait(str(path20)).pps, default.pps, atol=1e-6)
@@ -55,7 +56,7 @@ def test_the_overlay_loads_the_default_pps_with_the_wide_foots_own_reference():
 def test_the_level_gait_alone_holds_pp2_on_7_deg_with_10_mm_not_with_20():
     held = {}
     for out in (0.01, 0.02):
-        sim = {"toe_outward": out, "heel_outward": out}
+        sim = {"toe_outward": out, "heel_outward": out, "sole_plate_contact": False}   # as its overlay
         s = run_episode(dg.episode_params(str(GAIT), 7.0, hold_pp=2, sim=sim),
                         max_ticks=500 + 720).summary          # to PP2 (500 ticks), then 20 s held
         held[out] = (not s["fell"], s["cog_x_over_l_by_pp"][2] is not None)

@@ -6,5 +6,6 @@
 #   python scripts/run_stack.py climb --slope -3 --params ros2_ws/src/sd2_sim/config/contact_pads.yaml
 sim_node:
   ros__parameters:
+    sole_plate_contact: false   # the variant as measured (before session 18 the plate met no ground)
     contact_condim: 4
     torsional_friction: 0.02   # m (MuJoCo's torsional coefficient: torque per N of normal force)

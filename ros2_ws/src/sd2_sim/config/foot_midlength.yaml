@@ -9,6 +9,7 @@
 #   python scripts/run_stack.py climb --slope -3 --params ros2_ws/src/sd2_sim/config/foot_midlength.yaml
 sim_node:
   ros__parameters:
+    sole_plate_contact: false   # the variant as measured (before session 18 the plate met no ground)
     third_point_back: 0.0     # fraction of L behind the foot centre
 gait_memory:
   ros__parameters:

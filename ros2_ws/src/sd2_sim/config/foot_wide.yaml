@@ -8,6 +8,7 @@
 #   python scripts/run_stack.py climb --slope 5 --params ros2_ws/src/sd2_sim/config/foot_wide.yaml
 sim_node:
   ros__parameters:
+    sole_plate_contact: false   # the variant as measured (before session 18 the plate met no ground)
     toe_outward: 0.01    # m (0.02 in the first table of docs/climb.md "The wide foot")
     heel_outward: 0.01   # m
 gait_memory:

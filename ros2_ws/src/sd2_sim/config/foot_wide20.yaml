@@ -8,6 +8,7 @@
 #   python scripts/run_stack.py climb --slope 7 --params ros2_ws/src/sd2_sim/config/foot_wide20.yaml
 sim_node:
   ros__parameters:
+    sole_plate_contact: false   # the variant as measured (before session 18 the plate met no ground)
     toe_outward: 0.02    # m
     heel_outward: 0.02   # m
 gait_memory:

@@ -7,6 +7,7 @@
 #   python scripts/run_stack.py climb --slope -5 --params ros2_ws/src/sd2_sim/config/gauge_heel.yaml
 sim_node:
   ros__parameters:
+    sole_plate_contact: false   # the variant as measured (before session 18 the plate met no ground)
     third_point_toe_share: 0.0
 gait_memory:
   ros__parameters:

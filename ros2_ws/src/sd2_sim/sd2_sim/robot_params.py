@@ -216,6 +216,22 @@ class RobotParams:
     friction (a pad of finite size resists spinning about its normal)."""
     torsional_friction: float = 0.005
     """m: torsional friction per N of normal force with contact_condim >= 4 (MuJoCo's default)."""
+    sole_plate_contact: bool = True
+    """The foot plate touches the ground, as a real sole does, not only the other foot. Before
+    session 18 (False) it was drawn and met the other foot only: across a slope's edge the ground
+    passed through it where no contact point held it off, and the foot stood on one or two of its
+    points (docs/climb.md, "The convex edge, traced"). Now a plate corner rests on a convex edge
+    and the plate's medial front meets an upslope beside a hanging third point. Its load reaches
+    the toe and heel gauges by the lever rule, as the third point's does (the plate carries the
+    gauges), and its contact points count in the ground-truth support polygon. On a plane the
+    points hold it sole_plate_gap off: it touches nothing on level ground or a uniform slope (a walk
+    and static rounds are bit-identical to False), and an outward roll of 8.6 deg about the
+    toe-heel line would be needed. One-edge climbs, 10 seeds (docs/climb.md "Session 18"): +7 deg
+    9 of 10 (1 before), +10 6 of 10 (0)."""
+    sole_plate_gap: float = 0.0015
+    """m, the plate's bottom above the sole plane (the contact points' bottoms): the pads' height.
+    1.5 mm climbed 33 of 60 one-edge cells (-6..+7 deg), 3 mm 32 (docs/climb.md "Session 18").
+    It was 15 mm while the plate met nothing but the other foot."""
     contact_load_threshold: float = 0.5
     """N; a contact carrying more counts as loaded (contact flags, polygon)."""
 
@@ -278,6 +294,9 @@ class RobotParams:
                              f"multiple of timestep ({self.timestep})")
         if self.ankle_pitch_height <= self.contact_radius + self.foot_thickness / 2:
             raise ValueError("ankle_pitch_height must clear the foot plate and spheres")
+        if not self.third_point_raise + 0.0005 <= self.sole_plate_gap <= self.ankle_pitch_height - self.foot_thickness:
+            raise ValueError("RobotParams.sole_plate_gap must leave the plate above the third point (by 0.5 mm) and "
+                             f"below the ankle axis, got {self.sole_plate_gap}")
 
     # ---- derived quantities
     @property
@@ -340,7 +359,12 @@ def _leg_xml(p: RobotParams, side: str) -> str:
     ap, ar = math.radians(p.ankle_pitch_range_deg), math.radians(p.ankle_roll_range_deg)
     sole = -p.ankle_pitch_height                      # sole z in the foot frame
     cz = sole + r                                     # sphere centres
-    plate_z = cz + p.foot_thickness / 2 + 0.001       # plate bottom 1 mm above sphere centres
+    plate_z = cz + p.foot_thickness / 2 + 0.001       # the foot's centre of mass: 11 mm above the sphere centres
+    plate_c = sole + p.sole_plate_gap + p.foot_thickness / 2   # the plate's centre: its bottom sole_plate_gap up
+    # With sole_plate_contact the plate meets the ground as the spheres do (same bits, friction, stiffness).
+    plate_attr = (f' contype="5" conaffinity="6" condim="3" friction="{p.friction:.6g} 0.005 0.0001" '
+                  f'solref="{p.solref[0]:.6g} {p.solref[1]:.6g}" '
+                  f'solimp="{p.solimp[0]:.6g} {p.solimp[1]:.6g} {p.solimp[2]:.6g}"') if p.sole_plate_contact else ""
     medial = -s * p.third_point_medial                # toward the other foot
     toe_y, heel_y = s * p.toe_outward + 0.0, s * p.heel_outward + 0.0    # away from the other foot (+ 0.0: no "-0")
     plate_w = p.foot_width + max(p.toe_outward, p.heel_outward)
@@ -370,7 +394,7 @@ def _leg_xml(p: RobotParams, side: str) -> str:
               <geom class="link" type="cylinder" size="0.025 0.025" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
               <geom name="{side}_sole_plate" class="plate" type="box"
                     size="{plate_len / 2:.6g} {plate_w / 2:.6g} {p.foot_thickness / 2:.6g}"
-                    pos="0 {plate_y:.6g} {plate_z + p.foot_thickness / 2:.6g}"/>
+                    pos="0 {plate_y:.6g} {plate_c:.6g}"{plate_attr}/>
               <geom name="{side}_toe" class="contact" pos="{p.foot_length / 2:.6g} {toe_y:.6g} {cz:.6g}" rgba="0.9 0.2 0.2 1"/>
               <geom name="{side}_heel" class="contact" pos="{-p.foot_length / 2:.6g} {heel_y:.6g} {cz:.6g}" rgba="0.2 0.2 0.9 1"/>
               <geom name="{side}_third" class="contact" pos="{-p.third_point_back * p.foot_length:.6g} {medial:.6g} {cz + p.third_point_raise:.6g}" rgba="0.2 0.8 0.2 1"/>

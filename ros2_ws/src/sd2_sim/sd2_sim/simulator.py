@@ -203,6 +203,10 @@ class Simulator:
             else self._act
         self._sphere = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n) for n in CONTACT_NAMES])
         self._slot = {int(g): i for i, g in enumerate(self._sphere)}
+        # The sole plates (slots 6 and 7: left, right); a plate-ground contact is a foot's, not a fall, and
+        # only with sole_plate_contact can it happen.
+        self._plate = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"{s}_sole_plate") for s in ("left", "right")]
+        self._slot.update({g: 6 + k for k, g in enumerate(self._plate)})
         self._ground = {mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n): n
                         for n in ("ground_level", "ground_slope",
                                   *(f"ground_blend_{k}" for k in range(blend_boxes)))}
@@ -221,6 +225,8 @@ class Simulator:
         self._renderer: mujoco.Renderer | None = None
         self._fell, self._fall_reason = False, ""
         self._forces_l = [0.0] * 6                     # true normal force per contact sphere, N (Python floats)
+        # sole_plate_contact: this tick's plate contacts [(side 0/1, normal force N, world point)]
+        self._plate_contacts: list = []
         self._f6 = np.zeros(6)                         # mj_contactForce's output
         self._pairs: dict[tuple[int, int], tuple] = {}  # _update_contacts: geom pair -> _pair_action
         self._elliptic = m.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
@@ -402,15 +408,16 @@ class Simulator:
         rot: the torso's rotation as 9 Python floats.
         """
         m, d = self.model, self.data
-        forces = [0.0] * 6    # Python floats: the same float64 sums, in the same order, as an array's
+        forces = [0.0] * 8    # Python floats: the same float64 sums, in the same order, as an array's
         bad = ""
         con = d.contact       # one view of the contact arrays, not one per access
         pairs = self._pairs
+        plates = []
         if self._elliptic:
             # mj_contactForce with elliptic cones copies the contact's efc_force rows (zeros for an
             # excluded contact, efc_address -1): its normal force is efc_force[efc_address].
             efc = d.efc_force
-            for gg, a in zip(con.geom.tolist(), con.efc_address.tolist()):
+            for i, (gg, a) in enumerate(zip(con.geom.tolist(), con.efc_address.tolist())):
                 act = pairs.get((gg[0], gg[1]))
                 if act is None:
                     act = self._pair_action(gg[0], gg[1])
@@ -419,6 +426,8 @@ class Simulator:
                     f = float(efc[a]) if a >= 0 else 0.0
                     for j in slots:
                         forces[j] += f
+                        if j >= 6:
+                            plates.append((j - 6, f, con.pos[i].tolist()))
                 if name and not bad:
                     bad = name
         else:
@@ -428,9 +437,12 @@ class Simulator:
                 slots, name = pairs.get((g1, g2)) or self._pair_action(g1, g2)
                 for j in slots:
                     forces[j] += float(f6[0])
+                    if j >= 6:
+                        plates.append((j - 6, float(f6[0]), con.pos[i].tolist()))
                 if name and not bad:
                     bad = name
-        self._forces_l = forces
+        self._forces_l = forces[:6]
+        self._plate_contacts = plates
         if not self._fell:
             tilt = self._torso_tilt(rot)
             if bad:
@@ -448,7 +460,8 @@ class Simulator:
         slots, name = [], ""
         for g, other in ((g1, g2), (g2, g1)):
             if g in self._slot:
-                slots.append(self._slot[g])
+                if self._slot[g] < 6 or other in self._ground:    # a plate counts where it meets the ground
+                    slots.append(self._slot[g])
             elif other in self._ground and g not in self._ground and not name:
                 name = f"ground contact with {mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_GEOM, g) or g}"
         act = self._pairs[(g1, g2)] = (tuple(slots), name)
@@ -500,8 +513,21 @@ class Simulator:
             if a < 0:
                 a = 0.5 - self.params.third_point_back   # the lever rule: the third point's place from the heel, in L
             b = 1.0 - a
-            return [lt + a * lthird, lh + b * lthird, rt + a * rthird, rh + b * rthird]
-        return [lt, lh, rt, rh]
+            loads = [lt + a * lthird, lh + b * lthird, rt + a * rthird, rh + b * rthird]
+        else:
+            loads = [lt, lh, rt, rh]
+        if self._plate_contacts:
+            # The plate carries the gauges: a load on it splits between toe and heel by the lever rule,
+            # its place along the heel-toe line of that foot.
+            xpos = self.data.geom_xpos
+            for side, f, pt in self._plate_contacts:
+                toe, heel = xpos[self._sphere[3 * side]].tolist(), xpos[self._sphere[3 * side + 1]].tolist()
+                ax = [toe[k] - heel[k] for k in range(3)]
+                u = sum((pt[k] - heel[k]) * ax[k] for k in range(3)) / sum(v * v for v in ax)
+                u = min(max(u, 0.0), 1.0)
+                loads[2 * side] += u * f
+                loads[2 * side + 1] += (1.0 - u) * f
+        return loads
 
     # ---- ground truth
     def _polygon(self, along: np.ndarray, cog2: np.ndarray, use: np.ndarray) -> tuple[np.ndarray, float]:
@@ -540,6 +566,16 @@ class Simulator:
         _, along, _ = self._sphere_bottoms(d)
         forces = np.array(self._forces_l)
         loaded = forces > self.params.contact_load_threshold
+        plate_on = [False, False]
+        if self._plate_contacts:
+            # sole_plate_contact: the plate's loaded contact points are support points too
+            pts = [(side, self.terrain.project_normal(tuple(pt))) for side, f, pt in self._plate_contacts
+                   if f > self.params.contact_load_threshold]
+            if pts:
+                for side, _ in pts:
+                    plate_on[side] = True
+                along = np.vstack([along, np.array([a for _, a in pts], float).reshape(-1, 2)])
+                loaded = np.concatenate([loaded, np.ones(len(pts), bool)])
         poly, margin = self._polygon(along, np.array([cog_s, cog_y]), loaded)
         x = d.xmat[self._torso]
         roll, pitch = tilt_of(x)
@@ -549,7 +585,7 @@ class Simulator:
             left_heel_x_slope=float(along[1, 0]), right_heel_x_slope=float(along[4, 0]),
             foot_length=self.params.foot_length,
             torso_roll=roll, torso_pitch=pitch, torso_yaw=math.atan2(float(x[3]), float(x[0])),
-            left_contact=bool(loaded[:3].any()), right_contact=bool(loaded[3:].any()),
+            left_contact=bool(loaded[:3].any() or plate_on[0]), right_contact=bool(loaded[3:6].any() or plate_on[1]),
             contact_forces=forces, support_polygon=poly, support_margin=margin,
             fell=self._fell, fall_reason=self._fall_reason)
 

@@ -422,3 +422,55 @@ def test_contact_pads_give_the_feet_torsional_friction_and_the_default_keeps_poi
     assert np.allclose(sim.data.contact.friction[:n, 2], over["torsional_friction"])
     with pytest.raises(ValueError, match="contact_condim"):
         replace(RobotParams(), contact_condim=5)
+
+
+def _stand(p: RobotParams, ground: Terrain, ticks: int, x: float = 0.0) -> Simulator:
+    s = Simulator(p, seed=3)
+    s.reset(ground, x=x)
+    hold(s, np.zeros(8), ticks)
+    return s
+
+
+@pytest.mark.parametrize("ground", [Terrain.level(), Terrain.slope(7.0), Terrain.slope(-7.0)])
+def test_the_sole_plate_touches_nothing_on_a_plane(ground):
+    # The pads hold the plate sole_plate_gap off a plane: standing 2 s gives the same bits with the plate's
+    # ground contact off (the model before session 18), so the paper's experiments on uniform slopes and the
+    # level gait are unchanged by it.
+    on, off = (_stand(replace(RobotParams(), sole_plate_contact=c), ground, 70) for c in (True, False))
+    assert on.params.sole_plate_gap == 0.0015
+    assert np.array_equal(on.data.qpos, off.data.qpos) and np.array_equal(on.data.qvel, off.data.qvel)
+    assert on._plate_contacts == [] and np.array_equal(on.ground_truth().contact_forces,
+                                                       off.ground_truth().contact_forces)
+    with pytest.raises(ValueError, match="sole_plate_gap"):
+        replace(RobotParams(), sole_plate_gap=0.0)
+
+
+def test_the_sole_plate_rests_on_a_convex_edge_and_the_gauges_read_its_load_by_the_lever_rule():
+    # Both feet side by side across the edge of a -10 deg course, 0.06 m ahead of the foot centres: heel and
+    # third point on the level part, the toe 5 mm above the slope.
+    edge, p = 0.06, RobotParams().noise_free()
+    s = _stand(p, Terrain.course(-10.0, course_start=edge), 70)
+    assert not s.data.warning[0].number
+    gt = s.ground_truth()
+    plate = [(side, f, pt) for side, f, pt in s._plate_contacts if f > p.contact_load_threshold]
+    assert {side for side, _, _ in plate} == {0, 1}                  # each foot rests on its plate
+    assert all(abs(pt[0] - edge) < 2e-3 for _, _, pt in plate)       # at the edge
+    # The support polygon reaches the edge: the COG (over the foot centres, 60 mm behind it) is inside it.
+    assert abs(gt.support_polygon[:, 0].max() - edge) < 2e-3 and gt.support_margin > 0.04
+    # The plate carries the gauges: its load splits by its place on the heel-toe line, (0.1 + 0.06) / 0.2
+    # to the toe gauge. What the gauges read beyond the points' own loads is the plate's, so split.
+    obs = s.step(np.zeros(8))
+    f = s.ground_truth().contact_forces
+    a = 0.5 - p.third_point_back
+    for side in (0, 1):
+        on_plate = sum(fp for sd, fp, _ in s._plate_contacts if sd == side)
+        toe = obs.gauges[2 * side] - f[3 * side] - a * f[3 * side + 2]
+        heel = obs.gauges[2 * side + 1] - f[3 * side + 1] - (1 - a) * f[3 * side + 2]
+        assert on_plate > 10.0
+        assert toe == pytest.approx(0.8 * on_plate, rel=0.03) and heel == pytest.approx(0.2 * on_plate, rel=0.05)
+    # All the weight is on the gauges (eqs. 1-3 read F_tot), and none of it on a plate without ground contact.
+    assert sum(obs.gauges) == pytest.approx(p.gravity * s.model.body_mass.sum(), rel=0.03)
+    # Without the plate's ground contact the feet tip toe-down about the heel-third lines until the toes meet
+    # the slope: the robot leans 37 mm forward; on the plate it stays upright.
+    off = _stand(replace(p, sole_plate_contact=False), Terrain.course(-10.0, course_start=edge), 70)
+    assert off._plate_contacts == [] and off.ground_truth().com[0] > 0.03 and abs(gt.com[0]) < 0.01

@@ -71,7 +71,7 @@
               <geom class="link" type="cylinder" size="0.025 0.025" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
               <geom name="left_sole_plate" class="plate" type="box"
                     size="0.104 0.0425 0.01"
-                    pos="0 -0.0325 -0.025"/>
+                    pos="0 -0.0325 -0.0385" contype="5" conaffinity="6" condim="3" friction="1 0.005 0.0001" solref="0.005 1" solimp="0.95 0.99 0.001"/>
               <geom name="left_toe" class="contact" pos="0.1 0 -0.046" rgba="0.9 0.2 0.2 1"/>
               <geom name="left_heel" class="contact" pos="-0.1 0 -0.046" rgba="0.2 0.2 0.9 1"/>
               <geom name="left_third" class="contact" pos="-0.05 -0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
@@ -103,7 +103,7 @@
               <geom class="link" type="cylinder" size="0.025 0.025" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
               <geom name="right_sole_plate" class="plate" type="box"
                     size="0.104 0.0425 0.01"
-                    pos="0 0.0325 -0.025"/>
+                    pos="0 0.0325 -0.0385" contype="5" conaffinity="6" condim="3" friction="1 0.005 0.0001" solref="0.005 1" solimp="0.95 0.99 0.001"/>
               <geom name="right_toe" class="contact" pos="0.1 0 -0.046" rgba="0.9 0.2 0.2 1"/>
               <geom name="right_heel" class="contact" pos="-0.1 0 -0.046" rgba="0.2 0.2 0.9 1"/>
               <geom name="right_third" class="contact" pos="-0.05 0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
