@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The project's speed figures, measured in one run on this machine.
 
-    python scripts/benchmark.py --quick --json bench.json    # about two minutes on a quiet machine
+    python scripts/benchmark.py --quick --json bench.json    # about three minutes on a quiet machine
     python scripts/benchmark.py                              # full: more repeats; docs/benchmarks.md + figure
 
 Figures (keys of --json):
@@ -31,7 +31,7 @@ Figures (keys of --json):
   per_node_*                   the same four figures in run_stack's default layout, a process per node
                                (what `ros2 run` of each node gives)
   sweep_speedup_jobs2          wall time of an 8-cell sweep (slope-walk, 1 step) with --jobs 1 / --jobs 2, the
-                               faster of two runs of each (order 1, 2, 2, 1)
+                               fastest of three runs of each (order 1, 2, 2, 1, 1, 2)
 
 The composed recorded walk runs three times in both modes (median); the other graph walks once with
 --quick, three times without.
@@ -202,13 +202,15 @@ def graph_walk(steps: int, record: bool, workdir: Path, extra: tuple = ()) -> di
 def sweep_speedup(workdir: Path, seeds: int) -> dict:
     """Time the same small sweep with --jobs 1 and --jobs 2 (fresh folders), wall clock.
 
-    In the order 1, 2, 2, 1, and the faster of each pair taken (as timeit takes the best of its
-    repeats): a burst of other users' jobs on the shared 2 cores then slows one run, not the figure.
-    One of each gave 1.52 to 1.83 within half an hour on the same code (docs/benchmarks.md).
+    In the order 1, 2, 2, 1, 1, 2, and the fastest of each three taken (as timeit takes the best of its
+    repeats): a burst of other users' jobs on the shared 2 cores then slows a run, not the figure.
+    One of each gave 1.52 to 1.83 within half an hour on the same code, the best of two 1.50 to 1.83
+    (docs/benchmarks.md); with two workers each cell ran up to a quarter slower in some runs (other
+    users' work on the host), so a third pair gives the quiet run more chances.
     """
     walls: dict[int, list] = {1: [], 2: []}
     tables = []
-    for k, jobs in enumerate((1, 2, 2, 1)):
+    for k, jobs in enumerate((1, 2, 2, 1, 1, 2)):
         out = workdir / f"sweep_jobs{jobs}_{k}"
         cmd = [sys.executable, str(ROOT / "scripts/sweep.py"), "slope-walk", "--slopes", "0,3",
                "--seeds", str(seeds), "--steps", "1", "--jobs", str(jobs), "--no-plot", "--out", str(out)]
@@ -298,7 +300,7 @@ def figure(r: dict, path: Path) -> None:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--quick", action="store_true", help="fewer repeats (about two minutes)")
+    ap.add_argument("--quick", action="store_true", help="fewer repeats (about three minutes)")
     ap.add_argument("--json", default=None, help="write the figures here")
     ap.add_argument("--no-write", action="store_true", help="do not touch docs/ (default without --quick: write)")
     a = ap.parse_args(argv)
