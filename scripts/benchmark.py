@@ -30,7 +30,7 @@ Figures (keys of --json):
   graph_startup_s              node processes started -> graph connected and first tick (recording run)
   per_node_*                   the same four figures in run_stack's default layout, a process per node
                                (what `ros2 run` of each node gives)
-  sweep_speedup_jobs2          wall time of an 8-cell sweep (slope-walk, 1 step) with --jobs 1 / --jobs 2, the
+  sweep_speedup_jobs2          wall time of a 12-cell sweep (slope-walk, 1 step) with --jobs 1 / --jobs 2, the
                                fastest of three runs of each (order 1, 2, 2, 1, 1, 2)
 
 The composed recorded walk runs three times in both modes (median); the other graph walks once with
@@ -206,7 +206,10 @@ def sweep_speedup(workdir: Path, seeds: int) -> dict:
     repeats): a burst of other users' jobs on the shared 2 cores then slows a run, not the figure.
     One of each gave 1.52 to 1.83 within half an hour on the same code, the best of two 1.50 to 1.83
     (docs/benchmarks.md); with two workers each cell ran up to a quarter slower in some runs (other
-    users' work on the host), so a third pair gives the quiet run more chances.
+    users' work on the host), so a third pair gives the quiet run more chances. 12 cells, not 8 (until
+    session 18): the sweep's own start and table (about 0.7 s, serial) weigh less, and a slow last cell
+    idles one worker for a smaller share of the run; alternating pairs, 03:00 UTC, quiet machine: 8 cells
+    1.78, 1.86; 12 cells 1.84, 2.08.
     """
     walls: dict[int, list] = {1: [], 2: []}
     tables = []
@@ -338,9 +341,10 @@ def main(argv=None) -> int:
             print(f"{what}: running RTF {r[key + '_lockstep_rtf_running']:.2f} (no bag), "
                   f"{r[key + '_lockstep_rtf_recording']:.2f} (recording); one-step walk RTF "
                   f"{r[key + '_lockstep_rtf_walk_recording']:.2f}; start-up {r[key + '_startup_s']:.2f} s", flush=True)
-        # 8 cells in both modes: one-step walks of the same 2,001 ticks took 1.5-2.6 s each on this shared
-        # machine, so with 4 cells two slow ones on one worker set the figure (docs/benchmarks.md, session 14)
-        r.update(sweep_speedup(tmp, seeds=4))
+        # 12 cells in both modes: one-step walks of the same 2,001 ticks took 1.1-2.6 s each on this shared
+        # machine, so with 4 cells two slow ones on one worker set the figure (docs/benchmarks.md, session 14);
+        # 8 until session 18 (sweep_speedup)
+        r.update(sweep_speedup(tmp, seeds=6))
         print(f"sweep: {r['sweep_wall_jobs1_s']:.1f} s (jobs 1) / {r['sweep_wall_jobs2_s']:.1f} s (jobs 2) = "
               f"{r['sweep_speedup_jobs2']:.2f}", flush=True)
     r["load_after"] = load()
