@@ -361,10 +361,6 @@ def _leg_xml(p: RobotParams, side: str) -> str:
     cz = sole + r                                     # sphere centres
     plate_z = cz + p.foot_thickness / 2 + 0.001       # the foot's centre of mass: 11 mm above the sphere centres
     plate_c = sole + p.sole_plate_gap + p.foot_thickness / 2   # the plate's centre: its bottom sole_plate_gap up
-    # With sole_plate_contact the plate meets the ground as the spheres do (same bits, friction, stiffness).
-    plate_attr = (f' contype="5" conaffinity="6" condim="3" friction="{p.friction:.6g} 0.005 0.0001" '
-                  f'solref="{p.solref[0]:.6g} {p.solref[1]:.6g}" '
-                  f'solimp="{p.solimp[0]:.6g} {p.solimp[1]:.6g} {p.solimp[2]:.6g}"') if p.sole_plate_contact else ""
     medial = -s * p.third_point_medial                # toward the other foot
     toe_y, heel_y = s * p.toe_outward + 0.0, s * p.heel_outward + 0.0    # away from the other foot (+ 0.0: no "-0")
     plate_w = p.foot_width + max(p.toe_outward, p.heel_outward)
@@ -394,7 +390,7 @@ def _leg_xml(p: RobotParams, side: str) -> str:
               <geom class="link" type="cylinder" size="0.025 0.025" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
               <geom name="{side}_sole_plate" class="plate" type="box"
                     size="{plate_len / 2:.6g} {plate_w / 2:.6g} {p.foot_thickness / 2:.6g}"
-                    pos="0 {plate_y:.6g} {plate_c:.6g}"{plate_attr}/>
+                    pos="0 {plate_y:.6g} {plate_c:.6g}"/>
               <geom name="{side}_toe" class="contact" pos="{p.foot_length / 2:.6g} {toe_y:.6g} {cz:.6g}" rgba="0.9 0.2 0.2 1"/>
               <geom name="{side}_heel" class="contact" pos="{-p.foot_length / 2:.6g} {heel_y:.6g} {cz:.6g}" rgba="0.2 0.2 0.9 1"/>
               <geom name="{side}_third" class="contact" pos="{-p.third_point_back * p.foot_length:.6g} {medial:.6g} {cz + p.third_point_raise:.6g}" rgba="0.2 0.8 0.2 1"/>
@@ -428,6 +424,12 @@ def mjcf(p: RobotParams | None = None, blend_boxes: int = 0) -> str:
     torso_bottom = 0.02
     actuators = "\n    ".join(f'<general name="{n}" joint="{n}"/>' for n in JOINT_NAMES)
     sol = f'solref="{p.solref[0]:.6g} {p.solref[1]:.6g}" solimp="{p.solimp[0]:.6g} {p.solimp[1]:.6g} {p.solimp[2]:.6g}"'
+    # With sole_plate_contact the plates meet the ground as the contact spheres do (their bits, friction, stiffness).
+    plate_default = ('<default class="plate"><geom contype="5" conaffinity="6" density="0" rgba="0.55 0.55 0.6 1" '
+                     f'condim="3" friction="{p.friction:.6g} 0.005 0.0001" {sol}/></default>'
+                     if p.sole_plate_contact else
+                     '<default class="plate"><geom contype="4" conaffinity="4" density="0" rgba="0.55 0.55 0.6 1"/>'
+                     '</default>')
     blend_xml = "".join(
         ["\n    <!-- The pieces of a staged course (Terrain.blend): set_terrain shortens each to its piece. -->"]
         * (blend_boxes > 0)
@@ -451,10 +453,11 @@ def mjcf(p: RobotParams | None = None, blend_boxes: int = 0) -> str:
     <default class="pitch"><joint axis="0 1 0"/></default>
     <default class="roll"><joint axis="1 0 0"/></default>
     <!-- Bit 1: robot, bit 2: ground, bit 4: foot-vs-foot. Links touch only the
-         ground (fall detection); the sole plates only the other foot. -->
+         ground (fall detection); the sole plates the other foot, and the ground
+         with sole_plate_contact. -->
     <default class="link"><geom contype="1" conaffinity="2" density="0" rgba="0.75 0.75 0.8 1"
                                 friction="{p.friction:.6g} 0.005 0.0001" {sol}/></default>
-    <default class="plate"><geom contype="4" conaffinity="4" density="0" rgba="0.55 0.55 0.6 1"/></default>
+    {plate_default}
     <default class="contact"><geom type="sphere" size="{p.contact_radius:.6g}" contype="5" conaffinity="6"
                                    density="0" condim="{p.contact_condim:d}" friction="{p.friction:.6g} {p.torsional_friction:.6g} 0.0001" {sol}/></default>
     <default class="ground"><geom type="box" contype="2" conaffinity="1" condim="3"

@@ -408,7 +408,7 @@ class Simulator:
         rot: the torso's rotation as 9 Python floats.
         """
         m, d = self.model, self.data
-        forces = [0.0] * 8    # Python floats: the same float64 sums, in the same order, as an array's
+        forces = [0.0] * 6    # Python floats: the same float64 sums, in the same order, as an array's
         bad = ""
         con = d.contact       # one view of the contact arrays, not one per access
         pairs = self._pairs
@@ -425,8 +425,9 @@ class Simulator:
                 if slots:
                     f = float(efc[a]) if a >= 0 else 0.0
                     for j in slots:
-                        forces[j] += f
-                        if j >= 6:
+                        if j < 6:
+                            forces[j] += f
+                        else:           # a plate: its place on the foot sets its gauges' shares
                             plates.append((j - 6, f, con.pos[i].tolist()))
                 if name and not bad:
                     bad = name
@@ -436,12 +437,13 @@ class Simulator:
                 mujoco.mj_contactForce(m, d, i, f6)
                 slots, name = pairs.get((g1, g2)) or self._pair_action(g1, g2)
                 for j in slots:
-                    forces[j] += float(f6[0])
-                    if j >= 6:
+                    if j < 6:
+                        forces[j] += float(f6[0])
+                    else:
                         plates.append((j - 6, float(f6[0]), con.pos[i].tolist()))
                 if name and not bad:
                     bad = name
-        self._forces_l = forces[:6]
+        self._forces_l = forces
         self._plate_contacts = plates
         if not self._fell:
             tilt = self._torso_tilt(rot)

@@ -16,10 +16,11 @@
     <default class="pitch"><joint axis="0 1 0"/></default>
     <default class="roll"><joint axis="1 0 0"/></default>
     <!-- Bit 1: robot, bit 2: ground, bit 4: foot-vs-foot. Links touch only the
-         ground (fall detection); the sole plates only the other foot. -->
+         ground (fall detection); the sole plates the other foot, and the ground
+         with sole_plate_contact. -->
     <default class="link"><geom contype="1" conaffinity="2" density="0" rgba="0.75 0.75 0.8 1"
                                 friction="1 0.005 0.0001" solref="0.005 1" solimp="0.95 0.99 0.001"/></default>
-    <default class="plate"><geom contype="4" conaffinity="4" density="0" rgba="0.55 0.55 0.6 1"/></default>
+    <default class="plate"><geom contype="5" conaffinity="6" density="0" rgba="0.55 0.55 0.6 1" condim="3" friction="1 0.005 0.0001" solref="0.005 1" solimp="0.95 0.99 0.001"/></default>
     <default class="contact"><geom type="sphere" size="0.004" contype="5" conaffinity="6"
                                    density="0" condim="3" friction="1 0.005 0.0001" solref="0.005 1" solimp="0.95 0.99 0.001"/></default>
     <default class="ground"><geom type="box" contype="2" conaffinity="1" condim="3"
@@ -71,7 +72,7 @@
               <geom class="link" type="cylinder" size="0.025 0.025" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
               <geom name="left_sole_plate" class="plate" type="box"
                     size="0.104 0.0425 0.01"
-                    pos="0 -0.0325 -0.0385" contype="5" conaffinity="6" condim="3" friction="1 0.005 0.0001" solref="0.005 1" solimp="0.95 0.99 0.001"/>
+                    pos="0 -0.0325 -0.0385"/>
               <geom name="left_toe" class="contact" pos="0.1 0 -0.046" rgba="0.9 0.2 0.2 1"/>
               <geom name="left_heel" class="contact" pos="-0.1 0 -0.046" rgba="0.2 0.2 0.9 1"/>
               <geom name="left_third" class="contact" pos="-0.05 -0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
@@ -103,7 +104,7 @@
               <geom class="link" type="cylinder" size="0.025 0.025" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
               <geom name="right_sole_plate" class="plate" type="box"
                     size="0.104 0.0425 0.01"
-                    pos="0 0.0325 -0.0385" contype="5" conaffinity="6" condim="3" friction="1 0.005 0.0001" solref="0.005 1" solimp="0.95 0.99 0.001"/>
+                    pos="0 0.0325 -0.0385"/>
               <geom name="right_toe" class="contact" pos="0.1 0 -0.046" rgba="0.9 0.2 0.2 1"/>
               <geom name="right_heel" class="contact" pos="-0.1 0 -0.046" rgba="0.2 0.2 0.9 1"/>
               <geom name="right_third" class="contact" pos="-0.05 0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
