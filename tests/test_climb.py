@@ -508,6 +508,47 @@ def test_landing_stop_freezes_the_rolls_where_the_landing_foot_touches(stop):
     assert len(ph3_next) == n and np.allclose(ph3_next[-1], pp3, atol=1e-12)
 
 
+@pytest.mark.parametrize("restop,cap_deg", [(False, 1.0), (True, 90.0), (True, 1.0)])
+def test_landing_restop_takes_back_a_kept_pps_stop_after_the_foot_ended_a_landing_in_the_air(restop, cap_deg):
+    """At a trained (kept) landing PP an earlier step's stop stays in the PP; su_landing_restop undoes it."""
+    gait, walker, su = _level_walker_and_su(su_landing_stop=True, su_landing_restop=restop,
+                                            su_landing_restop_max_deg=cap_deg)
+    n = gait.setpoints_per_phase
+    touch, rolls = 150, [1, 3, 5, 7]
+    # PP3 as after a round there (held, trained, released): the walker keeps its changes, the SU knows it
+    walker._trained.add(3)
+    walker._last_trained = 3
+    su._released.add(3)
+
+    def gauges(gs):
+        # the right foot touches at setpoint 150 of phase 3 in steps 0 and 3, and ends step 1's landing in the air
+        down = gs.phase == 3 and gs.setpoint_index >= touch and gs.step_count in (0, 3)
+        left = 0.0 if gs.phase in (6, 7) else 50.0
+        return [left, left, 10.0 if down else 0.0, 0.0]
+
+    run = _walk_with_su(su, walker, gauges, 3 * 8 * n + 3 * n)     # steps 0-2, phases 1-3 of step 3
+    ph3 = {k: [q[rolls] for q, gs in run if gs.step_count == k and gs.phase == 3] for k in range(4)}
+    frozen, pp3 = ph3[0][touch], gait.pps[3, rolls]
+    assert np.allclose(ph3[0][-1], frozen, atol=1e-12) and not np.allclose(frozen, pp3)
+    # step 1 starts after a landing that ended on the ground: the kept PP3 ends where step 0's touch froze it
+    assert np.allclose(ph3[1][-1], frozen, atol=1e-12)
+    if not restop:
+        # ... and so does every later step: the foot hovers where step 0's touch left it
+        assert np.allclose(ph3[2][-1], frozen, atol=1e-12)
+        assert [x["step"] for x in su.stops][:1] == [0]
+    elif cap_deg < 10.0:
+        # step 1's landing ended in the air: step 2 takes back at most cap_deg of the stop per joint
+        moved = np.degrees(ph3[2][-1] - frozen)
+        assert np.allclose(np.abs(moved), np.minimum(np.abs(np.degrees(pp3 - frozen)), cap_deg), atol=1e-9)
+        assert np.all(moved * (pp3 - frozen) >= 0.0)          # towards the level PP3
+    else:
+        # step 1's landing ended in the air: step 2 takes the stop back, the foot comes down to the level PP3
+        assert np.allclose(ph3[2][-1], pp3, atol=1e-12)
+        # step 3 touches at the same setpoint as step 0: stopped again, at the same rolls
+        assert np.allclose(ph3[3][touch], frozen, atol=1e-12) and np.allclose(ph3[3][-1], frozen, atol=1e-12)
+        assert [x["step"] for x in su.stops] == [0, 3]
+
+
 def test_landing_stop_leaves_a_late_touch_alone():
     gait, walker, su = _level_walker_and_su(su_landing_stop=True, su_landing_stop_until=0.9)
     n = gait.setpoints_per_phase

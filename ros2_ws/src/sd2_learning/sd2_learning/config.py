@@ -25,7 +25,8 @@ AU_SPECS: dict[str, ParamSpec] = {
         "converge_window": (1, 10000), "su_max_training_steps": (1, 10**7),
         "su_recall_dq_deg": (1e-4, 10.0), "static_approach_tolerance_xl": (1e-4, 10.0),
         "su_landing_band_sigma": (0.0, 100.0), "su_landing_band_floor_n": (0.0, 1000.0),
-        "su_roll_liftoff_gain": (1.0, 100.0), "su_roll_liftoff_from": (0.0, 0.99)}),
+        "su_roll_liftoff_gain": (1.0, 100.0), "su_roll_liftoff_from": (0.0, 0.99),
+        "su_landing_restop_max_deg": (1e-3, 90.0)}),
     "seed": (0, "run seed; the selection noise of round r uses round_seed(seed, r)", (0, 2**31 - 1)),
     "round": (1, "training round number (neurons carried between rounds by file)", (1, 100000)),
     "neurons_in": ("", "JSON of neuron values to start from (empty: all zero, paper STEP 1); "

@@ -201,6 +201,12 @@ class DriverConfig:
     su_landing_stop: bool = True
     su_landing_stop_until: float = 0.9  # only a touch before this part of the phase (a level landing touches in its
     #                                     last setpoints, within 4 mm of the sole's designed height)
+    # re-seek (docs/climb.md "Session 19"; off by default: measured, more climbs keep the 0.8 margin ratio at
+    # every PP, but fewer climb): at a landing PP the gait memory keeps (held and released) and whose foot ended
+    # the last landing in the air (toe and heel below su_landing_load_n), the landing phase starts by taking
+    # back the roll travel earlier stops removed, so the foot comes down again until it touches and stops there
+    su_landing_restop: bool = False
+    su_landing_restop_max_deg: float = 90.0  # deg per joint and landing taken back at most (90: all; 1 measured)
     # climb, lateral reflex (docs/climb.md "The lateral reflex", session 6; off by default, batch backend only):
     # in single support (a leg swings and its gauges read < su_lateral_swing_max_n) the stance foot's lateral
     # centre of pressure (mm from its toe-heel line, medial > 0) is estimated from its ankle-roll effort and its
@@ -278,6 +284,8 @@ class DriverConfig:
                 and 0.0 <= self.su_landing_from < 1.0 and 0.0 < self.su_landing_stop_until <= 1.0):
             raise ValueError("su_landing_load_n, _dq_deg, _max_deg must be > 0, su_landing_from in [0, 1) and "
                              "su_landing_stop_until in (0, 1]")
+        if not self.su_landing_restop_max_deg > 0.0:
+            raise ValueError(f"su_landing_restop_max_deg must be > 0, got {self.su_landing_restop_max_deg}")
         if self.su_lateral_joint not in LATERAL_JOINTS:
             raise ValueError(f"su_lateral_joint must be one of {LATERAL_JOINTS}, got {self.su_lateral_joint!r}")
         if not (self.su_lateral_lo_mm < self.su_lateral_hi_mm and self.su_lateral_dq_deg > 0.0

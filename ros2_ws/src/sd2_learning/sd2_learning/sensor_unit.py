@@ -179,6 +179,8 @@ class SensorUnit:
         self._roll_corr = np.zeros((8, 8))   # roll changes the landing stop put into each PP (nobody else
         #                                      changes rolls; the prior drops them at untrained PPs)
         self._released: set[int] = set()     # PPs held and released: the gait memory keeps their changes
+        self._stop_corr = np.zeros((8, 8))   # the landing stop's own part of _roll_corr (su_landing_restop)
+        self._hovered: dict[int, bool] = {}  # landing PP -> its foot carried nothing at the last landing's end
         self._stop: Optional[np.ndarray] = None  # roll setpoint the landing foot stopped at, this phase
         self.stops: list[dict] = []          # landings the stop acted on (step, pp, foot, index)
         self.state = WALK
@@ -506,15 +508,35 @@ class SensorUnit:
         and is left alone: stopping it there changed that seed's level walk
         (+20 deg, seed 8 fell on level ground in step 1, without the stop
         in step 2).
+
+        A trained landing PP keeps its stop (the gait memory keeps its
+        changes), and the foot can then end later landings in the air.
+        With su_landing_restop, a landing phase after one whose foot ended
+        with toe and heel below su_landing_load_n starts by taking back up
+        to su_landing_restop_max_deg per joint of the stops' roll change.
         """
         pp = g.phase % 8
         n, i = g.setpoints_per_phase, g.setpoint_index
         foot = landing_foot(self.swing_leg, pp)
+        undo = None
         if i == 0:
             self._stop = None
             if foot is not None and pp not in self._released:
                 self._roll_corr[pp] = 0.0     # the prior restarted this untrained PP from the level rolls
-        if foot is None or i >= n - 1:
+                self._stop_corr[pp] = 0.0
+            elif (foot is not None and self.config.su_landing_restop and self._hovered.get(pp)
+                    and np.any(self._stop_corr[pp] != 0.0)):
+                # a kept PP whose foot ended the last landing in the air: take back the earlier stops'
+                # roll change, so that the foot comes down again until it touches
+                cap = math.radians(self.config.su_landing_restop_max_deg)
+                undo = -np.clip(self._stop_corr[pp], -cap, cap)
+                self._roll_corr[pp] += undo
+                self._stop_corr[pp] += undo
+        if foot is None:
+            return None
+        if i >= n - 1:
+            toe, heel = (float(gauges[j]) for j in GAUGES[foot])
+            self._hovered[pp] = max(toe, heel) < self.config.su_landing_load_n
             return None
         s = self.pps[(pp - 1) % 8, ROLLS] + self._roll_corr[(pp - 1) % 8, ROLLS]
         t = self.pps[pp, ROLLS] + self._roll_corr[pp, ROLLS]
@@ -522,7 +544,7 @@ class SensorUnit:
             toe, heel = (float(gauges[j]) for j in GAUGES[foot])
             if (i < self.config.su_landing_from * n or i >= self.config.su_landing_stop_until * n
                     or max(toe, heel) < self.config.su_landing_load_n):
-                return None
+                return undo
             self._stop = s + (i + 1) / n * (t - s)   # setpoint i, the one emitted when the foot touched
             self.stops.append({"step": g.step_count, "pp": pp, "foot": foot, "index": i,
                                "left_deg": float(np.degrees(np.max(np.abs(t - self._stop))))})
@@ -531,6 +553,9 @@ class SensorUnit:
         delta = np.zeros(8)
         delta[ROLLS] = need - t
         self._roll_corr[pp, ROLLS] += delta[ROLLS]
+        self._stop_corr[pp, ROLLS] += delta[ROLLS]
+        if undo is not None:
+            delta += undo
         return delta if np.any(delta != 0.0) else None
 
     def _landing(self, gauges: Sequence[float], g: GaitPosition,
