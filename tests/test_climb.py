@@ -549,6 +549,12 @@ def test_landing_restop_takes_back_a_kept_pps_stop_after_the_foot_ended_a_landin
         assert [x["step"] for x in su.stops] == [0, 3]
 
 
+@pytest.mark.parametrize("bad", [0.0, -1.0, float("nan")])
+def test_landing_restop_cap_must_be_positive(bad):
+    with pytest.raises(ValueError, match="su_landing_restop_max_deg"):
+        DriverConfig(mode="climb", su_landing_restop=True, su_landing_restop_max_deg=bad)
+
+
 def test_landing_stop_leaves_a_late_touch_alone():
     gait, walker, su = _level_walker_and_su(su_landing_stop=True, su_landing_stop_until=0.9)
     n = gait.setpoints_per_phase
