@@ -535,15 +535,13 @@ class SensorUnit:
         if foot is None:
             return None
         if i >= n - 1:
-            toe, heel = (float(gauges[j]) for j in GAUGES[foot])
-            self._hovered[pp] = max(toe, heel) < self.config.su_landing_load_n
+            self._hovered[pp] = not self._touched(gauges, foot)
             return None
         s = self.pps[(pp - 1) % 8, ROLLS] + self._roll_corr[(pp - 1) % 8, ROLLS]
         t = self.pps[pp, ROLLS] + self._roll_corr[pp, ROLLS]
         if self._stop is None:
-            toe, heel = (float(gauges[j]) for j in GAUGES[foot])
             if (i < self.config.su_landing_from * n or i >= self.config.su_landing_stop_until * n
-                    or max(toe, heel) < self.config.su_landing_load_n):
+                    or not self._touched(gauges, foot)):
                 return undo
             self._stop = s + (i + 1) / n * (t - s)   # setpoint i, the one emitted when the foot touched
             self.stops.append({"step": g.step_count, "pp": pp, "foot": foot, "index": i,
@@ -557,6 +555,10 @@ class SensorUnit:
         if undo is not None:
             delta += undo
         return delta if np.any(delta != 0.0) else None
+
+    def _touched(self, gauges: Sequence[float], foot: str) -> bool:
+        """Return whether the landing foot's toe or heel carries su_landing_load_n: what the stop acts on."""
+        return max(float(gauges[j]) for j in GAUGES[foot]) >= self.config.su_landing_load_n
 
     def _landing(self, gauges: Sequence[float], g: GaitPosition,
                  stop: Optional[np.ndarray] = None) -> TickResult:
