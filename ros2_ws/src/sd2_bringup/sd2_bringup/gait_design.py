@@ -360,8 +360,10 @@ def foot_file(path: Path, foot: str) -> Path:
     return path if foot == "quarter-back" else path.with_name(f"{path.stem}_{foot}{path.suffix}")
 
 
-# The variants were measured before the sole plate met the ground (RobotParams.sole_plate_contact, session 18):
-# their overlays keep it off, so that their numbers in docs/climb.md stay what they say.
+# The midlength and heelgauge variants were measured before the sole plate met the ground
+# (RobotParams.sole_plate_contact, session 18): their overlays keep it off, so that their numbers in
+# docs/climb.md stay what they say. The wide feet were measured again with it (session 20) and keep the
+# default (the plate on); on a plane it touches nothing, so their gait files are the same either way.
 AS_MEASURED = {"sole_plate_contact": False}
 FOOT_VARIANTS = {
     # the default robot: the third point a quarter foot behind the centre
@@ -378,10 +380,10 @@ FOOT_VARIANTS = {
     # docs/climb.md "The wide foot": the default robot with its toe-heel lines 10 mm outward of the ankles;
     # the same design targets (relative to the ankle plane), so the same joint angles, the COG 10 mm
     # further inside each stance triangle; df_bal and the level reference measured on it
-    "wide": ({"toe_outward": 0.01, "heel_outward": 0.01, **AS_MEASURED}, GaitTargets(), NOTES,
+    "wide": ({"toe_outward": 0.01, "heel_outward": 0.01}, GaitTargets(), NOTES,
              foot_file(GAIT_FILE, "wide")),
-    # the same at 20 mm: more climbs uphill, but its level gait alone falls on +7 deg before PP2
-    "wide20": ({"toe_outward": 0.02, "heel_outward": 0.02, **AS_MEASURED}, GaitTargets(), NOTES,
+    # the same at 20 mm (without the plate its level gait alone fell on +7 deg before PP2; with it, it holds)
+    "wide20": ({"toe_outward": 0.02, "heel_outward": 0.02}, GaitTargets(), NOTES,
                foot_file(GAIT_FILE, "wide20")),
 }
 """foot -> (sim_node overrides, design targets, notes, gait file)."""

@@ -4,11 +4,12 @@
 # joint angles unchanged (`python -m sd2_bringup.gait_design --foot wide` gives the same PPs), so the
 # COG stands 10 mm further inside each stance triangle on the lateral side; df_bal and the level
 # reference are measured on it (gait_level_wide.yaml, `scripts/record_level_reference.py --foot wide`).
+# Its sole plate meets the ground as the default robot's does (RobotParams.sole_plate_contact; session 9's
+# tables ran without it, session 20's with it: docs/climb.md "The wide foot with the sole plate").
 # A parameter overlay for run_stack.py / sweep.py, run from the project root:
 #   python scripts/run_stack.py climb --slope 5 --params ros2_ws/src/sd2_sim/config/foot_wide.yaml
 sim_node:
   ros__parameters:
-    sole_plate_contact: false   # the variant as measured (before session 18 the plate met no ground)
     toe_outward: 0.01    # m (0.02 in the first table of docs/climb.md "The wide foot")
     heel_outward: 0.01   # m
 gait_memory:
