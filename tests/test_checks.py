@@ -57,7 +57,8 @@ def test_commands_corrections_gauges_gait_states():
     assert reason(checks.joint_command, [], [0.0] * 9) == "wrong_length"
     modes = (0, 1)
     checks.correction(N, [math.radians(0.015)] * 8, 2, 0, modes)
-    assert reason(checks.correction, N, [0.6] + [0.0] * 7, 2, 0, modes) == "out_of_band"
+    checks.correction(N, [math.radians(-21.0)] + [0.0] * 7, 2, 0, modes)   # a landing stop's whole roll change
+    assert reason(checks.correction, N, [1.0] + [0.0] * 7, 2, 0, modes) == "out_of_band"
     assert reason(checks.correction, N, [0.0] * 8, 8, 0, modes) == "bad_field"
     assert reason(checks.correction, N, [0.0] * 8, 2, 7, modes) == "bad_field"
     checks.gauges([30.0, 30.0, 30.0, -0.5])

@@ -44,8 +44,14 @@ class Bands:
     (contact overshoot, pot noise). command_limit: |u| the amplifier can give (V, or
     N m in torque mode). gauge_max_n: one gauge reading, N: 4 x the robot's weight
     (121.6 N) leaves room for impacts; gauge_min_n: below zero only by noise and
-    bias. correction_max_rad: one training step's change of a PP angle (the adaptive
-    unit's dq is at most 5 deg, its parameter range).
+    bias. correction_max_rad: one /pp_corrections message's change of a PP angle. A
+    training step is at most 5 deg (dq's parameter range), but the sensor unit's
+    landing rules send more in one message: the landing stop moves a PP's rolls to
+    where the foot touched, up to the whole roll change from the PP before (21 deg
+    from PP6 to PP7), and the re-seek takes such a change back at once. At 5 deg
+    the graph's gait memory rejected those, and in lockstep the walk stalled
+    (session 20; the batch runner applies them unchecked). 45 deg, the roll and
+    ankle ranges' size, still refuses garbage.
     """
 
     joint_limit_rad: tuple = tuple(math.radians(d) for d in (70.0, 40.0, 45.0, 40.0) * 2)
@@ -53,7 +59,7 @@ class Bands:
     command_limit: float = 12.0
     gauge_max_n: float = 4 * 12.4 * 9.81
     gauge_min_n: float = -5.0
-    correction_max_rad: float = math.radians(5.0)
+    correction_max_rad: float = math.radians(45.0)
 
     @classmethod
     def from_robot(cls, robot) -> "Bands":
