@@ -50,8 +50,8 @@ class Bands:
     where the foot touched, up to the whole roll change from the PP before (21 deg
     from PP6 to PP7), and the re-seek takes such a change back at once. At 5 deg
     the graph's gait memory rejected those, and in lockstep the walk stalled
-    (session 20; the batch runner applies them unchecked). 45 deg, the roll and
-    ankle ranges' size, still refuses garbage.
+    (session 20; the batch runner applies them unchecked). 45 deg, about the roll
+    and ankle joints' ranges (40 and 45 deg), still refuses garbage.
     """
 
     joint_limit_rad: tuple = tuple(math.radians(d) for d in (70.0, 40.0, 45.0, 40.0) * 2)
