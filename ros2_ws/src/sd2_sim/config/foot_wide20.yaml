@@ -5,7 +5,7 @@
 # COG stands 20 mm further inside each stance triangle on the lateral side; df_bal and the level
 # reference are measured on it (gait_level_wide20.yaml, `scripts/record_level_reference.py --foot wide20`).
 # Its sole plate meets the ground as the default robot's does (RobotParams.sole_plate_contact; session 9's
-# tables ran without it, session 20's with it: docs/climb.md "The wide foot with the sole plate").
+# tables ran without it, session 20's with it: docs/climb.md "Session 20: the wide foot with the sole plate").
 # A parameter overlay for run_stack.py / sweep.py, run from the project root:
 #   python scripts/run_stack.py climb --slope 7 --params ros2_ws/src/sd2_sim/config/foot_wide20.yaml
 sim_node:

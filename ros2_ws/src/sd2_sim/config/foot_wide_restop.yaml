@@ -2,8 +2,9 @@
 # with the sensor unit's landing re-seek (sd2_learning/config/landing_restop.yaml: at a trained landing PP
 # whose foot ended the last landing in the air, the landing stop's roll change is taken back so the foot
 # seeks the ground again). The combination that meets the climb's margin target most often (docs/climb.md
-# "The wide foot with the sole plate"): one --params file, as run_stack.py and sweep.py take one.
-#   python scripts/run_stack.py climb --slope 10 --seed 3 --backend batch \
+# "Session 20: the wide foot with the sole plate"): one --params file, as run_stack.py and sweep.py take one.
+# +10 deg seed 5 meets every target with it (tests/test_wide_foot.py):
+#   python scripts/run_stack.py climb --slope 10 --seed 5 --backend batch \
 #     --params ros2_ws/src/sd2_sim/config/foot_wide_restop.yaml
 sim_node:
   ros__parameters:
