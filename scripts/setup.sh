@@ -94,6 +94,9 @@ if [ "$(cat ros2_ws/.sd2-src-hash 2>/dev/null)" != "$SRC_HASH" ] || [ ! -f ros2_
     export LD_LIBRARY_PATH="$LIBS${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" _ROS_WHEELS_BOOTSTRAP_COMPLETE=1
     export PYTHONWARNINGS="ignore::DeprecationWarning,ignore::UserWarning"
     cd ros2_ws
+    # --symlink-install links every data file; a file removed from src leaves a dangling link in build/ and
+    # install/ that setuptools then fails to copy ("doesn't exist or not a regular file"): drop those links
+    find build install -xtype l -delete 2>/dev/null || true
     colcon --log-base log build --symlink-install --event-handlers console_cohesion- \
       --cmake-args -DPython3_EXECUTABLE="$VPY" -DBUILD_TESTING=OFF >>"$LOG" 2>&1
   ) || { tail -40 "$LOG" >&2; echo "[setup] error: colcon build failed (log: $LOG)" >&2; exit 1; }

@@ -65,29 +65,29 @@ def test_batch_climb_down_3_deg_learns_at_the_first_pp_off_and_walks_on(tmp_path
 
 @pytest.mark.slow
 def test_a_re_climb_recalls_the_learned_gait_and_trains_a_tenth(tmp_path):
-    """+3 deg, seed 2, 5 steps (the feet reach the slope in steps 2-3): the landing PPs 7 and 3 are trained.
+    """+3 deg, seed 3, 5 steps (the feet reach the slope in steps 2-3): the landing PPs 7 and 3 are trained.
 
-    (Seed 0 trained both before the landing rule's level band of session 15, PP7 alone with it; seeds 2, 3, 5
-    and 6 of 0-7 train both.)
+    (The default robot of session 21, reflex and re-seek off: seeds 3 and 5 train both, seed 5 PP1 too.)
 
     Started from the first climb's neurons_climb.json (neurons and climb_learned)
     the same climb recalls every change at the same holds and only confirms them.
-    The recall alone, without the roll reflex: with it the reflex's own roll
-    changes differ between the two climbs and this cell's last round (PP4) is
-    trained on (1857 -> 775 training steps; the ratios over the sweep's cells
-    are in docs/climb.md "Re-climbing").
+    The recall alone, without the roll reflex and the landing re-seek: with them
+    their own roll changes differ between the two climbs and a round is trained
+    on (the reflex, seed 2 of the narrow robot: 1857 -> 775 training steps; the
+    re-seek, this cell: 1442 -> 360, PP3; the ratios over the sweep's cells are
+    in docs/climb.md "Re-climbing").
     """
     first_dir, again_dir = tmp_path / "first", tmp_path / "again"
     first_dir.mkdir(), again_dir.mkdir()
     off = tmp_path / "reflex_off.yaml"
-    off.write_text("adaptive_unit:\n  ros__parameters:\n    su_roll_reflex: false\n")
-    a = scenario_args("climb", slope=3.0, steps=5, seed=2, params=str(off))
+    off.write_text("adaptive_unit:\n  ros__parameters:\n    su_roll_reflex: false\n    su_landing_restop: false\n")
+    a = scenario_args("climb", slope=3.0, steps=5, seed=3, params=str(off))
     first = run_scenario(list(episodes(a, first_dir)))[-1].summary
     pps = [r["pp"] for r in first["rounds"]]
     assert not first["fell"] and {7, 3} <= set(pps), pps
     saved = json.loads((first_dir / "neurons_climb.json").read_text())
     assert [m["pp"] for m in saved["climb_learned"]] == pps
-    b = scenario_args("climb", slope=3.0, steps=5, seed=2, params=str(off),
+    b = scenario_args("climb", slope=3.0, steps=5, seed=3, params=str(off),
                       neurons_in=str(first_dir / "neurons_climb.json"))
     res = run_scenario(list(episodes(b, again_dir)))[-1]
     again = res.summary

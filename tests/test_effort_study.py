@@ -67,11 +67,14 @@ def test_three_points_inverts_the_lever_rule_and_the_effort():
 
 @pytest.mark.slow
 def test_level_stance_ankle_roll_effort_measures_the_lateral_cop(tmp_path):
-    # two level steps, every tick recorded: in single support the stance ankle-roll effort is
-    # 0.80 x load x lateral COP + 0.34 N m (27 level steps: residual 0.18 N m, correlation 0.96)
+    # two level steps, every tick recorded, the narrow robot (sessions 1-20; the lateral reflex's fit is
+    # its): in single support the stance ankle-roll effort is 0.80 x load x lateral COP + 0.34 N m (27
+    # level steps: residual 0.18 N m, correlation 0.96)
     f = tmp_path / "level.npz"
     p = subprocess.run([sys.executable, str(ROOT / "scripts" / "climb_trace.py"), "--slope", "0", "--seed", "0",
-                        "--steps", "3", "--record", str(f)], capture_output=True, text=True, timeout=280)
+                        "--steps", "3", "--record", str(f),
+                        "--params", str(ROOT / "ros2_ws/src/sd2_sim/config/foot_narrow.yaml")],
+                       capture_output=True, text=True, timeout=280, cwd=ROOT)
     assert p.returncode == 0, p.stderr
     d = study.load(str(f))
     assert not bool(d["fell"])

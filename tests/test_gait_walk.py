@@ -75,9 +75,10 @@ def test_level_walk_two_steps_on_the_design(gait):
     xl = np.array(s["cog_x_over_l_by_pp"], float)
     # The recorded level reference (record_level_reference.py: the same gauges, other seeds and steps).
     assert np.all(np.abs(xl - np.asarray(gait.x_over_l_level)) < 0.03), (xl, gait.x_over_l_level)
-    # The IK design targets the kinematic COG; the gauges read 0.053 off it at PP3 (the landed foot's
-    # third point and its place, docs/climb.md), 0.03 or less at the other PPs.
-    assert np.all(np.abs(xl - gait.x_over_l_design) < 0.06), xl
+    # The IK design targets the kinematic COG; the gauges read up to 0.061 off it at PP7 and 0.040 at PP3
+    # (the landed foot's third point and its place, docs/climb.md), 0.026 or less at the other PPs (the
+    # narrow robot of sessions 1-20: 0.053 at PP3).
+    assert np.all(np.abs(xl - gait.x_over_l_design) < 0.07), xl
     assert abs(xl[2] - 1.10) < 0.03
     # df at the PPs repeats the stored level record (same seed, first 2 of its 10 steps).
     assert np.all(np.abs(np.array(s["df_by_pp"]) - gait.df_bal) < 5.0)

@@ -34,13 +34,15 @@ def test_the_overlay_loads_the_designed_midlength_gait():
     for node in ("gait_memory", "adaptive_unit"):
         assert ROOT / over[node]["ros__parameters"]["gait_file"] == GAIT
     sim, targets, _, path = dg.FOOT_VARIANTS["midlength"]
-    assert path == GAIT and sim == {"third_point_back": 0.0, "sole_plate_contact": False}
+    assert path == GAIT
+    assert sim == {"third_point_back": 0.0, "sole_plate_contact": False, "toe_outward": 0.0, "heel_outward": 0.0}
     gait = load_gait(str(GAIT))
     np.testing.assert_allclose(dg.foot_gait("midlength").pps, gait.pps, atol=1e-9)
     assert gait.x_over_l_level is not None and gait.support_margin_level_m is not None
-    # wider single-support margins than the default foot's level gait (PP1, PP2)
-    mid, default = (np.asarray(g.support_margin_level_m)[[1, 2]] for g in (gait, load_gait("")))
-    assert np.all(mid > 1.5 * default), (mid, default)
+    # wider single-support margins than the narrow foot's level gait (PP1, PP2), on which it was measured
+    narrow = load_gait(str(ROOT / "ros2_ws" / "src" / "sd2_control" / "config" / "gait_level_narrow.yaml"))
+    mid, narrow = (np.asarray(g.support_margin_level_m)[[1, 2]] for g in (gait, narrow))
+    assert np.all(mid > 1.5 * narrow), (mid, narrow)
 
 
 @pytest.mark.slow

@@ -5,6 +5,7 @@ pitch with its own noise stream; the reflex (sd2_learning.sensor_unit) turns a
 roll into the weight-shift pattern's change of the PP ahead.
 """
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -147,16 +148,21 @@ def test_reflex_is_stronger_late_in_the_weight_shift_before_a_leg_lifts():
             su(**bad)
 
 
-def test_the_lift_off_gain_keeps_a_level_walk_up_that_rolls_out_without_it(tmp_path):
-    # level ground, seed 7: with the plain gain the robot rolls out over the right foot's toe-heel line as the
-    # left foot lifts (phase 5) after 8 steps; the lift-off gain walks it on (docs/climb.md "Session 16")
+def test_the_lift_off_gain_keeps_a_level_walk_up_that_rolls_out_without_it(tmp_path, monkeypatch):
+    # level ground, seed 7, the narrow robot (sessions 1-20, sd2_sim/config/foot_narrow.yaml): with the plain
+    # gain it rolls out over the right foot's toe-heel line as the left foot lifts (phase 5) after 8 steps;
+    # the lift-off gain walks it on (docs/climb.md "Session 16"). The default robot walks on with either.
     from sd2_bringup.batch import run_scenario
     from sd2_bringup.scenarios import episodes, scenario_args
+    root = Path(__file__).resolve().parents[1]
+    monkeypatch.chdir(root)          # the overlay's gait file is relative to the project root
 
     def walk(name, **au):
         out = tmp_path / name
         out.mkdir()
-        eps = list(episodes(scenario_args("climb", slope=0.0, steps=12, seed=7), out))
+        eps = list(episodes(scenario_args("climb", slope=0.0, steps=12, seed=7,
+                                          params=str(root / "ros2_ws/src/sd2_sim/config/foot_narrow.yaml")),
+                            out))
         for ep in eps:
             ep.params["adaptive_unit"].update(au)
         return run_scenario(eps)[-1].summary

@@ -360,29 +360,31 @@ def foot_file(path: Path, foot: str) -> Path:
     return path if foot == "quarter-back" else path.with_name(f"{path.stem}_{foot}{path.suffix}")
 
 
-# The midlength and heelgauge variants were measured before the sole plate met the ground
-# (RobotParams.sole_plate_contact, session 18): their overlays keep it off, so that their numbers in
-# docs/climb.md stay what they say. The wide feet were measured again with it (session 20) and keep the
-# default (the plate on); on a plane it touches nothing, so their gait files are the same either way.
-AS_MEASURED = {"sole_plate_contact": False}
+# The midlength and heelgauge variants were measured on the sessions 1-20 robot: the toe-heel lines under
+# the ankles (NARROW; the default robot has them 10 mm outward since session 21) and before the sole plate met
+# the ground (RobotParams.sole_plate_contact, session 18). Their overlays keep both, so that their numbers in
+# docs/climb.md stay what they say. The wide feet were measured with the plate (session 20); on a plane it
+# touches nothing, so their gait files are the same either way.
+NARROW = {"toe_outward": 0.0, "heel_outward": 0.0}
+AS_MEASURED = {**NARROW, "sole_plate_contact": False}
 FOOT_VARIANTS = {
-    # the default robot: the third point a quarter foot behind the centre
+    # the default robot: the third point a quarter foot behind the centre, the toe-heel lines 10 mm outward
+    # of the ankles (docs/climb.md "The wide foot"; the default since session 21)
     "quarter-back": ({}, GaitTargets(), NOTES, GAIT_FILE),
+    # the sessions 1-20 robot: the toe-heel lines under the ankles; the same design targets (relative to the
+    # ankle plane), so the same joint angles, the COG 10 mm nearer the lateral edge of each stance triangle
+    "narrow": (dict(NARROW), GaitTargets(), NOTES, foot_file(GAIT_FILE, "narrow")),
     # docs/climb.md "The mid-length foot": the third point at mid-length, the COG 25/25/30 mm medial,
     # the IK targets calibrated for it (gait_design --foot midlength --calibrate 1, session 5)
     "midlength": ({"third_point_back": 0.0, **AS_MEASURED},
                   GaitTargets(x_over_l=(0.75, 0.995, 1.098, 1.108), medial_offset=(0.025, 0.025, 0.030)),
                   NOTES_MIDLENGTH, foot_file(GAIT_FILE, "midlength")),
-    # docs/climb.md "The third point on the heel gauge": the default robot and gait, the third point's
+    # docs/climb.md "The third point on the heel gauge": the sessions 1-20 robot and gait, the third point's
     # load read by the heel gauge alone (third_point_toe_share 0); df_bal and the level reference re-measured
     "heelgauge": ({"third_point_toe_share": 0.0, **AS_MEASURED}, GaitTargets(), NOTES,
                   foot_file(GAIT_FILE, "heelgauge")),
-    # docs/climb.md "The wide foot": the default robot with its toe-heel lines 10 mm outward of the ankles;
-    # the same design targets (relative to the ankle plane), so the same joint angles, the COG 10 mm
-    # further inside each stance triangle; df_bal and the level reference measured on it
-    "wide": ({"toe_outward": 0.01, "heel_outward": 0.01}, GaitTargets(), NOTES,
-             foot_file(GAIT_FILE, "wide")),
-    # the same at 20 mm (without the plate its level gait alone fell on +7 deg before PP2; with it, it holds)
+    # docs/climb.md "The wide foot": the toe-heel lines 20 mm outward (without the plate its level gait
+    # alone fell on +7 deg before PP2; with it, it holds)
     "wide20": ({"toe_outward": 0.02, "heel_outward": 0.02}, GaitTargets(), NOTES,
                foot_file(GAIT_FILE, "wide20")),
 }

@@ -201,11 +201,12 @@ class DriverConfig:
     su_landing_stop: bool = True
     su_landing_stop_until: float = 0.9  # only a touch before this part of the phase (a level landing touches in its
     #                                     last setpoints, within 4 mm of the sole's designed height)
-    # re-seek (docs/climb.md "Session 19"; off by default: measured, more climbs keep the 0.8 margin ratio at
-    # every PP, but fewer climb): at a landing PP the gait memory keeps (held and released) and whose foot ended
-    # the last landing in the air (toe and heel below su_landing_load_n), the landing phase starts by taking
-    # back the roll travel earlier stops removed, so the foot comes down again until it touches and stops there
-    su_landing_restop: bool = False
+    # re-seek (docs/climb.md "Session 19"; on by default since session 21, "Session 21: the wide foot is the
+    # default": with the 10 mm foot, as many climbs and more of them keep the 0.8 margin ratio at every PP): at a
+    # landing PP the gait memory keeps (held and released) and whose foot ended the last landing in the air (toe
+    # and heel below su_landing_load_n), the landing phase starts by taking back the roll travel earlier stops
+    # removed, so the foot comes down again until it touches and stops there
+    su_landing_restop: bool = True
     su_landing_restop_max_deg: float = 90.0  # deg per joint and landing taken back at most (90: all; 1 measured)
     # climb, lateral reflex (docs/climb.md "The lateral reflex", session 6; off by default, batch backend only):
     # in single support (a leg swings and its gauges read < su_lateral_swing_max_n) the stance foot's lateral

@@ -10,12 +10,15 @@
 sim_node:
   ros__parameters:
     sole_plate_contact: false   # the variant as measured (before session 18 the plate met no ground)
+    toe_outward: 0.0            # m, and the toe-heel lines under the ankles (before session 21)
+    heel_outward: 0.0           # m
     third_point_back: 0.0     # fraction of L behind the foot centre
 gait_memory:
   ros__parameters:
     gait_file: ros2_ws/src/sd2_control/config/gait_level_midlength.yaml
 adaptive_unit:
   ros__parameters:
+    su_landing_restop: false   # as measured (before session 21)
     gait_file: ros2_ws/src/sd2_control/config/gait_level_midlength.yaml
     static_approach: true
     static_approach_tolerance_xl: 0.25   # foot lengths

@@ -1,6 +1,6 @@
 # The wide foot at 20 mm (docs/climb.md "The wide foot"): a model variant of the SD-2 whose toe and heel contact
 # points sit 20 mm outward of the ankle's sagittal plane (RobotParams.toe_outward, heel_outward; the
-# default robot has them under the ankle), the plate widened with them, and the default level gait's
+# default robot has them 10 mm outward), the plate widened with them, and the default level gait's
 # joint angles unchanged (`python -m sd2_bringup.gait_design --foot wide20` gives the same PPs), so the
 # COG stands 20 mm further inside each stance triangle on the lateral side; df_bal and the level
 # reference are measured on it (gait_level_wide20.yaml, `scripts/record_level_reference.py --foot wide20`).

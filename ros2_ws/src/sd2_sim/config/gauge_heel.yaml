@@ -8,10 +8,13 @@
 sim_node:
   ros__parameters:
     sole_plate_contact: false   # the variant as measured (before session 18 the plate met no ground)
+    toe_outward: 0.0            # m, and the toe-heel lines under the ankles (before session 21)
+    heel_outward: 0.0           # m
     third_point_toe_share: 0.0
 gait_memory:
   ros__parameters:
     gait_file: ros2_ws/src/sd2_control/config/gait_level_heelgauge.yaml
 adaptive_unit:
   ros__parameters:
+    su_landing_restop: false   # as measured (before session 21)
     gait_file: ros2_ws/src/sd2_control/config/gait_level_heelgauge.yaml

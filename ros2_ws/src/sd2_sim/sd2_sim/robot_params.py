@@ -77,15 +77,18 @@ class RobotParams:
     edge) reads an unloaded toe, which the sensor unit's touch-down reflex
     answers by turning the toe down (docs/climb.md, "The third point on the
     heel gauge")."""
-    toe_outward: float = 0.0
+    toe_outward: float = 0.01
     """m, the toe contact point this far outward (away from the other foot) of
-    the ankle's sagittal plane. 0 with heel_outward 0 (the default robot): the
-    toe-heel line under the ankle, so in single support the COG stands 10.6-15.3
-    mm medial of it (PP2, PP1 of the level walk), all the lateral margin there
-    is (docs/climb.md, "The convex edge, traced"). The variants of docs/climb.md "The wide foot"
-    move the line outward and keep the gait: the same joint angles put the COG
-    further inside the triangle. The plate widens outward with the points."""
-    heel_outward: float = 0.0
+    the ankle's sagittal plane. 10 mm with heel_outward (the default robot since
+    session 21, docs/climb.md "Session 21: the wide foot is the default"): the
+    level gait's joint angles are designed relative to the ankle plane, so the
+    toe-heel line 10 mm outward puts the COG 10 mm further inside each stance
+    triangle on the lateral side. 0 (the sessions 1-20 robot, the overlay
+    config/foot_narrow.yaml): the line under the ankle, the COG 10.6-15.3 mm
+    medial of it in single support (PP2, PP1 of the level walk), all the lateral
+    margin there was (docs/climb.md, "The convex edge, traced"). The plate
+    widens outward with the points."""
+    heel_outward: float = 0.01
     """m, the heel contact point this far outward of the ankle's sagittal plane (see toe_outward)."""
     third_point_raise: float = 0.0001
     """The third sphere sits 0.1 mm above the toe-heel sole plane. Under load

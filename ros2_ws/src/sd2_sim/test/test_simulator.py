@@ -329,13 +329,15 @@ def test_toe_and_heel_outward_move_the_toe_heel_lines_apart_and_widen_the_stance
         assert s * outer >= 0.03 + wide.contact_radius            # the plate covers the outward points
     # Standing on level ground in the home posture, feet side by side, COG centred: the support polygon
     # is the two feet's. Its lateral edges, the toe-heel lines, are 85 mm from the COG (the hip half
-    # width) and move out by 20 mm; then the toe and heel lines, 100 mm (L/2) fore and aft, bound it.
+    # width) under the ankles, and move out with them: 95 mm for the default robot (10 mm outward); at
+    # 20 mm the toe and heel lines, 100 mm (L/2) fore and aft, bound it.
     margins = []
-    for p in (RobotParams(), RobotParams(toe_outward=0.02, heel_outward=0.02)):
+    for p in (RobotParams(toe_outward=0.0, heel_outward=0.0), RobotParams(),
+              RobotParams(toe_outward=0.02, heel_outward=0.02)):
         s = Simulator(p.noise_free(), seed=0)
         hold(s, np.zeros(8), 30)
         margins.append(s.ground_truth().support_margin)
-    assert margins == pytest.approx([0.085, 0.100], abs=0.001)
+    assert margins == pytest.approx([0.085, 0.095, 0.100], abs=0.001)
 
 
 # numpy's dot and norm of short vectors take SIMD paths that depend on the CPU (with AVX-512 they differ

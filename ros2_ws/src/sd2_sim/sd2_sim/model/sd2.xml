@@ -71,10 +71,10 @@
                         diaginertia="0.000254167 0.00145547 0.00168297"/>
               <geom class="link" type="cylinder" size="0.025 0.025" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
               <geom name="left_sole_plate" class="plate" type="box"
-                    size="0.104 0.0425 0.01"
-                    pos="0 -0.0325 -0.0385"/>
-              <geom name="left_toe" class="contact" pos="0.1 0 -0.046" rgba="0.9 0.2 0.2 1"/>
-              <geom name="left_heel" class="contact" pos="-0.1 0 -0.046" rgba="0.2 0.2 0.9 1"/>
+                    size="0.104 0.0475 0.01"
+                    pos="0 -0.0275 -0.0385"/>
+              <geom name="left_toe" class="contact" pos="0.1 0.01 -0.046" rgba="0.9 0.2 0.2 1"/>
+              <geom name="left_heel" class="contact" pos="-0.1 0.01 -0.046" rgba="0.2 0.2 0.9 1"/>
               <geom name="left_third" class="contact" pos="-0.05 -0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
             </body>
           </body>
@@ -103,10 +103,10 @@
                         diaginertia="0.000254167 0.00145547 0.00168297"/>
               <geom class="link" type="cylinder" size="0.025 0.025" euler="90 0 0" rgba="0.3 0.3 0.35 1"/>
               <geom name="right_sole_plate" class="plate" type="box"
-                    size="0.104 0.0425 0.01"
-                    pos="0 0.0325 -0.0385"/>
-              <geom name="right_toe" class="contact" pos="0.1 0 -0.046" rgba="0.9 0.2 0.2 1"/>
-              <geom name="right_heel" class="contact" pos="-0.1 0 -0.046" rgba="0.2 0.2 0.9 1"/>
+                    size="0.104 0.0475 0.01"
+                    pos="0 0.0275 -0.0385"/>
+              <geom name="right_toe" class="contact" pos="0.1 -0.01 -0.046" rgba="0.9 0.2 0.2 1"/>
+              <geom name="right_heel" class="contact" pos="-0.1 -0.01 -0.046" rgba="0.2 0.2 0.9 1"/>
               <geom name="right_third" class="contact" pos="-0.05 0.07 -0.0459" rgba="0.2 0.8 0.2 1"/>
             </body>
           </body>
