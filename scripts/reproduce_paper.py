@@ -335,8 +335,9 @@ def _e1_claims(rep: Report):
     commit = [p["s3"]["trace_stats"]["commit_step"] for p in per]
     steps = [p["s3"]["steps"] for p in per]
     only_one = sum(1 for p in per if len(p["c5"]["trace_stats"]["joints_moved"]) == 1)
-    sat = sum(1 for p in per if max(p["c5"]["trace_stats"]["w_end"]) >= 10.0)
-    sat7 = sum(1 for p in per if max(p["c3_7"]["trace_stats"]["w_end"]) >= 10.0)
+    # a round without a training step (the robot fell on the way to the PP) has no w_end: not saturated
+    sat = sum(1 for p in per if max(p["c5"]["trace_stats"]["w_end"] or [0.0]) >= 10.0)
+    sat7 = sum(1 for p in per if max(p["c3_7"]["trace_stats"]["w_end"] or [0.0]) >= 10.0)
     zs = {}
     for p in per:
         for k, (m, sd, cnt) in p["s3"]["trace_stats"]["z"].items():
