@@ -24,6 +24,7 @@ else 0; refused if other nodes are already there (--join to run beside them,
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import signal
 import sys
@@ -77,6 +78,9 @@ def parse_args(argv=None) -> argparse.Namespace:
                          "runs them all in one stack_container process on that rclpy executor (the recorder then runs "
                          "in run_stack's own process)")
     ap.add_argument("--timeout", type=float, default=3000.0, help="wall-clock limit, s")
+    ap.add_argument("--stall-timeout", type=float, default=120.0,
+                    help="graph: stop with an error when simulated time has not moved for this many s of wall "
+                         "time (a node refused or lost a message; 0: never)")
     ap.add_argument("--domain-id", type=domain_arg, default=None,
                     help="ROS_DOMAIN_ID of the graph: an integer, or 'auto' for one on which no other "
                          "node is seen (default: $ROS_DOMAIN_ID if set, else 0). A domain with other "
@@ -94,6 +98,8 @@ def parse_args(argv=None) -> argparse.Namespace:
         ap.error("pseudo-dynamic needs --rounds >= 3 (round 1 level, 2 slope unlearned, learning from 3)")
     if a.neurons_in and not os.path.exists(a.neurons_in):
         ap.error(f"--neurons-in {a.neurons_in} does not exist")
+    if not (a.stall_timeout >= 0.0 and math.isfinite(a.stall_timeout)):
+        ap.error(f"--stall-timeout must be a finite number of seconds >= 0, got {a.stall_timeout}")
     if a.record and a.no_record:
         ap.error("--record and --no-record contradict each other")
     if course_blend_error(a.scenario, a.course_blend):
@@ -163,7 +169,8 @@ def main(argv=None) -> int:
         if a.backend == "batch":
             m, results = run_batch_backend(a, out, eps)
         else:
-            stack = graph_launcher().Stack(out, record=not a.no_record, wall_timeout=a.timeout, compose=a.compose)
+            stack = graph_launcher().Stack(out, record=not a.no_record, wall_timeout=a.timeout, compose=a.compose,
+                                           stall_timeout=a.stall_timeout)
         for ep in (eps if stack is not None else ()):
             ep.params["sim_node"]["time_offset"] = (stack.monitor.sim_time + 0.028) if results else 0.0
             if a.video:
@@ -179,6 +186,10 @@ def main(argv=None) -> int:
         status, error = "interrupted", "interrupted by the user (SIGINT)"
     except Terminated:
         status, error = "terminated", "terminated by SIGTERM"
+    except (LaunchError, ValueError, FileNotFoundError) as e:
+        # before RuntimeError, which LaunchError is: a stall or the wall timeout is a failed run with its
+        # summary.json, not a traceback
+        status, error = "error", str(e)
     except RuntimeError:
         # Raised inside rclpy's C++ take (pybind11 cannot carry the signal
         # handler's exception out of it, SIGTERM's or Ctrl-C's alike): the
@@ -187,8 +198,6 @@ def main(argv=None) -> int:
             raise
         status, error = (("interrupted", "interrupted by the user (SIGINT)") if signals_seen[0] == signal.SIGINT
                          else ("terminated", "terminated by SIGTERM"))
-    except (LaunchError, ValueError, FileNotFoundError) as e:
-        status, error = "error", str(e)
     finally:
         info = stack.close() if stack is not None else {}
     wall = time.monotonic() - wall0

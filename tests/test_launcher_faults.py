@@ -227,3 +227,38 @@ def test_a_teardown_hung_with_the_gil_held_exits_with_its_stack_before_the_launc
     assert p.returncode == ros_utils.TEARDOWN_EXIT, (p.returncode, out)
     assert 6.0 < took < 10.0, (took, out)         # TEARDOWN_TIMEOUT_S + 2 s, before the launcher's 10 s
     assert "Timeout" in out and "destroy_node" in out, out    # faulthandler's dump names the stuck call
+
+
+def test_a_frozen_node_stops_the_lockstep_walk_with_a_stall_error(tmp_path):
+    """SIGSTOP the PI controller mid-walk: in lockstep the simulator then waits for a command for ever.
+
+    Every process stays alive, so only the simulated time tells: the launcher stops the run after
+    --stall-timeout s without a tick (not the 3000 s wall timeout), says why, and leaves no process.
+    """
+    import json
+    out = tmp_path / "stall"
+    p = subprocess.Popen([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk", "--steps", "30",
+                          "--stall-timeout", "5", "--domain-id", "auto", "--out", str(out)], cwd=ROOT,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    _wait_recording(out)
+    pids = [int(x) for x in subprocess.run(["pgrep", "-f", f"pi_controller.*{out}"], capture_output=True,
+                                           text=True).stdout.split()]
+    assert pids, "no pi_controller process of this run"
+    for pid in pids:
+        os.kill(pid, signal.SIGSTOP)
+    t0 = time.monotonic()
+    try:
+        _, err = p.communicate(timeout=120)
+    finally:
+        for pid in pids:
+            try:
+                os.kill(pid, signal.SIGCONT)
+            except ProcessLookupError:
+                pass
+    assert p.returncode == 1, err
+    assert "simulated time has not moved for" in err and time.monotonic() - t0 < 60, err
+    s = json.loads((out / "summary.json").read_text())
+    assert s["status"] == "error" and "simulated time has not moved" in s["error"], s["error"]
+    assert s["ticks"] > 0 and s["steps_completed"] < 30 and not s["fell"]      # stopped mid-walk, standing
+    left = subprocess.run(["pgrep", "-f", str(out)], capture_output=True, text=True).stdout.strip()
+    assert not left

@@ -124,3 +124,24 @@ def test_course_blend_reaches_the_simulator_only(tmp_path):
     assert "course_blend" not in ep.params.get("gait_memory", {}) and "slope_deg" not in ep.params["adaptive_unit"]
     plain, = episodes(scenario_args("climb", slope=10.0), tmp_path)
     assert plain.params["sim_node"]["course_blend"] == 0.0      # one edge: the parameter's default
+
+
+def test_stall_watch_fires_only_after_the_limit_without_a_tick():
+    from sd2_bringup.run_io import StallWatch
+    w = StallWatch(5.0)
+    assert w.stalled(1.0, 100.0) is None             # the first reading starts the clock
+    assert w.stalled(1.0, 104.9) is None
+    assert w.stalled(1.028, 104.95) is None          # a tick: the clock starts again
+    assert w.stalled(1.028, 109.9) is None
+    assert w.stalled(1.028, 110.5) == pytest.approx(5.55)
+    assert StallWatch(0.0).stalled(1.0, 0.0) is None and StallWatch(0.0).stalled(1.0, 1e9) is None   # off
+    for bad in (-1.0, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="stall limit"):
+            StallWatch(bad)
+
+
+@pytest.mark.parametrize("bad", ["-1", "nan", "inf"])
+def test_stall_timeout_must_be_finite_and_not_negative(capsys, tmp_path, bad):
+    err = refused(capsys, "level-walk", "--stall-timeout", bad, "--domain-id", "auto", "--out", str(tmp_path / "r"))
+    assert "--stall-timeout" in err
+    assert not (tmp_path / "r").exists()

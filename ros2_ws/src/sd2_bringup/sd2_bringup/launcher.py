@@ -43,8 +43,8 @@ from sd2_learning.config import reads_tilt
 from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, GroundTruth
 
 from .monitor import RunMonitor
-from .run_io import (COMPOSE_CHOICES, MAX_DOMAIN_ID, LaunchError, Progress, Terminated, domain_arg,  # noqa: F401
-                     positive_int, prepare_out_dir, write_results)
+from .run_io import (COMPOSE_CHOICES, MAX_DOMAIN_ID, LaunchError, Progress, StallWatch, Terminated,  # noqa: F401
+                     domain_arg, positive_int, prepare_out_dir, write_results)
 from .scenarios import Episode
 from .stack_params import write_params_file
 
@@ -250,7 +250,7 @@ class Stack:
     NODES = ("sim_node", "pi_controller", "gait_memory", "adaptive_unit")
 
     def __init__(self, out: Path, record: bool = True, wall_timeout: float = 3000.0,
-                 compose: str = "off") -> None:
+                 compose: str = "off", stall_timeout: float = 120.0) -> None:
         if compose not in COMPOSE_CHOICES:
             raise LaunchError(f"compose must be one of {COMPOSE_CHOICES}, not {compose!r}")
         self.compose = compose      # "off": a process per node; else one stack_container and its executor
@@ -260,6 +260,8 @@ class Stack:
         self.group = ProcessGroup(self.log_dir)
         self.record = record
         self.wall_timeout = wall_timeout
+        StallWatch(stall_timeout)          # refuse a bad limit before any process starts
+        self.stall_timeout = stall_timeout
         self.progress = Progress(sys.stderr.isatty())
         localhost_profile()     # this process's participant too, before rclpy.init
         # Ctrl-C must reach run_stack as KeyboardInterrupt (so it stops the nodes
@@ -496,6 +498,7 @@ class Stack:
         m = self.monitor
         t_ep0 = m.sim_time
         next_look = 0.0
+        stall = StallWatch(self.stall_timeout)
         while True:
             self.executor.spin_once(timeout_sec=0.05)     # one message (EventsExecutor), several per tick
             now = time.monotonic()
@@ -512,6 +515,11 @@ class Stack:
                          else f"df {self.node.df:+.1f} N")
                 self.progress.show(f"[{ep.label or 'run'}] t={m.sim_time:7.2f} s  rtf {rtf:5.2f}  "
                                    f"step {m.steps_completed}  {train}")
+                idle = stall.stalled(m.sim_time, now)
+                if idle is not None:
+                    raise LaunchError(f"simulated time has not moved for {idle:.0f} s of wall time (t = "
+                                      f"{m.sim_time:.3f} s, --stall-timeout {self.stall_timeout:g}): a node "
+                                      f"refused or lost a message; see {self.log_dir}")
             if self.node.fell or m.fell:
                 if not m.fell:     # seen in /ground_truth before the forces of that tick
                     m.fell, m.fall_reason = True, self.node.fall_reason

@@ -8,6 +8,7 @@ imports rclpy. No ROS here.
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 import time
@@ -23,6 +24,33 @@ MAX_DOMAIN_ID = 232     # ROS 2: 0..232 (0..101 keep clear of Linux's ephemeral 
 
 class LaunchError(RuntimeError):
     """A run refused before it starts (bad options, folder, domain) or failed while it ran."""
+
+
+@dataclass
+class StallWatch:
+    """Notice a graph whose simulated time has stopped: no tick for `limit` s of wall time.
+
+    In lockstep the simulator steps only when the controller's command for the last tick arrives, so a
+    node that refuses or loses a message stops the whole graph while every process stays alive (session
+    20: the gait memory refused a correction and the walk sat idle until the 3000 s wall timeout). A
+    limit of 0 turns the watch off.
+    """
+
+    limit: float
+    last_sim: float = float("nan")
+    since: float = float("nan")
+
+    def __post_init__(self) -> None:
+        if not (self.limit >= 0.0 and math.isfinite(self.limit)):
+            raise ValueError(f"stall limit must be a finite number of seconds >= 0, got {self.limit}")
+
+    def stalled(self, sim_time: float, now: float) -> Optional[float]:
+        """Return the wall seconds without a tick if they exceed the limit, else None."""
+        if sim_time != self.last_sim:
+            self.last_sim, self.since = sim_time, now
+            return None
+        idle = now - self.since
+        return idle if self.limit > 0.0 and idle > self.limit else None
 
 
 @dataclass
