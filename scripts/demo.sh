@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The headline: set the project up if needed, then the whole ROS 2 graph walks
-# the robot from level ground onto a +5 deg slope it is never told about; at
+# the robot from level ground onto a +7 deg slope it is never told about; at
 # the end of every phase the sensor unit compares the COG projection from the
 # foot gauges with the level gait's, holds the primitive point that reads off,
 # the adaptive unit trains it, and the robot walks on with the learned PP.
-# Recorded to MCAP, then the figures. About a minute of wall time after setup
+# Recorded to MCAP, then the figures. About 70 s of wall time after setup
 # (the four robot-side nodes composed in one process, `--compose events`).
 # Extra arguments go to run_stack.py (e.g. --slope 3 --seed 0 --steps 8).
 # The static-learning demo of the paper's first experiment:
@@ -15,7 +15,7 @@ cd "$ROOT"
 # shellcheck disable=SC1091
 source scripts/env.sh
 OUT="runs/$(date +%Y%m%d-%H%M%S)-demo"
-python scripts/run_stack.py climb --slope 5 --seed 6 --steps 4 --compose events --out "$OUT" "$@"
+python scripts/run_stack.py climb --slope 7 --seed 5 --steps 6 --compose events --out "$OUT" "$@"
 python scripts/analyze_bag.py "$OUT"
 python - "$OUT/summary.json" <<'PY'
 import json, sys
