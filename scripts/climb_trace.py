@@ -127,7 +127,8 @@ def main(argv=None) -> int:
     ap.add_argument("--steps", type=int, default=8)
     ap.add_argument("--course-start", type=float, default=None)
     ap.add_argument("--course-blend", type=float, default=None, help="a staged course, as run_stack.py")
-    ap.add_argument("--params", default=None, help="parameter file with overrides, as run_stack.py")
+    ap.add_argument("--params", action="append", default=None, metavar="FILE",
+                    help="parameter file with overrides, as run_stack.py (repeatable, later files win)")
     ap.add_argument("--every", type=int, default=10, help="ticks between lines before a fall")
     ap.add_argument("--last", type=float, default=4.0, help="s of lines kept before a fall")
     ap.add_argument("--from-step", type=int, default=0, help="print phase ends from this step on")

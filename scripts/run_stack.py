@@ -9,7 +9,7 @@
     python scripts/run_stack.py climb --slope 3 --steps 8      # level, then the slope, learning where needed
 
 Every node runs as its own process, with its package's YAML parameters, then
---params FILE, then the scenario's settings. `--backend batch` runs the same
+--params FILE (repeatable: later files win), then the scenario's settings. `--backend batch` runs the same
 episodes through the batch runner instead (the same cores in one loop, no
 DDS; bit-identical to the lockstep graph) and writes the same summary.json
 (with --record the same bag topics and messages; no ROS domain is used). Output in --out DIR (default
@@ -66,7 +66,9 @@ def parse_args(argv=None) -> argparse.Namespace:
                     help="graph: every node a process on DDS; batch: the same cores in one loop "
                          "(lockstep only; the same summary.json and bag)")
     ap.add_argument("--rtf", type=float, default=1.0, help="paced: real-time factor")
-    ap.add_argument("--params", default=None, help="ROS 2 parameter file with overrides (node_name: ros__parameters:)")
+    ap.add_argument("--params", action="append", default=None, metavar="FILE",
+                    help="ROS 2 parameter file with overrides (node_name: ros__parameters:); repeat it to layer "
+                         "several, later files win (as several --params-file for one node)")
     ap.add_argument("--no-record", action="store_true", help="graph: do not record a bag (recorded by default)")
     ap.add_argument("--record", action="store_true",
                     help="batch: write OUT/bag/ too (the graph's topics and messages; slower). The graph always "
@@ -144,7 +146,7 @@ def main(argv=None) -> int:
     try:
         eps = list(episodes(a, out))
         for ep in eps:
-            check_stack_params(ep.params, a.params or "parameters")
+            check_stack_params(ep.params, " + ".join(a.params) if a.params else "parameters")
     except (ValueError, FileNotFoundError) as e:
         return refuse(str(e))
     try:

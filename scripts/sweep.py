@@ -60,7 +60,8 @@ def parse_args(argv=None) -> argparse.Namespace:
     ap.add_argument("--neurons-in", default=None, help="as run_stack.py (a path every worker can read)")
     ap.add_argument("--course-start", type=float, default=None, help="as run_stack.py")
     ap.add_argument("--course-blend", type=float, default=None, metavar="M", help="as run_stack.py")
-    ap.add_argument("--params", default=None, help="as run_stack.py (a path every worker can read)")
+    ap.add_argument("--params", action="append", default=None, metavar="FILE",
+                    help="as run_stack.py, repeatable (paths every worker can read)")
     ap.add_argument("--jobs", type=int, default=None, help="worker processes (default: all cores)")
     ap.add_argument("--ray", nargs="?", const=LOCAL_RAY, default=None, metavar="ADDRESS",
                     help="run the cells as Ray tasks: a local instance (with --jobs CPUs, default all), "
@@ -80,7 +81,7 @@ def parse_args(argv=None) -> argparse.Namespace:
         ap.error("pseudo-dynamic needs --rounds >= 3")
     if course_blend_error(a.scenario, a.course_blend):
         ap.error(course_blend_error(a.scenario, a.course_blend))
-    for f in (a.neurons_in, a.params):
+    for f in (a.neurons_in, *(a.params or ())):
         if f and not os.path.exists(f):
             ap.error(f"{f} does not exist")
     return a
@@ -89,7 +90,10 @@ def parse_args(argv=None) -> argparse.Namespace:
 def main(argv=None) -> int:
     a = parse_args(argv)
     opts = {k: getattr(a, k) for k in ("steps", "pp", "rounds", "course_start", "course_blend")}
-    opts.update({k: os.path.abspath(getattr(a, k)) if getattr(a, k) else None for k in ("neurons_in", "params")})
+    opts["neurons_in"] = os.path.abspath(a.neurons_in) if a.neurons_in else None
+    # a tuple: a cell's options are hashable; one file stays a string, so its cells are what they were
+    opts["params"] = (None if not a.params else os.path.abspath(a.params[0]) if len(a.params) == 1
+                      else tuple(os.path.abspath(f) for f in a.params))
     cells = make_cells(a.scenario, a.slopes, a.seeds, **opts)
     out = Path(a.out)
     t0 = time.monotonic()

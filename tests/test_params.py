@@ -4,6 +4,7 @@ The packages' YAML files are valid and equal to the specs' defaults (so a node
 started alone and the launcher see the same robot), bad values are rejected.
 """
 import math
+from pathlib import Path
 
 import pytest
 
@@ -62,3 +63,25 @@ def test_layers_merge_in_order(tmp_path):
     assert s.terrain.kind == "slope" and s.terrain.slope_deg == 4.0
     assert s.params["seed"] == 9 and s.seed == round_seed(9, 1, "sim_node")   # round 1 of seed 9
     assert merge({"a": {"x": 1}}, {"a": {"x": 2}})["a"]["x"] == 2
+
+
+def test_several_params_files_layer_in_order_later_files_win(tmp_path):
+    """--params FILE --params FILE2: as several --params-file for one ROS 2 node (the narrow foot + the re-seek)."""
+    from sd2_bringup.stack_params import load_stack_params
+    root = Path(__file__).resolve().parents[1]
+    narrow = root / "ros2_ws" / "src" / "sd2_sim" / "config" / "foot_narrow.yaml"
+    reseek = tmp_path / "reseek.yaml"
+    reseek.write_text("adaptive_unit:\n  ros__parameters:\n    su_landing_restop: true\n"
+                      "sim_node:\n  ros__parameters:\n    heel_outward: 0.005\n")
+    one = load_stack_params(str(narrow))
+    both = load_stack_params([str(narrow), str(reseek)])
+    assert one["adaptive_unit"]["su_landing_restop"] is False and one["sim_node"]["heel_outward"] == 0.0
+    assert both["adaptive_unit"]["su_landing_restop"] is True and both["sim_node"]["heel_outward"] == 0.005
+    assert both["sim_node"]["toe_outward"] == 0.0                      # the first file's, where the second is silent
+    assert both["adaptive_unit"]["gait_file"] == one["adaptive_unit"]["gait_file"]
+    assert load_stack_params([str(reseek), str(narrow)])["adaptive_unit"]["su_landing_restop"] is False
+    assert load_stack_params([]) == load_stack_params(None)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("no_such_node:\n  ros__parameters:\n    x: 1\n")
+    with pytest.raises(ValueError, match="bad.yaml"):
+        load_stack_params([str(narrow), str(bad)])

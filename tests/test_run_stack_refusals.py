@@ -145,3 +145,23 @@ def test_stall_timeout_must_be_finite_and_not_negative(capsys, tmp_path, bad):
     err = refused(capsys, "level-walk", "--stall-timeout", bad, "--domain-id", "auto", "--out", str(tmp_path / "r"))
     assert "--stall-timeout" in err
     assert not (tmp_path / "r").exists()
+
+
+def test_params_repeated_layers_the_files_into_the_run_folders_parameters(tmp_path):
+    """Two --params files through the batch backend: the run uses both, the later one winning."""
+    import yaml
+    a, b = tmp_path / "a.yaml", tmp_path / "b.yaml"
+    a.write_text("sim_node:\n  ros__parameters:\n    toe_outward: 0.0\n    heel_outward: 0.0\n")
+    b.write_text("sim_node:\n  ros__parameters:\n    heel_outward: 0.004\n")
+    out = tmp_path / "r"
+    p = subprocess.run([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk", "--steps", "1",
+                        "--backend", "batch", "--params", str(a), "--params", str(b), "--out", str(out)],
+                       cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    used = yaml.safe_load(next(out.glob("params_*.yaml")).read_text())["sim_node"]["ros__parameters"]
+    assert (used["toe_outward"], used["heel_outward"]) == (0.0, 0.004)
+    missing = subprocess.run([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "level-walk", "--backend",
+                              "batch", "--params", str(a), "--params", str(tmp_path / "nope.yaml"),
+                              "--out", str(tmp_path / "r2")], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert missing.returncode == 2 and "nope.yaml" in missing.stderr and "Traceback" not in missing.stderr
+    assert not (tmp_path / "r2").exists()

@@ -10,7 +10,7 @@ from __future__ import annotations
 import copy
 import os
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, Mapping, Sequence
 
 import yaml
 from sd2_common.fileio import atomic_write_text
@@ -90,14 +90,31 @@ def merge(*layers: Mapping[str, Mapping[str, Any]]) -> dict[str, dict[str, Any]]
     return out
 
 
-def load_stack_params(user_file: str | None = None,
+def params_files(user_files: str | os.PathLike | Sequence[str | os.PathLike] | None) -> list[str]:
+    """Return the user's parameter files as a list: None, one path, or several (applied in this order)."""
+    if not user_files:
+        return []
+    if isinstance(user_files, (str, os.PathLike)):
+        return [os.fspath(user_files)]
+    return [os.fspath(f) for f in user_files]
+
+
+def load_stack_params(user_files: str | os.PathLike | Sequence[str | os.PathLike] | None = None,
                       overrides: Mapping[str, Mapping[str, Any]] | None = None) -> dict[str, dict[str, Any]]:
+    """Every node's parameters: the packages' config files, then each user file in order, then `overrides`.
+
+    Several files layer as several `--params-file` arguments do for one ROS 2 node: a later file's value
+    replaces an earlier one's, key by key (for example a foot overlay, then a sensor-unit option).
+    """
     base = {}
     for node, (pkg, name) in NODES.items():
         base.update(read_params_file(package_config(pkg, name)))
-    user = read_params_file(user_file) if user_file else {}
-    check_sections(user, str(user_file))
-    return merge(base, user, overrides or {})
+    users = []
+    for f in params_files(user_files):
+        user = read_params_file(f)
+        check_sections(user, f)
+        users.append(user)
+    return merge(base, *users, overrides or {})
 
 
 def write_params_file(params: Mapping[str, Mapping[str, Any]], path: os.PathLike | str) -> None:
