@@ -383,6 +383,10 @@ FOOT_VARIANTS = {
     # load read by the heel gauge alone (third_point_toe_share 0); df_bal and the level reference re-measured
     "heelgauge": ({"third_point_toe_share": 0.0, **AS_MEASURED}, GaitTargets(), NOTES,
                   foot_file(GAIT_FILE, "heelgauge")),
+    # docs/climb.md "Session 22": the default robot, the third point's load read by the heel gauge alone
+    # (third_point_toe_share 0), so a foot on heel and third point with its toe hanging reads an unloaded toe
+    "wide_heelgauge": ({"third_point_toe_share": 0.0}, GaitTargets(), NOTES,
+                       foot_file(GAIT_FILE, "wide_heelgauge")),
     # docs/climb.md "The wide foot": the toe-heel lines 20 mm outward (without the plate its level gait
     # alone fell on +7 deg before PP2; with it, it holds)
     "wide20": ({"toe_outward": 0.02, "heel_outward": 0.02}, GaitTargets(), NOTES,
