@@ -421,6 +421,27 @@ def test_landing_rule_with_the_level_band_follows_only_what_a_level_landing_does
         SensorUnit(Recorder(), c, REF, DF_BAL, SWING)
 
 
+@pytest.mark.parametrize("takeback", [False, True])
+def test_landing_takeback_undoes_the_rules_own_turn_band_aside_never_past_zero(takeback):
+    # a foot turned toe-down across a convex edge pivots on the edge: the toe gauge reads load, the heel none,
+    # and toe - heel lies inside the level band (15 +- 8 N here), so the band alone would leave the turn in
+    mean, spread = np.full((8, N), np.nan), np.full((8, N), np.nan)
+    mean[3], spread[3] = 15.0, 2.0
+    c = cfg(su_landing_dq_deg=0.5, su_landing_band=True, su_landing_band_sigma=3.0, su_landing_band_floor_n=2.0,
+            su_landing_takeback=takeback)
+    su = SensorUnit(Recorder(), c, REF, DF_BAL, SWING, landing_band=(mean, spread))
+    for i in (1, 2):                                               # heel only, 25 N off the band: toe down
+        assert su.on_tick([50.0, 50.0, 0.0, 10.0], pos(4, i)).delta[6] == pytest.approx(math.radians(0.5))
+    out = [su.on_tick([50.0, 50.0, 20.0, 0.0], pos(4, i)) for i in (3, 4, 5)]   # toe only, inside the band
+    if takeback:
+        assert [o.correction_pp for o in out] == [4, 4, -1]        # back to zero, then the band decides
+        assert [o.delta[6] for o in out[:2]] == pytest.approx([-math.radians(0.5)] * 2)
+        assert su.landings[-1]["turn_deg"] == pytest.approx(0.0)
+    else:
+        assert [o.correction_pp for o in out] == [-1, -1, -1]
+        assert su.landings[-1]["turn_deg"] == pytest.approx(1.0)
+
+
 def test_landing_profile_pools_neighbouring_setpoints_of_every_step():
     rows = np.array([[0.0, 2.0, 4.0, 6.0], [2.0, 4.0, np.nan, 8.0]])     # two level steps of phase 4
     mean, spread = landing_profile({4: rows}, 4, window=1)
