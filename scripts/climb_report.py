@@ -10,12 +10,14 @@ asked steps done; with the Wilson 95 % interval of that fraction), falls
 (with the step they happened in), training steps and PPs trained (over all
 seeds, falls included), the smallest support-margin ratio of the last
 complete step (climbed runs), the largest |X/L - level reference| of the
-last complete step (climbed runs), the wall time. Then the climbs by the largest
-heading the robot turned to (`max_abs_torso_yaw_deg`): a robot without yaw
-joints cannot turn back, and on a slope a heading tilts the ground sideways
-under it. With --figures: per slope class (downhill, uphill) the X/L at each
-PP of every complete step of one seed's climb against the level reference,
-and the largest heading of every climb over its slope (climb_yaw.png).
+last complete step (climbed runs), how many climbs meet every target of
+the issue (meets_targets), the wall time, and a line over all slopes. Then
+the climbs by the largest heading the robot turned to
+(`max_abs_torso_yaw_deg`): a robot without yaw joints cannot turn back, and
+on a slope a heading tilts the ground sideways under it. With --figures: per
+slope class (downhill, uphill) the X/L at each PP of every complete step of
+one seed's climb against the level reference, and the largest heading of
+every climb over its slope (climb_yaw.png).
 """
 from __future__ import annotations
 
@@ -65,14 +67,29 @@ def last_dev(s: dict) -> float:
     return max(d) if len(d) == 8 else float("nan")
 
 
+def meets_targets(s: dict, steps: int, tol: float = 0.15, margin: float = 0.8, quiet_steps: int = 2) -> bool:
+    """Return whether a climb meets the issue's targets at its last complete step.
+
+    Climbed, X/L within tol of the level reference at every PP, the support-margin ratio at least margin
+    at every PP, and at least quiet_steps complete steps at the end without a training step (the
+    acceptance check's reading, without its "at least one round": level ground trains nothing).
+    """
+    if not climbed(s, steps) or not (last_dev(s) <= tol):
+        return False
+    ratio = s.get("support_margin_ratio_by_pp") or []
+    return (len(ratio) == 8 and all(r is not None and r >= margin for r in ratio)
+            and (s.get("steps_without_training_at_end") or 0) >= quiet_steps)
+
+
 def table(rows: list[dict], steps: int) -> str:
     by: dict[float, list[dict]] = {}
     for s in rows:
         by.setdefault(float(s["slope_deg"]), []).append(s)
     lines = ["| slope, deg | climbed (95 % interval) | falls (after N complete steps) | training steps, mean (max) | "
              "PPs trained | "
-             "min margin ratio (climbed) | max abs X/L - ref, last step (climbed) | wall s, mean |",
-             "|---|---|---|---|---|---|---|---|"]
+             "min margin ratio (climbed) | max abs X/L - ref, last step (climbed) | meets every target | "
+             "wall s, mean |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for slope in sorted(by):
         ss = by[slope]
         ok = [s for s in ss if climbed(s, steps)]
@@ -89,7 +106,11 @@ def table(rows: list[dict], steps: int) -> str:
             + (f" ({fall_steps})" if falls else "")
             + f" | {np.mean(ts):.0f} ({max(ts)}) | {','.join(map(str, pps)) or '-'} | "
             + (f"{min(ratios):.2f}" if ratios else "-") + " | "
-            + (f"{np.nanmax(devs):.3f}" if devs else "-") + f" | {np.nanmean(walls):.0f} |")
+            + (f"{np.nanmax(devs):.3f}" if devs else "-")
+            + f" | {sum(meets_targets(s, steps) for s in ss)} | {np.nanmean(walls):.0f} |")
+    ok = sum(climbed(s, steps) for s in rows)
+    lines.append(f"| all | {ok}/{len(rows)} | {sum(bool(s.get('fell')) for s in rows)} | | | | | "
+                 f"{sum(meets_targets(s, steps) for s in rows)} | |")
     return "\n".join(lines)
 
 

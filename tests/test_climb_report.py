@@ -35,9 +35,26 @@ def test_table_row_counts_falls_and_interval():
           "reference_x_over_l_by_pp": [1.0] * 8, "cog_x_over_l_by_step": [[1.05] * 8]}
     fell = {"slope_deg": 5.0, "status": "ok", "fell": True, "steps_completed": 3,
             "rounds": [{"pp": 3, "training_steps": 100}], "wall_time_s": 6.0}
-    row = rep.table([ok, fell, dict(ok)], steps=8).splitlines()[2]
-    assert row.startswith("| +5 | 2/3 (0.21-0.94) | 1 (3) | 33 (100) | 3 |")
-    assert "| 1.00 | 0.050 |" in row
+    quiet = dict(ok, steps_without_training_at_end=2)
+    lines = rep.table([ok, fell, quiet], steps=8).splitlines()
+    assert lines[2].startswith("| +5 | 2/3 (0.21-0.94) | 1 (3) | 33 (100) | 3 |")
+    assert "| 1.00 | 0.050 | 1 |" in lines[2]       # ok trained in its last step: it misses the targets
+    assert lines[-1] == "| all | 2/3 | 1 | | | | | 1 | |"
+
+
+def test_meets_targets_reads_every_pp():
+    rep = _report()
+    good = {"status": "ok", "fell": False, "steps_completed": 8, "steps_without_training_at_end": 3,
+            "support_margin_ratio_by_pp": [0.9] * 8, "reference_x_over_l_by_pp": [1.0] * 8,
+            "cog_x_over_l_by_step": [[1.1] * 8]}
+    assert rep.meets_targets(good, 8)
+    assert not rep.meets_targets(dict(good, steps_completed=7), 8)
+    assert not rep.meets_targets(dict(good, support_margin_ratio_by_pp=[0.9] * 7 + [0.79]), 8)
+    assert not rep.meets_targets(dict(good, support_margin_ratio_by_pp=[0.9] * 7 + [None]), 8)
+    assert not rep.meets_targets(dict(good, cog_x_over_l_by_step=[[1.1] * 7 + [1.16]]), 8)
+    assert not rep.meets_targets(dict(good, cog_x_over_l_by_step=[[1.1] * 7 + [None]]), 8)   # a PP not read
+    assert not rep.meets_targets(dict(good, steps_without_training_at_end=1), 8)
+    assert not rep.meets_targets(dict(good, fell=True), 8)
 
 
 def test_yaw_table_splits_the_climbs_at_the_heading_limit():
