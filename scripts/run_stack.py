@@ -24,7 +24,6 @@ else 0; refused if other nodes are already there (--join to run beside them,
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import signal
 import sys
@@ -33,8 +32,8 @@ from datetime import datetime
 from pathlib import Path
 
 from sd2_bringup.backends import BACKENDS, run_batch, scenario_summary
-from sd2_bringup.run_io import (COMPOSE_CHOICES, LaunchError, Progress, Terminated, domain_arg, positive_int,
-                                prepare_out_dir, write_results)
+from sd2_bringup.run_io import (COMPOSE_CHOICES, LaunchError, Progress, StallWatch, Terminated, domain_arg,
+                                positive_int, prepare_out_dir, write_results)
 from sd2_bringup.scenarios import SCENARIOS, course_blend_error, episodes
 from sd2_bringup.stack_params import check_stack_params
 from sd2_common.discovery import local_discovery
@@ -100,8 +99,10 @@ def parse_args(argv=None) -> argparse.Namespace:
         ap.error("pseudo-dynamic needs --rounds >= 3 (round 1 level, 2 slope unlearned, learning from 3)")
     if a.neurons_in and not os.path.exists(a.neurons_in):
         ap.error(f"--neurons-in {a.neurons_in} does not exist")
-    if not (a.stall_timeout >= 0.0 and math.isfinite(a.stall_timeout)):
-        ap.error(f"--stall-timeout must be a finite number of seconds >= 0, got {a.stall_timeout}")
+    try:
+        StallWatch(a.stall_timeout)       # the launcher's own check, before anything starts
+    except ValueError as e:
+        ap.error(f"--stall-timeout: {e}")
     if a.record and a.no_record:
         ap.error("--record and --no-record contradict each other")
     if course_blend_error(a.scenario, a.course_blend):

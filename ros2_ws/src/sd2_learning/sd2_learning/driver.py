@@ -192,13 +192,13 @@ class DriverConfig:
     # three-point foot from toe to heel, and following that made a level climb fall in 3 of 10 seeds
     # (docs/climb.md, session 15)
     su_landing_band: bool = True
+    su_landing_band_sigma: float = 3.0
+    su_landing_band_floor_n: float = 2.0
     # take-back (docs/climb.md "Session 22"): where the rule's own turn in this landing has brought the other end
     # down and lifted the end that touched first (a foot turned toe-down across a convex edge pivots on the
     # edge and lifts its heel off the level ground), it turns back at su_landing_dq_deg per setpoint, the band
     # aside, at most as far as its own turn
     su_landing_takeback: bool = False
-    su_landing_band_sigma: float = 3.0
-    su_landing_band_floor_n: float = 2.0
     # climb, landing stop (docs/climb.md "The landing stop"): from su_landing_from of a landing phase on, the
     # first setpoint at which a gauge of the landing foot carries su_landing_load_n freezes the four roll
     # joints (the swing foot's descent, by hip roll) at that setpoint for the rest of the phase. On by default

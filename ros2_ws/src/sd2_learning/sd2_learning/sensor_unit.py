@@ -591,19 +591,18 @@ class SensorUnit:
         if (toe >= f) == (heel >= f):
             return out                         # both ends down, or neither: nothing to follow
         step = -1.0 if toe >= f else 1.0       # toe down only: toe up; heel down only: toe down
-        back = c.su_landing_takeback and step * self._land_turn < 0.0
-        if back:
+        dq = math.radians(c.su_landing_dq_deg)
+        if c.su_landing_takeback and step * self._land_turn < 0.0:
             # the rule's own turn overshot: the end that touched first is up again; undo, never past zero
-            dq = min(math.radians(c.su_landing_dq_deg), abs(self._land_turn))
-        elif self._band is not None:
-            # a level landing rocks the three-point foot from toe to heel too: follow only what the
-            # level walk does not do at this setpoint (NaN: no level record there, follow as before)
-            mean, half = (a[g.phase - 1, g.setpoint_index] for a in self._band)
-            dev = toe - heel - mean
-            if dev <= half if toe >= f else dev >= -half:
-                return out
-        if not back:
-            dq = math.radians(c.su_landing_dq_deg)
+            dq = min(dq, abs(self._land_turn))
+        else:
+            if self._band is not None:
+                # a level landing rocks the three-point foot from toe to heel too: follow only what the
+                # level walk does not do at this setpoint (NaN: no level record there, follow as before)
+                mean, half = (a[g.phase - 1, g.setpoint_index] for a in self._band)
+                dev = toe - heel - mean
+                if dev <= half if toe >= f else dev >= -half:
+                    return out
             if abs(self._land_turn) + dq > math.radians(c.su_landing_max_deg):
                 return out
         step *= dq
