@@ -170,6 +170,8 @@ def main(argv=None) -> int:
         print("landings", su.landings)
         print("reflexes", su.reflexes)
         print("stops", su.stops)
+        print("seats", [(s["step"], s["phase"], s["foot"], s["index"], round(s["third_n"], 1), round(s["turn_deg"], 2))
+                        for s in su.seats])
     ratio = s.get("support_margin_ratio_by_pp")
     print("margin ratio", None if ratio is None else np.round(ratio, 2).tolist())
     return 0

@@ -693,3 +693,44 @@ def test_lateral_reflex_hip_option_and_silence_with_the_swing_foot_down_or_the_r
         DriverConfig(mode="climb", su_lateral_joint="knee")
     with pytest.raises(ValueError):
         DriverConfig(mode="climb", su_lateral_lo_mm=10.0, su_lateral_hi_mm=5.0)
+
+
+def seat_inputs(toe, heel, third, foot, c):
+    """Return (gauges of that foot, its ankle-roll effort) for true point loads, by the lever rule and the fit."""
+    medial = c.su_seat_c0 + c.su_seat_co * (toe + heel) + c.su_seat_c3 * third
+    return (toe + 0.25 * third, heel + 0.75 * third), (1.0 if foot == "left" else -1.0) * medial
+
+
+def test_point_loads_invert_the_lever_rule_and_the_effort_fit():
+    c = cfg(su_seat_reflex=True)
+    su = SensorUnit(Recorder(), c, REF, DF_BAL, SWING)
+    for foot in ("left", "right"):
+        (toe_g, heel_g), e = seat_inputs(30.0, 0.0, 50.0, foot, c)
+        assert su.point_loads(toe_g, heel_g, e, foot) == pytest.approx((30.0, 0.0, 50.0), abs=1e-9)
+
+
+def test_seat_reflex_rolls_the_foot_off_its_third_point_at_the_end_of_a_phase_into_double_support():
+    c = cfg(su_seat_reflex=True, su_seat_from=0.5, su_seat_window=2, su_seat_dq_deg=0.1, su_seat_max_deg=0.15)
+    su = SensorUnit(Recorder(), c, REF, DF_BAL, SWING)
+    (lt, lh), el = seat_inputs(40.0, 40.0, 0.0, "left", c)      # the front foot on toe and heel
+    (rt, rh), er = seat_inputs(30.0, 0.0, 50.0, "right", c)     # the rear foot on toe and third point
+    g, e = [lt, lh, rt, rh], np.zeros(8)
+    e[3], e[7] = el, er
+    out = [su.on_tick(g, pos(8, i), e) for i in range(N - 2)]
+    moved = [(i, o) for i, o in enumerate(out) if o.correction_pp == 0]
+    # from half the phase on, once the window is full (setpoint 6): the right ankle roll only, against its
+    # effort (outward), 0.1 deg at the next setpoint (the gait memory interpolates (k+1)/n of the PP's change)
+    assert [i for i, _ in moved] == [6]                         # the second 0.1 deg would pass the 0.15 cap
+    i, o = moved[0]
+    assert np.count_nonzero(o.delta) == 1 and o.delta[7] == pytest.approx(math.radians(0.1) * N / (i + 2))
+    assert su.seats == [{"step": 0, "phase": 8, "foot": "right", "index": 6, "toe_n": pytest.approx(30.0),
+                         "heel_n": pytest.approx(0.0), "third_n": pytest.approx(50.0), "turn_deg": pytest.approx(0.1),
+                         "setpoints": 1}]
+    # a phase that shifts the weight onto one foot (1), or both feet seated: silent
+    assert all(su.on_tick(g, pos(1, i, step=1), e).correction_pp == -1 for i in range(N - 2))
+    (rt, rh), e[7] = seat_inputs(30.0, 20.0, 0.0, "right", c)
+    assert all(su.on_tick([lt, lh, rt, rh], pos(4, i, step=1), e).correction_pp == -1 for i in range(N - 2))
+    # off: silent
+    off = SensorUnit(Recorder(), cfg(su_seat_reflex=False), REF, DF_BAL, SWING)
+    e[7] = er
+    assert all(off.on_tick(g, pos(8, i), e).correction_pp == -1 for i in range(N - 2))

@@ -254,6 +254,23 @@ class DriverConfig:
     # 2 walks level seeds 6 and 7 38 steps, as 3 and 5 do; 3 and 5 climbed fewer -3..+5 deg one-edge cells)
     su_roll_liftoff_gain: float = 2.0
     su_roll_liftoff_from: float = 0.5
+    # climb, seat reflex (docs/climb.md "Session 23"): in the phases that end in double support (4, 8), from
+    # su_seat_from of the phase on, each foot's three point loads are estimated from its two gauges and its
+    # ankle-roll effort (medial effort = c0 + co (toe + heel) + c3 third, the wide foot's fit; the lever rule
+    # passes 1/4 of the third point's load to the toe gauge, 3/4 to the heel gauge). While the mean over
+    # su_seat_window setpoints shows the third point carrying su_seat_third_n and the toe or the heel less than
+    # su_seat_min_n, that ankle's roll turns outward by su_seat_dq_deg per setpoint (at most su_seat_max_deg per
+    # phase) as a static correction of the PP the phase heads for: the foot back on its toe-heel line
+    su_seat_reflex: bool = True
+    su_seat_from: float = 0.7
+    su_seat_window: int = 10
+    su_seat_third_n: float = 10.0
+    su_seat_min_n: float = 5.0
+    su_seat_dq_deg: float = 0.01
+    su_seat_max_deg: float = 0.2
+    su_seat_c0: float = -0.143
+    su_seat_co: float = -0.0046
+    su_seat_c3: float = 0.0615
 
     @property
     def reads_tilt(self) -> bool:
@@ -263,6 +280,11 @@ class DriverConfig:
         launcher waits for the subscription and the climb scenario has the simulator publish it.
         """
         return self.su_roll_reflex and self.mode == "climb"
+
+    @property
+    def reads_effort(self) -> bool:
+        """Return whether this unit reads the joint efforts (/joint_states): the seat and lateral reflexes."""
+        return (self.su_seat_reflex or self.su_lateral_reflex) and self.mode == "climb"
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
@@ -392,8 +414,8 @@ class LearningDriver:
         """One setpoint: foot forces at t, gait state emitted at t - period (None before the first setpoint).
 
         effort: the joint efforts at t (N m, JOINT_NAMES order; /joint_states effort), read only by the
-        climb's lateral reflex (su_lateral_reflex). tilt: the torso's [roll, pitch] to gravity at t (rad,
-        /imu), read only by the climb's roll reflex (su_roll_reflex).
+        climb's seat and lateral reflexes (su_seat_reflex, su_lateral_reflex). tilt: the torso's [roll,
+        pitch] to gravity at t (rad, /imu), read only by the climb's roll reflex (su_roll_reflex).
         """
         if self.config.mode == "off" or self.done or gs_prev is None:
             return NOTHING

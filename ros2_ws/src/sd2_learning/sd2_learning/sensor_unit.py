@@ -221,6 +221,13 @@ class SensorUnit:
         self._roll_acc: dict[tuple[int, int], float] = {}
         self.roll_setpoints = 0             # setpoints at which the reflex moved a PP
         self.roll_capped = 0                # ... and how many of them it wanted more than su_roll_max_deg
+        # the seat reflex (su_seat_reflex): per foot, the last window's (toe, heel, medial effort), its turn this
+        # phase (rad of ankle roll in the PP ahead), and the phases it turned in
+        self._seat_buf: dict[str, list] = {"left": [], "right": []}
+        self._seat_acc: dict[str, float] = {"left": 0.0, "right": 0.0}
+        self._seat_phase = (-1, -1)
+        self.seats: list[dict] = []
+        self._seat_log: dict[tuple, dict] = {}
 
     # ------------------------------------------------------------------ tick
     def on_tick(self, gauges: Sequence[float], g: GaitPosition,
@@ -236,6 +243,8 @@ class SensorUnit:
             res = self._walk(gauges, g)
             if self.config.su_lateral_reflex and self.state == WALK:
                 res = self._lateral(gauges, effort, g, res)
+            if self.config.su_seat_reflex and self.state == WALK and effort is not None:
+                res = self._seat(gauges, effort, g, res)
             return res
         if self.state == HOLD_ASKED:
             if g.holding and g.pp == self.pp:
@@ -458,6 +467,66 @@ class SensorUnit:
         delta = da * ROLL_PATTERN if own is None else np.asarray(own, dtype=float) + da * ROLL_PATTERN
         self._roll_corr[pp] += da * ROLL_PATTERN
         return replace(res, correction_pp=pp, correction_mode=res.correction_mode or "static", delta=delta)
+
+    def point_loads(self, toe: float, heel: float, effort_roll: float, foot: str) -> tuple[float, float, float]:
+        """Return a foot's (toe, heel, third point) loads, N, from its gauges and its ankle-roll effort (N m)."""
+        c = self.config
+        w = toe + heel
+        third = (MEDIAL_SIGN[foot] * effort_roll - c.su_seat_c0 - c.su_seat_co * w) / (c.su_seat_c3 - c.su_seat_co)
+        return toe - 0.25 * third, heel - 0.75 * third, third
+
+    def _seat(self, gauges: Sequence[float], effort: Sequence[float], g: GaitPosition,
+              res: TickResult) -> TickResult:
+        """Seat reflex (su_seat_reflex) at the end of a phase into double support: res plus the ankle-roll change."""
+        c = self.config
+        n, i = g.setpoints_per_phase, g.setpoint_index
+        if g.holding or self.swing_leg[g.phase - 1] != "none" or self.swing_leg[g.phase % 8] != "none":
+            return res
+        pp = g.phase % 8
+        if res.correction_pp not in (-1, pp):
+            return res
+        if (g.step_count, g.phase) != self._seat_phase:
+            self._seat_phase = (g.step_count, g.phase)
+            self._seat_buf = {"left": [], "right": []}
+            self._seat_acc = {"left": 0.0, "right": 0.0}
+        if i < c.su_seat_from * n or i >= n - 2:
+            return res
+        delta = None
+        for foot, (jt, jh) in GAUGES.items():
+            j = LATERAL["ankle"][foot]
+            buf = self._seat_buf[foot]
+            buf.append((float(gauges[jt]), float(gauges[jh]), float(effort[j])))
+            del buf[:-int(c.su_seat_window)]
+            if len(buf) < int(c.su_seat_window):
+                continue
+            toe, heel, e = np.mean(buf, axis=0)
+            if toe + heel < 15.0:
+                continue
+            et, eh, e3 = self.point_loads(toe, heel, e, foot)
+            if not (e3 >= c.su_seat_third_n and min(et, eh) < c.su_seat_min_n):
+                continue
+            dq = math.radians(c.su_seat_dq_deg)
+            if self._seat_acc[foot] + dq > math.radians(c.su_seat_max_deg):
+                continue
+            w1 = (i + 2) / n
+            d = -MEDIAL_SIGN[foot] * dq / w1          # outward: against the medial effort
+            self._seat_acc[foot] += dq
+            if delta is None:
+                delta = (np.zeros(8) if res.correction_pp < 0 or res.delta is None
+                         else np.array(res.delta, dtype=float))
+            delta[j] += d
+            self._roll_corr[pp, j] += d
+            key = (g.step_count, g.phase, foot)
+            if key not in self._seat_log:       # the first setpoint of this phase the foot turned at
+                self._seat_log[key] = {"step": g.step_count, "phase": g.phase, "foot": foot, "index": i,
+                                       "toe_n": float(et), "heel_n": float(eh), "third_n": float(e3),
+                                       "turn_deg": 0.0, "setpoints": 0}
+                self.seats.append(self._seat_log[key])
+            self._seat_log[key]["turn_deg"] = math.degrees(self._seat_acc[foot])
+            self._seat_log[key]["setpoints"] += 1
+        if delta is None:
+            return res
+        return replace(res, correction_pp=pp, correction_mode="static", delta=delta)
 
     def _weight_foot(self, pp: int) -> Optional[str]:
         """Return the foot the weight is on in the phase heading for pp (None: the COG is centred, PP0/PP4)."""
