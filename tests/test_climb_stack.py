@@ -67,11 +67,11 @@ def test_batch_climb_down_3_deg_learns_at_the_first_pp_off_and_walks_on(tmp_path
 def test_a_re_climb_recalls_the_learned_gait_and_trains_a_tenth(tmp_path):
     """+3 deg, seed 3, 5 steps (the feet reach the slope in steps 2-3): the landing PPs 7 and 3 are trained.
 
-    (The default robot of session 21, reflex and re-seek off: seeds 3 and 5 train both, seed 5 PP1 too.)
+    (The default robot of session 21, the reflexes and the re-seek off: seeds 3 and 5 train both, seed 5 PP1 too.)
 
     Started from the first climb's neurons_climb.json (neurons and climb_learned)
     the same climb recalls every change at the same holds and only confirms them.
-    The recall alone, without the roll reflex and the landing re-seek: with them
+    The recall alone, without the roll reflex, the landing re-seek and the seat reflex: with them
     their own roll changes differ between the two climbs and a round is trained
     on (the reflex, seed 2 of the narrow robot: 1857 -> 775 training steps; the
     re-seek, this cell: 1442 -> 360, PP3; the ratios over the sweep's cells are
@@ -80,7 +80,8 @@ def test_a_re_climb_recalls_the_learned_gait_and_trains_a_tenth(tmp_path):
     first_dir, again_dir = tmp_path / "first", tmp_path / "again"
     first_dir.mkdir(), again_dir.mkdir()
     off = tmp_path / "reflex_off.yaml"
-    off.write_text("adaptive_unit:\n  ros__parameters:\n    su_roll_reflex: false\n    su_landing_restop: false\n")
+    off.write_text("adaptive_unit:\n  ros__parameters:\n    su_roll_reflex: false\n    su_landing_restop: false\n"
+                   "    su_seat_reflex: false\n")
     a = scenario_args("climb", slope=3.0, steps=5, seed=3, params=str(off))
     first = run_scenario(list(episodes(a, first_dir)))[-1].summary
     pps = [r["pp"] for r in first["rounds"]]
@@ -114,7 +115,7 @@ def bag(run_dir, topics):
 def test_graph_climb_matches_the_batch_runner(tmp_path):
     out = tmp_path / "climb"
     p = subprocess.run([sys.executable, str(ROOT / "scripts" / "run_stack.py"), "climb", "--slope", "3",
-                        "--steps", "2", "--course-start", "-1", "--seed", "1", "--out", str(out)],
+                        "--steps", "2", "--course-start", "-1", "--seed", "4", "--out", str(out)],
                        capture_output=True, text=True, timeout=3000, cwd=ROOT)
     assert p.returncode == 0, p.stdout + p.stderr
     s = json.loads((out / "summary.json").read_text())
@@ -131,6 +132,8 @@ def test_graph_climb_matches_the_batch_runner(tmp_path):
     params = read_params_file(out / "params_climb.yaml")
     res = run_episode(params, max_ticks=200000, stop_steps=2, record=True)
     b = res.summary
+    # seed 4: the seat reflex turns an ankle in two phases, on the efforts the node pairs from /joint_states
+    assert len(res.driver.sensor_unit.seats) == 2, res.driver.sensor_unit.seats
     key = [(r["round"], r["pp"], r["training_steps"], r["converged"]) for r in s["rounds"]]
     assert key == [(r["round"], r["pp"], r["training_steps"], r["converged"]) for r in b["rounds"]]
     msgs = bag(out, ["/adaptive_unit/state", "/joint_setpoints"])

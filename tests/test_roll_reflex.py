@@ -167,7 +167,8 @@ def test_the_lift_off_gain_keeps_a_level_walk_up_that_rolls_out_without_it(tmp_p
             ep.params["adaptive_unit"].update(au)
         return run_scenario(eps)[-1].summary
 
-    on, off = walk("on"), walk("off", su_roll_liftoff_gain=1.0)
+    # the seat reflex (session 23) off in both, as in session 16: with it this walk stays up with the plain gain too
+    on, off = walk("on", su_seat_reflex=False), walk("off", su_roll_liftoff_gain=1.0, su_seat_reflex=False)
     assert not on["fell"] and on["steps_completed"] == 12
     assert off["fell"] and off["steps_completed"] < 12
 

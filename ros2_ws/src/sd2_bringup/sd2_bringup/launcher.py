@@ -39,7 +39,7 @@ from sd2_common.ros_utils import LAUNCHER_PID_ENV, TEARDOWN_EXIT, matched_counts
 from sd2_common.ticks import TickPairer
 from sd2_control.cog import force_difference
 from sd2_control.config import gait_from_params
-from sd2_learning.config import reads_tilt
+from sd2_learning.config import reads_effort, reads_tilt
 from sd2_msgs.msg import AdaptiveUnitState, FootForces, GaitState, GroundTruth
 
 from .monitor import RunMonitor
@@ -419,6 +419,8 @@ class Stack:
             want[topics.PP_CORRECTIONS] = 1
             if reads_tilt(ep.params["adaptive_unit"]):
                 want[topics.IMU] = 1       # the adaptive unit's roll reflex
+            if reads_effort(ep.params["adaptive_unit"]):
+                want[topics.JOINT_STATES] += 1   # the adaptive unit's seat reflex reads the efforts
         if self.record:
             want = {t: n + 1 for t, n in want.items()}
             want[topics.GROUND_TRUTH] = 2

@@ -1,6 +1,7 @@
 """adaptive_unit: the paper's adaptive unit as a node (a thin shell on AdaptiveUnit + LearningDriver).
 
-/foot_forces + /gait_state (+ /imu for the climb's roll reflex) -> /pp_corrections and /adaptive_unit/state.
+/foot_forces + /gait_state (+ /imu for the climb's roll reflex, + /joint_states' efforts for its seat reflex)
+-> /pp_corrections and /adaptive_unit/state.
 The forces of time t are judged against the gait state emitted at t - period
 (the phase the robot is executing). In lockstep every force stamp is answered
 with a correction (all-zero delta when no joint changes), so the gait memory
@@ -14,7 +15,7 @@ import time
 
 import numpy as np
 from rclpy.node import Node
-from sensor_msgs.msg import Imu
+from sensor_msgs.msg import Imu, JointState
 
 from sd2_common import topics
 from sd2_common import checks
@@ -38,20 +39,20 @@ class AdaptiveUnitNode(Node):
         super().__init__("adaptive_unit")
         self.p, self.driver = au_from_params(declare_specs(self, AU_SPECS, live=LIVE))
         c0 = self.driver.config
-        if self.driver.config.su_lateral_reflex:
-            # the reflex reads the joint efforts, which only the batch runner passes today (docs/climb.md)
-            raise ValueError("adaptive_unit: su_lateral_reflex runs in the batch backend only (no /joint_states "
-                             "effort input in the node yet)")
         on_live_parameters(self, AU_SPECS, self.p, self.set_learning_constants)
         self.lockstep = self.p["lockstep"]
         self.pairer = TickPairer()
         # the roll reflex reads the torso inclinometer: the forces of a stamp wait for its /imu reading
         self.tilt_in = c0.reads_tilt
+        # the seat (and lateral) reflex reads the joint efforts: the forces of a stamp wait for its joint state
+        self.effort_in = c0.reads_effort
         self.first_forces_wall: float | None = None   # no /imu yet: when the first forces came (the warning)
         self.imu_seen = self.imu_warned = False
         self.tilts: dict[int, tuple[float, float]] = {}      # stamp -> (roll, pitch), not yet paired
-        self.waiting: dict[int, np.ndarray] = {}             # stamp -> forces that wait for their tilt
+        self.efforts: dict[int, np.ndarray] = {}             # stamp -> joint efforts (N m), not yet paired
+        self.waiting: dict[int, np.ndarray] = {}             # stamp -> forces that wait for their tilt / efforts
         self.latest_tilt: tuple[float, float] | None = None  # paced mode: the last reading
+        self.latest_effort: np.ndarray | None = None
         self.latest_state: GaitState | None = None
         self.done_ns = -1
         self.last_correction: PPCorrection | None = None   # the answer to done_ns, for a re-sent reading
@@ -64,6 +65,8 @@ class AdaptiveUnitNode(Node):
         self.create_subscription(GaitState, topics.GAIT_STATE, self.on_gait_state, LOCKSTEP_QOS)
         if self.tilt_in:
             self.create_subscription(Imu, topics.IMU, self.on_imu, LOCKSTEP_QOS)
+        if self.effort_in:
+            self.create_subscription(JointState, topics.JOINT_STATES, self.on_joint_state, LOCKSTEP_QOS)
         c = self.driver.config
         a = self.driver.au.params
         self.get_logger().info(
@@ -115,19 +118,15 @@ class AdaptiveUnitNode(Node):
             self.warn_no_imu()
         if not self.lockstep:
             if ns > self.done_ns:
-                self.process(ns, (f, self.latest_tilt), self.latest_state)
+                self.process(ns, (f, self.latest_tilt, self.latest_effort), self.latest_state)
             return
         if ns <= self.pairer.last_ns:
             if ns == self.done_ns and self.last_correction is not None:
                 self.resent += 1      # a re-sent reading: answer it again, the same correction
                 self.pub_c.publish(self.last_correction)
             return
-        if not self.tilt_in:
-            self.pair(ns, f, None)
-        elif ns in self.tilts:
-            self.pair(ns, f, self.tilts.pop(ns))
-        else:
-            self.waiting[ns] = f
+        self.waiting[ns] = f
+        self.try_pair(ns)
 
     def warn_no_imu(self) -> None:
         """Say once why forces go unanswered (lockstep) or the reflex is silent (paced): no /imu."""
@@ -156,15 +155,37 @@ class AdaptiveUnitNode(Node):
             return
         if ns <= self.pairer.last_ns:
             return                    # a re-sent reading of a tick already answered
-        if ns in self.waiting:
-            self.pair(ns, self.waiting.pop(ns), tilt)
-        else:
-            self.tilts[ns] = tilt
-            for k in [k for k in self.tilts if k < ns - self.pairer.keep_ns]:
-                del self.tilts[k]     # readings whose forces never came (lost at start-up)
+        self.tilts[ns] = tilt
+        self.try_pair(ns)
 
-    def pair(self, ns: int, f: np.ndarray, tilt: tuple[float, float] | None) -> None:
-        if self.pairer.add_forces(ns, (f, tilt)):
+    def on_joint_state(self, msg: JointState) -> None:
+        ns = stamp_ns(msg.header.stamp)
+        try:
+            effort = checks.joint_vector(msg.name, msg.effort, "effort")
+        except checks.Rejected as e:
+            return self.rejections.reject(topics.JOINT_STATES, e)
+        if not self._stamp_ok(topics.JOINT_STATES, ns):
+            return
+        if not self.lockstep:
+            self.latest_effort = effort
+            return
+        if ns <= self.pairer.last_ns:
+            return
+        self.efforts[ns] = effort
+        self.try_pair(ns)
+
+    def try_pair(self, ns: int) -> None:
+        """Hand the forces of stamp ns to the pairer once the readings they wait for (tilt, efforts) are in."""
+        if ns not in self.waiting or (self.tilt_in and ns not in self.tilts) or (
+                self.effort_in and ns not in self.efforts):
+            for d in (self.tilts, self.efforts):
+                for k in [k for k in d if k < ns - self.pairer.keep_ns]:
+                    del d[k]          # readings whose forces never came (lost at start-up)
+            return
+        f = self.waiting.pop(ns)
+        tilt = self.tilts.pop(ns) if self.tilt_in else None
+        effort = self.efforts.pop(ns) if self.effort_in else None
+        if self.pairer.add_forces(ns, (f, tilt, effort)):
             self.try_step()
 
     def try_step(self) -> None:
@@ -172,8 +193,8 @@ class AdaptiveUnitNode(Node):
             self.process(ns, ft, gs)
 
     def process(self, ns: int, ft: tuple, gs: GaitState | None) -> None:
-        f, tilt = ft
-        res = self.driver.on_tick(f, gs, None, tilt)
+        f, tilt, effort = ft
+        res = self.driver.on_tick(f, gs, effort, tilt)
         self.done_ns = max(self.done_ns, ns)
         if publishes_correction(res, self.lockstep):
             c = correction_msg(ns, res, self.driver.config.mode)

@@ -43,6 +43,12 @@ def reads_tilt(values: Mapping[str, Any] | None) -> bool:
     return DriverConfig(**{k: p[k] for k in DriverConfig.__dataclass_fields__}).reads_tilt
 
 
+def reads_effort(values: Mapping[str, Any] | None) -> bool:
+    """Return DriverConfig.reads_effort for adaptive_unit parameters (defaults filled in, ranges checked)."""
+    p = resolve(AU_SPECS, values, "adaptive_unit")
+    return DriverConfig(**{k: p[k] for k in DriverConfig.__dataclass_fields__}).reads_effort
+
+
 def au_from_params(values: Mapping[str, Any] | None) -> tuple[dict, LearningDriver]:
     p = resolve(AU_SPECS, values, "adaptive_unit")
     if p["mode"] not in MODES:
