@@ -303,7 +303,7 @@ def test_fuzz_adaptive_unit(tmp_path):
 def test_fuzz_adaptive_unit_imu(tmp_path):
     """Climb mode with the roll reflex: bad /imu readings are counted; forces wait for their stamp's tilt."""
     with harness(tmp_path, "sd2_learning", "adaptive_unit", "use_sim_time:=true", "mode:=climb",
-                 subs=[(PPCorrection, "/pp_corrections")],
+                 "su_seat_reflex:=false", subs=[(PPCorrection, "/pp_corrections")],
                  pubs=[(FootForces, "/foot_forces"), (Imu, "/imu")]) as (h, (ff, imu)):
         def message(k, rng):
             stamp = NOW + (k + 1) * 28_000_000
@@ -332,6 +332,45 @@ def test_fuzz_adaptive_unit_imu(tmp_path):
             imu.publish(good)
         answered_twice(h, ff, good_forces(), tilt_last)
         assert h.rejections() == dict(sent)
+
+
+def test_fuzz_adaptive_unit_joint_states(tmp_path):
+    """Climb mode with the seat reflex: bad /joint_states efforts are counted; forces wait for their stamp's."""
+    with harness(tmp_path, "sd2_learning", "adaptive_unit", "use_sim_time:=true", "mode:=climb",
+                 "su_roll_reflex:=false", subs=[(PPCorrection, "/pp_corrections")],
+                 pubs=[(FootForces, "/foot_forces"), (JointState, "/joint_states")]) as (h, (ff, js)):
+        def message(k, rng):
+            stamp = NOW + (k + 1) * 28_000_000
+            if rng.random() < 0.15:
+                return js, JointState(name=N, position=[0.0] * 8, effort=[0.0] * 8), "future_stamp", NOW + 1000 * S
+            names, v, kind = bad_joint_vector(rng, DEFAULT_BANDS.effort_max_nm)
+            return js, JointState(name=names, position=[0.0] * len(v), effort=v), kind, stamp
+        sent = h.fuzz(16, message)
+        h.spin(1.0)
+        assert h.got["/pp_corrections"] == [], "a malformed reading was answered"
+        good = JointState(name=N, position=[0.0] * 8, effort=[0.0] * 8)
+        good.header.stamp = to_stamp(NOW)
+
+        def efforts_last():
+            h.spin(1.0)
+            assert h.got["/pp_corrections"] == [], "answered before the efforts of its stamp came"
+            js.publish(good)
+        answered_twice(h, ff, good_forces(), efforts_last)
+        assert h.rejections() == dict(sent)
+
+
+def test_adaptive_unit_says_why_forces_wait_when_no_efforts_come(tmp_path):
+    """Climb mode with the seat reflex on a driver whose /joint_states carry no efforts (or that sends none)."""
+    with harness(tmp_path, "sd2_learning", "adaptive_unit", "use_sim_time:=true", "mode:=climb",
+                 "su_roll_reflex:=false", subs=[(PPCorrection, "/pp_corrections")],
+                 pubs=[(FootForces, "/foot_forces")]) as (h, (ff,)):
+        end = time.monotonic() + NO_IMU_WARN_S + 1.5
+        while time.monotonic() < end:
+            ff.publish(good_forces())
+            h.spin(0.25)
+        assert h.got["/pp_corrections"] == [], "answered without the efforts of its stamp"
+        log = h.log.read_text()
+        assert log.count("joint efforts") == 1 and "su_seat_reflex false" in log, log[-2000:]
 
 
 def test_adaptive_unit_says_why_forces_wait_when_no_imu_comes(tmp_path):

@@ -51,7 +51,9 @@ class Bands:
     from PP6 to PP7), and the re-seek takes such a change back at once. At 5 deg
     the graph's gait memory rejected those, and in lockstep the walk stalled
     (session 20; the batch runner applies them unchecked). 45 deg, about the roll
-    and ankle joints' ranges (40 and 45 deg), still refuses garbage.
+    and ankle joints' ranges (40 and 45 deg), still refuses garbage. effort_max_nm: one
+    joint's measured torque (/joint_states effort, N m): twice the actuator's limit
+    (gear x kt x the amplifier's 2 A = 35 N m), as an impact can pass it.
     """
 
     joint_limit_rad: tuple = tuple(math.radians(d) for d in (70.0, 40.0, 45.0, 40.0) * 2)
@@ -60,6 +62,7 @@ class Bands:
     gauge_max_n: float = 4 * 12.4 * 9.81
     gauge_min_n: float = -5.0
     correction_max_rad: float = math.radians(45.0)
+    effort_max_nm: float = 2 * 700.0 * 0.025 * 2.0
 
     @classmethod
     def from_robot(cls, robot) -> "Bands":
@@ -68,7 +71,8 @@ class Bands:
                     robot.ankle_pitch_range_deg, robot.ankle_roll_range_deg)
         cmd = robot.max_voltage if robot.actuator_mode == "voltage" else robot.max_torque
         return cls(joint_limit_rad=tuple(math.radians(d) for d in per_side * 2),
-                   command_limit=float(cmd), gauge_max_n=4 * robot.total_mass * robot.gravity)
+                   command_limit=float(cmd), gauge_max_n=4 * robot.total_mass * robot.gravity,
+                   effort_max_nm=2 * float(robot.max_torque))
 
 
 DEFAULT_BANDS = Bands()
@@ -190,6 +194,11 @@ def correction(names, values, pp: int, mode: int, modes: Sequence[int],
     if not 0 <= int(pp) <= 7:
         raise Rejected("bad_field", f"correction pp {pp}, want 0..7")
     return joint_vector(names, values, "delta", bands.correction_max_rad)
+
+
+def joint_efforts(names: Sequence[str], values: Sequence[float], bands: Bands = DEFAULT_BANDS) -> np.ndarray:
+    """Check the efforts of a /joint_states message (N m) -> the 8 values in the conventions order."""
+    return joint_vector(names, values, "effort", bands.effort_max_nm)
 
 
 def gauges(values: Sequence[float], bands: Bands = DEFAULT_BANDS) -> np.ndarray:

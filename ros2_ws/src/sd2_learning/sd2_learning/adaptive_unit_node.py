@@ -48,6 +48,7 @@ class AdaptiveUnitNode(Node):
         self.effort_in = c0.reads_effort
         self.first_forces_wall: float | None = None   # no /imu yet: when the first forces came (the warning)
         self.imu_seen = self.imu_warned = False
+        self.effort_seen = self.effort_warned = False
         self.tilts: dict[int, tuple[float, float]] = {}      # stamp -> (roll, pitch), not yet paired
         self.efforts: dict[int, np.ndarray] = {}             # stamp -> joint efforts (N m), not yet paired
         self.waiting: dict[int, np.ndarray] = {}             # stamp -> forces that wait for their tilt / efforts
@@ -114,8 +115,8 @@ class AdaptiveUnitNode(Node):
             return self.rejections.reject(topics.FOOT_FORCES, e)
         if not self._stamp_ok(topics.FOOT_FORCES, ns):
             return
-        if self.tilt_in and not self.imu_seen:
-            self.warn_no_imu()
+        if (self.tilt_in and not self.imu_seen) or (self.effort_in and not self.effort_seen):
+            self.warn_missing()
         if not self.lockstep:
             if ns > self.done_ns:
                 self.process(ns, (f, self.latest_tilt, self.latest_effort), self.latest_state)
@@ -128,12 +129,22 @@ class AdaptiveUnitNode(Node):
         self.waiting[ns] = f
         self.try_pair(ns)
 
-    def warn_no_imu(self) -> None:
-        """Say once why forces go unanswered (lockstep) or the reflex is silent (paced): no /imu."""
+    def warn_missing(self) -> None:
+        """Say once per input why forces go unanswered (lockstep) or a reflex is silent (paced): no /imu, no efforts."""
         now = time.monotonic()
         if self.first_forces_wall is None:
             self.first_forces_wall = now
-        elif not self.imu_warned and now - self.first_forces_wall > NO_IMU_WARN_S:
+            return
+        if now - self.first_forces_wall <= NO_IMU_WARN_S:
+            return
+        if self.effort_in and not self.effort_seen and not self.effort_warned:
+            self.effort_warned = True
+            self.get_logger().warn(
+                f"no {topics.JOINT_STATES} reading with 8 joint efforts in {NO_IMU_WARN_S:.0f} s of foot forces: the "
+                "seat reflex (su_seat_reflex, climb) reads the ankle-roll efforts; have the robot driver publish "
+                "effort (N m), or set su_seat_reflex false" + (" (lockstep: the forces wait for it)" if self.lockstep
+                                                               else ""))
+        if self.tilt_in and not self.imu_seen and not self.imu_warned:
             self.imu_warned = True
             self.get_logger().warn(
                 f"no {topics.IMU} reading in {NO_IMU_WARN_S:.0f} s of foot forces: the roll reflex "
@@ -161,11 +172,12 @@ class AdaptiveUnitNode(Node):
     def on_joint_state(self, msg: JointState) -> None:
         ns = stamp_ns(msg.header.stamp)
         try:
-            effort = checks.joint_vector(msg.name, msg.effort, "effort")
+            effort = checks.joint_efforts(msg.name, msg.effort)
         except checks.Rejected as e:
             return self.rejections.reject(topics.JOINT_STATES, e)
         if not self._stamp_ok(topics.JOINT_STATES, ns):
             return
+        self.effort_seen = True
         if not self.lockstep:
             self.latest_effort = effort
             return
