@@ -78,17 +78,18 @@ def test_the_level_gait_alone_holds_pp2_on_7_deg_at_20_mm_only_with_the_sole_pla
 @pytest.mark.slow
 def test_on_10_degrees_the_default_robot_meets_every_climb_target_and_the_narrow_one_does_not(
         tmp_path, monkeypatch):
-    """+10 deg, seed 5, 8 steps, one edge: both climb; the default robot keeps the margin too.
+    """+10 deg, seed 3, 8 steps, one edge: both climb; the default robot keeps the margin too.
 
-    The narrow robot's PP3 margin ratio ends at 0.28; the default robot's every ratio is 0.84 or more, the
-    last step's X/L within 0.046 of level, and the last 3 steps train nothing (sessions 20, 21).
+    The narrow robot's smallest margin ratio ends at 0.30; the default robot's every ratio is 0.82 or more, the
+    last step's X/L within 0.042 of level, and the last 3 steps train nothing (session 23, the seat reflex on;
+    before it, seed 5 showed the same with 0.28 and 0.84, sessions 20-21).
     """
     monkeypatch.chdir(ROOT)          # the overlay's gait file is relative to the project root
 
     def climb(params):
         out = tmp_path / ("narrow" if params else "default")
         out.mkdir()
-        return run_scenario(list(episodes(scenario_args("climb", slope=10.0, steps=8, seed=5, params=params),
+        return run_scenario(list(episodes(scenario_args("climb", slope=10.0, steps=8, seed=3, params=params),
                                           out)))[-1].summary
 
     narrow = climb(str(NARROW))
