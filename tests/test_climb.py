@@ -698,7 +698,8 @@ def test_lateral_reflex_hip_option_and_silence_with_the_swing_foot_down_or_the_r
 def seat_inputs(toe, heel, third, foot, c):
     """Return (gauges of that foot, its ankle-roll effort) for true point loads, by the lever rule and the fit."""
     medial = c.su_seat_c0 + c.su_seat_co * (toe + heel) + c.su_seat_c3 * third
-    return (toe + 0.25 * third, heel + 0.75 * third), (1.0 if foot == "left" else -1.0) * medial
+    s = c.su_seat_toe_share
+    return (toe + s * third, heel + (1.0 - s) * third), (1.0 if foot == "left" else -1.0) * medial
 
 
 def test_point_loads_invert_the_lever_rule_and_the_effort_fit():
@@ -707,6 +708,9 @@ def test_point_loads_invert_the_lever_rule_and_the_effort_fit():
     for foot in ("left", "right"):
         (toe_g, heel_g), e = seat_inputs(30.0, 0.0, 50.0, foot, c)
         assert su.point_loads(toe_g, heel_g, e, foot) == pytest.approx((30.0, 0.0, 50.0), abs=1e-9)
+    # a seated foot (no third-point load) reads its gauges back
+    (toe_g, heel_g), e = seat_inputs(30.0, 20.0, 0.0, "left", c)
+    assert su.point_loads(toe_g, heel_g, e, "left") == pytest.approx((30.0, 20.0, 0.0), abs=1e-9)
 
 
 def test_seat_reflex_rolls_the_foot_off_its_third_point_at_the_end_of_a_phase_into_double_support():
@@ -734,3 +738,7 @@ def test_seat_reflex_rolls_the_foot_off_its_third_point_at_the_end_of_a_phase_in
     off = SensorUnit(Recorder(), cfg(su_seat_reflex=False), REF, DF_BAL, SWING)
     e[7] = er
     assert all(off.on_tick(g, pos(8, i), e).correction_pp == -1 for i in range(N - 2))
+    for bad in (dict(su_seat_window=0), dict(su_seat_from=1.0), dict(su_seat_dq_deg=0.0),
+                dict(su_seat_toe_share=1.5), dict(su_seat_c3=-0.01), dict(su_seat_c0=math.nan)):
+        with pytest.raises(ValueError):
+            cfg(**bad)

@@ -257,7 +257,8 @@ class DriverConfig:
     # climb, seat reflex (docs/climb.md "Session 23"): in the phases that end in double support (4, 8), from
     # su_seat_from of the phase on, each foot's three point loads are estimated from its two gauges and its
     # ankle-roll effort (medial effort = c0 + co (toe + heel) + c3 third, the wide foot's fit; the lever rule
-    # passes 1/4 of the third point's load to the toe gauge, 3/4 to the heel gauge). While the mean over
+    # passes su_seat_toe_share of the third point's load to the toe gauge, the rest to the heel gauge: the
+    # robot's third_point_back). Where the foot's gauges carry su_seat_min_load_n and the mean over
     # su_seat_window setpoints shows the third point carrying su_seat_third_n and the toe or the heel less than
     # su_seat_min_n, that ankle's roll turns outward by su_seat_dq_deg per setpoint (at most su_seat_max_deg per
     # phase) as a static correction of the PP the phase heads for: the foot back on its toe-heel line
@@ -271,6 +272,8 @@ class DriverConfig:
     su_seat_c0: float = -0.143
     su_seat_co: float = -0.0046
     su_seat_c3: float = 0.0615
+    su_seat_toe_share: float = 0.25
+    su_seat_min_load_n: float = 15.0
 
     @property
     def reads_tilt(self) -> bool:
@@ -314,6 +317,13 @@ class DriverConfig:
                              "su_landing_stop_until in (0, 1]")
         if not self.su_landing_restop_max_deg > 0.0:
             raise ValueError(f"su_landing_restop_max_deg must be > 0, got {self.su_landing_restop_max_deg}")
+        if not (int(self.su_seat_window) >= 1 and 0.0 <= self.su_seat_from < 1.0 and self.su_seat_dq_deg > 0.0
+                and self.su_seat_max_deg >= 0.0 and self.su_seat_third_n >= 0.0 and self.su_seat_min_load_n > 0.0
+                and 0.0 <= self.su_seat_toe_share <= 1.0 and self.su_seat_c3 > self.su_seat_co
+                and all(map(math.isfinite, (self.su_seat_c0, self.su_seat_co, self.su_seat_c3, self.su_seat_min_n)))):
+            raise ValueError("su_seat_window >= 1; su_seat_from in [0, 1); su_seat_dq_deg, _min_load_n > 0; "
+                             "su_seat_max_deg, _third_n >= 0; su_seat_toe_share in [0, 1]; su_seat_c3 > su_seat_co; "
+                             "the fit finite")
         if self.su_lateral_joint not in LATERAL_JOINTS:
             raise ValueError(f"su_lateral_joint must be one of {LATERAL_JOINTS}, got {self.su_lateral_joint!r}")
         if not (self.su_lateral_lo_mm < self.su_lateral_hi_mm and self.su_lateral_dq_deg > 0.0

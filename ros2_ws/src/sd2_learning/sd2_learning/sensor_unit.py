@@ -473,7 +473,8 @@ class SensorUnit:
         c = self.config
         w = toe + heel
         third = (MEDIAL_SIGN[foot] * effort_roll - c.su_seat_c0 - c.su_seat_co * w) / (c.su_seat_c3 - c.su_seat_co)
-        return toe - 0.25 * third, heel - 0.75 * third, third
+        s = c.su_seat_toe_share
+        return toe - s * third, heel - (1.0 - s) * third, third
 
     def _seat(self, gauges: Sequence[float], effort: Sequence[float], g: GaitPosition,
               res: TickResult) -> TickResult:
@@ -500,7 +501,7 @@ class SensorUnit:
             if len(buf) < int(c.su_seat_window):
                 continue
             toe, heel, e = np.mean(buf, axis=0)
-            if toe + heel < 15.0:
+            if toe + heel < c.su_seat_min_load_n:
                 continue
             et, eh, e3 = self.point_loads(toe, heel, e, foot)
             if not (e3 >= c.su_seat_third_n and min(et, eh) < c.su_seat_min_n):
