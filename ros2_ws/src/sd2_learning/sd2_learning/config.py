@@ -37,16 +37,20 @@ AU_SPECS: dict[str, ParamSpec] = {
 }
 
 
-def reads_tilt(values: Mapping[str, Any] | None) -> bool:
-    """Return DriverConfig.reads_tilt for adaptive_unit parameters (defaults filled in, ranges checked)."""
+def _driver_config(values: Mapping[str, Any] | None) -> DriverConfig:
+    """Return the DriverConfig of adaptive_unit parameters (defaults filled in, ranges checked)."""
     p = resolve(AU_SPECS, values, "adaptive_unit")
-    return DriverConfig(**{k: p[k] for k in DriverConfig.__dataclass_fields__}).reads_tilt
+    return DriverConfig(**{k: p[k] for k in DriverConfig.__dataclass_fields__})
+
+
+def reads_tilt(values: Mapping[str, Any] | None) -> bool:
+    """Return DriverConfig.reads_tilt for adaptive_unit parameters."""
+    return _driver_config(values).reads_tilt
 
 
 def reads_effort(values: Mapping[str, Any] | None) -> bool:
-    """Return DriverConfig.reads_effort for adaptive_unit parameters (defaults filled in, ranges checked)."""
-    p = resolve(AU_SPECS, values, "adaptive_unit")
-    return DriverConfig(**{k: p[k] for k in DriverConfig.__dataclass_fields__}).reads_effort
+    """Return DriverConfig.reads_effort for adaptive_unit parameters."""
+    return _driver_config(values).reads_effort
 
 
 def au_from_params(values: Mapping[str, Any] | None) -> tuple[dict, LearningDriver]:

@@ -226,8 +226,7 @@ class SensorUnit:
         self._seat_buf: dict[str, list] = {"left": [], "right": []}
         self._seat_acc: dict[str, float] = {"left": 0.0, "right": 0.0}
         self._seat_phase = (-1, -1)
-        self.seats: list[dict] = []
-        self._seat_log: dict[tuple, dict] = {}
+        self._seat_log: dict[tuple, dict] = {}   # (step, phase, foot) -> what the reflex did there
 
     # ------------------------------------------------------------------ tick
     def on_tick(self, gauges: Sequence[float], g: GaitPosition,
@@ -468,6 +467,11 @@ class SensorUnit:
         self._roll_corr[pp] += da * ROLL_PATTERN
         return replace(res, correction_pp=pp, correction_mode=res.correction_mode or "static", delta=delta)
 
+    @property
+    def seats(self) -> list[dict]:
+        """Return the phases the seat reflex turned an ankle in, in order: step, phase, foot, first estimate, turn."""
+        return list(self._seat_log.values())
+
     def point_loads(self, toe: float, heel: float, effort_roll: float, foot: str) -> tuple[float, float, float]:
         """Return a foot's (toe, heel, third point) loads, N, from its gauges and its ankle-roll effort (N m)."""
         c = self.config
@@ -481,9 +485,9 @@ class SensorUnit:
         """Seat reflex (su_seat_reflex) at the end of a phase into double support: res plus the ankle-roll change."""
         c = self.config
         n, i = g.setpoints_per_phase, g.setpoint_index
-        if g.holding or self.swing_leg[g.phase - 1] != "none" or self.swing_leg[g.phase % 8] != "none":
-            return res
         pp = g.phase % 8
+        if g.holding or self._weight_foot(pp) is not None:     # only into PP0/PP4, the COG between the feet
+            return res
         if res.correction_pp not in (-1, pp):
             return res
         if (g.step_count, g.phase) != self._seat_phase:
@@ -522,7 +526,6 @@ class SensorUnit:
                 self._seat_log[key] = {"step": g.step_count, "phase": g.phase, "foot": foot, "index": i,
                                        "toe_n": float(et), "heel_n": float(eh), "third_n": float(e3),
                                        "turn_deg": 0.0, "setpoints": 0}
-                self.seats.append(self._seat_log[key])
             self._seat_log[key]["turn_deg"] = math.degrees(self._seat_acc[foot])
             self._seat_log[key]["setpoints"] += 1
         if delta is None:
