@@ -248,6 +248,25 @@ def good_forces():
     return m
 
 
+def answered_once_the_reading_comes(h, ff, pub, reading, what):
+    """Check that forces of NOW wait for their stamp's reading on pub, then are answered (twice if re-sent)."""
+    def reading_last():
+        h.spin(1.0)
+        assert h.got["/pp_corrections"] == [], f"answered before the {what} of its stamp came"
+        pub.publish(reading)
+    return answered_twice(h, ff, good_forces(), reading_last)
+
+
+def unanswered_log(h, ff):
+    """Send forces for longer than the warning's time (as a lockstep sim re-sends); none answered: the log."""
+    end = time.monotonic() + NO_IMU_WARN_S + 1.5
+    while time.monotonic() < end:
+        ff.publish(good_forces())
+        h.spin(0.25)
+    assert h.got["/pp_corrections"] == [], "answered without a reading its stamp waits for"
+    return h.log.read_text()
+
+
 def answered_twice(h, ff, m, before_answer):
     """Publish forces m, call before_answer(), expect a correction; re-send m: the same correction again."""
     ff.publish(m)
@@ -325,12 +344,7 @@ def test_fuzz_adaptive_unit_imu(tmp_path):
         good = Imu()
         good.header.stamp = to_stamp(NOW)
         good.orientation.w = 1.0
-
-        def tilt_last():
-            h.spin(1.0)
-            assert h.got["/pp_corrections"] == [], "answered before the tilt of its stamp came"
-            imu.publish(good)
-        answered_twice(h, ff, good_forces(), tilt_last)
+        answered_once_the_reading_comes(h, ff, imu, good, "tilt")
         assert h.rejections() == dict(sent)
 
 
@@ -350,12 +364,7 @@ def test_fuzz_adaptive_unit_joint_states(tmp_path):
         assert h.got["/pp_corrections"] == [], "a malformed reading was answered"
         good = JointState(name=N, position=[0.0] * 8, effort=[0.0] * 8)
         good.header.stamp = to_stamp(NOW)
-
-        def efforts_last():
-            h.spin(1.0)
-            assert h.got["/pp_corrections"] == [], "answered before the efforts of its stamp came"
-            js.publish(good)
-        answered_twice(h, ff, good_forces(), efforts_last)
+        answered_once_the_reading_comes(h, ff, js, good, "efforts")
         assert h.rejections() == dict(sent)
 
 
@@ -364,12 +373,7 @@ def test_adaptive_unit_says_why_forces_wait_when_no_efforts_come(tmp_path):
     with harness(tmp_path, "sd2_learning", "adaptive_unit", "use_sim_time:=true", "mode:=climb",
                  "su_roll_reflex:=false", subs=[(PPCorrection, "/pp_corrections")],
                  pubs=[(FootForces, "/foot_forces")]) as (h, (ff,)):
-        end = time.monotonic() + NO_IMU_WARN_S + 1.5
-        while time.monotonic() < end:
-            ff.publish(good_forces())
-            h.spin(0.25)
-        assert h.got["/pp_corrections"] == [], "answered without the efforts of its stamp"
-        log = h.log.read_text()
+        log = unanswered_log(h, ff)
         assert log.count("joint efforts") == 1 and "su_seat_reflex false" in log, log[-2000:]
 
 
@@ -377,12 +381,7 @@ def test_adaptive_unit_says_why_forces_wait_when_no_imu_comes(tmp_path):
     """Climb mode with the roll reflex on a graph whose simulator does not publish /imu (publish_imu false)."""
     with harness(tmp_path, "sd2_learning", "adaptive_unit", "use_sim_time:=true", "mode:=climb",
                  subs=[(PPCorrection, "/pp_corrections")], pubs=[(FootForces, "/foot_forces")]) as (h, (ff,)):
-        end = time.monotonic() + NO_IMU_WARN_S + 1.5
-        while time.monotonic() < end:       # the lockstep sim re-sends its state while nothing answers
-            ff.publish(good_forces())
-            h.spin(0.25)
-        assert h.got["/pp_corrections"] == [], "answered without the tilt of its stamp"
-        log = h.log.read_text()
+        log = unanswered_log(h, ff)
         assert log.count("no imu reading") == 1 and "publish_imu true" in log, log[-2000:]
 
 
